@@ -49,17 +49,17 @@ export function piecewiseCubic(
   }
 
   function atInto<T extends NumericArray>(u: number, out: T, offset = 0): T {
-    const uc = clamp01(u);
+    const uc = u > 0 ? (u < 1 ? u : 1) : 0;
     const x = uc * n;
     const k = Math.round(x);
-    if (Math.abs(x - k) < 1e-9 && (k / n === uc || x === k)) {
+    if (Math.abs(x - k) < 1e-9 && (x === k || k / n === uc)) {
       const p = stored[k]!;
       for (let d = 0; d < dim; d++) out[offset + d] = p[d]!;
       return out;
     }
-    locate(uc, 'right');
-    const t = segT;
-    const base = 4 * segIndex * dim;
+    const i = x < n ? Math.floor(x) : n - 1;
+    const t = x - i;
+    const base = 4 * i * dim;
     for (let d = 0; d < dim; d++) {
       const j = base + d;
       out[offset + d] = ((coef[j]! * t + coef[j + dim]!) * t + coef[j + 2 * dim]!) * t + coef[j + 3 * dim]!;
