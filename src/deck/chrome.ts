@@ -1,0 +1,54 @@
+
+/** The small bar under each slide: Reset, Copy link, Copy embed code (or, embedded, a way out). */
+export interface ChromeActions {
+  reset(): void;
+  link(): string;
+  embedCode(): string;
+  fullLecture(): string;
+}
+
+export function slideToolbar(embed: boolean, a: ChromeActions): HTMLElement {
+  const bar = document.createElement('div');
+  bar.className = 'slide-toolbar';
+  bar.setAttribute('data-prevent-swipe', '');
+  const button = (label: string, title: string, fn: () => void): HTMLButtonElement => {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.textContent = label;
+    b.title = title;
+    b.addEventListener('click', fn);
+    bar.append(b);
+    return b;
+  };
+  button('Reset', 'Put this demo back as it started', () => a.reset());
+  if (embed) {
+    const open = document.createElement('a');
+    open.className = 'open-full';
+    open.textContent = 'open in the full lecture';
+    open.target = '_blank';
+    open.rel = 'noopener';
+    open.addEventListener('pointerenter', () => (open.href = a.fullLecture()));
+    open.addEventListener('focus', () => (open.href = a.fullLecture()));
+    open.href = a.fullLecture();
+    bar.append(open);
+  } else {
+    const copyLink = button('Copy link', 'Copy a link to exactly this state', () => void copy(a.link(), copyLink));
+    const copyEmbed = button('Copy embed code', 'Copy an <iframe> for a course page', () =>
+      void copy(a.embedCode(), copyEmbed),
+    );
+  }
+  return bar;
+}
+
+async function copy(text: string, from: HTMLElement): Promise<void> {
+  const label = from.textContent ?? '';
+  try {
+    await navigator.clipboard.writeText(text);
+    from.textContent = 'Copied';
+  } catch {
+    // No clipboard (insecure context, sandbox): show the text selected, for Ctrl+C.
+    window.prompt('Copy this:', text);
+  }
+  setTimeout(() => (from.textContent = label), 1500);
+}
+

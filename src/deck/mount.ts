@@ -1,0 +1,99 @@
+import { Stage } from '../scene/stage';
+import type { SharedRenderer } from '../scene/renderer';
+import type { ParamSpec, ParamValues } from '../slides/params';
+import type { Slide, SlideContext, SlideInstance } from '../slides/types';
+import { SlideState, type Source } from './state';
+
+export interface MountOptions {
+  shared: SharedRenderer | null;
+  initial: unknown;
+  print: boolean;
+  embed: boolean;
+  reducedMotion: boolean;
+  step: number;
+  href: (id: string) => string;
+  announce: (text: string) => void;
+  /** Every change of state, with where it came from (the deck writes the URL and mirrors it). */
+  onChange: (values: ParamValues<ParamSpec>, source: Source, committed: boolean) => void;
+}
+
+/** A slide while it is on screen: its state, its stage and its own teardown. */
+export class Mounted {
+  readonly state: SlideState<ParamSpec>;
+  readonly stage: Stage;
+  private readonly instance: SlideInstance | void;
+  private readonly stepListeners = new Set<(s: number) => void>();
+  private step: number;
+  private lastCommit = false;
+
+  constructor(
+    readonly slide: Slide<ParamSpec>,
+    readonly body: HTMLElement,
+    opts: MountOptions,
+  ) {
+    this.state = new SlideState(slide.params, opts.initial);
+    this.stage = new Stage(opts.shared, { reducedMotion: opts.reducedMotion, print: opts.print });
+    this.step = opts.step;
+    const self = this;
+    this.state.listen((v, source) => opts.onChange(v, source, this.lastCommit || source !== 'local'));
+    const ctx: SlideContext<ParamSpec> = {
+      root: body,
+      stage: this.stage,
+      spec: slide.params,
+      get params() {
+        return self.state.values;
+      },
+      set(patch, o) {
+        self.lastCommit = !!o?.commit;
+        self.state.set(patch, !!o?.commit);
+        self.lastCommit = false;
+      },
+      onParams(cb) {
+        self.state.listen((v) => cb(v));
+      },
+      get step() {
+        return self.step;
+      },
+      onStep(cb) {
+        self.stepListeners.add(cb);
+      },
+      print: opts.print,
+      embed: opts.embed,
+      reducedMotion: opts.reducedMotion,
+      href: opts.href,
+      announce: opts.announce,
+    };
+    body.replaceChildren();
+    try {
+      this.instance = slide.mount(ctx);
+    } catch (err) {
+      // A slide that fails must not take the deck down: say so where its demo would be.
+      console.error(`slide ${slide.id} failed to mount`, err);
+      const p = document.createElement('p');
+      p.className = 'mount-error';
+      p.textContent = `This demo could not start (${err instanceof Error ? err.message : String(err)}).`;
+      body.append(p);
+      this.instance = undefined;
+    }
+    this.stage.invalidate();
+  }
+
+  setStep(step: number): void {
+    if (step === this.step) return;
+    this.step = step;
+    for (const cb of this.stepListeners) cb(step);
+    this.stage.invalidate();
+  }
+
+  dispose(keepDom = false): void {
+    try {
+      this.instance?.dispose?.();
+    } catch (err) {
+      console.error(`slide ${this.slide.id} failed to dispose`, err);
+    }
+    this.state.dispose();
+    this.stepListeners.clear();
+    this.stage.dispose(keepDom);
+    if (!keepDom) this.body.replaceChildren();
+  }
+}

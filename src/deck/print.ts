@@ -1,0 +1,35 @@
+import type { SharedRenderer } from '../scene/renderer';
+import { defaults, type ParamSpec } from '../slides/params';
+import type { Slide } from '../slides/types';
+import { Mounted } from './mount';
+
+/**
+ * Print / PDF: reveal lays every slide out as a page; each demo is mounted in turn, drawn at its
+ * resting state with every step shown, left as a picture, and its GPU resources given back, so
+ * one WebGL context serves the whole print.
+ */
+export async function printAll(
+  slides: readonly Slide<ParamSpec>[],
+  bodies: Map<string, HTMLElement>,
+  shared: SharedRenderer | null,
+): Promise<void> {
+  for (const slide of slides) {
+    const body = bodies.get(slide.id);
+    if (!body) continue;
+    const m = new Mounted(slide, body, {
+      shared,
+      initial: defaults(slide.params),
+      print: true,
+      embed: false,
+      reducedMotion: true,
+      step: slide.steps ?? 0,
+      href: (id) => `#/${id}`,
+      announce: () => undefined,
+      onChange: () => undefined,
+    });
+    await new Promise((r) => requestAnimationFrame(r)); // let layout settle
+    for (const p of m.stage.panels) p.fit();
+    m.stage.snapshot();
+    m.dispose(true);
+  }
+}

@@ -1,0 +1,65 @@
+import type { ParamValues, ParamSpec } from '../slides/params';
+
+/**
+ * Speaker view ⇄ audience window, over a BroadcastChannel: same-origin by construction, so no
+ * origin check is needed and nothing is posted to "*" (reveal's notes plugin does both wrong).
+ * Messages are checked against their schema; values are validated again by the slide's spec.
+ */
+export type SyncMessage =
+  | { type: 'slide'; id: string; step: number; sender: string }
+  | { type: 'params'; id: string; values: unknown; sender: string }
+  | { type: 'hello'; sender: string };
+
+const CHANNEL = 'keyframing-deck';
+
+export function parseSyncMessage(data: unknown): SyncMessage | null {
+  if (typeof data !== 'object' || data === null) return null;
+  const d = data as Record<string, unknown>;
+  if (typeof d.sender !== 'string' || d.sender.length > 64) return null;
+  const idOk = typeof d.id === 'string' && /^[a-z0-9-]{1,64}$/.test(d.id);
+  if (d.type === 'slide' && idOk && typeof d.step === 'number' && Number.isInteger(d.step) && d.step >= 0 && d.step < 100)
+    return { type: 'slide', id: d.id as string, step: d.step, sender: d.sender };
+  if (d.type === 'params' && idOk && typeof d.values === 'object' && d.values !== null)
+    return { type: 'params', id: d.id as string, values: d.values, sender: d.sender };
+  if (d.type === 'hello') return { type: 'hello', sender: d.sender };
+  return null;
+}
+
+export class Sync {
+  private readonly channel: BroadcastChannel | null;
+  readonly sender = Math.random().toString(36).slice(2, 10);
+
+  constructor(onMessage: (m: SyncMessage) => void) {
+    let ch: BroadcastChannel | null = null;
+    try {
+      ch = typeof BroadcastChannel === 'function' ? new BroadcastChannel(CHANNEL) : null;
+    } catch {
+      ch = null; // opaque origins (sandboxed frames) may refuse it: no mirroring there
+    }
+    this.channel = ch;
+    ch?.addEventListener('message', (e: MessageEvent) => {
+      const m = parseSyncMessage(e.data);
+      if (m && m.sender !== this.sender) onMessage(m);
+    });
+  }
+
+  slide(id: string, step: number): void {
+    this.post({ type: 'slide', id, step, sender: this.sender });
+  }
+
+  params<S extends ParamSpec>(id: string, values: ParamValues<S>): void {
+    this.post({ type: 'params', id, values, sender: this.sender });
+  }
+
+  hello(): void {
+    this.post({ type: 'hello', sender: this.sender });
+  }
+
+  private post(m: SyncMessage): void {
+    try {
+      this.channel?.postMessage(m);
+    } catch {
+      /* a closed channel: nothing to mirror to */
+    }
+  }
+}

@@ -1,0 +1,124 @@
+/**
+ * The one clock of a slide: normalised time t in [0, 1] over `duration` seconds. Every panel of
+ * the slide reads it, so compared motions run in lockstep. The stage advances it each frame.
+ */
+export interface ClockOptions {
+  /** Seconds for t to run from 0 to 1 at speed 1. */
+  duration?: number;
+  loop?: boolean;
+  /** Start playing on mount (ignored under prefers-reduced-motion and in print). */
+  autoplay?: boolean;
+  /** Where t rests initially, and in print. */
+  start?: number;
+  /** Pause at the end this long (s) before looping, so the eye can see the arrival. */
+  hold?: number;
+}
+
+export const SPEEDS = [0.25, 0.5, 1, 2] as const;
+
+export class Clock {
+  t: number;
+  playing = false;
+  loop: boolean;
+  speed = 1;
+  readonly duration: number;
+  readonly hold: number;
+  private held = 0;
+  private readonly listeners = new Set<(t: number) => void>();
+  private readonly stateListeners = new Set<() => void>();
+
+  constructor(opts: ClockOptions = {}) {
+    this.duration = opts.duration && opts.duration > 0 ? opts.duration : 4;
+    this.loop = opts.loop ?? true;
+    this.hold = opts.hold ?? 0.6;
+    this.t = clamp01(opts.start ?? 0);
+  }
+
+  /** Called with the new t whenever it changes (tick, seek). */
+  onTick(cb: (t: number) => void): () => void {
+    this.listeners.add(cb);
+    return () => this.listeners.delete(cb);
+  }
+
+  /** Called when playing, loop or speed change (for the controls). */
+  onState(cb: () => void): () => void {
+    this.stateListeners.add(cb);
+    return () => this.stateListeners.delete(cb);
+  }
+
+  play(): void {
+    if (this.t >= 1 && !this.loop) this.t = 0;
+    this.setPlaying(true);
+  }
+
+  pause(): void {
+    this.setPlaying(false);
+  }
+
+  toggle(): void {
+    if (this.playing) this.pause();
+    else this.play();
+  }
+
+  setLoop(loop: boolean): void {
+    this.loop = loop;
+    this.emitState();
+  }
+
+  setSpeed(speed: number): void {
+    this.speed = Number.isFinite(speed) && speed > 0 ? Math.min(speed, 8) : 1;
+    this.emitState();
+  }
+
+  seek(t: number): void {
+    this.t = clamp01(t);
+    this.held = 0;
+    this.emit();
+  }
+
+  /** Move by a step of time in seconds (the J/L keys), pausing first. */
+  step(seconds: number): void {
+    this.pause();
+    this.seek(this.t + seconds / this.duration);
+  }
+
+  /** Advance by dt seconds of wall time; the stage calls this every frame while playing. */
+  advance(dt: number): void {
+    if (!this.playing || !(dt > 0)) return;
+    const step = Math.min(dt, 0.1) * this.speed; // a background tab must not jump the motion
+    if (this.t >= 1) {
+      if (!this.loop) return this.pause();
+      this.held += step;
+      if (this.held < this.hold) return;
+      this.held = 0;
+      this.t = 0;
+    } else {
+      this.t = Math.min(1, this.t + step / this.duration);
+    }
+    this.emit();
+  }
+
+  private setPlaying(p: boolean): void {
+    if (this.playing === p) return;
+    this.playing = p;
+    this.emitState();
+  }
+
+  private emit(): void {
+    for (const cb of this.listeners) cb(this.t);
+  }
+
+  private emitState(): void {
+    for (const cb of this.stateListeners) cb();
+  }
+
+  dispose(): void {
+    this.listeners.clear();
+    this.stateListeners.clear();
+    this.playing = false;
+  }
+}
+
+function clamp01(x: number): number {
+  return Number.isFinite(x) ? Math.min(1, Math.max(0, x)) : 0;
+}

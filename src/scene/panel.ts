@@ -1,0 +1,245 @@
+import {
+  Color,
+  type Object3D,
+  OrthographicCamera,
+  PerspectiveCamera,
+  Scene,
+  Vector3,
+  type WebGLRenderer,
+} from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { surface } from './theme';
+import { setViewportUniforms } from './viewport';
+
+export interface Bounds2 {
+  x: readonly [number, number];
+  y: readonly [number, number];
+}
+
+export interface PanelOptions {
+  /** '2d': orthographic, for plots and plane curves; '3d': perspective with orbit controls. */
+  kind?: '2d' | '3d';
+  /** Caption under the panel, in the lecture's words ("Lagrange P8"). */
+  caption?: string;
+  /** 2-D: the world rectangle that must be visible. */
+  bounds?: Bounds2;
+  /** 2-D: 'equal' keeps circles round (grows the bounds to the box's aspect); 'stretch' fills. */
+  aspect?: 'equal' | 'stretch';
+  /** 3-D: share one camera between panels of a slide. */
+  camera?: PerspectiveCamera;
+  /** 3-D: where the camera looks and starts from. */
+  target?: readonly [number, number, number];
+  eye?: readonly [number, number, number];
+  /** A text alternative for the drawing, kept current by the slide (panel.describe). */
+  description?: string;
+  className?: string;
+}
+
+/**
+ * One drawing area of a slide: an HTML box in the slide's layout (caption, overlay for handles
+ * and labels) whose pixels are drawn by the shared renderer through a scissored viewport.
+ */
+export class Panel {
+  readonly el: HTMLElement;
+  readonly view: HTMLElement;
+  readonly overlay: HTMLElement;
+  readonly scene = new Scene();
+  readonly camera: OrthographicCamera | PerspectiveCamera;
+  readonly kind: '2d' | '3d';
+  readonly controls: OrbitControls | null = null;
+  private readonly bounds: Bounds2;
+  private readonly aspect: 'equal' | 'stretch';
+  private readonly layoutListeners = new Set<() => void>();
+  private readonly resizeObserver: ResizeObserver;
+  private readonly alt: HTMLElement;
+  private readonly caption: HTMLElement | null;
+  private readonly background = new Color();
+  /** World rectangle currently shown (2-D), after the aspect fit. */
+  shown: Bounds2;
+
+  constructor(
+    parent: HTMLElement,
+    opts: PanelOptions,
+    /** Ask the stage for a redraw. */
+    readonly invalidate: () => void,
+  ) {
+    this.kind = opts.kind ?? '2d';
+    this.bounds = opts.bounds ?? { x: [-1, 1], y: [-1, 1] };
+    this.shown = this.bounds;
+    this.aspect = opts.aspect ?? 'equal';
+    this.el = document.createElement('figure');
+    this.el.className = `panel panel-${this.kind}${opts.className ? ' ' + opts.className : ''}`;
+    this.view = document.createElement('div');
+    this.view.className = 'panel-view';
+    this.view.setAttribute('data-prevent-swipe', '');
+    this.view.setAttribute('role', 'img');
+    this.alt = document.createElement('span');
+    this.alt.className = 'sr-only panel-alt';
+    this.overlay = document.createElement('div');
+    this.overlay.className = 'panel-overlay';
+    this.view.append(this.overlay);
+    this.el.append(this.view, this.alt);
+    if (opts.caption) {
+      this.caption = document.createElement('figcaption');
+      this.caption.textContent = opts.caption;
+      this.el.append(this.caption);
+    } else this.caption = null;
+    parent.append(this.el);
+    this.describe(opts.description ?? opts.caption ?? 'demo');
+    this.background.set(surface().panel);
+
+    if (this.kind === '3d') {
+      const cam = opts.camera ?? new PerspectiveCamera(40, 1, 0.01, 100);
+      if (!opts.camera) {
+        const eye = opts.eye ?? [2.2, 1.6, 2.6];
+        cam.position.set(eye[0], eye[1], eye[2]);
+      }
+      this.camera = cam;
+      const controls = new OrbitControls(cam, this.view);
+      const t = opts.target ?? [0, 0, 0];
+      controls.target.set(t[0], t[1], t[2]);
+      controls.enableDamping = false;
+      controls.enablePan = false;
+      controls.addEventListener('change', () => {
+        this.emitLayout();
+        invalidate();
+      });
+      controls.update();
+      this.controls = controls;
+    } else {
+      this.camera = new OrthographicCamera(-1, 1, 1, -1, -10, 10);
+    }
+    this.resizeObserver = new ResizeObserver(() => this.fit());
+    this.resizeObserver.observe(this.view);
+    this.fit();
+  }
+
+  /** The text alternative of the drawing; slides keep it in step with what is shown. */
+  describe(text: string): void {
+    if (this.alt.textContent !== text) this.alt.textContent = text;
+    this.view.setAttribute('aria-label', text);
+  }
+
+  setCaption(text: string): void {
+    if (this.caption && this.caption.textContent !== text) this.caption.textContent = text;
+  }
+
+  add(...objects: Object3D[]): void {
+    this.scene.add(...objects);
+    this.invalidate();
+  }
+
+  /** Called when the world-to-box mapping changes (resize, orbit): reposition overlays. */
+  onLayout(cb: () => void): () => void {
+    this.layoutListeners.add(cb);
+    return () => this.layoutListeners.delete(cb);
+  }
+
+  private emitLayout(): void {
+    for (const cb of this.layoutListeners) cb();
+  }
+
+  /** Recompute the camera from the box's layout size (untransformed, so reveal's scale is moot). */
+  fit(): void {
+    const w = Math.max(1, this.view.clientWidth);
+    const h = Math.max(1, this.view.clientHeight);
+    if (this.camera instanceof PerspectiveCamera) {
+      this.camera.aspect = w / h;
+      this.camera.updateProjectionMatrix();
+    } else {
+      let [x0, x1] = this.bounds.x;
+      let [y0, y1] = this.bounds.y;
+      if (this.aspect === 'equal') {
+        const bw = x1 - x0;
+        const bh = y1 - y0;
+        if (bw / bh < w / h) {
+          const grow = (bh * (w / h) - bw) / 2;
+          x0 -= grow;
+          x1 += grow;
+        } else {
+          const grow = (bw * (h / w) - bh) / 2;
+          y0 -= grow;
+          y1 += grow;
+        }
+      }
+      this.shown = { x: [x0, x1], y: [y0, y1] };
+      Object.assign(this.camera, { left: x0, right: x1, top: y1, bottom: y0 });
+      this.camera.updateProjectionMatrix();
+    }
+    this.emitLayout();
+    this.invalidate();
+  }
+
+  /** Pixels per world unit along x (2-D), in the box's layout pixels. */
+  pixelsPerUnit(): number {
+    return this.view.clientWidth / (this.shown.x[1] - this.shown.x[0]);
+  }
+
+  /** World point → position in the box as fractions (0..1 from left, 0..1 from top). */
+  toBox(p: readonly number[]): [number, number] {
+    if (this.kind === '2d') {
+      const { x, y } = this.shown;
+      return [((p[0] ?? 0) - x[0]) / (x[1] - x[0]), (y[1] - (p[1] ?? 0)) / (y[1] - y[0])];
+    }
+    const v = tmp.set(p[0] ?? 0, p[1] ?? 0, p[2] ?? 0).project(this.camera);
+    return [(v.x + 1) / 2, (1 - v.y) / 2];
+  }
+
+  /**
+   * A pointer position → world point. 2-D: exact inverse of toBox. 3-D: on the plane facing the
+   * camera through `depthOf` (the dragged point), so a drag moves the point parallel to the screen.
+   * Uses getBoundingClientRect, which includes reveal's CSS scale, so picking is right at any size.
+   */
+  fromClient(clientX: number, clientY: number, depthOf?: readonly number[]): number[] {
+    const r = this.view.getBoundingClientRect();
+    const fx = (clientX - r.left) / Math.max(1, r.width);
+    const fy = (clientY - r.top) / Math.max(1, r.height);
+    if (this.kind === '2d') {
+      const { x, y } = this.shown;
+      return [x[0] + fx * (x[1] - x[0]), y[1] - fy * (y[1] - y[0])];
+    }
+    const d = depthOf ?? [0, 0, 0];
+    const ndcZ = tmp.set(d[0] ?? 0, d[1] ?? 0, d[2] ?? 0).project(this.camera).z;
+    const v = tmp.set(fx * 2 - 1, 1 - fy * 2, ndcZ).unproject(this.camera);
+    return [v.x, v.y, v.z];
+  }
+
+  /** Draw this panel through the shared renderer into its box on the window-sized canvas. */
+  render(renderer: WebGLRenderer, viewportHeight: number): void {
+    const r = this.view.getBoundingClientRect();
+    if (r.width < 1 || r.height < 1 || r.bottom < 0 || r.right < 0) return;
+    if (r.top > viewportHeight || r.left > window.innerWidth) return;
+    this.drawAt(renderer, r.left, viewportHeight - r.bottom, r.width, r.height);
+  }
+
+  /** Draw into the given canvas rectangle (CSS px, origin bottom-left as GL has it). */
+  drawAt(renderer: WebGLRenderer, left: number, bottom: number, width: number, height: number): void {
+    renderer.setViewport(left, bottom, width, height);
+    renderer.setScissor(left, bottom, width, height);
+    renderer.setScissorTest(true);
+    renderer.setClearColor(this.background, 1);
+    renderer.clear(true, true, false);
+    setViewportUniforms(width, height, renderer.getPixelRatio());
+    renderer.render(this.scene, this.camera);
+  }
+
+  /** Refresh colours after a theme change. */
+  retheme(): void {
+    this.background.set(surface().panel);
+  }
+
+  dispose(keepDom = false): void {
+    this.resizeObserver.disconnect();
+    this.controls?.dispose();
+    this.scene.traverse((o) => {
+      const m = o as unknown as { geometry?: { dispose(): void }; material?: { dispose(): void } };
+      m.geometry?.dispose();
+      m.material?.dispose();
+    });
+    this.scene.clear();
+    this.layoutListeners.clear();
+    if (!keepDom) this.el.remove();
+  }
+}
+
+const tmp = new Vector3();

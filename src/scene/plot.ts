@@ -1,0 +1,280 @@
+import { Dots } from './dots';
+import type { Panel } from './panel';
+import { Polyline } from './polyline';
+import type { Stage } from './stage';
+import { surface } from './theme';
+
+export interface PlotOptions {
+  x: readonly [number, number];
+  y: readonly [number, number];
+  /** Axis names in the lecture's symbols: 'u', 's', 't', 'v', 'a'. */
+  xLabel: string;
+  yLabel: string;
+  xTicks?: readonly number[];
+  yTicks?: readonly number[];
+  /** Logarithmic axes (base 10) for error-against-size plots. */
+  logX?: boolean;
+  logY?: boolean;
+  caption?: string;
+  description?: string;
+  /** Show the legend with a live readout under the cursor. */
+  legend?: boolean;
+  className?: string;
+}
+
+interface Series {
+  name: string;
+  color: string;
+  line: Polyline;
+  value: (x: number) => number;
+  readout: HTMLElement | null;
+}
+
+/** Numbers for tick labels: short, and without float noise. */
+export function formatTick(v: number): string {
+  if (v === 0) return '0';
+  const a = Math.abs(v);
+  if (a >= 1e4 || a < 1e-3) {
+    const e = Math.round(Math.log10(a));
+    if (Math.abs(a - 10 ** e) < 1e-9 * a) return `10${superscript(e)}`;
+    return v.toExponential(1);
+  }
+  return String(Number(v.toPrecision(4)));
+}
+
+function superscript(n: number): string {
+  const digits = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+  return (n < 0 ? '⁻' : '') + String(Math.abs(n)).replace(/\d/g, (d) => digits[Number(d)]!);
+}
+
+/** Evenly spaced "nice" ticks covering [lo, hi]. */
+export function niceTicks(lo: number, hi: number, count = 5): number[] {
+  const span = hi - lo;
+  if (!(span > 0) || !Number.isFinite(span)) return [lo];
+  const raw = span / Math.max(1, count);
+  const mag = 10 ** Math.floor(Math.log10(raw));
+  const step = [1, 2, 2.5, 5, 10].map((m) => m * mag).find((s) => s >= raw) ?? raw;
+  const out: number[] = [];
+  for (let v = Math.ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step) {
+    out.push(Number(v.toPrecision(12)));
+  }
+  return out;
+}
+
+/**
+ * A function plot on a 2-D panel: axes with ticks and the lecture's symbols, several series with
+ * a legend, and a cursor (following the slide's clock) with the values under it read out live.
+ */
+export class Plot {
+  readonly panel: Panel;
+  private readonly series: Series[] = [];
+  private readonly cursorLine: Polyline;
+  private readonly cursorDots: Dots;
+  private readonly legendEl: HTMLElement | null;
+  private cursorX: number | null = null;
+  private readonly cursorLabel: HTMLElement;
+
+  constructor(
+    stage: Stage,
+    parent: HTMLElement,
+    private readonly opts: PlotOptions,
+  ) {
+    const [x0, x1] = opts.x.map((v) => this.tx(v)) as [number, number];
+    const [y0, y1] = opts.y.map((v) => this.ty(v)) as [number, number];
+    this.panel = stage.panel(parent, {
+      kind: '2d',
+      aspect: 'stretch',
+      bounds: { x: [x0, x1], y: [y0, y1] },
+      caption: opts.caption,
+      description: opts.description ?? opts.caption ?? `plot of ${opts.yLabel} against ${opts.xLabel}`,
+      className: `plot${opts.className ? ' ' + opts.className : ''}`,
+    });
+    const colors = surface();
+    const xt = opts.xTicks ?? (opts.logX ? decades(opts.x) : niceTicks(opts.x[0], opts.x[1]));
+    const yt = opts.yTicks ?? (opts.logY ? decades(opts.y) : niceTicks(opts.y[0], opts.y[1]));
+    const grid = new Polyline({ capacity: (xt.length + yt.length) * 3 + 2, width: 1, color: colors.grid });
+    const pts: number[] = [];
+    // One polyline for the whole grid: segments joined through NaN-free "pen up" doubles.
+    for (const t of xt) pts.push(this.tx(t), y0, 0, this.tx(t), y1, 0, this.tx(t), y0, 0);
+    pts.push(x0, y0, 0); // back to the corner along the axis, so no diagonal joins the two sets
+    for (const t of yt) pts.push(x0, this.ty(t), 0, x1, this.ty(t), 0, x0, this.ty(t), 0);
+    grid.setPoints(pts);
+    const axes = new Polyline({ capacity: 3, width: 2, color: colors.axis });
+    axes.setPoints([x0, y1, 0, x0, y0, 0, x1, y0, 0]);
+    this.cursorLine = new Polyline({ capacity: 2, width: 2, color: colors.axis, opacity: 0.7, onTop: true });
+    this.cursorDots = new Dots({ capacity: 16, size: 14 });
+    this.panel.add(grid, axes, this.cursorLine, this.cursorDots);
+
+    const o = this.panel.overlay;
+    for (const t of xt) o.append(tick(formatTick(t), 'x', (this.tx(t) - x0) / (x1 - x0)));
+    for (const t of yt) o.append(tick(formatTick(t), 'y', 1 - (this.ty(t) - y0) / (y1 - y0)));
+    const xl = document.createElement('span');
+    xl.className = 'axis-label axis-label-x';
+    xl.textContent = opts.xLabel;
+    const yl = document.createElement('span');
+    yl.className = 'axis-label axis-label-y';
+    yl.textContent = opts.yLabel;
+    this.cursorLabel = document.createElement('span');
+    this.cursorLabel.className = 'cursor-label';
+    this.cursorLabel.hidden = true;
+    o.append(xl, yl, this.cursorLabel);
+    if (opts.legend !== false) {
+      this.legendEl = document.createElement('ul');
+      this.legendEl.className = 'legend';
+      this.panel.el.insertBefore(this.legendEl, this.panel.view);
+    } else this.legendEl = null;
+  }
+
+  private tx(v: number): number {
+    return this.opts.logX ? Math.log10(Math.max(v, 1e-300)) : v;
+  }
+
+  private ty(v: number): number {
+    return this.opts.logY ? Math.log10(Math.max(v, 1e-300)) : v;
+  }
+
+  /** Add a series drawn from a function of x, sampled at `samples` points. */
+  fn(name: string, color: string, f: (x: number) => number, samples = 240, width = 4): void {
+    const line = new Polyline({ capacity: samples + 1, width, color });
+    this.panel.add(line);
+    const s: Series = { name, color, line, value: f, readout: this.legendItem(name, color) };
+    this.series.push(s);
+    this.redraw(s, samples);
+  }
+
+  /** Replace the function of a named series (the slide's state changed). */
+  setFn(name: string, f: (x: number) => number): void {
+    const s = this.series.find((q) => q.name === name);
+    if (!s) return;
+    s.value = f;
+    this.redraw(s, s.line.capacity - 1);
+  }
+
+  /** Add or replace a series given as data points (x ascending). */
+  data(name: string, color: string, xs: ArrayLike<number>, ys: ArrayLike<number>, width = 4): void {
+    let s = this.series.find((q) => q.name === name);
+    if (!s) {
+      const line = new Polyline({ capacity: Math.max(2, xs.length, 512), width, color });
+      this.panel.add(line);
+      s = { name, color, line, value: () => NaN, readout: this.legendItem(name, color) };
+      this.series.push(s);
+    }
+    const n = Math.min(xs.length, ys.length, s.line.capacity);
+    const flat = new Float32Array(n * 3);
+    for (let i = 0; i < n; i++) {
+      flat[3 * i] = this.tx(xs[i]!);
+      flat[3 * i + 1] = this.ty(ys[i]!);
+    }
+    s.line.setPoints(flat, n);
+    const X = Array.from({ length: n }, (_, i) => xs[i]!);
+    const Y = Array.from({ length: n }, (_, i) => ys[i]!);
+    s.value = (x) => interpolate(X, Y, x);
+    this.panel.invalidate();
+    this.updateCursor();
+  }
+
+  private redraw(s: Series, samples: number): void {
+    const [a, b] = this.opts.x;
+    const flat = new Float32Array((samples + 1) * 3);
+    for (let i = 0; i <= samples; i++) {
+      const x = this.opts.logX ? a * (b / a) ** (i / samples) : a + ((b - a) * i) / samples;
+      flat[3 * i] = this.tx(x);
+      flat[3 * i + 1] = this.ty(clampFinite(s.value(x)));
+    }
+    s.line.setPoints(flat, samples + 1);
+    this.panel.invalidate();
+    this.updateCursor();
+  }
+
+  private legendItem(name: string, color: string): HTMLElement | null {
+    if (!this.legendEl) return null;
+    const li = document.createElement('li');
+    const sw = document.createElement('span');
+    sw.className = 'swatch';
+    sw.style.background = color;
+    const label = document.createElement('span');
+    label.textContent = name;
+    const value = document.createElement('output');
+    value.className = 'readout';
+    li.append(sw, label, value);
+    this.legendEl.append(li);
+    return value;
+  }
+
+  /** Put the cursor at x (null hides it); the legend reads out each series there. */
+  cursor(x: number | null, label?: string): void {
+    this.cursorX = x;
+    if (label !== undefined) this.cursorLabel.textContent = label;
+    this.updateCursor();
+  }
+
+  private updateCursor(): void {
+    const x = this.cursorX;
+    if (x === null) {
+      this.cursorLine.setPoints([], 0);
+      this.cursorDots.setPoints([], 0);
+      this.cursorLabel.hidden = true;
+      for (const s of this.series) if (s.readout) s.readout.textContent = '';
+      this.panel.invalidate();
+      return;
+    }
+    const X = this.tx(x);
+    const { y } = this.panel.shown;
+    this.cursorLine.setPoints([X, y[0], 0, X, y[1], 0]);
+    const flat: number[] = [];
+    const cols: string[] = [];
+    for (const s of this.series) {
+      const v = s.value(x);
+      if (Number.isFinite(v)) {
+        flat.push(X, this.ty(v), 0);
+        cols.push(s.color);
+      }
+      if (s.readout) s.readout.textContent = Number.isFinite(v) ? ` = ${v.toFixed(3)}` : '';
+    }
+    this.cursorDots.setPoints(flat, cols.length, cols);
+    const fx = (X - this.panel.shown.x[0]) / (this.panel.shown.x[1] - this.panel.shown.x[0]);
+    this.cursorLabel.style.left = `${(fx * 100).toFixed(2)}%`;
+    this.cursorLabel.hidden = !this.cursorLabel.textContent;
+    this.panel.invalidate();
+  }
+
+  /** The plot value → world (for slides adding their own marks to the plot's panel). */
+  world(x: number, y: number): [number, number] {
+    return [this.tx(x), this.ty(y)];
+  }
+}
+
+function decades(r: readonly [number, number]): number[] {
+  const out: number[] = [];
+  for (let e = Math.ceil(Math.log10(r[0]) - 1e-9); e <= Math.floor(Math.log10(r[1]) + 1e-9); e++) out.push(10 ** e);
+  return out;
+}
+
+function tick(text: string, axis: 'x' | 'y', f: number): HTMLElement {
+  const el = document.createElement('span');
+  el.className = `tick tick-${axis}`;
+  el.textContent = text;
+  if (axis === 'x') el.style.left = `${(f * 100).toFixed(2)}%`;
+  else el.style.top = `${(f * 100).toFixed(2)}%`;
+  return el;
+}
+
+function clampFinite(v: number): number {
+  return Number.isFinite(v) ? Math.max(-1e6, Math.min(1e6, v)) : 0;
+}
+
+function interpolate(xs: readonly number[], ys: readonly number[], x: number): number {
+  const n = xs.length;
+  if (n === 0) return NaN;
+  if (x <= xs[0]!) return ys[0]!;
+  if (x >= xs[n - 1]!) return ys[n - 1]!;
+  let lo = 0;
+  let hi = n - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (xs[mid]! <= x) lo = mid;
+    else hi = mid;
+  }
+  const f = (x - xs[lo]!) / (xs[hi]! - xs[lo]! || 1);
+  return ys[lo]! + f * (ys[hi]! - ys[lo]!);
+}

@@ -1,0 +1,138 @@
+import { Clock, type ClockOptions } from './clock';
+import { Panel, type PanelOptions } from './panel';
+import type { SharedRenderer } from './renderer';
+
+/**
+ * Everything one mounted slide draws: its panels, its clock, and the render loop. It draws only
+ * when something changed (a drag, a playing clock, a resize): a still slide costs nothing.
+ */
+export class Stage {
+  readonly panels: Panel[] = [];
+  readonly clocks: Clock[] = [];
+  private readonly frameListeners = new Set<(dt: number) => void>();
+  private raf = 0;
+  private last = 0;
+  private disposed = false;
+  private readonly offRestore: (() => void) | null;
+  private readonly onResize = (): void => {
+    this.shared?.syncSize();
+    this.invalidate();
+  };
+
+  constructor(
+    private readonly shared: SharedRenderer | null,
+    private readonly opts: { reducedMotion: boolean; print: boolean },
+  ) {
+    window.addEventListener('resize', this.onResize);
+    this.offRestore = shared?.onRestore(() => this.invalidate()) ?? null;
+  }
+
+  /** True when there is a WebGL context to draw with. */
+  get available(): boolean {
+    return !!this.shared?.renderer;
+  }
+
+  panel(parent: HTMLElement, opts: PanelOptions = {}): Panel {
+    const p = new Panel(parent, opts, () => this.invalidate());
+    if (!this.available) {
+      const msg = document.createElement('p');
+      msg.className = 'no-webgl-message';
+      msg.textContent =
+        'This demo needs WebGL, which this browser has turned off. The formulas and controls still work.';
+      p.view.append(msg);
+    }
+    this.panels.push(p);
+    return p;
+  }
+
+  clock(opts: ClockOptions = {}): Clock {
+    const c = new Clock(opts);
+    c.onState(() => this.invalidate());
+    this.clocks.push(c);
+    if (opts.autoplay && !this.opts.reducedMotion && !this.opts.print) c.play();
+    return c;
+  }
+
+  /** Called every animation frame while something plays, before drawing. */
+  onFrame(cb: (dt: number) => void): () => void {
+    this.frameListeners.add(cb);
+    return () => this.frameListeners.delete(cb);
+  }
+
+  /** Ask for one redraw on the next animation frame. */
+  invalidate(): void {
+    if (this.disposed || this.raf) return;
+    this.raf = requestAnimationFrame((now) => this.frame(now));
+  }
+
+  private frame(now: number): void {
+    this.raf = 0;
+    const dt = this.last ? (now - this.last) / 1000 : 0;
+    const playing = this.clocks.some((c) => c.playing);
+    this.last = playing ? now : 0;
+    for (const c of this.clocks) c.advance(dt);
+    for (const cb of this.frameListeners) cb(dt);
+    this.draw();
+    if (playing) this.invalidate();
+  }
+
+  /** Draw every panel now. */
+  draw(): void {
+    const r = this.shared?.renderer;
+    if (!r || this.shared?.lost) return;
+    this.shared.syncSize();
+    r.setScissorTest(false);
+    r.setClearColor(0x000000, 0);
+    r.clear(true, true, false);
+    const h = window.innerHeight;
+    for (const p of this.panels) p.render(r, h);
+  }
+
+  /**
+   * For print: draw each panel and leave a picture of it in its box, since a printed page has
+   * no live canvas behind it.
+   */
+  snapshot(): void {
+    const shared = this.shared;
+    const r = shared?.renderer;
+    if (!shared || !r) return;
+    for (const p of this.panels) {
+      const w = Math.max(1, Math.round(p.view.clientWidth));
+      const h = Math.max(1, Math.round(p.view.clientHeight));
+      r.setPixelRatio(2); // print is read up close: draw at twice the CSS size
+      r.setSize(w, h, false);
+      p.drawAt(r, 0, 0, w, h);
+      const img = document.createElement('img');
+      img.className = 'panel-snapshot';
+      img.alt = p.view.getAttribute('aria-label') ?? '';
+      img.src = shared.canvas.toDataURL('image/png');
+      p.view.prepend(img);
+    }
+    shared.syncSize(true);
+  }
+
+  retheme(): void {
+    for (const p of this.panels) p.retheme();
+    this.invalidate();
+  }
+
+  /** Give back every GPU resource and listener; `keepDom` leaves the boxes (print keeps pictures). */
+  dispose(keepDom = false): void {
+    this.disposed = true;
+    if (this.raf) cancelAnimationFrame(this.raf);
+    this.raf = 0;
+    window.removeEventListener('resize', this.onResize);
+    this.offRestore?.();
+    for (const c of this.clocks) c.dispose();
+    for (const p of this.panels) p.dispose(keepDom);
+    this.panels.length = 0;
+    this.frameListeners.clear();
+    // Leave the shared canvas empty for the next slide.
+    const r = this.shared?.renderer;
+    if (r && !this.shared?.lost) {
+      r.setScissorTest(false);
+      r.setClearColor(0x000000, 0);
+      r.clear();
+    }
+  }
+}

@@ -1,0 +1,139 @@
+import { catmullRomSpline } from '../math';
+import { CurveLine } from '../scene/curveline';
+import { Handle } from '../scene/handle';
+import { CHARACTER, Silhouettes, type Pose2 } from '../scene/silhouette';
+import { color, surface } from '../scene/theme';
+import { clockBar } from './kit/clockbar';
+import { slider, toggle } from './kit/controls';
+import { bullets, el, readout, split } from './kit/layout';
+import { bool, int, points } from './params';
+import { defineSlide } from './types';
+
+const KEYS = 5;
+
+/** Frame f of F, and whether it is a key: keys sit every (n + 1) frames. */
+export function frameInfo(t: number, inbetweens: number): { frame: number; frames: number; key: number | null } {
+  const per = inbetweens + 1;
+  const frames = (KEYS - 1) * per;
+  const frame = Math.min(frames, Math.max(0, Math.round(t * frames)));
+  return { frame, frames, key: frame % per === 0 ? frame / per + 1 : null };
+}
+
+export default defineSlide({
+  id: 'keyframing',
+  title: 'Keyframing',
+  notes: `The animator specifies the important frames, the keys. The computer generates the in-betweens automatically, by interpolation.
+
+Scrub the playhead along the timeline: at a diamond you see a key the animator set; between them, frames the computer made. Turn the onion skin on to see all in-betweens at once, and change how many there are.
+
+Ask: with zero in-betweens, what does playback look like? (It jumps from key to key: the traditional "pose test".) Then drag a key and watch every in-between near it move.`,
+  params: {
+    inbetweens: int(3, 0, 12, 'in-betweens per interval'),
+    onion: bool(true, 'onion skin'),
+    keys: points(
+      [
+        [-1.5, -0.6],
+        [-0.75, 0.45],
+        [0, -0.35],
+        [0.75, 0.55],
+        [1.5, -0.5],
+      ],
+      { min: -2, max: 2, minLength: KEYS, maxLength: KEYS, label: 'key positions' },
+    ),
+  },
+  mount(ctx) {
+    const { main, side } = split(ctx.root);
+    bullets(side, [
+      'The animator specifies the important key frames',
+      'The computer generates the in-betweens automatically, using interpolation',
+    ]);
+    slider(side, ctx, 'inbetweens', { label: 'In-betweens per interval' });
+    toggle(side, ctx, 'onion', 'Show in-betweens (onion skin)');
+    const frameOut = readout(side, 'Frame');
+
+    const panel = ctx.stage.panel(main, { bounds: { x: [-2, 2], y: [-1.1, 1.1] }, caption: 'Keys (dark) and in-betweens' });
+    const clock = ctx.stage.clock({ duration: 4, loop: true, autoplay: true, start: 0.3 });
+    const timeline = el('div', 'timeline', main);
+    timeline.setAttribute('data-prevent-swipe', '');
+    const track = el('div', 'timeline-track', timeline);
+    const playhead = el('div', 'timeline-playhead', track);
+    playhead.setAttribute('aria-hidden', 'true');
+    clockBar(main, clock, 'playhead');
+
+    const path = new CurveLine(240, { width: 3, color: surface().faint, opacity: 0.6 });
+    const onion = new Silhouettes(CHARACTER, (KEYS - 1) * 13 + 1, color('catmullRom'), 0.28);
+    const keys = new Silhouettes(CHARACTER, KEYS, color('key'), 0.85);
+    const mover = new Silhouettes(CHARACTER, 1, color('object'));
+    panel.add(path, onion, keys, mover);
+
+    let curve = catmullRomSpline(ctx.params.keys);
+    const pose = (u: number): Pose2 => {
+      const p = curve.at(u);
+      const d = curve.derivative(u);
+      return { x: p[0]!, y: p[1]!, angle: Math.hypot(d[0]!, d[1]!) > 1e-9 ? Math.atan2(d[1]!, d[0]!) : 0, scale: 0.26 };
+    };
+
+    const buildTrack = (): void => {
+      const { frames } = frameInfo(0, ctx.params.inbetweens);
+      track.querySelectorAll('.timeline-mark').forEach((m) => m.remove());
+      for (let f = 0; f <= frames; f++) {
+        const info = frameInfo(f / frames, ctx.params.inbetweens);
+        const isKey = info.key !== null;
+        const mark = el(isKey ? 'button' : 'span', `timeline-mark ${isKey ? 'is-key' : 'is-inbetween'}`, track);
+        mark.style.left = `${(100 * f) / frames}%`;
+        if (mark instanceof HTMLButtonElement) {
+          mark.type = 'button';
+          mark.setAttribute('aria-label', `go to key ${info.key}`);
+          mark.addEventListener('click', () => {
+            clock.pause();
+            clock.seek(f / frames);
+          });
+        }
+      }
+    };
+
+    const drawFrame = (): void => {
+      const info = frameInfo(clock.t, ctx.params.inbetweens);
+      mover.setPoses([pose(info.frame / info.frames)]);
+      playhead.style.left = `${(100 * info.frame) / info.frames}%`;
+      frameOut.set(
+        `${info.frame} of ${info.frames}: ${info.key !== null ? `key ${info.key}, set by the animator` : 'an in-between, made by the computer'}`,
+      );
+      panel.invalidate();
+    };
+
+    const rebuild = (): void => {
+      const p = ctx.params;
+      curve = catmullRomSpline(p.keys);
+      path.setCurve(curve);
+      const { frames } = frameInfo(0, p.inbetweens);
+      const poses: Pose2[] = [];
+      if (p.onion) for (let f = 0; f <= frames; f++) if (f % (p.inbetweens + 1) !== 0) poses.push(pose(f / frames));
+      onion.setPoses(poses);
+      keys.setPoses(p.keys.map((_, i) => pose(i / (KEYS - 1))));
+      handles.forEach((h, i) => h.set(p.keys[i]!));
+      buildTrack();
+      panel.describe(
+        `${KEYS} keys joined by a smooth path; ${p.inbetweens} in-betweens between each pair of keys${p.onion ? ', all shown as faint copies' : ''}.`,
+      );
+      drawFrame();
+    };
+
+    const handles = ctx.params.keys.map(
+      (k, i) =>
+        new Handle(panel, {
+          label: `key ${i + 1}`,
+          position: k,
+          min: [-1.9, -1],
+          max: [1.9, 1],
+          color: color('key'),
+          onMove: (q, phase) =>
+            ctx.set({ keys: ctx.params.keys.map((o, j) => (j === i ? q : o)) }, { commit: phase === 'end' }),
+        }),
+    );
+    clock.onTick(drawFrame);
+    ctx.onParams(rebuild);
+    rebuild();
+    return { dispose: () => handles.forEach((h) => h.dispose()) };
+  },
+});

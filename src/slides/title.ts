@@ -1,0 +1,104 @@
+import { catmullRomSpline, moveAlong, sineEase } from '../math';
+import { CurveLine } from '../scene/curveline';
+import { Dots } from '../scene/dots';
+import { Handle } from '../scene/handle';
+import { CHARACTER, Silhouettes } from '../scene/silhouette';
+import { color } from '../scene/theme';
+import { clockBar } from './kit/clockbar';
+import { el, para } from './kit/layout';
+import { points } from './params';
+import { defineSlide } from './types';
+
+const INBETWEENS = 16;
+
+export default defineSlide({
+  id: 'title',
+  title: 'Keyframing by Interpolation',
+  notes: `Welcome. Today: how a computer fills in the frames between an animator's keys.
+
+The character on the right moves through five keys (the dark outlines). The faint copies are in-betweens: the computer made them by interpolating the keys. Drag any key and the in-betweens follow at once.
+
+Ask the room: who decided where the faint copies go? (The curve through the keys, and the speed along it: the two halves of today's lecture.)`,
+  params: {
+    keys: points(
+      [
+        [-1.6, -0.45],
+        [-0.8, 0.55],
+        [0, -0.25],
+        [0.8, 0.6],
+        [1.6, -0.35],
+      ],
+      { min: -2, max: 2, minLength: 5, maxLength: 5, label: 'keys' },
+    ),
+  },
+  mount(ctx) {
+    const root = ctx.root;
+    root.classList.add('title-layout');
+    const text = el('div', 'title-text', root);
+    el('p', 'title-kicker', text, 'Computer Animation');
+    el('h1', 'title-main', text, 'Keyframing by Interpolation');
+    para(text, 'Wen-Chieh (Steve) Lin, National Chiao-Tung University', 'title-author');
+    para(text, 'after Parent, Computer Animation, chapter 3 and appendix B', 'title-source');
+    para(text, 'Drag a key. Press K to play or pause, → for the next slide.', 'title-hint');
+    const demo = el('div', 'title-demo', root);
+    const panel = ctx.stage.panel(demo, {
+      bounds: { x: [-2, 2], y: [-1.1, 1.1] },
+      caption: 'Five keys, sixteen in-betweens',
+    });
+    const clock = ctx.stage.clock({ duration: 4, autoplay: true, loop: true, start: 0.62 });
+    clockBar(demo, clock);
+
+    const path = new CurveLine(300, { width: 4, color: color('catmullRom'), opacity: 0.55 });
+    const onion = new Silhouettes(CHARACTER, INBETWEENS + 1, color('catmullRom'), 0.22);
+    const keys = new Silhouettes(CHARACTER, 5, color('key'), 0.9);
+    const mover = new Silhouettes(CHARACTER, 1, color('object'));
+    const keyDots = new Dots({ capacity: 5, size: 10, color: color('key') });
+    panel.add(path, onion, keys, mover, keyDots);
+
+    let motion = moveAlong(catmullRomSpline(ctx.params.keys), sineEase, { samples: 200 });
+    let curve = catmullRomSpline(ctx.params.keys);
+    const poseAt = (u: number): { x: number; y: number; angle: number; scale: number } => {
+      const p = curve.at(u);
+      const d = curve.derivative(u);
+      const angle = Math.hypot(d[0]!, d[1]!) > 1e-9 ? Math.atan2(d[1]!, d[0]!) : 0;
+      return { x: p[0]!, y: p[1]!, angle, scale: 0.24 };
+    };
+    const drawMover = (): void => {
+      mover.setPoses([poseAt(motion.uAt(clock.t))]);
+      panel.invalidate();
+    };
+    const rebuild = (): void => {
+      const pts = ctx.params.keys;
+      curve = catmullRomSpline(pts);
+      motion = moveAlong(curve, sineEase, { samples: 200 });
+      path.setCurve(curve);
+      onion.setPoses(Array.from({ length: INBETWEENS + 1 }, (_, i) => poseAt(motion.uAt(i / INBETWEENS))));
+      keys.setPoses(pts.map((_, i) => poseAt(i / (pts.length - 1))));
+      keyDots.setPoints2(pts);
+      handles.forEach((h, i) => h.set(pts[i]!));
+      panel.describe(
+        `A character moves along a smooth path through five keys, with ${INBETWEENS} in-betweens spaced closer near the ends, where it eases in and out.`,
+      );
+      drawMover();
+    };
+    const handles = ctx.params.keys.map(
+      (p, i) =>
+        new Handle(panel, {
+          label: `key ${i + 1}`,
+          position: p,
+          min: [-2, -1.05],
+          max: [2, 1.05],
+          color: color('key'),
+          tag: false,
+          onMove: (q, phase) => {
+            const next = ctx.params.keys.map((k, j) => (j === i ? q : k));
+            ctx.set({ keys: next }, { commit: phase === 'end' });
+          },
+        }),
+    );
+    clock.onTick(drawMover);
+    ctx.onParams(rebuild);
+    rebuild();
+    return { dispose: () => handles.forEach((h) => h.dispose()) };
+  },
+});

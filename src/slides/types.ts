@@ -1,0 +1,53 @@
+import type { Stage } from '../scene/stage';
+import type { ParamSpec, ParamValues } from './params';
+
+/** What a mounted slide gets from the deck. */
+export interface SlideContext<S extends ParamSpec = ParamSpec> {
+  /** The slide's demo area, below its title; the slide builds its DOM here. */
+  readonly root: HTMLElement;
+  /** Panels on the one shared renderer, the slide's clock, the render loop. */
+  readonly stage: Stage;
+  /** The slide's declared params (ranges, defaults), for controls built from them. */
+  readonly spec: S;
+  /** The current values of the slide's params (a fresh object after every change). */
+  readonly params: ParamValues<S>;
+  /**
+   * Change params. Every listener (the slide's own included) hears it, so state → picture is one
+   * code path. `commit` (a drag's end, a key press, a slider release) makes it an undo step and
+   * schedules the permalink; during a drag leave it off.
+   */
+  set(patch: Partial<ParamValues<S>>, opts?: { commit?: boolean }): void;
+  /** Listen for param changes from anywhere: this slide, Reset, Undo, the other window. */
+  onParams(cb: (p: ParamValues<S>) => void): void;
+  /** The reveal step shown (0 = the question, 1 = the first answer, ...). */
+  readonly step: number;
+  onStep(cb: (step: number) => void): void;
+  readonly print: boolean;
+  readonly embed: boolean;
+  readonly reducedMotion: boolean;
+  /** A link to another slide of the deck (the summaries use it). */
+  href(id: string): string;
+  /** Call when the slide's own DOM text changed in a way a screen reader should hear. */
+  announce(text: string): void;
+}
+
+export interface SlideInstance {
+  dispose?(): void;
+}
+
+export interface Slide<S extends ParamSpec = ParamSpec> {
+  /** Stable id: `#/<id>` opens the slide; course pages deep-link to it, so it never changes. */
+  readonly id: string;
+  readonly title: string;
+  /** Speaker notes: what to say, what to drag, what to ask the room (plain text, \n\n paragraphs). */
+  readonly notes: string;
+  readonly params: S;
+  /** Extra reveal steps after the first view: a question first, then its answer. */
+  readonly steps?: number;
+  mount(ctx: SlideContext<S>): SlideInstance | void;
+}
+
+/** Declare a slide with its params' types inferred. */
+export function defineSlide<const S extends ParamSpec>(slide: Slide<S>): Slide<S> {
+  return slide;
+}
