@@ -34,28 +34,33 @@ export class Mounted {
     this.state = new SlideState(slide.params, opts.initial);
     this.stage = new Stage(opts.shared, { reducedMotion: opts.reducedMotion, print: opts.print });
     this.step = opts.step;
-    const self = this;
+    const state = this.state;
+    const stepListeners = this.stepListeners;
+    const currentStep = (): number => this.step;
+    const setCommit = (c: boolean): void => {
+      this.lastCommit = c;
+    };
     this.state.listen((v, source) => opts.onChange(v, source, this.lastCommit || source !== 'local'));
     const ctx: SlideContext<ParamSpec> = {
       root: body,
       stage: this.stage,
       spec: slide.params,
       get params() {
-        return self.state.values;
+        return state.values;
       },
       set(patch, o) {
-        self.lastCommit = !!o?.commit;
-        self.state.set(patch, !!o?.commit);
-        self.lastCommit = false;
+        setCommit(!!o?.commit);
+        state.set(patch, !!o?.commit);
+        setCommit(false);
       },
       onParams(cb) {
-        self.state.listen((v) => cb(v));
+        state.listen((v) => cb(v));
       },
       get step() {
-        return self.step;
+        return currentStep();
       },
       onStep(cb) {
-        self.stepListeners.add(cb);
+        stepListeners.add(cb);
       },
       print: opts.print,
       embed: opts.embed,

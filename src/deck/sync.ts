@@ -30,7 +30,7 @@ export class Sync {
   readonly sender = Math.random().toString(36).slice(2, 10);
 
   constructor(onMessage: (m: SyncMessage) => void) {
-    let ch: BroadcastChannel | null = null;
+    let ch: BroadcastChannel | null;
     try {
       ch = typeof BroadcastChannel === 'function' ? new BroadcastChannel(CHANNEL) : null;
     } catch {

@@ -450,7 +450,7 @@ describe('clampParams: examples', () => {
       show: 1,
       k1: Number.NaN,
       tension: Number.POSITIVE_INFINITY,
-      odd: 1e309,
+      odd: Number.POSITIVE_INFINITY, // what 1e309 parses to
       pts: [[0, 0], [1]], // wrong dimension
       pose: [
         [1, 2, 3],
