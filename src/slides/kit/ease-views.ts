@@ -1,0 +1,141 @@
+import { catmullRomSpline, moveAlong, type Curve, type Motion, type SpeedProfile } from '../../math';
+import { CurveLine } from '../../scene/curveline';
+import { Dots } from '../../scene/dots';
+import type { Panel } from '../../scene/panel';
+import { Plot } from '../../scene/plot';
+import { CHARACTER, Silhouettes, type Pose2 } from '../../scene/silhouette';
+import type { Stage } from '../../scene/stage';
+import { surface } from '../../scene/theme';
+
+/**
+ * Shared views of the speed-curve slides (constant speed … summary): one fixed path, so that between
+ * slides only the speed along it changes, and the s / v / a plots in the lecture's symbols.
+ */
+
+/** The path every speed slide runs on (a gentle wave, so two copies fit one above the other). */
+export const EASE_PATH: readonly (readonly number[])[] = [
+  [-1.7, -0.22],
+  [-0.85, 0.26],
+  [0, -0.2],
+  [0.85, 0.26],
+  [1.7, -0.22],
+];
+
+export interface Runner {
+  /** Colour of the marks and the moving object (a scheme colour). */
+  color: string;
+  /** Where this copy of the path sits (two copies for a side-by-side comparison). */
+  offset?: readonly [number, number];
+}
+
+/**
+ * The path with its spacing chart: marks at equal steps of time (so they bunch where the object is
+ * slow) and the moving object, one per runner; all runners read the same t (one clock, lockstep).
+ */
+export class PathRunner {
+  readonly panel: Panel;
+  readonly curve: Curve;
+  private readonly motions: Motion[] = [];
+  private readonly marks: Dots[] = [];
+  private readonly movers: Silhouettes[] = [];
+  private readonly buf: Float32Array;
+  private readonly offsets: (readonly [number, number])[];
+
+  constructor(
+    stage: Stage,
+    parent: HTMLElement,
+    opts: { caption: string; runners: readonly Runner[]; bounds?: { x: [number, number]; y: [number, number] }; maxFrames?: number },
+  ) {
+    this.panel = stage.panel(parent, { bounds: opts.bounds ?? { x: [-1.9, 1.9], y: [-0.6, 0.6] }, caption: opts.caption });
+    this.curve = catmullRomSpline(EASE_PATH);
+    const cap = (opts.maxFrames ?? 64) + 1;
+    this.buf = new Float32Array(cap * 3);
+    this.offsets = opts.runners.map((r) => r.offset ?? [0, 0]);
+    for (const [i, r] of opts.runners.entries()) {
+      const path = new CurveLine(240, { width: 4, color: surface().faint, opacity: 0.8 });
+      const [dx, dy] = this.offsets[i]!;
+      path.position.set(dx, dy, 0); // a copy of the same curve, moved: no second curve to keep in sync
+      path.setCurve(this.curve);
+      const marks = new Dots({ capacity: cap, size: 14, color: r.color });
+      const mover = new Silhouettes(CHARACTER, 1, r.color);
+      this.panel.add(path, marks, mover);
+      this.marks.push(marks);
+      this.movers.push(mover);
+    }
+  }
+
+  /** Total length of the path (world units, read as metres). */
+  get length(): number {
+    return this.motions[0]?.length ?? 0;
+  }
+
+  /** A new speed profile for runner i: rebuild its motion and its marks at `frames` equal time steps. */
+  setProfile(i: number, profile: SpeedProfile, frames: number): void {
+    const m = moveAlong(this.curve, profile, { samples: 200, method: 'precise' });
+    this.motions[i] = m;
+    const n = Math.min(frames, this.buf.length / 3 - 1);
+    const [dx, dy] = this.offsets[i]!;
+    for (let k = 0; k <= n; k++) {
+      m.atInto(k / n, this.buf, 3 * k);
+      this.buf[3 * k] = this.buf[3 * k]! + dx;
+      this.buf[3 * k + 1] = this.buf[3 * k + 1]! + dy;
+      this.buf[3 * k + 2] = 0;
+    }
+    this.marks[i]!.setPoints(this.buf, n + 1);
+    this.panel.invalidate();
+  }
+
+  /** Put every runner's object at time t. */
+  draw(t: number): void {
+    this.motions.forEach((m, i) => this.movers[i]!.setPoses([this.pose(m, t, i)]));
+    this.panel.invalidate();
+  }
+
+  private pose(m: Motion, t: number, i: number): Pose2 {
+    const u = m.uAt(t);
+    const p = this.curve.at(u);
+    const d = this.curve.derivative(u);
+    const [dx, dy] = this.offsets[i]!;
+    const angle = Math.hypot(d[0]!, d[1]!) > 1e-9 ? Math.atan2(d[1]!, d[0]!) : 0;
+    return { x: p[0]! + dx, y: p[1]! + dy, angle, scale: 0.2 };
+  }
+}
+
+export type Quantity = 's' | 'v' | 'a';
+
+const Y: Record<Quantity, [number, number]> = { s: [0, 1], v: [0, 2.5], a: [-12, 12] };
+const CAPTION: Record<Quantity, string> = {
+  s: 'distance s(t)',
+  v: 'velocity v(t) = ds/dt',
+  a: 'acceleration a(t) = dv/dt',
+};
+
+/** A plot of s, v or a against t with the lecture's axis names; x and y ranges may be widened. */
+export function quantityPlot(
+  stage: Stage,
+  parent: HTMLElement,
+  q: Quantity,
+  opts: { x?: [number, number]; y?: [number, number]; caption?: string; legend?: boolean } = {},
+): Plot {
+  return new Plot(stage, parent, {
+    x: opts.x ?? [0, 1],
+    y: opts.y ?? Y[q],
+    xLabel: 't',
+    yLabel: q,
+    caption: opts.caption ?? CAPTION[q],
+    legend: opts.legend,
+  });
+}
+
+/** The value of a profile's quantity at t (for Plot.fn). */
+export function quantity(p: SpeedProfile, q: Quantity): (t: number) => number {
+  return q === 's' ? (t) => p.distance(t) : q === 'v' ? (t) => p.velocity(t) : (t) => p.acceleration(t);
+}
+
+/** Short fixed-precision numbers for readouts; never "NaN" on screen. */
+export function fmt(v: number, digits = 2): string {
+  if (v === Infinity) return '∞';
+  if (!Number.isFinite(v)) return '—';
+  const s = v.toFixed(digits);
+  return /^-0\.?0*$/.test(s) ? s.slice(1) : s;
+}
