@@ -6,7 +6,7 @@ import { findChromium } from './ensure-chromium.mjs';
 
 const [hash = '#/title', out = '/tmp/shot.png', w = '1280', h = '720', query = ''] = process.argv.slice(2);
 const port = 4190 + Math.floor(Math.random() * 100);
-const server = spawn('node_modules/.bin/vite', ['preview', '--port', String(port), '--strictPort', '--host', '127.0.0.1', ...(process.env.OUT_DIR ? ['--outDir', process.env.OUT_DIR] : [])], { stdio: 'ignore', detached: true });
+const server = spawn('node_modules/.bin/vite', ['preview', '--bypass-lock', '--port', String(port), '--strictPort', '--host', '127.0.0.1', ...(process.env.OUT_DIR ? ['--outDir', process.env.OUT_DIR] : [])], { stdio: 'ignore', detached: true });
 for (let i = 0; i < 100; i++) {
   try {
     await fetch(`http://127.0.0.1:${port}/`);
