@@ -79,12 +79,15 @@ export function preciseArcLengthTable(curve: CurveLike, samples: number): ArcLen
   return { u, s, length: sum, speedLeft, speedRight };
 }
 
+/** Bisection depth limit of the adaptive quadrature (kinks of |P′| at zero speed need ~20 levels). */
+const MAX_DEPTH = 24;
+
 function adaptive(ev: Evaluator, a: number, b: number, whole: number, tol: number, depth: number): number {
   const f = (x: number): number => ev.speed(x, 'right');
   const m = (a + b) / 2;
   const l = gaussLegendre(f, a, m, 8);
   const r = gaussLegendre(f, m, b, 8);
-  if (depth >= 40 || Math.abs(l + r - whole) <= tol) return l + r;
+  if (depth >= MAX_DEPTH || Math.abs(l + r - whole) <= Math.max(tol, 1e-15 * (l + r))) return l + r;
   return adaptive(ev, a, m, l, tol / 2, depth + 1) + adaptive(ev, m, b, r, tol / 2, depth + 1);
 }
 
