@@ -1,0 +1,110 @@
+import { arcLengthAt, constantSpeed, moveAlong, sineEase, type Curve, type Motion } from '../math';
+import { CurveLine } from '../scene/curveline';
+import { Dots } from '../scene/dots';
+import type { Panel } from '../scene/panel';
+import { color, surface, type Scheme } from '../scene/theme';
+import { ARC_BOUNDS, arcCurve, arcKeysParam, keyHandles } from './kit/arc-keys';
+import { clockBar } from './kit/clockbar';
+import { slider } from './kit/controls';
+import { bullets, el, row } from './kit/layout';
+import { int } from './params';
+import { defineSlide } from './types';
+
+/** The three timings compared: the same path, three ways of turning time t into a place on it. */
+const TIMINGS: readonly { scheme: Scheme; name: string; rule: string }[] = [
+  { scheme: 'uniformU', name: 'Uniform u', rule: 'u = t' },
+  { scheme: 'uniformS', name: 'Constant speed', rule: 's = L·t' },
+  // 'accent', not 'sine': the palette gives sine and uniformS the same blue in the dark theme
+  { scheme: 'accent', name: 'Ease-in/ease-out', rule: 's = L·ease(t)' },
+];
+
+export default defineSlide({
+  id: 'now-what',
+  title: 'Now What?',
+  notes: `We have key frames, and we have a way to specify the space curve through them. That fixes where the object goes, not when. Now we need to specify velocity to traverse the curve.
+
+All three panels show the same curve and the same keys, driven by one clock. Left: we simply let u = t. Middle: constant speed along the path. Right: ease in and ease out. The dots are equal steps of time, so their spacing is the speed. Press K to play; drag a key and all three follow.
+
+Ask: which of the three did the curve give us for free? (The left one, u = t, and it is the worst: it rushes through the long segment and crawls through the short ones. The other two need the arc length, the rest of this lecture.)`,
+  params: {
+    keys: arcKeysParam(),
+    marks: int(12, 4, 24, 'equal time steps'),
+  },
+  mount(ctx) {
+    const col = el('div', 'arc-col', ctx.root);
+    const top = el('div', 'arc-top', col);
+    bullets(top, [
+      'We have key frames or points',
+      'We have a way to specify the space curve',
+      'Now we need to specify velocity to traverse the curve',
+    ]);
+    const panelRow = row(col);
+    const clock = ctx.stage.clock({ duration: 5, loop: true, autoplay: true, start: 0.4 });
+    clockBar(col, clock);
+    slider(top, ctx, 'marks', { label: 'Dots at equal steps Δt' });
+
+    const views = TIMINGS.map((tm) => {
+      const panel: Panel = ctx.stage.panel(panelRow, { bounds: ARC_BOUNDS, caption: tm.name });
+      const tag = el('span', 'arc-tag', panel.overlay);
+      tag.style.color = color(tm.scheme);
+      const path = new CurveLine(300, { width: 4, color: surface().faint });
+      const marks = new Dots({ capacity: 32, size: 13, color: color(tm.scheme), opacity: 0.75 });
+      const keys = new Dots({ capacity: 5, size: 10, color: color('key') });
+      const mover = new Dots({ capacity: 1, size: 28, color: color(tm.scheme) });
+      panel.add(path, marks, keys, mover);
+      return { ...tm, panel, tag, path, marks, keys, mover };
+    });
+
+    let curve: Curve = arcCurve(ctx.params.keys);
+    let motions: Motion[] = [];
+    /** Place on the path at time t for timing i: [x, y, fraction of the length covered]. */
+    const at = (i: number, t: number): [number, number, number] => {
+      const m = motions[i - 1];
+      const u = m ? m.uAt(t) : t;
+      const p = curve.at(u);
+      const L = motions[0]!.length;
+      const s = m ? m.stages(t).s : arcLengthAt(motions[0]!.table, u);
+      return [p[0]!, p[1]!, L > 0 ? s / L : 0];
+    };
+
+    const drawFrame = (t: number): void => {
+      const said: string[] = [];
+      views.forEach((v, i) => {
+        const [x, y, f] = at(i, t);
+        v.mover.setPoints([x, y, 0], 1);
+        v.tag.textContent = `${v.rule}: ${Math.round(100 * f)} % of the path`;
+        said.push(`${v.name.toLowerCase()} has covered ${Math.round(100 * f)} %`);
+        v.panel.invalidate();
+      });
+      views[0]!.panel.describe(`At t = ${t.toFixed(2)} on the same curve: ${said.join('; ')} of the path.`);
+    };
+
+    const rebuild = (): void => {
+      const p = ctx.params;
+      curve = arcCurve(p.keys);
+      motions = [moveAlong(curve, constantSpeed), moveAlong(curve, sineEase)];
+      views.forEach((v, i) => {
+        v.path.setCurve(curve);
+        v.keys.setPoints2(p.keys);
+        const flat: number[] = [];
+        for (let k = 0; k <= p.marks; k++) {
+          const [x, y] = at(i, k / p.marks);
+          flat.push(x, y, 0);
+        }
+        v.marks.setPoints(flat, p.marks + 1);
+      });
+      handles.sync();
+      drawFrame(clock.t);
+    };
+
+    const handles = keyHandles(
+      views.map((v) => v.panel),
+      () => ctx.params.keys,
+      (keys, commit) => ctx.set({ keys }, { commit }),
+    );
+    clock.onTick(drawFrame);
+    ctx.onParams(rebuild);
+    rebuild();
+    return { dispose: () => handles.dispose() };
+  },
+});
