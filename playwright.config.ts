@@ -32,7 +32,7 @@ export default defineConfig({
   },
   // The built site, as a course author would host it (Vite refuses a second dev server).
   webServer: {
-    command: `npx vite preview --port ${PORT} --strictPort --host 127.0.0.1`,
+    command: `npx vite preview --bypass-lock --port ${PORT} --strictPort --host 127.0.0.1`,
     url: `http://127.0.0.1:${PORT}/`,
     reuseExistingServer: false,
     timeout: 60_000,

@@ -89,6 +89,7 @@ export function startDeck(): void {
       memory: () => ({ ...(shared?.renderer?.info.memory ?? { geometries: 0, textures: 0 }) }),
       render: () => ({ ...(shared?.renderer?.info.render ?? {}) }),
       slide: () => current?.slide.id ?? null,
+      ids: () => deckSlides.map((s) => s.id),
       params: () => (current ? JSON.parse(JSON.stringify(current.state.values)) : null),
       hasWebGL: () => !!shared?.renderer,
     }),

@@ -13,6 +13,7 @@ export async function printAll(
   bodies: Map<string, HTMLElement>,
   shared: SharedRenderer | null,
 ): Promise<void> {
+  await pagesLaidOut(slides.length);
   for (const slide of slides) {
     const body = bodies.get(slide.id);
     if (!body) continue;
@@ -32,4 +33,12 @@ export async function printAll(
     m.stage.snapshot();
     m.dispose(true);
   }
+}
+
+/** Reveal lays the print pages out after its ready event; pictures taken before would be mis-sized. */
+async function pagesLaidOut(count: number): Promise<void> {
+  const frame = (): Promise<number> => new Promise((r) => requestAnimationFrame(r));
+  for (let i = 0; i < 300 && document.querySelectorAll('.pdf-page').length < count; i++) await frame();
+  await frame();
+  await frame();
 }

@@ -32,7 +32,7 @@ export function buildSpeakerPanel(): SpeakerPanel {
   const notesHead = document.createElement('h3');
   notesHead.textContent = 'Notes';
   const notes = document.createElement('div');
-  notes.className = 'speaker-notes';
+  notes.className = 'notes-body';
   const nextHead = document.createElement('h3');
   nextHead.textContent = 'Next';
   const next = document.createElement('div');

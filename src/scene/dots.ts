@@ -30,6 +30,7 @@ void main() {
   // ring > 0 draws a hollow marker of that thickness (device px).
   float inner = ring > 0.0 ? clamp(r - (px * 0.5 - ring * pixelRatio), 0.0, 1.0) : 1.0;
   gl_FragColor = vec4(vColor, opacity * outer * inner);
+  #include <colorspace_fragment> // linear colours back to sRGB, as the palette means them
 }`;
 
 export interface DotsOptions {

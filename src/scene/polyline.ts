@@ -49,6 +49,7 @@ void main() {
   float a = clamp(vHalf + 0.5 - abs(vDist), 0.0, 1.0);
   if (a <= 0.0) discard;
   gl_FragColor = vec4(color, opacity * a);
+  #include <colorspace_fragment> // uniforms hold linear colours (three converts on set): back to sRGB
 }`;
 
 export interface PolylineOptions {
