@@ -14,13 +14,17 @@ const three = new CatmullRomCurve3(vectors, false, 'catmullrom', 0.5);
 three.arcLengthDivisions = DIVISIONS;
 const ours = catmullRomSpline(BENCH_POINTS, { tension: 0.5 });
 const target = new Vector3();
+/** three.js's cache flag (missing from @types/three): set it to rebuild the table as a drag would. */
+const invalidate = (): void => {
+  (three as unknown as { needsUpdate: boolean }).needsUpdate = true;
+};
 const out = new Float64Array(3);
 let sink = 0;
 
 // accuracy, once per run: how far 1000 "equally spaced" points are from equal arc-length spacing
 {
-  three.needsUpdate = true;
-  const threeU = Array.from({ length: SPACED + 1 }, (_, k) => three.getUtoTmapping(k / SPACED));
+  invalidate();
+  const threeU = Array.from({ length: SPACED + 1 }, (_, k) => three.getUtoTmapping(k / SPACED, 0));
   const report: Record<string, { spacing: number; position: number }> = { three: spacingErrors(ours, threeU) };
   for (const method of ['table', 'precise'] as const) {
     const m = moveAlong(ours, constantSpeed, { samples: DIVISIONS, method });
@@ -46,7 +50,7 @@ describe('evaluate 1000 points', () => {
 
 describe(`arc-length table, ${DIVISIONS} intervals`, () => {
   bench('three getLengths', () => {
-    three.needsUpdate = true;
+    invalidate();
     sink += three.getLengths(DIVISIONS).length;
   });
   bench('ours arcLengthTable', () => {
@@ -56,7 +60,7 @@ describe(`arc-length table, ${DIVISIONS} intervals`, () => {
 
 describe(`${SPACED} points at equal arc length (table rebuilt each time, as on a drag)`, () => {
   bench('three getSpacedPoints', () => {
-    three.needsUpdate = true;
+    invalidate();
     sink += three.getSpacedPoints(SPACED).length;
   });
   bench("ours moveAlong method 'table' (incl. building the curve)", () => {
