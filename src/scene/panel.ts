@@ -181,6 +181,7 @@ export class Panel {
       const { x, y } = this.shown;
       return [((p[0] ?? 0) - x[0]) / (x[1] - x[0]), (y[1] - (p[1] ?? 0)) / (y[1] - y[0])];
     }
+    this.camera.updateMatrixWorld(); // before the first render the camera's world matrix is stale
     const v = tmp.set(p[0] ?? 0, p[1] ?? 0, p[2] ?? 0).project(this.camera);
     return [(v.x + 1) / 2, (1 - v.y) / 2];
   }
@@ -199,6 +200,7 @@ export class Panel {
       return [x[0] + fx * (x[1] - x[0]), y[1] - fy * (y[1] - y[0])];
     }
     const d = depthOf ?? [0, 0, 0];
+    this.camera.updateMatrixWorld();
     const ndcZ = tmp.set(d[0] ?? 0, d[1] ?? 0, d[2] ?? 0).project(this.camera).z;
     const v = tmp.set(fx * 2 - 1, 1 - fy * 2, ndcZ).unproject(this.camera);
     return [v.x, v.y, v.z];

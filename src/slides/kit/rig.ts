@@ -1,0 +1,190 @@
+import { Dots } from '../../scene/dots';
+import { Polyline } from '../../scene/polyline';
+import { el } from './layout';
+
+/**
+ * The small planar rig of the keyframing slides: a root (x, y) and a three-joint limb (shoulder,
+ * elbow, wrist angles). Its 5 avars are one pose = one point in a 5-D parameter space, which is
+ * the lecture's point: keys are points, in-betweens interpolate them. Forward kinematics here.
+ */
+
+export interface Avar {
+  readonly name: string;
+  /** Short name for tight places (axis pickers, labels). */
+  readonly short: string;
+  readonly min: number;
+  readonly max: number;
+  readonly unit: string;
+}
+
+/** Avars in pose order. Angles in degrees (readable in the permalink), lengths in world units. */
+export const AVARS: readonly Avar[] = [
+  { name: 'root x', short: 'x', min: -1, max: 1, unit: '' },
+  { name: 'root y', short: 'y', min: -0.6, max: 0.6, unit: '' },
+  { name: 'shoulder θ1', short: 'θ1', min: -180, max: 180, unit: '°' },
+  { name: 'elbow θ2', short: 'θ2', min: -150, max: 150, unit: '°' },
+  { name: 'wrist θ3', short: 'θ3', min: -120, max: 120, unit: '°' },
+];
+
+/** Bone lengths, longest first, so the limb reads as upper arm, forearm, hand. */
+export const BONES = [0.75, 0.6, 0.32] as const;
+
+/** The range a points param of poses must allow (the widest avar). */
+export const POSE_RANGE = { min: -180, max: 180 } as const;
+
+/** Clamp every avar into its range (and non-finite values to its middle): a pose is always drawable. */
+export function clampPose(pose: readonly number[]): number[] {
+  return AVARS.map((a, i) => {
+    const v = pose[i] ?? 0;
+    return Number.isFinite(v) ? Math.min(a.max, Math.max(a.min, v)) : (a.min + a.max) / 2;
+  });
+}
+
+/**
+ * Forward kinematics: joint positions [root, elbow, wrist, tip] of a pose. θ1 is measured from +x,
+ * θ2 and θ3 relative to the bone before (each joint turns everything after it).
+ */
+export function fk(pose: readonly number[]): [number, number][] {
+  const p = clampPose(pose);
+  let x = p[0]!;
+  let y = p[1]!;
+  let a = 0;
+  const out: [number, number][] = [[x, y]];
+  for (let j = 0; j < BONES.length; j++) {
+    a += (p[2 + j]! * Math.PI) / 180;
+    x += BONES[j]! * Math.cos(a);
+    y += BONES[j]! * Math.sin(a);
+    out.push([x, y]);
+  }
+  return out;
+}
+
+/** Pose → [-1, 1]^5, so that metres and degrees weigh alike in parameter space (axes, arc length). */
+export function toUnit(pose: readonly number[]): number[] {
+  return AVARS.map((a, i) => (2 * ((pose[i] ?? 0) - a.min)) / (a.max - a.min) - 1);
+}
+
+/** The inverse of toUnit. Every interpolation of the slides is affine invariant, so either space gives the same in-betweens. */
+export function fromUnit(v: ArrayLike<number>): number[] {
+  return AVARS.map((a, i) => a.min + (((v[i] ?? 0) + 1) / 2) * (a.max - a.min));
+}
+
+export function formatAvar(i: number, v: number): string {
+  const a = AVARS[i]!;
+  return a.unit === '°' ? `${Math.round(v)}°` : v.toFixed(2);
+}
+
+/** The rig drawn on a 2-D panel: bones as a thick line, joints as dots, root bigger. In-place updates. */
+export class RigFigure {
+  readonly bones: Polyline;
+  readonly joints: Dots;
+  private readonly xyz = new Float32Array(12);
+
+  constructor(
+    colour: string,
+    opts: { width?: number; opacity?: number; scale?: number; offset?: readonly [number, number] } = {},
+  ) {
+    this.bones = new Polyline({ capacity: 4, width: opts.width ?? 7, color: colour, opacity: opts.opacity ?? 1 });
+    this.joints = new Dots({ capacity: 4, size: (opts.width ?? 7) * 2.2, color: colour, opacity: opts.opacity ?? 1 });
+    this.scale = opts.scale ?? 1;
+    this.offset = opts.offset ?? [0, 0];
+  }
+
+  private readonly scale: number;
+  private readonly offset: readonly [number, number];
+
+  get objects(): [Polyline, Dots] {
+    return [this.bones, this.joints];
+  }
+
+  setPose(pose: readonly number[]): void {
+    const j = fk(pose);
+    for (let i = 0; i < 4; i++) {
+      this.xyz[3 * i] = this.offset[0] + this.scale * j[i]![0];
+      this.xyz[3 * i + 1] = this.offset[1] + this.scale * j[i]![1];
+      this.xyz[3 * i + 2] = 0;
+    }
+    this.bones.setPoints(this.xyz, 4);
+    this.joints.setPoints(this.xyz, 3); // the tip needs no joint dot
+  }
+
+  setVisible(v: boolean): void {
+    this.bones.visible = v;
+    this.joints.visible = v;
+  }
+
+  setColor(c: string): void {
+    this.bones.setColor(c);
+    this.joints.setColor(c);
+  }
+}
+
+/**
+ * One labelled range input per avar, in a compact grid. `onInput(i, value, commit)` fires while
+ * dragging (commit false) and on release or key press (commit true); `set(pose)` follows the state.
+ */
+export function avarSliders(
+  parent: HTMLElement,
+  onInput: (index: number, value: number, commit: boolean) => void,
+  prefix = 'avar',
+): { set(pose: readonly number[]): void; setLegend(text: string): void } {
+  const fs = el('fieldset', 'avar-sliders', parent);
+  const legend = el('legend', '', fs, 'Avars');
+  const uid = `${prefix}-${Math.random().toString(36).slice(2, 7)}`;
+  const rows = AVARS.map((a, i) => {
+    const lab = el('label', 'avar-name', fs, a.name);
+    const input = el('input', '', fs);
+    input.type = 'range';
+    input.id = lab.htmlFor = `${uid}-${i}`;
+    input.min = String(a.min);
+    input.max = String(a.max);
+    input.step = a.unit === '°' ? '1' : '0.01';
+    const out = el('output', 'avar-value', fs);
+    input.addEventListener('input', () => onInput(i, input.valueAsNumber, false));
+    input.addEventListener('change', () => onInput(i, input.valueAsNumber, true));
+    return { input, out };
+  });
+  return {
+    set(pose) {
+      rows.forEach(({ input, out }, i) => {
+        const v = pose[i] ?? 0;
+        if (input.valueAsNumber !== v) input.value = String(v);
+        const text = formatAvar(i, v);
+        out.textContent = text;
+        input.setAttribute('aria-valuetext', `${AVARS[i]!.name} ${text}`);
+      });
+    },
+    setLegend(text) {
+      legend.textContent = text;
+    },
+  };
+}
+
+/** Radio buttons "Key 1 … Key n" for picking which key the avar sliders edit. */
+export function keyPicker(
+  parent: HTMLElement,
+  count: number,
+  onPick: (index: number) => void,
+  colours?: readonly string[],
+): { set(index: number): void } {
+  const fs = el('fieldset', 'control control-choices key-picker', parent);
+  el('legend', '', fs, 'Edit key');
+  const name = `keypick-${Math.random().toString(36).slice(2, 7)}`;
+  const inputs = Array.from({ length: count }, (_, i) => {
+    const lab = el('label', '', fs);
+    const input = el('input', '', lab);
+    input.type = 'radio';
+    input.name = name;
+    const span = el('span', '', lab, `Key ${i + 1}`);
+    if (colours?.[i]) span.style.color = colours[i]!;
+    input.addEventListener('change', () => {
+      if (input.checked) onPick(i);
+    });
+    return input;
+  });
+  return {
+    set(index) {
+      inputs.forEach((inp, i) => (inp.checked = i === index));
+    },
+  };
+}
