@@ -1,0 +1,114 @@
+import { constantSpeed, moveAlong, sineEase, type Curve, type Motion } from '../math';
+import { CurveLine } from '../scene/curveline';
+import { Dots } from '../scene/dots';
+import { Formula, num } from '../scene/formula';
+import { Plot } from '../scene/plot';
+import { color, surface } from '../scene/theme';
+import { ARC_BOUNDS, arcCurve, arcKeysParam, keyHandles } from './kit/arc-keys';
+import { clockBar } from './kit/clockbar';
+import { choices, slider } from './kit/controls';
+import { bullets, readout, row, split } from './kit/layout';
+import { choice, int } from './params';
+import { defineSlide } from './types';
+
+const PROFILES = { constant: constantSpeed, ease: sineEase } as const;
+
+export default defineSlide({
+  id: 'speed-control',
+  title: 'Speed Control',
+  notes: `Speed control maps parameters such as time to arc length: s is the arc length along the space curve, t is time. The simplest form is constant velocity along the path: s grows in proportion to t, a straight line on the distance–time plot.
+
+Press K to play. The same cursor runs on both panels: the point on the path is exactly the height of the plot at the current t. The dots are equal steps of time; on the path they are evenly spaced because the plot is a straight line. Switch to ease-in/ease-out and watch the dots bunch at both ends of the path, exactly where the plot is flat.
+
+Ask: on the plot, where do you read the speed? (The slope of s(t). Flat means slow, steep means fast; a straight line means constant velocity.)`,
+  params: {
+    keys: arcKeysParam(),
+    profile: choice('constant', ['constant', 'ease'] as const, 'speed curve'),
+    marks: int(10, 4, 24, 'equal time steps'),
+  },
+  mount(ctx) {
+    const { main, side } = split(ctx.root);
+    bullets(side, [
+      'Maps parameters such as time to arc length',
+      'Simplest form is constant velocity along the path',
+      's is the arc length along the space curve; t is time',
+    ]);
+    const law = new Formula(side, '');
+    choices(side, ctx, 'profile', 'Speed curve', { constant: 'Constant velocity', ease: 'Ease-in/ease-out' });
+    slider(side, ctx, 'marks', { label: 'Dots at equal steps Δt' });
+    const now = readout(side, 'Now');
+
+    const panels = row(main);
+    const path = ctx.stage.panel(panels, { bounds: ARC_BOUNDS, caption: 'The path: arc length s' });
+    path.el.style.flex = '1.5'; // the path is wide, the plot square-ish
+    const plot = new Plot(ctx.stage, panels, {
+      x: [0, 1],
+      y: [0, 1],
+      xLabel: 't',
+      yLabel: 's / L',
+      caption: 'Distance–time plot s(t)',
+    });
+    const clock = ctx.stage.clock({ duration: 4, loop: true, autoplay: true, start: 0.35 });
+    clockBar(main, clock);
+
+    const scheme = (): string => color(ctx.params.profile === 'constant' ? 'uniformS' : 'accent');
+    const faint = new CurveLine(300, { width: 4, color: surface().faint });
+    const done = new CurveLine(300, { width: 6, color: scheme() });
+    const marks = new Dots({ capacity: 32, size: 13, color: scheme(), opacity: 0.8 });
+    const mover = new Dots({ capacity: 1, size: 28, color: scheme() });
+    path.add(faint, done, marks, mover);
+    plot.fn('s(t) / L', scheme(), (t) => PROFILES[ctx.params.profile].distance(t));
+    const plotMarks = new Dots({ capacity: 32, size: 13, color: scheme(), opacity: 0.8 });
+    plot.panel.add(plotMarks);
+
+    let curve: Curve = arcCurve(ctx.params.keys);
+    let motion: Motion = moveAlong(curve, constantSpeed);
+
+    const drawFrame = (t: number): void => {
+      const st = motion.stages(t);
+      const L = motion.length;
+      mover.setPoints([st.point[0]!, st.point[1]!, 0], 1);
+      done.setCurveRange(curve, 0, st.u);
+      plot.cursor(t, `t = ${t.toFixed(2)}`);
+      now.set(`t = ${t.toFixed(2)} → s = ${num(st.s)} of L = ${num(L)}`);
+      path.describe(
+        `At time t = ${t.toFixed(2)} the point has travelled s = ${num(st.s)} of the path's ${num(L)} (${Math.round(L > 0 ? (100 * st.s) / L : 0)} %), ${ctx.params.profile === 'constant' ? 'at constant velocity' : 'easing in and out'}.`,
+      );
+      path.invalidate();
+    };
+
+    const rebuild = (): void => {
+      const p = ctx.params;
+      curve = arcCurve(p.keys);
+      motion = moveAlong(curve, PROFILES[p.profile]);
+      const c = scheme();
+      for (const o of [done, marks, mover]) o.setColor(c);
+      plotMarks.setColor(c);
+      faint.setCurve(curve);
+      plot.setFn('s(t) / L', (t) => PROFILES[p.profile].distance(t));
+      const flat: number[] = [];
+      const pflat: number[] = [];
+      for (let k = 0; k <= p.marks; k++) {
+        const st = motion.stages(k / p.marks);
+        flat.push(st.point[0]!, st.point[1]!, 0);
+        pflat.push(...plot.world(k / p.marks, PROFILES[p.profile].distance(k / p.marks)), 0);
+      }
+      marks.setPoints(flat, p.marks + 1);
+      plotMarks.setPoints(pflat, p.marks + 1);
+      const L = num(motion.length);
+      law.set(
+        p.profile === 'constant'
+          ? `s(t) = L\\,t = ${L}\\,t`
+          : `s(t) = L\\left(\\tfrac{1}{2}\\sin\\!\\left(t\\pi - \\tfrac{\\pi}{2}\\right) + \\tfrac{1}{2}\\right),\\; L = ${L}`,
+      );
+      handles.sync();
+      drawFrame(clock.t);
+    };
+
+    const handles = keyHandles([path], () => ctx.params.keys, (keys, commit) => ctx.set({ keys }, { commit }));
+    clock.onTick(drawFrame);
+    ctx.onParams(rebuild);
+    rebuild();
+    return { dispose: () => handles.dispose() };
+  },
+});
