@@ -1,0 +1,201 @@
+import { Dots } from '../scene/dots';
+import { Formula } from '../scene/formula';
+import { Handle } from '../scene/handle';
+import type { Panel } from '../scene/panel';
+import { Polyline } from '../scene/polyline';
+import { color, surface } from '../scene/theme';
+import { clockBar } from './kit/clockbar';
+import { slider } from './kit/controls';
+import { el, readout, row } from './kit/layout';
+import { int, num, points } from './params';
+import { defineSlide } from './types';
+
+const CIRCLE = 240;
+/** |f| below this counts as "on the curve": a dragged point is never exactly on it. */
+const ON_TOL = 0.03;
+
+/** The unit circle's implicit function f(x, y) = x² + y² − 1 (0 on the curve). */
+export function implicitCircle(x: number, y: number): number {
+  return x * x + y * y - 1;
+}
+
+/** Where the probe is, in the lecture's words: inside (f < 0), on (f ≈ 0) or outside (f > 0). */
+export function classify(f: number, tol = ON_TOL): 'inside' | 'on' | 'outside' {
+  return Math.abs(f) <= tol ? 'on' : f < 0 ? 'inside' : 'outside';
+}
+
+/** The explicit branches y = ±√(1 − x²): none for |x| > 1, one at |x| = 1, two inside. */
+export function explicitBranches(x: number): number[] {
+  const r = 1 - x * x;
+  if (r < -1e-12) return [];
+  if (Math.abs(r) <= 1e-12) return [0];
+  const y = Math.sqrt(r);
+  return [y, -y];
+}
+
+/** A column: formula on top, then the panel, then its controls. */
+function column(parent: HTMLElement, panel: (p: HTMLElement) => Panel, tex: string): { panel: Panel; below: HTMLElement } {
+  const p = panel(parent);
+  const f = new Formula(p.el, tex);
+  p.el.insertBefore(f.el, p.view);
+  const below = el('div', 'repr-controls', p.el);
+  below.style.height = '150px'; // equal boxes under the three panels keep the circles the same size
+  return { panel: p, below };
+}
+
+/** A text label fixed at a world point of a 2-D panel (follows resizes). */
+function pin(panel: Panel, text: string, at: readonly number[], colour: string): void {
+  const label = el('span', 'world-label', panel.overlay, text);
+  label.style.color = colour;
+  label.setAttribute('aria-hidden', 'true');
+  const place = (): void => {
+    const [fx, fy] = panel.toBox(at);
+    label.style.left = `${(fx * 100).toFixed(2)}%`;
+    label.style.top = `${(fy * 100).toFixed(2)}%`;
+  };
+  panel.onLayout(place);
+  place();
+}
+
+export default defineSlide({
+  id: 'curve-representations',
+  title: 'Types of Curve Representation',
+  notes: `Three ways to write the same unit circle. Explicit y = f(x) gives one output per input, so the circle needs two functions, one for each half. Implicit f(x, y) = 0 is good for testing a point. Parametric x = cos u, y = sin u generates the points in order.
+
+Slide x in the left panel towards ±1: the two branches meet, the slope becomes infinite, and beyond ±1 there is no y at all. Drag the probe in the middle panel across the circle: the sign of f says inside, on or outside. Press Play (or K) and watch u generate the points one after another.
+
+Ask: which form would you use to draw 100 points of the curve in order, and which to check if the mouse is on it? (Parametric to generate, implicit to test.)`,
+  params: {
+    x: num(0.6, -1.3, 1.3, 0.01, 'explicit x'),
+    probe: points([[0.55, 0.45]], { min: -1.4, max: 1.4, minLength: 1, maxLength: 1, label: 'probe point' }),
+    n: int(16, 4, 48, 'points generated per turn'),
+  },
+  mount(ctx) {
+    const root = ctx.root;
+    root.style.flexDirection = 'column';
+    root.style.gap = '10px';
+    root.style.paddingBottom = '56px'; // clear of the deck's toolbar (Reset, Copy link)
+    const panels = row(root);
+    const bounds = { x: [-1.45, 1.45], y: [-1.45, 1.45] } as const;
+    const mk = (p: HTMLElement): Panel => ctx.stage.panel(p, { bounds });
+    const ex = column(panels, mk, String.raw`\text{Explicit: } y = \pm\sqrt{1 - x^2}`);
+    const im = column(panels, mk, String.raw`\text{Implicit: } x^2 + y^2 = 1`);
+    const pa = column(panels, mk, String.raw`\text{Parametric: } x = \cos u,\ y = \sin u`);
+
+    const s = surface();
+    const circlePts = Array.from({ length: CIRCLE + 1 }, (_, i) => {
+      const a = (2 * Math.PI * i) / CIRCLE;
+      return [Math.cos(a), Math.sin(a)];
+    });
+    const faintCircle = (): Polyline => {
+      const l = new Polyline({ capacity: CIRCLE + 1, width: 3, color: s.faint, opacity: 0.6 });
+      l.setPoints2(circlePts);
+      return l;
+    };
+
+    // Explicit: y = +√ and y = −√ drawn as two separate functions of x.
+    const upper = new Polyline({ capacity: CIRCLE + 1, width: 5, color: color('hermite') });
+    const lower = new Polyline({ capacity: CIRCLE + 1, width: 5, color: color('natural') });
+    const xs = Array.from({ length: CIRCLE + 1 }, (_, i) => -1 + (2 * i) / CIRCLE);
+    upper.setPoints2(xs.map((x) => [x, explicitBranches(x)[0] ?? 0]));
+    lower.setPoints2(xs.map((x) => [x, -(explicitBranches(x)[0] ?? 0)]));
+    const xLine = new Polyline({ capacity: 2, width: 2, color: s.axis, opacity: 0.8 });
+    const exDots = new Dots({ capacity: 2, size: 20, color: color('key') });
+    ex.panel.add(upper, lower, xLine, exDots);
+    pin(ex.panel, '+√ upper half', [-0.95, 1.25], color('hermite'));
+    pin(ex.panel, '−√ lower half', [-0.95, -1.12], color('natural'));
+    slider(ex.below, ctx, 'x', { label: 'x' });
+    const exOut = readout(ex.below, 'y =');
+
+    // Implicit: the sign of f at the probe; the level set through the probe shown faintly.
+    const level = new Polyline({ capacity: CIRCLE + 1, width: 2, color: s.faint, opacity: 0.9 });
+    const solid = new Polyline({ capacity: CIRCLE + 1, width: 5, color: color('key') });
+    solid.setPoints2(circlePts);
+    im.panel.add(level, solid);
+    const imOut = readout(im.below, 'f(probe) =');
+    const imWhere = el('p', 'repr-verdict', im.below);
+    const probe = new Handle(im.panel, {
+      label: 'probe',
+      position: ctx.params.probe[0]!,
+      min: [-1.4, -1.4],
+      max: [1.4, 1.4],
+      color: color('object'),
+      onMove: (q, phase) => ctx.set({ probe: [q] }, { commit: phase === 'end' }),
+    });
+
+    // Parametric: the clock is u / 2π; points appear in order as u runs.
+    const clock = ctx.stage.clock({ duration: 6, loop: true, autoplay: true, start: 0.4 });
+    const swept = new Polyline({ capacity: CIRCLE + 2, width: 5, color: color('catmullRom') });
+    const spoke = new Polyline({ capacity: 2, width: 2, color: s.axis, opacity: 0.8 });
+    const gen = new Dots({ capacity: 49, size: 14, color: color('catmullRom') });
+    const head = new Dots({ capacity: 1, size: 22, color: color('object') });
+    pa.panel.add(faintCircle(), swept, spoke, gen, head);
+    slider(pa.below, ctx, 'n', { label: 'Points generated per turn (0 < u < 2π)' });
+    const paOut = readout(pa.below, 'u =');
+    clockBar(root, clock, 'u/2π');
+    const sweptBuf = new Float32Array((CIRCLE + 2) * 3);
+
+    const drawParametric = (t: number): void => {
+      const u = 2 * Math.PI * t;
+      const m = Math.floor(t * CIRCLE);
+      for (let i = 0; i <= m; i++) {
+        const a = (2 * Math.PI * i) / CIRCLE;
+        sweptBuf[3 * i] = Math.cos(a);
+        sweptBuf[3 * i + 1] = Math.sin(a);
+      }
+      sweptBuf[3 * (m + 1)] = Math.cos(u);
+      sweptBuf[3 * (m + 1) + 1] = Math.sin(u);
+      swept.setPoints(sweptBuf, m + 2);
+      const n = ctx.params.n;
+      const shown: number[][] = [];
+      for (let k = 0; k < n && (2 * Math.PI * k) / n <= u + 1e-9; k++) {
+        const a = (2 * Math.PI * k) / n;
+        shown.push([Math.cos(a), Math.sin(a)]);
+      }
+      gen.setPoints2(shown);
+      head.setPoints2([[Math.cos(u), Math.sin(u)]]);
+      spoke.setPoints([0, 0, 0, Math.cos(u), Math.sin(u), 0]);
+      paOut.set(`${u.toFixed(2)} → (${Math.cos(u).toFixed(2)}, ${Math.sin(u).toFixed(2)}), point ${shown.length} of ${n}`);
+      pa.panel.describe(
+        `u = ${u.toFixed(2)}: the point (cos u, sin u) = (${Math.cos(u).toFixed(2)}, ${Math.sin(u).toFixed(2)}); ${shown.length} of ${n} points generated so far, in order around the circle.`,
+      );
+      pa.panel.invalidate();
+    };
+
+    const update = (): void => {
+      const p = ctx.params;
+      // Explicit
+      const ys = explicitBranches(p.x);
+      xLine.setPoints([p.x, -1.45, 0, p.x, 1.45, 0]);
+      exDots.setPoints2(ys.map((y) => [p.x, y]));
+      let text: string;
+      if (ys.length === 0) text = `none (|x| > 1)`;
+      else if (ys.length === 1) text = `0 only, slope ∞`;
+      else text = `+${ys[0]!.toFixed(2)} or ${ys[1]!.toFixed(2)}: two outputs`;
+      exOut.set(text);
+      ex.panel.describe(
+        `The circle as two explicit functions, upper and lower half. At x = ${p.x.toFixed(2)}, y is ${text}.`,
+      );
+      ex.panel.invalidate();
+      // Implicit
+      const q = p.probe[0]!;
+      probe.set(q);
+      const f = implicitCircle(q[0]!, q[1]!);
+      const where = classify(f);
+      const r = Math.sqrt(Math.max(0, f + 1));
+      level.setPoints2(circlePts.map(([x, y]) => [x! * r, y! * r]));
+      const sq = (v: number): string => (v < 0 ? `(${v.toFixed(2)})²` : `${v.toFixed(2)}²`);
+      imOut.set(`${sq(q[0]!)} + ${sq(q[1]!)} − 1 = ${f.toFixed(2)}`);
+      imWhere.textContent =
+        where === 'on' ? 'f ≈ 0: the probe is ON the circle' : where === 'inside' ? 'f < 0: INSIDE the circle' : 'f > 0: OUTSIDE the circle';
+      imWhere.style.color = where === 'on' ? color('catmullRom') : where === 'inside' ? color('hermite') : color('lagrange');
+      im.panel.describe(`Probe at (${q[0]!.toFixed(2)}, ${q[1]!.toFixed(2)}): f = ${f.toFixed(2)}, so it is ${where} the circle.`);
+      im.panel.invalidate();
+      drawParametric(clock.t);
+    };
+    clock.onTick(drawParametric);
+    ctx.onParams(update);
+    update();
+    return { dispose: () => probe.dispose() };
+  },
+});
