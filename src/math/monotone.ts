@@ -5,7 +5,7 @@ import type { Point } from './types';
 /**
  * The speed-curve designer: a Fritsch–Carlson monotone cubic through (t, s) points, so distance never
  * runs backwards. (0, 0) and (1, 1) are added when missing; t must increase strictly, s must not decrease,
- * both within [0, 1].
+ * both within [0, 1]. peakVelocity / peakAcceleration are sampled at 1001 times (not closed form).
  */
 export function monotoneSpeedCurve(points: readonly Point[]): SpeedProfile {
   const fn = 'monotoneSpeedCurve';
