@@ -1,5 +1,6 @@
 import Reveal from 'reveal.js';
 import { sharedRenderer, type SharedRenderer } from '../scene/renderer';
+import { firstDrawAt, takeFrameWork } from '../scene/stats';
 import { embedSnippet, formatHash, parseHash } from '../slides/hash';
 import { defaults, parseParams, serializeParams, type ParamSpec } from '../slides/params';
 import { slides as allSlides } from '../slides/index';
@@ -92,6 +93,11 @@ export function startDeck(): void {
       ids: () => deckSlides.map((s) => s.id),
       params: () => (current ? JSON.parse(JSON.stringify(current.state.values)) : null),
       hasWebGL: () => !!shared?.renderer,
+      frameWork: () => takeFrameWork(),
+      firstDrawAt: () => firstDrawAt(),
+      play: () => current?.stage.clocks[0]?.play(),
+      pause: () => current?.stage.clocks.forEach((c) => c.pause()),
+      goTo: (id: string) => goTo(id),
     }),
   });
 

@@ -1,3 +1,4 @@
+import { katexReady } from '../scene/formula';
 import type { SharedRenderer } from '../scene/renderer';
 import { defaults, type ParamSpec } from '../slides/params';
 import type { Slide } from '../slides/types';
@@ -13,6 +14,7 @@ export async function printAll(
   bodies: Map<string, HTMLElement>,
   shared: SharedRenderer | null,
 ): Promise<void> {
+  await katexReady();
   await pagesLaidOut(slides.length);
   for (const slide of slides) {
     const body = bodies.get(slide.id);

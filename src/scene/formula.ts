@@ -1,4 +1,21 @@
-import katex from 'katex';
+type Katex = typeof import('katex').default;
+
+let katex: Katex | null = null;
+const waiting = new Set<Formula>();
+let loading: Promise<void> | null = null;
+
+/**
+ * KaTeX (and its stylesheet) load on first use: the title slide needs neither, and they are a third
+ * of the deck's script. Formulas created before it arrives are typeset as soon as it does.
+ */
+export function katexReady(): Promise<void> {
+  loading ??= Promise.all([import('katex'), import('katex/dist/katex.min.css')]).then(([m]) => {
+    katex = m.default;
+    for (const f of waiting) f.render();
+    waiting.clear();
+  });
+  return loading;
+}
 
 /**
  * A formula typeset by KaTeX into the DOM (its HTML-string output would need inline styles that
@@ -24,10 +41,21 @@ export class Formula {
   set(tex: string): void {
     if (tex === this.tex) return;
     this.tex = tex;
+    this.render();
+  }
+
+  /** Typeset the current TeX (called again when KaTeX arrives). */
+  render(): void {
+    if (!katex) {
+      if (!this.el.firstChild) this.el.textContent = ' ';
+      waiting.add(this);
+      void katexReady();
+      return;
+    }
     try {
-      katex.render(tex, this.el, { displayMode: this.display, throwOnError: false, output: 'html' });
+      katex.render(this.tex, this.el, { displayMode: this.display, throwOnError: false, output: 'html' });
     } catch {
-      this.el.textContent = tex;
+      this.el.textContent = this.tex;
     }
   }
 }

@@ -1,4 +1,5 @@
 import type { Panel } from './panel';
+import { addWork } from './stats';
 
 export type Phase = 'start' | 'move' | 'end';
 
@@ -123,12 +124,14 @@ export class Handle {
     this.opts.onMove([...this.pos], 'start');
     const move = (ev: PointerEvent): void => {
       if (!this.dragging) return;
+      const t0 = performance.now();
       ev.preventDefault();
       const w = this.panel.fromClient(ev.clientX, ev.clientY, this.pos);
       this.apply(
         w.map((v, i) => v + (offset[i] ?? 0)),
         'move',
       );
+      addWork(performance.now() - t0);
     };
     const up = (ev: PointerEvent): void => {
       this.dragging = false;

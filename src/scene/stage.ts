@@ -1,6 +1,7 @@
 import { Clock, type ClockOptions } from './clock';
 import { Panel, type PanelOptions } from './panel';
 import type { SharedRenderer } from './renderer';
+import { markDrawn, recordFrameWork } from './stats';
 
 /**
  * Everything one mounted slide draws: its panels, its clock, and the render loop. It draws only
@@ -66,6 +67,7 @@ export class Stage {
   }
 
   private frame(now: number): void {
+    const t0 = performance.now();
     this.raf = 0;
     const dt = this.last ? (now - this.last) / 1000 : 0;
     const playing = this.clocks.some((c) => c.playing);
@@ -74,6 +76,7 @@ export class Stage {
     for (const cb of this.frameListeners) cb(dt);
     this.draw();
     if (playing) this.invalidate();
+    recordFrameWork(performance.now() - t0);
   }
 
   /** Draw every panel now. */
@@ -86,6 +89,7 @@ export class Stage {
     r.clear(true, true, false);
     const h = window.innerHeight;
     for (const p of this.panels) p.render(r, h);
+    markDrawn();
   }
 
   /**

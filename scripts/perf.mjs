@@ -1,0 +1,190 @@
+#!/usr/bin/env node
+// npm run perf: frame intervals, script work, bundle size, first frame and memory of every slide,
+// in headless Chromium with software WebGL at 1280x720, devicePixelRatio 1, against a blank
+// three.js page measured in the same run. Budgets: shared/DESIGN.md. Prints a Markdown table.
+import { chromium } from '@playwright/test';
+import { execSync, spawn } from 'node:child_process';
+import { readFileSync, writeFileSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
+import { findChromium } from './ensure-chromium.mjs';
+
+const W = 1280;
+const H = 720;
+const PLAY_MS = Number(process.env.PERF_PLAY_MS ?? 3000);
+const DRAG_MS = Number(process.env.PERF_DRAG_MS ?? 2000);
+const CHANGES = Number(process.env.PERF_CHANGES ?? 500);
+const only = process.env.PERF_SLIDES?.split(',');
+
+execSync('npx vite build perf --outDir ../dist-perf --emptyOutDir --base ./ --logLevel error', { stdio: 'inherit' });
+
+const serve = (dir, port) =>
+  spawn('node_modules/.bin/vite', ['preview', '--bypass-lock', '--outDir', dir, '--port', String(port), '--strictPort', '--host', '127.0.0.1'], {
+    stdio: 'ignore',
+    detached: true,
+  });
+const servers = [serve('dist', 4280), serve('dist-perf', 4281)];
+const up = async (port) => {
+  for (let i = 0; i < 200; i++) {
+    try {
+      await fetch(`http://127.0.0.1:${port}/`);
+      return;
+    } catch {
+      await new Promise((r) => setTimeout(r, 100));
+    }
+  }
+  throw new Error(`server on ${port} did not start`);
+};
+await up(4280);
+await up(4281);
+
+const browser = await chromium.launch({
+  executablePath: findChromium(),
+  args: [
+    '--use-angle=swiftshader',
+    '--enable-unsafe-swiftshader',
+    '--disable-background-networking',
+    '--disable-component-update',
+    '--no-first-run',
+    '--enable-precise-memory-info',
+    '--disable-renderer-backgrounding',
+    '--disable-background-timer-throttling',
+  ],
+});
+const context = await browser.newContext({ viewport: { width: W, height: H }, deviceScaleFactor: 1 });
+const deck = await context.newPage();
+const blank = await context.newPage();
+const errors = [];
+deck.on('pageerror', (e) => errors.push(e.message));
+deck.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+
+const t0 = Date.now();
+await deck.goto('http://127.0.0.1:4280/#/title');
+await deck.waitForSelector('html[data-ready="1"]');
+await deck.waitForFunction(() => window.__deck.firstDrawAt() > 0);
+const firstFrameMs = await deck.evaluate(() => window.__deck.firstDrawAt());
+await blank.goto('http://127.0.0.1:4281/');
+
+/** rAF intervals for `ms` milliseconds, measured in the page. */
+const intervals = (page, ms) =>
+  page.evaluate(
+    (ms) =>
+      new Promise((resolve) => {
+        const out = [];
+        let last = 0;
+        const start = performance.now();
+        const f = (now) => {
+          if (last) out.push(now - last);
+          last = now;
+          if (now - start < ms) requestAnimationFrame(f);
+          else resolve(out);
+        };
+        requestAnimationFrame(f);
+      }),
+    ms,
+  );
+const pct = (xs, p) => {
+  if (!xs.length) return 0;
+  const s = [...xs].sort((a, b) => a - b);
+  return s[Math.min(s.length - 1, Math.floor((p / 100) * s.length))];
+};
+
+const ids = await deck.evaluate(() => window.__deck.ids());
+const rows = [];
+for (const id of ids.filter((i) => !only || only.includes(i))) {
+  await deck.bringToFront();
+  await deck.evaluate((id) => window.__deck.goTo(id), id);
+  await deck.waitForTimeout(300);
+  await deck.evaluate(() => {
+    window.__deck.frameWork();
+    window.__deck.play();
+  });
+  const play = await intervals(deck, PLAY_MS);
+  await deck.evaluate(() => window.__deck.pause());
+  const handle = deck.locator(`section[data-slide="${id}"] .handle:visible`).first();
+  let drag = [];
+  if ((await handle.count()) > 0) {
+    const box = await handle.boundingBox();
+    const cx = box.x + box.width / 2;
+    const cy = box.y + box.height / 2;
+    await deck.mouse.move(cx, cy);
+    await deck.mouse.down();
+    const measuring = intervals(deck, DRAG_MS);
+    const start = Date.now();
+    while (Date.now() - start < DRAG_MS) {
+      const a = ((Date.now() - start) / DRAG_MS) * Math.PI * 2;
+      await deck.mouse.move(cx + 40 * Math.sin(a), cy + 30 * (1 - Math.cos(a)));
+    }
+    drag = await measuring;
+    await deck.mouse.up();
+  }
+  const work = await deck.evaluate(() => window.__deck.frameWork());
+  await blank.bringToFront();
+  const base = await intervals(blank, 1500);
+  const all = [...play, ...drag];
+  rows.push({
+    id,
+    p50: pct(all, 50),
+    p95: pct(all, 95),
+    p99: pct(all, 99),
+    blankP95: pct(base, 95),
+    ratio: pct(all, 95) / pct(base, 95),
+    workP95: pct(work, 95),
+    longDuringDrag: drag.filter((x) => x > 50).length,
+    long: all.filter((x) => x > 50).length,
+  });
+  process.stderr.write(`${id} `);
+}
+process.stderr.write('\n');
+
+// Memory: 500 slide changes, then GC, against the baseline after one round.
+await deck.bringToFront();
+const cdp = await context.newCDPSession(deck);
+const heap = async () => {
+  await cdp.send('HeapProfiler.collectGarbage');
+  await deck.waitForTimeout(200);
+  await cdp.send('HeapProfiler.collectGarbage');
+  return deck.evaluate(() => performance.memory.usedJSHeapSize);
+};
+for (const id of ids) await deck.evaluate((id) => window.__deck.goTo(id), id);
+await deck.evaluate(() => window.__deck.goTo('title'));
+await deck.waitForTimeout(400);
+const heap0 = await heap();
+const mem0 = await deck.evaluate(() => window.__deck.memory());
+for (let i = 0; i < CHANGES; i++) await deck.evaluate((id) => window.__deck.goTo(id), ids[(i + 1) % ids.length]);
+await deck.evaluate(() => window.__deck.goTo('title'));
+await deck.waitForTimeout(400);
+const heap1 = await heap();
+const mem1 = await deck.evaluate(() => window.__deck.memory());
+const contexts = await deck.evaluate(() => document.querySelectorAll('canvas').length);
+
+// Initial JS + CSS of a page, gzip: the files its index.html loads.
+const initialBytes = (dir) => {
+  const html = readFileSync(`${dir}/index.html`, 'utf8');
+  const files = [...html.matchAll(/(?:src|href)="\.\/(assets\/[^"]+\.(?:js|css))"/g)].map((m) => m[1]);
+  return files.reduce((n, f) => n + gzipSync(readFileSync(`${dir}/${f}`), { level: 9 }).length, 0);
+};
+const deckBytes = initialBytes('dist');
+const blankBytes = initialBytes('dist-perf');
+
+await browser.close();
+for (const s of servers) process.kill(-s.pid);
+
+const f = (x, d = 1) => x.toFixed(d);
+const ok = (b) => (b ? 'ok' : '**over**');
+const lines = [];
+lines.push(`Run: ${new Date().toISOString().slice(0, 10)}, ${W}x${H}, devicePixelRatio 1, headless Chromium (SwiftShader), ${PLAY_MS / 1000} s playing + ${DRAG_MS / 1000} s drag per slide, ${Math.round((Date.now() - t0) / 1000)} s in all.`);
+lines.push('');
+lines.push('| slide | p50 ms | p95 ms | p99 ms | blank p95 ms | p95 / blank | script p95 ms | long frames (drag) | budget |');
+lines.push('|---|---|---|---|---|---|---|---|---|');
+for (const r of rows) {
+  const pass = r.ratio <= 1.1 && r.workP95 < 4 && r.longDuringDrag === 0;
+  lines.push(`| ${r.id} | ${f(r.p50)} | ${f(r.p95)} | ${f(r.p99)} | ${f(r.blankP95)} | ${f(r.ratio, 2)} | ${f(r.workP95, 2)} | ${r.long} (${r.longDuringDrag}) | ${ok(pass)} |`);
+}
+lines.push('');
+lines.push(`- Initial JS + CSS, gzip: deck ${(deckBytes / 1024).toFixed(1)} KiB (budget 300 KiB: ${ok(deckBytes < 300 * 1024)}); bare three.js scene built the same way ${(blankBytes / 1024).toFixed(1)} KiB.`);
+lines.push(`- First drawn frame of \`title\`: ${f(firstFrameMs, 0)} ms after navigation start.`);
+lines.push(`- After ${CHANGES} slide changes: JS heap ${f((heap1 - heap0) / 1048576, 2)} MiB from baseline (budget 2 MiB: ${ok(heap1 - heap0 < 2 * 1048576)}); renderer geometries ${mem1.geometries} vs ${mem0.geometries}, textures ${mem1.textures} vs ${mem0.textures} (${ok(mem1.geometries <= mem0.geometries && mem1.textures <= mem0.textures)}); canvases in the window: ${contexts}.`);
+if (errors.length) lines.push(`- Page errors: ${errors.length}: ${errors.slice(0, 3).join(' | ')}`);
+const out = lines.join('\n');
+console.log(out);
+writeFileSync('perf-results.md', out + '\n');
