@@ -166,9 +166,10 @@ export function keyPicker(
   count: number,
   onPick: (index: number) => void,
   colours?: readonly string[],
+  legend = 'Edit key',
 ): { set(index: number): void } {
   const fs = el('fieldset', 'control control-choices key-picker', parent);
-  el('legend', '', fs, 'Edit key');
+  el('legend', '', fs, legend);
   const name = `keypick-${Math.random().toString(36).slice(2, 7)}`;
   const inputs = Array.from({ length: count }, (_, i) => {
     const lab = el('label', '', fs);
