@@ -1,0 +1,186 @@
+import { bezierSpline, continuityAt, type Continuity, type Point } from '../math';
+import { Arrow } from '../scene/arrow';
+import { CurveLine } from '../scene/curveline';
+import { Dots } from '../scene/dots';
+import { Formula, num as fmt } from '../scene/formula';
+import { Handle } from '../scene/handle';
+import { Polyline } from '../scene/polyline';
+import { color, surface } from '../scene/theme';
+import { choices } from './kit/controls';
+import { atStep, bullets, el, readout, split } from './kit/layout';
+import { WorldLabel } from './kit/world-label';
+import { choice, points } from './params';
+import { defineSlide } from './types';
+
+export type JointMode = 'free' | 'collinear' | 'mirrored';
+/** Index of the joint p4 and of its neighbours p3, p5 in the 7 controls. */
+const J = 3;
+const BOUNDS = { x: [-2, 2], y: [-1.1, 1.1] } as const;
+
+/**
+ * The controls after control `moved` went to its new place, with the joint rule applied:
+ * moving p4 carries p3 and p5 along; moving p3 (or p5) turns the partner through p4 onto the
+ * same line (collinear keeps the partner's distance, mirrored copies the mover's). A handle on
+ * top of p4 has no direction, so the partner stays.
+ */
+export function enforceJoint(
+  p: readonly Point[],
+  moved: number,
+  mode: JointMode,
+  previous?: Point,
+): number[][] {
+  const q = p.map((x) => [...x]);
+  const joint = q[J]!;
+  if (moved === J && previous) {
+    const d = joint.map((x, k) => x - previous[k]!);
+    for (const i of [J - 1, J + 1]) q[i] = q[i]!.map((x, k) => x + d[k]!);
+    return q;
+  }
+  if (mode === 'free' || (moved !== J - 1 && moved !== J + 1)) return q;
+  const partner = moved === J - 1 ? J + 1 : J - 1;
+  const away = joint.map((x, k) => x - q[moved]![k]!);
+  const len = Math.hypot(...away);
+  if (!(len > 1e-9)) return q;
+  const keep = mode === 'mirrored' ? len : Math.hypot(...q[partner]!.map((x, k) => x - joint[k]!));
+  q[partner] = joint.map((x, k) => x + (away[k]! / len) * keep);
+  return q;
+}
+
+/** The verdict at the joint in words, from continuityAt. */
+export function jointVerdict(c: Continuity): { short: string; long: string } {
+  if (c.k >= 1) return { short: 'C1: smooth', long: 'C1: same direction and same speed on both sides' };
+  if (c.g1) return { short: 'G1 only', long: 'G1: same direction, but the speed jumps (not C1)' };
+  return { short: 'kink!', long: 'a kink: the slope is discontinuous (only C0)' };
+}
+
+/** Angle in degrees between two vectors (0 when either is zero). */
+export function angleBetween(a: readonly number[], b: readonly number[]): number {
+  const la = Math.hypot(...a);
+  const lb = Math.hypot(...b);
+  if (!(la > 0 && lb > 0)) return 0;
+  const c = a.reduce((s, x, i) => s + x * b[i]!, 0) / (la * lb);
+  return (Math.acos(Math.max(-1, Math.min(1, c))) * 180) / Math.PI;
+}
+
+export default defineSlide({
+  id: 'bezier-composite',
+  title: 'Composing Bezier Curves',
+  notes: `Two Bézier segments share the point p4: segment 1 uses p1..p4, segment 2 uses p4..p7. The curve is always continuous there, but its slope is continuous only if the control points next to the joint, p3 and p5, are collinear with it.
+
+Set the joint to "free" and drag p3 or p5: the two arrows at p4 (the end tangent of segment 1 and the start tangent of segment 2) split apart and the curve gets a kink. Switch to "keep collinear": dragging p3 swings p5 round to the other side, the kink is gone (G1), but if the distances differ the speed still jumps. "Equal spacing" mirrors p5 and gives C1.
+
+Ask first (the question is on screen): where must p3 and p5 be for the joint to be smooth? Then reveal the answer with the next key press.`,
+  steps: 1,
+  params: {
+    p: points(
+      [
+        [-1.8, -0.6],
+        [-1.5, 0.5],
+        [-0.6, 0.7],
+        [0, 0],
+        [0.6, -0.7],
+        [1.3, -0.6],
+        [1.8, 0.5],
+      ],
+      { min: -2, max: 2, minLength: 7, maxLength: 7, label: 'control points p1..p7' },
+    ),
+    joint: choice('free', ['free', 'collinear', 'mirrored'] as const, 'joint handles'),
+  },
+  mount(ctx) {
+    const { main, side } = split(ctx.root);
+    const panel = ctx.stage.panel(main, { bounds: BOUNDS, caption: 'Segment 1: p1..p4, segment 2: p4..p7' });
+    bullets(side, [
+      'Control points at consecutive segments need be collinear to avoid a discontinuity of slope',
+    ]);
+    choices(side, ctx, 'joint', 'p3 and p5 around the joint p4', {
+      free: 'free',
+      collinear: 'keep collinear',
+      mirrored: 'collinear, equal spacing',
+    });
+    const verdict = el('p', '', side);
+    verdict.style.fontWeight = '700';
+    const legend = el('p', '', side);
+    el('span', '', legend, '→ end tangent of segment 1').style.color = color('hermite');
+    el('br', '', legend);
+    el('span', '', legend, '→ start tangent of segment 2').style.color = color('accent');
+    const angle = readout(side, 'angle between tangents:');
+    const speed = readout(side, 'speed right / left:');
+    el('p', 'question', side, 'Where must p3 and p5 be for a smooth joint?');
+    const answer = el('div', 'answer', side);
+    new Formula(answer, `G^1:\\ p_3,\\,p_4,\\,p_5 \\text{ collinear} \\qquad C^1:\\ p_4 - p_3 = p_5 - p_4`);
+    atStep(ctx, answer, 1);
+
+    const polygon = new Polyline({ capacity: 7, width: 3, color: surface().faint });
+    const curve = new CurveLine(300, { width: 5, color: color('bezier') });
+    const kink = new Dots({ capacity: 1, size: 44, ring: 5, color: color('lagrange') });
+    const left = new Arrow({ width: 4, color: color('hermite') });
+    const right = new Arrow({ width: 4, color: color('accent') });
+    panel.add(polygon, curve, left, right, kink);
+    const jointLabel = new WorldLabel(panel, '', color('lagrange'));
+
+    let cont: Continuity = continuityAt(bezierSpline(ctx.params.p), 0.5);
+    const drawArrows = (): void => {
+      const p4 = ctx.params.p[J]!;
+      const head = 18 / Math.max(1e-6, panel.pixelsPerUnit());
+      // Global P′ at the joint is 2 × 3(p4 − p3): a sixth of it is the polygon leg, drawn from p4.
+      const tipL = p4.map((x, k) => x + cont.left[1]![k]! / 6);
+      const tipR = p4.map((x, k) => x + cont.right[1]![k]! / 6);
+      left.set(p4, tipL, head);
+      right.set(p4, tipR, head);
+      panel.invalidate();
+    };
+    panel.onLayout(drawArrows);
+
+    let lastMode = ctx.params.joint;
+    const update = (): void => {
+      const { p, joint } = ctx.params;
+      if (joint !== lastMode) {
+        lastMode = joint;
+        if (joint !== 'free') return ctx.set({ p: enforceJoint(p, J - 1, joint) }, { commit: true });
+      }
+      const spline = bezierSpline(p);
+      cont = continuityAt(spline, 0.5);
+      curve.setCurve(spline);
+      polygon.setPoints2(p);
+      handles.forEach((h, i) => h.set(p[i]!));
+      const v = jointVerdict(cont);
+      const deg = angleBetween(cont.left[1]!, cont.right[1]!);
+      const l = Math.hypot(...cont.left[1]!);
+      const ratio = l > 1e-9 ? Math.hypot(...cont.right[1]!) / l : 0;
+      kink.visible = cont.k < 1;
+      kink.setColor(cont.g1 ? color('accent') : color('lagrange'));
+      kink.setPoints2([p[J]!]);
+      jointLabel.el.style.color = cont.g1 ? color('accent') : color('lagrange');
+      // below p4, clear of its handle tag
+      jointLabel.set([p[J]![0]!, p[J]![1]! - 0.3], v.short);
+      verdict.textContent = `At p4: ${v.long}`;
+      verdict.style.color = cont.k >= 1 ? '' : jointLabel.el.style.color;
+      angle.set(`${fmt(deg, 1)}°`);
+      speed.set(fmt(ratio));
+      drawArrows();
+      panel.describe(
+        `Two Bézier segments meet at p4 (${fmt(p[J]![0]!)}, ${fmt(p[J]![1]!)}): ${v.long}. ` +
+          `The tangents on the two sides differ by ${fmt(deg, 1)} degrees; the speed after the joint is ${fmt(ratio)} times the speed before.`,
+      );
+    };
+
+    const handles = ctx.params.p.map(
+      (q, i) =>
+        new Handle(panel, {
+          label: `p${i + 1}`,
+          position: q,
+          min: [BOUNDS.x[0], BOUNDS.y[0]],
+          max: [BOUNDS.x[1], BOUNDS.y[1]],
+          color: i % 3 === 0 ? color('bezier') : color('key'),
+          onMove: (r, phase) => {
+            const before = ctx.params.p;
+            const moved = before.map((o, j) => (j === i ? r : o));
+            ctx.set({ p: enforceJoint(moved, i, ctx.params.joint, before[J]) }, { commit: phase === 'end' });
+          },
+        }),
+    );
+    ctx.onParams(update);
+    update();
+    return { dispose: () => handles.forEach((h) => h.dispose()) };
+  },
+});
