@@ -4,19 +4,10 @@ import { Handle } from '../scene/handle';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clockbar';
 import { slider } from './kit/controls';
-import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
+import { fmt, orderKnots, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { readout, row, split } from './kit/layout';
 import { num } from './params';
 import { defineSlide } from './types';
-
-/**
- * Keep k1 ≤ k2 whatever the input: the knot the student moved pushes the other one along
- * (so a slider never fights the hand); from a URL with both wrong, k1 wins.
- */
-export function orderKnots(k1: number, k2: number, moved: 'k1' | 'k2'): { k1: number; k2: number } {
-  if (k1 <= k2) return { k1, k2 };
-  return moved === 'k2' ? { k1: k2, k2 } : { k1, k2: k1 };
-}
 
 const FORMULA = String.raw`s(t) = \frac{1}{f}\begin{cases}
 k_1\frac{2}{\pi}\left(\sin\left(\frac{t}{k_1}\frac{\pi}{2} - \frac{\pi}{2}\right) + 1\right) & t \le k_1 \\
@@ -80,9 +71,9 @@ Ask: if the ease-in and ease-out get shorter, must the cruise velocity go up or 
     };
     const update = (): void => {
       const p = ctx.params;
-      const ordered = orderKnots(p.k1, p.k2, p.k1 !== last.k1 ? 'k1' : 'k2');
-      if (ordered.k1 !== p.k1 || ordered.k2 !== p.k2) {
-        ctx.set(ordered); // listeners run again with ordered knots
+      const [k1, k2] = orderKnots(p.k1, p.k2, p.k1 !== last.k1 ? 'first' : 'second');
+      if (k1 !== p.k1 || k2 !== p.k2) {
+        ctx.set({ k1, k2 }); // listeners run again with ordered knots
         return;
       }
       last = { k1: p.k1, k2: p.k2 };
