@@ -96,6 +96,7 @@ export function startDeck(): void {
       frameWork: () => takeFrameWork(),
       firstDrawAt: () => firstDrawAt(),
       play: () => current?.stage.clocks[0]?.play(),
+      playing: () => current?.stage.clocks.some((c) => c.playing) ?? false,
       pause: () => current?.stage.clocks.forEach((c) => c.pause()),
       goTo: (id: string) => goTo(id),
     }),
@@ -309,6 +310,10 @@ export function startDeck(): void {
   }, true);
 
   void deck.initialize().then(() => {
+    // Reveal reads out each slide's whole text in its own live region; ours says it once, briefly.
+    const status = reveal.querySelector('.aria-status');
+    status?.setAttribute('aria-live', 'off');
+    status?.setAttribute('aria-hidden', 'true');
     for (const [code, key, description] of [
       [75, 'K', 'Play / pause the demo'],
       [74, 'J', 'Step the demo back'],

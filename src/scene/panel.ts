@@ -72,7 +72,8 @@ export class Panel {
     this.view = document.createElement('div');
     this.view.className = 'panel-view';
     this.view.setAttribute('data-prevent-swipe', '');
-    this.view.setAttribute('role', 'img');
+    // A named group, not an img: an img's children are hidden, and the handles inside must be reachable.
+    this.view.setAttribute('role', 'group');
     this.alt = document.createElement('span');
     this.alt.className = 'sr-only panel-alt';
     this.overlay = document.createElement('div');

@@ -51,7 +51,7 @@ Ask: with zero in-betweens, what does playback look like? (It jumps from key to 
     toggle(side, ctx, 'onion', 'Show in-betweens (onion skin)');
     const frameOut = readout(side, 'Frame');
 
-    const panel = ctx.stage.panel(main, { bounds: { x: [-2, 2], y: [-1.1, 1.1] }, caption: 'Keys (dark) and in-betweens' });
+    const panel = ctx.stage.panel(main, { bounds: { x: [-2, 2], y: [-1.1, 1.1] }, caption: 'Five keys and the in-betweens between them' });
     const clock = ctx.stage.clock({ duration: 4, loop: true, autoplay: true, start: 0.3 });
     const timeline = el('div', 'timeline', main);
     timeline.setAttribute('data-prevent-swipe', '');
