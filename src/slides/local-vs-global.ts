@@ -1,0 +1,143 @@
+import { catmullRomSpline, lagrangeCurve, type Curve } from '../math';
+import { CurveLine } from '../scene/curveline';
+import { Dots } from '../scene/dots';
+import { Handle } from '../scene/handle';
+import type { Panel } from '../scene/panel';
+import { color, surface, type Scheme } from '../scene/theme';
+import { slider } from './kit/controls';
+import { bullets, el, readout, row } from './kit/layout';
+import { movedBetween } from './kit/moved';
+import { num, points } from './params';
+import { defineSlide } from './types';
+
+/** Dense enough that the highlight dots join up even where the Lagrange curve runs fast. */
+const SAMPLES = 1200;
+const BOX = { x: [-2.3, 2.3], y: [-1.5, 1.5] } as const;
+
+interface Side {
+  name: string;
+  panel: Panel;
+  make: (p: readonly (readonly number[])[]) => Curve;
+  before: CurveLine;
+  now: CurveLine;
+  moved: Dots;
+  out: { set(v: string): void };
+  handles: Handle[];
+}
+
+export default defineSlide({
+  id: 'local-vs-global',
+  title: 'Global vs. Local Control',
+  notes: `Does a small change affect the whole curve or just a small segment? Same seven points, two curves: on the left the one Lagrange polynomial through all of them, on the right a Catmull-Rom spline, a composite curve.
+
+Drag any point, in either panel: both panels follow. The faint line is the curve before your drag; the thick highlighted part is where the curve moved by more than the threshold, and the readout says what fraction of the curve that is. On the left it is all of it; on the right only the segments next to the point.
+
+Ask: you are animating a walk and fix the foot at frame 40. Which curve would you rather the animator had? (Local control: a fix stays where you make it. That is why composite curves are the rule.)`,
+  params: {
+    pts: points(
+      [
+        [-2, -0.4],
+        [-1.35, 0.5],
+        [-0.7, -0.2],
+        [0, 0.55],
+        [0.7, -0.3],
+        [1.35, 0.45],
+        [2, -0.2],
+      ],
+      { min: -2.2, max: 2.2, minLength: 7, maxLength: 7, label: 'points' },
+    ),
+    threshold: num(0.02, 0.005, 0.2, 0.005, 'moved more than'),
+  },
+  mount(ctx) {
+    const root = ctx.root;
+    root.style.flexDirection = 'column';
+    root.style.gap = '8px';
+    root.style.paddingBottom = '56px'; // clear of the deck's toolbar
+    const panels = row(root);
+    const s = surface();
+
+    // Transient drag feedback: the points at the start of the last change (not a param).
+    let shown = ctx.params.pts;
+    let before = shown;
+    let dragging = false;
+
+    const build = (name: string, scheme: Scheme, make: Side['make']): Side => {
+      const panel = ctx.stage.panel(panels, { bounds: BOX, caption: name });
+      const c = color(scheme);
+      const beforeLine = new CurveLine(400, { width: 3, color: s.faint, opacity: 0.9 });
+      const now = new CurveLine(400, { width: 4, color: c });
+      const moved = new Dots({ capacity: SAMPLES, size: 13, color: c });
+      panel.add(beforeLine, now, moved);
+      const out = readout(panel.el, 'Moved:');
+      const handles = ctx.params.pts.map(
+        (p, i) =>
+          new Handle(panel, {
+            label: `p${i + 1}`,
+            position: p,
+            min: [-2.2, -1.4],
+            max: [2.2, 1.4],
+            color: color('key'),
+            onMove: (q, phase) => {
+              if (phase === 'start') {
+                before = shown;
+                dragging = true;
+              }
+              ctx.set({ pts: ctx.params.pts.map((o, j) => (j === i ? q : o)) }, { commit: phase === 'end' });
+              if (phase === 'end') dragging = false;
+            },
+          }),
+      );
+      return { name, panel, make, before: beforeLine, now, moved, out, handles };
+    };
+    const sides = [
+      build('Lagrange (global)', 'lagrange', (p) => lagrangeCurve(p)),
+      build('Catmull-Rom (local)', 'catmullRom', (p) => catmullRomSpline(p)),
+    ];
+
+    const ctl = el('div', 'lvg-controls', root);
+    ctl.style.display = 'flex';
+    ctl.style.gap = '40px';
+    ctl.style.alignItems = 'center';
+    const th = el('div', '', ctl);
+    th.style.flex = '1';
+    slider(th, ctx, 'threshold', { label: 'Highlight where the curve moved more than' });
+    bullets(ctl, ['Faint: the curve before the drag', 'Thick: the part that moved']).style.flex = '1';
+
+    const flat = new Float32Array(SAMPLES * 3);
+    const update = (): void => {
+      const p = ctx.params;
+      if (!dragging && p.pts !== shown) before = shown; // a key press, Reset, Undo: compare with the last state
+      shown = p.pts;
+      for (const side of sides) {
+        const a = side.make(before);
+        const b = side.make(p.pts);
+        side.before.setCurve(a);
+        side.now.setCurve(b);
+        const m = movedBetween(a, b, SAMPLES, p.threshold);
+        let k = 0;
+        const pt = new Float64Array(2);
+        for (let i = 0; i < SAMPLES; i++) {
+          if (!m.mask[i]) continue;
+          b.atInto(i / (SAMPLES - 1), pt);
+          flat[3 * k] = pt[0]!;
+          flat[3 * k + 1] = pt[1]!;
+          flat[3 * k + 2] = 0;
+          k++;
+        }
+        side.moved.setPoints(flat, k);
+        const pct = Math.round(100 * m.fraction);
+        const text =
+          m.max <= p.threshold
+            ? `nothing moved more than ${p.threshold.toFixed(3)}: drag a point`
+            : `${pct}% of the curve (by u), at most ${m.max.toFixed(2)}`;
+        side.out.set(text);
+        side.handles.forEach((h, i) => h.set(p.pts[i]!));
+        side.panel.describe(`${side.name} through 7 points. Since the last drag ${text}.`);
+        side.panel.invalidate();
+      }
+    };
+    ctx.onParams(update);
+    update();
+    return { dispose: () => sides.forEach((side) => side.handles.forEach((h) => h.dispose())) };
+  },
+});
