@@ -1,0 +1,122 @@
+import { catmullRomSpline, lagrangeCurve, linearSpline, sampleCurve, type Curve } from '../math';
+import { CurveLine } from '../scene/curveline';
+import { Handle } from '../scene/handle';
+import { CHARACTER, Silhouettes } from '../scene/silhouette';
+import { color } from '../scene/theme';
+import { clockBar } from './kit/clockbar';
+import { choices } from './kit/controls';
+import { atStep, bullets, el, para, readout, row } from './kit/layout';
+import { choice, points } from './params';
+import { defineSlide } from './types';
+
+const SAMPLES = 400;
+const KEY_BOX = { min: [-1.9, -1], max: [1.9, 1] };
+
+/** How far a curve leaves the band of its keys' heights (0 when it stays within it). */
+export function overshoot(curve: Curve, keys: readonly (readonly number[])[]): number {
+  const ys = keys.map((k) => k[1] ?? 0);
+  const lo = Math.min(...ys);
+  const hi = Math.max(...ys);
+  let worst = 0;
+  for (const p of sampleCurve(curve, SAMPLES)) worst = Math.max(worst, (p[1] ?? 0) - hi, lo - (p[1] ?? 0));
+  return worst;
+}
+
+export default defineSlide({
+  id: 'interpolation-problem',
+  title: 'Interpolation',
+  notes: `How do we interpolate between keys? The same six keys, two ways. On the left the result we want: a smooth path through every key. On the right a result we do not want: straight lines kink at every key (the object jerks there), and one high-degree polynomial through all keys overshoots and wiggles between them.
+
+Drag a key in either panel: both follow, and both objects move on the same clock. Switch the undesired result between linear and the degree-5 Lagrange polynomial. Drag the last key and watch the polynomial swing at the far end too.
+
+Ask first: which would an animator want, and what is wrong with the other? Then reveal: we need a smooth interpolation with user control. That is the rest of today's lecture.`,
+  params: {
+    keys: points(
+      [
+        [-1.7, -0.5],
+        [-1.0, 0.35],
+        [-0.35, 0.2],
+        [0.3, -0.55],
+        [1.0, 0.4],
+        [1.7, 0.1],
+      ],
+      { min: -2, max: 2, minLength: 6, maxLength: 6, label: 'keys' },
+    ),
+    bad: choice('lagrange', ['linear', 'lagrange'], 'undesired interpolation'),
+  },
+  steps: 1,
+  mount(ctx) {
+    const root = ctx.root;
+    root.classList.add('interp-problem');
+    const panels = row(root);
+    const good = ctx.stage.panel(panels, { bounds: { x: [-2, 2], y: [-1.15, 1.15] }, caption: 'desired result: Catmull-Rom spline' });
+    const bad = ctx.stage.panel(panels, { bounds: { x: [-2, 2], y: [-1.15, 1.15] }, caption: 'undesired result' });
+    const bar = el('div', 'interp-problem-bar', root);
+    const clock = ctx.stage.clock({ duration: 5, loop: true, autoplay: true, start: 0.3 });
+    clockBar(bar, clock);
+    choices(bar, ctx, 'bad', 'Undesired result', { linear: 'linear (kinks)', lagrange: 'Lagrange, degree 5 (overshoots)' });
+    const out = readout(root, 'Leaves the keys’ height band by');
+    const question = para(root, 'Which one would an animator want, and what goes wrong in the other?', 'interp-question');
+    const answer = bullets(root, ['Need a smooth interpolation with user control']);
+    atStep(ctx, answer, 1);
+
+    const mk = (scheme: 'catmullRom' | 'linear' | 'lagrange'): CurveLine =>
+      new CurveLine(SAMPLES, { width: 4, color: color(scheme) });
+    const goodLine = mk('catmullRom');
+    const badLine = mk('lagrange');
+    const goodMover = new Silhouettes(CHARACTER, 1, color('object'));
+    const badMover = new Silhouettes(CHARACTER, 1, color('object'));
+    good.add(goodLine, goodMover);
+    bad.add(badLine, badMover);
+
+    let curves: [Curve, Curve] = [catmullRomSpline(ctx.params.keys), lagrangeCurve(ctx.params.keys)];
+    const pose = (c: Curve): { x: number; y: number; angle: number; scale: number } => {
+      const p = c.at(clock.t);
+      const d = c.derivative(clock.t);
+      return { x: p[0]!, y: p[1]!, angle: Math.hypot(d[0]!, d[1]!) > 1e-9 ? Math.atan2(d[1]!, d[0]!) : 0, scale: 0.22 };
+    };
+    const drawNow = (): void => {
+      goodMover.setPoses([pose(curves[0])]);
+      badMover.setPoses([pose(curves[1])]);
+      good.invalidate();
+      bad.invalidate();
+    };
+
+    const handles = [good, bad].flatMap((panel) =>
+      ctx.params.keys.map(
+        (k, i) =>
+          new Handle(panel, {
+            label: `key ${i + 1}`,
+            position: k,
+            ...KEY_BOX,
+            color: color('key'),
+            tag: false,
+            onMove: (q, phase) => ctx.set({ keys: ctx.params.keys.map((o, j) => (j === i ? q : o)) }, { commit: phase === 'end' }),
+          }),
+      ),
+    );
+
+    const rebuild = (): void => {
+      const { keys, bad: kind } = ctx.params;
+      curves = [catmullRomSpline(keys), kind === 'linear' ? linearSpline(keys) : lagrangeCurve(keys)];
+      goodLine.setCurve(curves[0]);
+      badLine.setCurve(curves[1]);
+      badLine.setColor(color(kind));
+      bad.setCaption(kind === 'linear' ? 'undesired result: linear (kinks at every key)' : 'undesired result: Lagrange polynomial (overshoots)');
+      handles.forEach((h, i) => h.set(keys[i % keys.length]!));
+      const [og, ob] = curves.map((c) => overshoot(c, keys));
+      out.set(`Catmull-Rom ${og!.toFixed(2)}, ${kind === 'linear' ? 'linear' : 'Lagrange'} ${ob!.toFixed(2)}`);
+      good.describe(`A smooth Catmull-Rom path through the six keys; it leaves their height band by only ${og!.toFixed(2)}.`);
+      bad.describe(
+        kind === 'linear'
+          ? 'Straight lines between the six keys: the path kinks at every key, so the object turns abruptly there.'
+          : `One degree-5 polynomial through the six keys: it overshoots the keys' height band by ${ob!.toFixed(2)} between them.`,
+      );
+      drawNow();
+    };
+    clock.onTick(drawNow);
+    ctx.onParams(rebuild);
+    rebuild();
+    return { dispose: () => handles.forEach((h) => h.dispose()) };
+  },
+});
