@@ -12,7 +12,7 @@ import { defineSlide } from './types';
 
 /** Dense enough that the highlight dots join up even where the Lagrange curve runs fast. */
 const SAMPLES = 1200;
-const BOX = { x: [-2.3, 2.3], y: [-1.5, 1.5] } as const;
+const BOX = { x: [-2.3, 2.3], y: [-1.1, 1.8] } as const; // room above for the Lagrange wiggle
 
 interface Side {
   name: string;
@@ -74,8 +74,8 @@ Ask: you are animating a walk and fix the foot at frame 40. Which curve would yo
           new Handle(panel, {
             label: `p${i + 1}`,
             position: p,
-            min: [-2.2, -1.4],
-            max: [2.2, 1.4],
+            min: [-2.2, -1],
+            max: [2.2, 1.7],
             color: color('key'),
             onMove: (q, phase) => {
               if (phase === 'start') {
