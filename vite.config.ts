@@ -8,5 +8,7 @@ export default defineConfig({
     sourcemap: false,
     chunkSizeWarningLimit: 1200,
   },
-  preview: { strictPort: true },
+  // The preview server answers as a course author's host should: a sandboxed frame has an opaque
+  // origin, and its module scripts load as CORS requests (see SECURITY.md).
+  preview: { strictPort: true, headers: { 'Access-Control-Allow-Origin': '*' } },
 });

@@ -92,6 +92,7 @@ export function startDeck(): void {
       slide: () => current?.slide.id ?? null,
       ids: () => deckSlides.map((s) => s.id),
       params: () => (current ? JSON.parse(JSON.stringify(current.state.values)) : null),
+      spec: () => (current ? JSON.parse(JSON.stringify(current.slide.params)) : null),
       hasWebGL: () => !!shared?.renderer,
       frameWork: () => takeFrameWork(),
       firstDrawAt: () => firstDrawAt(),

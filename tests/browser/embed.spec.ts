@@ -1,0 +1,64 @@
+import { createServer, type Server } from 'node:http';
+import type { AddressInfo } from 'node:net';
+import { expect, test } from './fixtures';
+
+// A course page served from another origin on this machine (Chromium does not let a public page
+// frame a local address, so the parent is a real local server too).
+let server: Server;
+let frameSrc = '';
+test.beforeAll(async () => {
+  server = createServer((req, res) => {
+    res.setHeader('Content-Type', 'text/html');
+    res.end(`<!doctype html><title>Week 3</title>
+<script>window.received = []; addEventListener('message', (e) => window.received.push(String(e.data)));</script>
+<iframe id="f" src="${frameSrc}" sandbox="allow-scripts" width="960" height="540" title="keyframing"></iframe>`);
+  });
+  await new Promise<void>((r) => server.listen(0, 'localhost', r));
+});
+test.afterAll(() => server.close());
+
+/** The course page, embedding one slide the strictest way: scripts only. */
+async function coursePage(page: import('@playwright/test').Page, src: string): Promise<void> {
+  frameSrc = src;
+  await page.goto(`http://localhost:${(server.address() as AddressInfo).port}/week3.html`);
+}
+
+test('the deck works in a cross-origin iframe sandboxed to allow-scripts only (no storage)', async ({ page, baseURL, problems }) => {
+  await coursePage(page, `${baseURL}?embed#/keyframing?inbetweens=5`);
+  const frame = page.frameLocator('#f');
+  await expect(frame.locator('section[data-slide="keyframing"]')).toBeVisible({ timeout: 30_000 });
+  await expect(frame.locator('html')).toHaveAttribute('data-ready', '1');
+  await expect(frame.locator('.demo-side input[type=range]').first()).toHaveValue('5');
+  await expect(frame.locator('a.open-full')).toHaveText('open in the full lecture');
+  // Theme switch writes to storage, which throws here: nothing may break.
+  await frame.locator('.panel-view').first().click({ position: { x: 5, y: 5 } });
+  await page.keyboard.press('d');
+  await expect(frame.locator('html')).toHaveAttribute('data-theme', 'dark');
+  await page.keyboard.press('ArrowRight'); // one slide only: nowhere to go, and no error
+  expect(problems.console).toEqual([]);
+});
+
+test('messages from the parent page are ignored, and the deck posts nothing out', async ({ page, baseURL, problems }) => {
+  await coursePage(page, `${baseURL}?embed#/keyframing`);
+  const frame = page.frameLocator('#f');
+  await expect(frame.locator('html')).toHaveAttribute('data-ready', '1', { timeout: 30_000 });
+  const before = await frame.locator('.demo-side input[type=range]').first().inputValue();
+  await page.evaluate(() => {
+    const w = (document.getElementById('f') as HTMLIFrameElement).contentWindow!;
+    // reveal's postMessage API (off: it checks no origin), and look-alikes of our own messages.
+    for (const m of [
+      JSON.stringify({ method: 'slide', args: [0] }),
+      JSON.stringify({ method: 'toggleOverview' }),
+      { type: 'params', id: 'keyframing', values: { inbetweens: 11 }, sender: 'x' },
+      { type: 'slide', id: 'title', step: 0, sender: 'x' },
+      '__proto__',
+    ])
+      w.postMessage(m, '*');
+  });
+  await page.waitForTimeout(500);
+  await expect(frame.locator('section[data-slide="keyframing"]')).toBeVisible();
+  expect(await frame.locator('.demo-side input[type=range]').first().inputValue()).toBe(before);
+  await expect(frame.locator('.reveal.overview')).toHaveCount(0);
+  expect(await page.evaluate(() => (window as unknown as { received: string[] }).received)).toEqual([]);
+  expect(problems.console).toEqual([]);
+});
