@@ -1,0 +1,96 @@
+import { HERMITE, hermiteSpline, powerBasis } from '../math';
+import { CurveLine } from '../scene/curveline';
+import { Dots } from '../scene/dots';
+import { Formula, bmatrix, num } from '../scene/formula';
+import { color } from '../scene/theme';
+import { slider } from './kit/controls';
+import { split } from './kit/layout';
+import { TangentRig } from './kit/tangent-rig';
+import { int, num as numParam, points } from './params';
+import { defineSlide } from './types';
+
+const B = { x: [-2.6, 2.6] as const, y: [-1.8, 1.8] as const };
+
+export default defineSlide({
+  id: 'hermite-matrix',
+  title: 'Parametric Curves in Matrix Form',
+  notes: `Write the cubic as P(u) = Uᵀ M B: Uᵀ = [u³, u², u, 1] is the parameter, M the coefficient matrix (for Hermite, the matrix we solved for on the last slide, always the same numbers), and B the geometric information: P(0), P(1), P′(0), P′(1), one row each, one column per coordinate.
+
+Here a composite curve of two Hermite segments. Segment i uses B = [p_i; p_{i+1}; p′_i; p′_{i+1}]: neighbours share a point and its tangent, so the curve is smooth at the joint. Pick a segment and move u: Uᵀ changes, M never does, and B follows when you drag a point or a tangent tip.
+
+Ask: drag the tangent at the joint p2. Which B changes, the first segment's or the second's? (Both: p′2 is the last row of the first B and the third row of the second. That sharing is what keeps the joint smooth.)`,
+  params: {
+    p: points(
+      [
+        [-2, -0.6],
+        [0, 0.7],
+        [2, -0.5],
+      ],
+      { min: -3, max: 3, minLength: 3, maxLength: 3, label: 'p1, p2, p3' },
+    ),
+    t: points(
+      [
+        [1.2, 3],
+        [3, 0],
+        [1.5, -3],
+      ],
+      { min: -20, max: 20, minLength: 3, maxLength: 3, label: 'p′1, p′2, p′3' },
+    ),
+    seg: int(1, 1, 2, 'segment i'),
+    u: numParam(0.4, 0, 1, 0.01, 'u'),
+  },
+  mount(ctx) {
+    const { main, side } = split(ctx.root, 'wide');
+    const panel = ctx.stage.panel(main, { bounds: B, caption: 'Composite Hermite curve sharing p′2 at the joint' });
+    const whole = new CurveLine(300, { width: 4, color: color('hermite'), opacity: 0.35 });
+    const part = new CurveLine(150, { width: 6, color: color('hermite') });
+    const dot = new Dots({ capacity: 1, size: 20, color: color('object') });
+    panel.add(whole, part, dot);
+    const rig = new TangentRig(panel, {
+      pointLabels: ['p1', 'p2', 'p3'],
+      tangentLabels: ['p′1', 'p′2', 'p′3'],
+      pointColor: color('key'),
+      tangentColor: color('accent'),
+      min: [B.x[0], B.y[0]],
+      max: [B.x[1], B.y[1]],
+      get: () => ctx.params,
+      set: (p, t, phase) => ctx.set({ p, t }, { commit: phase === 'end' }),
+    });
+
+    new Formula(side, 'P(u) = U^T M B, \\quad B = \\begin{bmatrix} p_i \\\\ p_{i+1} \\\\ p\'_i \\\\ p\'_{i+1} \\end{bmatrix}');
+    slider(side, ctx, 'seg', { label: 'Segment i', format: (v) => `p${v} → p${v + 1}` });
+    slider(side, ctx, 'u', { label: 'Parameter u' });
+    const uRow = new Formula(side, '', true, 'hermite-eqs');
+    const mb = new Formula(side, '', true, 'hermite-eqs');
+    const result = new Formula(side, '', true, 'hermite-eqs');
+
+    const update = (): void => {
+      const { p, t, seg, u } = ctx.params;
+      const curve = hermiteSpline(p, t);
+      whole.setCurve(curve);
+      const i = seg - 1;
+      const n = curve.segments;
+      part.setCurveRange(curve, i / n, (i + 1) / n);
+      rig.update(p, t);
+      // B of segment i as the math layer stores it: [p_i, p_{i+1}, p′_i, p′_{i+1}] (local u).
+      const G = curve.hermiteGeometry(i);
+      const P = curve.at((i + u) / n);
+      dot.setPoints([P[0]!, P[1]!, 0]);
+      uRow.set(`U^T = ${bmatrix([powerBasis(u)])}`);
+      const k = seg;
+      const names = [`p_${k}`, `p_${k + 1}`, `p'_${k}`, `p'_${k + 1}`];
+      mb.set(
+        `M = ${bmatrix(HERMITE.map((r) => r.map((v) => String(v))))} \\quad B = ${bmatrix(G.map((g) => [g[0]!, g[1]!]))}\\begin{matrix}${names.join('\\\\')}\\end{matrix}`,
+      );
+      result.set(`P(${num(u)}) = U^T M B = (${num(P[0]!)},\\ ${num(P[1]!)})`);
+      panel.describe(
+        `Two Hermite segments through p1, p2, p3 sharing the tangent at p2. Segment ${seg}, from p${seg} to p${seg + 1}, is highlighted; at u = ${u.toFixed(2)} it is at (${num(P[0]!)}, ${num(P[1]!)}).`,
+      );
+      panel.invalidate();
+    };
+    ctx.onParams(update);
+    panel.onLayout(update);
+    update();
+    return { dispose: () => rig.dispose() };
+  },
+});
