@@ -1,0 +1,90 @@
+import { lerp, linearSpline } from '../math';
+import { CurveLine } from '../scene/curveline';
+import { Dots } from '../scene/dots';
+import { Formula, num } from '../scene/formula';
+import { Handle } from '../scene/handle';
+import { Plot } from '../scene/plot';
+import { Polyline } from '../scene/polyline';
+import { color } from '../scene/theme';
+import { clockBar } from './kit/clockbar';
+import { slider } from './kit/controls';
+import { split } from './kit/layout';
+import { num as numParam, points } from './params';
+import { defineSlide } from './types';
+
+const B = { x: [-2.4, 2.4] as const, y: [-1.4, 1.4] as const };
+
+export default defineSlide({
+  id: 'linear-spline',
+  title: 'A Linear Piecewise Polynomial',
+  notes: `The simplest spline: straight segments between the points. Each segment has the form P(u) = (1 − u) p1 + u p2, a vector equation: the same two weights apply to x and to y.
+
+Move u with the slider, or press Play: the dot slides along the highlighted segment while the cursor on the plot reads the two weights, 1 − u for p1 and u for p2. Drag the points: the weights do not change, only what they weigh.
+
+Ask: the two blending functions add up to 1 everywhere. What would go wrong if they did not? (Moving all the points together would not move the curve with them.) And: what is wrong with this curve for animation? (Corners: the velocity jumps at every point, only C0.)`,
+  params: {
+    u: numParam(0.3, 0, 1, 0.01, 'u'),
+    pts: points(
+      [
+        [-2, -0.8],
+        [-0.6, 0.8],
+        [0.7, -0.4],
+        [2, 0.6],
+      ],
+      { min: -3, max: 3, minLength: 4, maxLength: 4, label: 'points' },
+    ),
+  },
+  mount(ctx) {
+    const { main, side } = split(ctx.root, 'wide');
+    const panel = ctx.stage.panel(main, { bounds: B, caption: 'Linear piecewise polynomial: segment p1 → p2 highlighted' });
+    const whole = new CurveLine(3 * 4, { width: 4, color: color('linear'), opacity: 0.45 });
+    const seg = new Polyline({ capacity: 2, width: 7, color: color('linear') });
+    const dot = new Dots({ capacity: 1, size: 20, color: color('object') });
+    panel.add(whole, seg, dot);
+    const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: false, start: ctx.params.u });
+    clockBar(main, clock, 'u');
+
+    new Formula(side, 'P(u) = (1 - u)\\,p_1 + u\\,p_2');
+    slider(side, ctx, 'u', { label: 'Parameter u' });
+    const live = new Formula(side, '', true, 'hermite-eqs');
+    const plot = new Plot(ctx.stage, side, { x: [0, 1], y: [0, 1], xLabel: 'u', yLabel: 'weight', yTicks: [0, 0.5, 1], caption: 'Two basis (blending) functions', className: 'hb-plot' });
+    plot.fn('1 − u (p1)', color('lagrange'), (u) => 1 - u, 2, 4);
+    plot.fn('u (p2)', color('hermite'), (u) => u, 2, 4);
+
+    // The first segment is the lecture's "each segment": p1 = pts[0], p2 = pts[1].
+    const update = (): void => {
+      const { u, pts } = ctx.params;
+      whole.setCurve(linearSpline(pts));
+      seg.setPoints2([pts[0]!, pts[1]!]);
+      if (!clock.playing && Math.abs(clock.t - u) > 1e-6) clock.seek(u);
+      handles.forEach((h, i) => h.set(pts[i]!));
+      const P = lerp(pts[0]!, pts[1]!, u);
+      dot.setPoints([P[0]!, P[1]!, 0]);
+      plot.cursor(u, `u = ${u.toFixed(2)}`);
+      live.set(`P(${num(u)}) = ${num(1 - u)}\\,p_1 + ${num(u)}\\,p_2 = (${num(P[0]!)},\\ ${num(P[1]!)})`);
+      panel.describe(
+        `Straight segments through ${pts.length} points. On the first segment at u = ${u.toFixed(2)}, P is ${num(1 - u)} of p1 plus ${num(u)} of p2: (${num(P[0]!)}, ${num(P[1]!)}).`,
+      );
+      panel.invalidate();
+    };
+    const handles = ctx.params.pts.map(
+      (p, i) =>
+        new Handle(panel, {
+          label: `p${i + 1}`,
+          position: p,
+          min: [B.x[0], B.y[0]],
+          max: [B.x[1], B.y[1]],
+          color: color('key'),
+          onMove: (q, phase) => ctx.set({ pts: ctx.params.pts.map((o, j) => (j === i ? q : o)) }, { commit: phase === 'end' }),
+        }),
+    );
+    // Playing sweeps u (transient, not an undo step); a pause commits where it stopped.
+    clock.onTick((t) => {
+      const u = Math.round(t * 100) / 100;
+      if (Math.abs(u - ctx.params.u) > 1e-6) ctx.set({ u }, { commit: !clock.playing });
+    });
+    ctx.onParams(update);
+    update();
+    return { dispose: () => handles.forEach((h) => h.dispose()) };
+  },
+});
