@@ -54,7 +54,6 @@ for (const id of slideIds()) {
     await page.waitForTimeout(100);
     expect(JSON.stringify(await params(page)), 'the keyboard changed the demo').not.toBe(before);
     // Dark theme.
-    await page.keyboard.press('Escape');
     await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
     await page.keyboard.press('d');
     await expect(page.locator('html')).toHaveAttribute('data-theme', 'dark');
