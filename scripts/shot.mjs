@@ -24,7 +24,10 @@ page.on('console', (m) => console.log('console:', m.type(), m.text()));
 page.on('pageerror', (e) => console.log('pageerror:', e.message));
 await page.goto(`http://127.0.0.1:${port}/${query}${hash}`);
 await page.waitForTimeout(Number(process.env.WAIT ?? 1500));
-if (process.env.DARK) await page.keyboard.press('d'), await page.waitForTimeout(800);
+if (process.env.DARK) {
+  await page.keyboard.press('d');
+  await page.waitForTimeout(800);
+}
 await page.screenshot({ path: out });
 await browser.close();
 process.kill(-server.pid);
