@@ -142,7 +142,7 @@ export function fmt(v: number, digits = 2): string {
 
 /**
  * Keep two knots ordered (k1 ≤ k2, t1 ≤ t2) whatever the input: the knot the student moved pushes
- * the other along (so a slider never fights the hand); from a URL with both wrong, the first wins.
+ * the other along (so a slider never fights the hand); a URL with them crossed opens at b, b.
  */
 export function orderKnots(a: number, b: number, moved: 'first' | 'second'): [number, number] {
   if (a <= b) return [a, b];
