@@ -56,7 +56,7 @@ Ask first: which would an animator want, and what is wrong with the other? Then 
     clockBar(bar, clock);
     choices(bar, ctx, 'bad', 'Undesired result', { linear: 'linear (kinks)', lagrange: 'Lagrange, degree 5 (overshoots)' });
     const out = readout(root, 'Leaves the keys’ height band by');
-    const question = para(root, 'Which one would an animator want, and what goes wrong in the other?', 'interp-question');
+    para(root, 'Which one would an animator want, and what goes wrong in the other?', 'interp-question');
     const answer = bullets(root, ['Need a smooth interpolation with user control']);
     atStep(ctx, answer, 1);
 
