@@ -1,0 +1,206 @@
+import { BEZIER, continuityAt, curvature, matrixTimesPoints, piecewiseCubic, type Curve, type Side } from '../math';
+import { CurveLine } from '../scene/curveline';
+import { Handle } from '../scene/handle';
+import { Polyline } from '../scene/polyline';
+import { color, surface } from '../scene/theme';
+import { button, slider } from './kit/controls';
+import { el, readout, row, split } from './kit/layout';
+import { num, points } from './params';
+import { defineSlide } from './types';
+
+const L = 1.1; // arc length of each circular arc
+const K1 = 1; // curvature of the first arc
+const SNAP = 0.08; // a dragged point this close to "continuous" snaps there, so each order is reachable
+const COMB = 300; // comb buffer capacity (samples)
+const TEETH = 30; // teeth per segment: sparse enough to read as a comb
+const A = [[-2, -0.6], [-1.6, 0.4], [-0.7, 0.5], [0, 0]] as const; // first cubic's Bézier controls
+
+/** Point, dP/ds and d²P/ds² of a circular arc (straight if κ = 0) from q heading φ, at arc length s. */
+function arc(q: readonly number[], phi: number, k: number, s: number, order: number): number[] {
+  const a = phi + k * s;
+  if (order === 1) return [Math.cos(a), Math.sin(a)];
+  if (order === 2) return [-k * Math.sin(a), k * Math.cos(a)];
+  if (order > 2) return [0, 0];
+  if (Math.abs(k) < 1e-9) return [q[0]! + s * Math.cos(phi), q[1]! + s * Math.sin(phi)];
+  return [q[0]! + (Math.sin(a) - Math.sin(phi)) / k, q[1]! + (Math.cos(phi) - Math.cos(a)) / k];
+}
+
+/**
+ * Two circular arcs as one Curve over u in [0, 1]: the first ends at the origin heading +x with
+ * curvature 1, the second starts at `start` heading `theta` with curvature `k2`. Same length, so
+ * equal unit tangents mean equal P′ (C1), and equal curvature then means equal P″ (C2).
+ */
+export function arcPair(start: readonly number[], theta: number, k2: number): Curve {
+  const seg = (u: number, side: Side): [number, number] => {
+    const x = Math.min(1, Math.max(0, Number.isFinite(u) ? u : 0)) * 2;
+    const i = x < 1 || (x === 1 && side === 'left') ? 0 : 1;
+    return [i, x - i];
+  };
+  const eval_ = (u: number, order: number, side: Side): number[] => {
+    const [i, t] = seg(u, side);
+    const scale = (2 * L) ** order; // d/du = 2L d/ds
+    const v = i === 0 ? arc([0, 0], 0, K1, L * (t - 1), order) : arc(start, theta, k2, L * t, order);
+    return order === 0 ? v : v.map((c) => c * scale);
+  };
+  return {
+    dimension: 2,
+    segments: 2,
+    degree: 3, // not a polynomial; 3 tells samplers it is smooth inside each segment
+    at: (u) => eval_(u, 0, 'right'),
+    atInto(u, out, offset = 0) {
+      const p = eval_(u, 0, 'right');
+      out[offset] = p[0]!;
+      out[offset + 1] = p[1]!;
+      return out;
+    },
+    derivative: (u, order = 1) => eval_(u, order, 'right'),
+    derivativeSided: (u, order, side) => eval_(u, order, side),
+    derivativeInto(u, order, out, side = 'right') {
+      const p = eval_(u, order, side);
+      out[0] = p[0]!;
+      out[1] = p[1]!;
+      return out;
+    },
+    segmentOf: (u) => {
+      const [index, localU] = seg(u, 'right');
+      return { index, localU };
+    },
+  };
+}
+
+/** Two cubic Bézier segments: the fixed first one, and one starting with the dragged b0, b1, b2. */
+export function cubicPair(b: readonly (readonly number[])[]): Curve {
+  const B: number[][] = [[...b[0]!], [...b[1]!], [...b[2]!], [1.9, -0.3]];
+  return piecewiseCubic([A[0], B[0]!, B[3]!], [matrixTimesPoints(BEZIER, A), matrixTimesPoints(BEZIER, B)], 3);
+}
+
+/** The comb: a tooth −κ·N at each sample (outside the bend), drawn as one there-and-back polyline. */
+function combPoints(curve: Curve, scale: number, out: Float32Array): number {
+  let n = 0;
+  for (let seg = 0; seg < 2; seg++) {
+    for (let i = 0; i < TEETH; i++) {
+      const u = (seg + i / (TEETH - 1)) / 2 + (i === TEETH - 1 ? -1e-9 : 0);
+      const p = curve.at(u);
+      const d1 = curve.derivative(u, 1);
+      const d2 = curve.derivative(u, 2);
+      const len = Math.hypot(d1[0]!, d1[1]!) || 1;
+      const sign = d1[0]! * d2[1]! - d1[1]! * d2[0]! >= 0 ? 1 : -1;
+      const k = sign * curvature(curve, u) * scale;
+      const tip = [p[0]! + (d1[1]! / len) * k, p[1]! - (d1[0]! / len) * k];
+      out.set([p[0]!, p[1]!, 0, tip[0]!, tip[1]!, 0, p[0]!, p[1]!, 0], 9 * n++);
+    }
+  }
+  return 3 * n;
+}
+
+const ORDER_NAMES = ['none (position jumps)', 'C0: position', 'C1: tangent', 'C2: curvature'];
+type Pts = number[][];
+const PRESETS: Record<string, { start: Pts; theta: number; k2: number; b: Pts }> = {
+  none: { start: [[0.3, 0.35]], theta: 40, k2: -1, b: [[0.25, 0.3], [0.9, 0.9], [1.4, 0.2]] },
+  C0: { start: [[0, 0]], theta: 55, k2: -1, b: [[0, 0], [0.3, 0.8], [1.3, 0.5]] },
+  C1: { start: [[0, 0]], theta: 0, k2: -1, b: [[0, 0], [0.7, -0.5], [1.2, 0.6]] },
+  C2: { start: [[0, 0]], theta: 0, k2: 1, b: [[0, 0], [0.7, -0.5], [1.2, -1.6]] },
+};
+
+/** Snap b0, b1, b2 to the positions that make the joint C0, C1, C2 when they are close. */
+function snapCubic(b: Pts, i: number, q: number[]): Pts {
+  const target = [A[3], [2 * A[3][0] - A[2][0], 2 * A[3][1] - A[2][1]], [A[1][0] - 4 * A[2][0] + 4 * A[3][0], A[1][1] - 4 * A[2][1] + 4 * A[3][1]]][i]!;
+  const near = Math.hypot(q[0]! - target[0], q[1]! - target[1]) < SNAP;
+  return b.map((o, j) => (j === i ? (near ? [...target] : q) : o));
+}
+
+export default defineSlide({
+  id: 'continuity',
+  title: 'Continuity',
+  notes: `Continuity at a junction comes in orders: none, position (C0, 0th order), tangent (C1, 1st order), curvature (C2, 2nd order). Left: two circular arcs, as on the lecture's slide; right: two cubic segments.
+
+Press the four buttons to see each case, then break and restore them yourself: drag the start of the second piece away (no continuity), back onto the end of the first (it snaps: C0), turn its tangent into line (C1), then match the curvature (C2). The comb, a tooth per sample as long as the curvature, shows the curvature jump that the eye feels as a "kink in smoothness".
+
+Ask: the C1 pair looks smooth, so why do car designers insist on C2? (The reflections: a curvature jump shows as a break in the highlight, and a camera moving on a C1 path jerks.)`,
+  params: {
+    start: points([[0, 0]], { min: -1.5, max: 1.5, minLength: 1, maxLength: 1, label: 'start of arc 2' }),
+    theta: num(0, -90, 90, 1, 'tangent of arc 2 (degrees)'),
+    k2: num(-1, -2, 2, 0.05, 'curvature of arc 2'),
+    b: points(PRESETS.C1!.b, { min: -2.5, max: 2.5, minLength: 3, maxLength: 3, label: 'controls of cubic 2' }),
+  },
+  mount(ctx) {
+    const { main, side } = split(ctx.root);
+    main.style.paddingBottom = '56px';
+    const panels = row(main);
+    panels.style.flexDirection = 'column'; // wide, short panels fit two curves that run left to right
+    const box = { x: [-2.1, 2.1], y: [-1.8, 1.4] } as const;
+    const arcs = ctx.stage.panel(panels, { bounds: { x: [-1.6, 1.6], y: [-1, 1.4] }, caption: 'Two circular arcs' });
+    const cubics = ctx.stage.panel(panels, { bounds: box, caption: 'Two cubic segments' });
+    const btns = el('div', 'continuity-presets', side);
+    btns.style.display = 'flex';
+    btns.style.gap = '10px';
+    for (const k of Object.keys(PRESETS)) {
+      const pr = PRESETS[k]!;
+      button(btns, k, () => ctx.set({ start: pr.start, theta: pr.theta, k2: pr.k2, b: pr.b }, { commit: true }));
+    }
+    slider(side, ctx, 'theta', { label: 'Arc 2 tangent θ', format: (v) => `${v.toFixed(0)}°` });
+    slider(side, ctx, 'k2', { label: 'Arc 2 curvature κ (arc 1: 1)' });
+    const arcOut = readout(side, 'Arcs:');
+    const arcJumps = readout(side, 'jumps');
+    const cubOut = readout(side, 'Cubics:');
+    const cubJumps = readout(side, 'jumps');
+
+    const s = surface();
+    const views = [arcs, cubics].map((panel, i) => {
+      const comb = new Polyline({ capacity: COMB * 3, width: 2, color: s.faint });
+      const one = new CurveLine(150, { width: 5, color: color(i ? 'bezier' : 'hermite') });
+      const two = new CurveLine(150, { width: 5, color: color('natural') });
+      const poly = new Polyline({ capacity: 7, width: 1.5, color: s.axis, opacity: 0.6 });
+      panel.add(comb, poly, one, two);
+      return { panel, comb, one, two, poly, buf: new Float32Array(COMB * 9) };
+    });
+    const arcHandle = new Handle(arcs, {
+      label: 'arc 2 start',
+      position: ctx.params.start[0]!,
+      min: [-1.5, -1],
+      max: [1.5, 1.3],
+      color: color('natural'),
+      constrain: (q) => (Math.hypot(q[0]!, q[1]!) < SNAP ? [0, 0] : q),
+      onMove: (q, phase) => ctx.set({ start: [q] }, { commit: phase === 'end' }),
+    });
+    const bHandles = [0, 1, 2].map(
+      (i) =>
+        new Handle(cubics, {
+          label: `b${i}`,
+          position: ctx.params.b[i]!,
+          min: [-2.5, -2.5],
+          max: [2.5, 2.5],
+          color: color('natural'),
+          onMove: (q, phase) => ctx.set({ b: snapCubic(ctx.params.b, i, q) }, { commit: phase === 'end' }),
+        }),
+    );
+
+    const show = (v: (typeof views)[number], curve: Curve, out: typeof arcOut, jumps: typeof arcOut, what: string): string => {
+      v.one.setCurveRange(curve, 0, 0.5 - 1e-9);
+      v.two.setCurveRange(curve, 0.5, 1);
+      v.comb.setPoints(v.buf, combPoints(curve, 0.25, v.buf));
+      const c = continuityAt(curve, 0.5, 1e-6);
+      const [j0, j1, j2] = c.jumps.map((j) => j.toFixed(2));
+      out.set(ORDER_NAMES[c.k + 1]!);
+      jumps.set(`P ${j0}, P′ ${j1}, P″ ${j2}`);
+      const text = `${what} meet with ${ORDER_NAMES[c.k + 1]}: jumps in position ${j0}, tangent ${j1}, second derivative ${j2}.`;
+      v.panel.describe(text);
+      v.panel.invalidate();
+      return text;
+    };
+    const update = (): void => {
+      const p = ctx.params;
+      arcHandle.set(p.start[0]!);
+      bHandles.forEach((h, i) => h.set(p.b[i]!));
+      // θ within a degree and κ within one slider step count as matching: the slider cannot hit 1e-9.
+      const theta = Math.abs(p.theta) < 1 ? 0 : (p.theta * Math.PI) / 180;
+      const k2 = Math.abs(p.k2 - K1) < 0.025 ? K1 : p.k2;
+      show(views[0]!, arcPair(p.start[0]!, theta, k2), arcOut, arcJumps, 'The two arcs');
+      views[1]!.poly.setPoints2([...A, ...p.b, [1.9, -0.3]]);
+      show(views[1]!, cubicPair(p.b), cubOut, cubJumps, 'The two cubics');
+    };
+    ctx.onParams(update);
+    update();
+    return { dispose: () => [arcHandle, ...bHandles].forEach((h) => h.dispose()) };
+  },
+});
