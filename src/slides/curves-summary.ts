@@ -1,0 +1,254 @@
+import {
+  bezierSpline,
+  catmullRomSpline,
+  continuityAt,
+  hermiteSpline,
+  lagrangeCurve,
+  linearSpline,
+  naturalSpline,
+  type Curve,
+  type Point,
+} from '../math';
+import { CurveLine } from '../scene/curveline';
+import { num as fmt } from '../scene/formula';
+import { Handle } from '../scene/handle';
+import { Polyline } from '../scene/polyline';
+import { color, surface, type Scheme } from '../scene/theme';
+import { toggle } from './kit/controls';
+import { el, para, split } from './kit/layout';
+import { bool, points } from './params';
+import { defineSlide } from './types';
+
+const BOUNDS = { x: [-2, 2], y: [-1.2, 1.2] } as const;
+type Key = 'linear' | 'lagrange' | 'hermite' | 'bezier' | 'catmullRom' | 'natural';
+
+interface Row {
+  key: Key;
+  name: string;
+  slide: string;
+  interpolating: string;
+  local: string;
+  perSegment: string;
+  build: (p: readonly Point[]) => Curve;
+}
+
+const ROWS: readonly Row[] = [
+  {
+    key: 'linear',
+    name: 'linear',
+    slide: 'linear-spline',
+    interpolating: 'yes',
+    local: 'yes',
+    perSegment: '2',
+    build: linearSpline,
+  },
+  {
+    key: 'lagrange',
+    name: 'Lagrange',
+    slide: 'lagrange',
+    interpolating: 'yes',
+    local: 'no',
+    perSegment: 'all 7',
+    build: lagrangeCurve,
+  },
+  {
+    key: 'hermite',
+    name: 'Hermite*',
+    slide: 'hermite',
+    interpolating: 'yes',
+    local: 'yes',
+    perSegment: '2 + 2 tangents',
+    build: (p) => hermiteSpline(p, catmullRomSpline(p).tangents),
+  },
+  {
+    key: 'bezier',
+    name: 'Bézier',
+    slide: 'bezier',
+    interpolating: 'p1, p4, p7',
+    local: 'yes',
+    perSegment: '4',
+    build: bezierSpline,
+  },
+  {
+    key: 'catmullRom',
+    name: 'Catmull-Rom',
+    slide: 'catmull-rom',
+    interpolating: 'yes',
+    local: 'yes',
+    perSegment: '4',
+    build: (p) => catmullRomSpline(p),
+  },
+  {
+    key: 'natural',
+    name: 'natural spline',
+    slide: 'splines',
+    interpolating: 'yes',
+    local: 'no',
+    perSegment: 'all 7',
+    build: naturalSpline,
+  },
+];
+
+/** The continuity a composite curve has at all its joints, from continuityAt: "C0", "G1", "C1", "C2". */
+export function jointContinuity(curve: Curve): string {
+  if (curve.segments < 2) return 'C∞';
+  const joints = Array.from({ length: curve.segments - 1 }, (_, i) =>
+    continuityAt(curve, (i + 1) / curve.segments),
+  );
+  const k = Math.min(...joints.map((c) => c.k));
+  if (k < 0) return 'none';
+  if (k === 0 && joints.every((c) => c.g1)) return 'G1';
+  return `C${k}`;
+}
+
+/** Lowest and highest y a curve reaches (sampled), for the text alternative. */
+function yRange(curve: Curve, samples = 200): [number, number] {
+  let lo = Infinity;
+  let hi = -Infinity;
+  for (let i = 0; i <= samples; i++) {
+    const y = curve.at(i / samples)[1]!;
+    lo = Math.min(lo, y);
+    hi = Math.max(hi, y);
+  }
+  return [lo, hi];
+}
+
+const cellStyle = (c: HTMLElement): void => {
+  c.style.padding = '4px 8px';
+  c.style.borderBottom = '1px solid var(--rule)';
+  c.style.textAlign = 'left';
+};
+
+export default defineSlide({
+  id: 'curves-summary',
+  title: 'Splines and Other Interpolation Forms',
+  notes: `A review of every curve so far, through the same seven points. Interpolating: does the curve pass through the points? Local control: does moving one point change only a few segments? Continuity at the joints, and how many points shape one segment. (Appendix B.4 of Parent has the rest.)
+
+Toggle schemes on and off; drag one point and watch which curves change everywhere (Lagrange, natural spline) and which only nearby. Hermite here uses the Catmull-Rom tangents, so it lies exactly under the Catmull-Rom curve: the halo around it. The Bézier curve only touches p1, p4 and p7; the others are its control polygon. Click a scheme's name to go back to its slide.
+
+Ask: which one would you give an animator, and why? (Usually Catmull-Rom: interpolating, local, C1, nothing to set but the keys; natural splines are smoother but global.)`,
+  params: {
+    p: points(
+      [
+        [-1.8, -0.5],
+        [-1.2, 0.5],
+        [-0.6, 0.6],
+        [0, -0.2],
+        [0.6, -0.5],
+        [1.2, 0.3],
+        [1.8, 0.6],
+      ],
+      { min: -2, max: 2, minLength: 7, maxLength: 7, label: 'points p1..p7' },
+    ),
+    linear: bool(false, 'show linear'),
+    lagrange: bool(true, 'show Lagrange'),
+    hermite: bool(false, 'show Hermite'),
+    bezier: bool(true, 'show Bézier'),
+    catmullRom: bool(true, 'show Catmull-Rom'),
+    natural: bool(true, 'show natural spline'),
+  },
+  mount(ctx) {
+    const { main, side } = split(ctx.root, 'wide');
+    const panel = ctx.stage.panel(main, {
+      bounds: BOUNDS,
+      caption: 'Six schemes through the same seven points',
+    });
+
+    const table = el('table', '', side);
+    table.style.borderCollapse = 'collapse';
+    table.style.fontSize = '26px';
+    const head = el('tr', '', el('thead', '', table));
+    for (const h of ['show scheme', 'through points', 'local', 'joints', 'points / segment']) {
+      const th = el('th', '', head, h);
+      cellStyle(th);
+      th.style.color = 'var(--muted)';
+    }
+    const body = el('tbody', '', table);
+    const contCells = new Map<Key, HTMLElement>();
+    for (const r of ROWS) {
+      const tr = el('tr', '', body);
+      const cells = [0, 1, 2, 3, 4].map(() => {
+        const td = el('td', '', tr);
+        cellStyle(td);
+        return td;
+      });
+      const show = toggle(cells[0]!, ctx, r.key, '');
+      show.setAttribute('aria-label', `show ${r.name}`);
+      show.style.flexShrink = '0';
+      const a = el('a', '', show.parentElement!, r.name);
+      a.href = ctx.href(r.slide);
+      a.style.color = color(r.key as Scheme);
+      a.style.fontWeight = '700';
+      a.style.whiteSpace = 'nowrap';
+      a.setAttribute('aria-label', `${r.name}: go to its slide`);
+      cells[1]!.textContent = r.interpolating;
+      cells[2]!.textContent = r.local;
+      cells[4]!.textContent = r.perSegment;
+      contCells.set(r.key, cells[3]!);
+    }
+    para(
+      side,
+      '* Hermite with Catmull-Rom tangents: it lies under the Catmull-Rom curve. Joints: the continuity measured there, for these points (Lagrange is one polynomial: no joints, C∞).',
+    ).style.fontSize = '26px';
+
+    const polygon = new Polyline({ capacity: 7, width: 3, color: surface().faint, opacity: 0.8 });
+    const lines = new Map<Key, CurveLine>(
+      ROWS.map((r) => [
+        r.key,
+        // Hermite is drawn wide and pale under Catmull-Rom: the two coincide
+        new CurveLine(
+          400,
+          r.key === 'hermite'
+            ? { width: 12, color: color('hermite'), opacity: 0.4 }
+            : { width: 4, color: color(r.key) },
+        ),
+      ]),
+    );
+    panel.add(
+      polygon,
+      lines.get('hermite')!,
+      ...ROWS.filter((r) => r.key !== 'hermite').map((r) => lines.get(r.key)!),
+    );
+
+    const update = (): void => {
+      const v = ctx.params;
+      const words: string[] = [];
+      for (const r of ROWS) {
+        const curve = r.build(v.p);
+        const line = lines.get(r.key)!;
+        line.setCurve(curve);
+        line.visible = v[r.key];
+        contCells.get(r.key)!.textContent = jointContinuity(curve);
+        if (v[r.key]) {
+          const [lo, hi] = yRange(curve);
+          words.push(`${r.name.replace('*', '')} (y from ${fmt(lo)} to ${fmt(hi)})`);
+        }
+      }
+      polygon.visible = v.bezier;
+      polygon.setPoints2(v.p);
+      handles.forEach((h, i) => h.set(v.p[i]!));
+      const [lo, hi] = [Math.min(...v.p.map((q) => q[1]!)), Math.max(...v.p.map((q) => q[1]!))];
+      panel.describe(
+        `Seven points with y from ${fmt(lo)} to ${fmt(hi)}. Shown: ${words.length ? words.join('; ') : 'no curve'}. ` +
+          `Overshoot beyond the points' range shows which schemes wiggle.`,
+      );
+      panel.invalidate();
+    };
+
+    const handles = ctx.params.p.map(
+      (q, i) =>
+        new Handle(panel, {
+          label: `p${i + 1}`,
+          position: q,
+          min: [BOUNDS.x[0], BOUNDS.y[0]],
+          max: [BOUNDS.x[1], BOUNDS.y[1]],
+          color: color('key'),
+          onMove: (r, phase) =>
+            ctx.set({ p: ctx.params.p.map((o, j) => (j === i ? r : o)) }, { commit: phase === 'end' }),
+        }),
+    );
+    ctx.onParams(update);
+    update();
+    return { dispose: () => handles.forEach((h) => h.dispose()) };
+  },
+});
