@@ -1,0 +1,171 @@
+import {
+  bendingEnergy,
+  bezierSpline,
+  catmullRomSpline,
+  continuityAt,
+  lagrangeCurve,
+  linearSpline,
+  naturalSpline,
+  sampleCurve,
+  type Curve,
+} from '../math';
+import { CurveLine } from '../scene/curveline';
+import { Handle } from '../scene/handle';
+import { Polyline } from '../scene/polyline';
+import { color, surface, type Scheme } from '../scene/theme';
+import { choices } from './kit/controls';
+import { bullets, el, split } from './kit/layout';
+import { movedBetween } from './kit/moved';
+import { choice, points } from './params';
+import { defineSlide } from './types';
+
+type Pts = readonly (readonly number[])[];
+const ASPECTS = ['interpolation', 'complexity', 'continuity', 'local'] as const;
+const LABELS = {
+  interpolation: 'Interpolation vs. approximation',
+  complexity: 'Complexity',
+  continuity: 'Continuity',
+  local: 'Global vs. local control',
+};
+
+/** Largest distance from any data point to the curve (0 when the curve interpolates them all). */
+export function missDistance(curve: Curve, pts: Pts, samples = 600): number {
+  const s = sampleCurve(curve, samples);
+  return Math.max(...pts.map((p) => Math.min(...s.map((q) => Math.hypot(q[0]! - p[0]!, q[1]! - p[1]!)))));
+}
+
+/** The lowest continuity order over the curve's joints, from continuityAt. */
+function lowestOrder(curve: Curve): number {
+  let k = 2;
+  for (let i = 1; i < curve.segments; i++) k = Math.min(k, continuityAt(curve, i / curve.segments, 1e-6).k);
+  return k;
+}
+
+interface Shown {
+  name: string;
+  scheme: Scheme;
+  curve: (p: Pts) => Curve;
+}
+const SHOWN: Record<(typeof ASPECTS)[number], Shown[]> = {
+  interpolation: [
+    { name: 'Catmull-Rom: through the points (match data)', scheme: 'catmullRom', curve: (p) => catmullRomSpline(p) },
+    { name: 'Bézier: pulled towards them (design)', scheme: 'bezier', curve: (p) => bezierSpline(p) },
+  ],
+  complexity: [
+    { name: 'Lagrange, degree 6', scheme: 'lagrange', curve: (p) => lagrangeCurve(p) },
+    { name: 'Catmull-Rom, cubic segments', scheme: 'catmullRom', curve: (p) => catmullRomSpline(p) },
+  ],
+  continuity: [
+    { name: 'Linear segments', scheme: 'linear', curve: (p) => linearSpline(p) },
+    { name: 'Catmull-Rom', scheme: 'catmullRom', curve: (p) => catmullRomSpline(p) },
+    { name: 'Natural cubic spline', scheme: 'natural', curve: (p) => naturalSpline(p) },
+  ],
+  local: [
+    { name: 'Lagrange (faint: before the drag)', scheme: 'lagrange', curve: (p) => lagrangeCurve(p) },
+    { name: 'Catmull-Rom (faint: before the drag)', scheme: 'catmullRom', curve: (p) => catmullRomSpline(p) },
+  ],
+};
+
+export default defineSlide({
+  id: 'choosing-a-curve',
+  title: 'Appropriate Space Curve',
+  notes: `Four questions pick the curve for a job: must it pass through the data, or be designed by pulling on handles? How complex, i.e. what degree? How smooth at the joints? And does a change stay local?
+
+Step through the four aspects with the buttons; the seven points stay the same, so each comparison is on the same data. Drag points in each view: the Bézier curve only touches p1, p4 and p7; the degree-6 polynomial swings wide where the cubic stays calm; the joints read C0, C1, C2; and in the last view the faint curves show what moved.
+
+Ask: for a camera path through given positions, which answer would you give to each of the four questions? (Interpolating, cubic, at least C1, local: Catmull-Rom is a good default.)`,
+  params: {
+    aspect: choice('interpolation', ASPECTS, 'aspect'),
+    pts: points(
+      [
+        [-2, -0.5],
+        [-1.4, 0.7],
+        [-0.7, 0.6],
+        [0, -0.2],
+        [0.7, -0.6],
+        [1.4, 0.5],
+        [2, 0.2],
+      ],
+      { min: -2.2, max: 2.2, minLength: 7, maxLength: 7, label: 'points' },
+    ),
+  },
+  mount(ctx) {
+    const { main, side } = split(ctx.root);
+    main.style.paddingBottom = '56px';
+    bullets(side, [
+      'Interpolation vs. approximation: match data vs. design',
+      'Complexity: efficiency vs. flexibility; cubic is sufficient in general',
+      'Continuity',
+      'Global vs. local control',
+    ]);
+    choices(side, ctx, 'aspect', 'Compare', LABELS);
+    const legend = el('ul', 'legend choosing-legend', side);
+    legend.style.fontSize = '26px'; // the facts are the point of the slide: body size, not legend size
+    const panel = ctx.stage.panel(main, { bounds: { x: [-2.3, 2.3], y: [-1.3, 1.4] }, caption: 'compare' });
+    const s = surface();
+    const polygon = new Polyline({ capacity: 7, width: 2, color: s.axis, opacity: 0.6 });
+    const ghosts = [0, 1].map(() => new CurveLine(300, { width: 3, color: s.faint, opacity: 0.9 }));
+    const lines = [0, 1, 2].map(() => new CurveLine(300, { width: 5 }));
+    panel.add(polygon, ...ghosts, ...lines);
+
+    let shown = ctx.params.pts;
+    let before = shown;
+    let dragging = false;
+    const handles = ctx.params.pts.map(
+      (p, i) =>
+        new Handle(panel, {
+          label: `p${i + 1}`,
+          position: p,
+          min: [-2.2, -1.2],
+          max: [2.2, 1.3],
+          color: color('key'),
+          onMove: (q, phase) => {
+            if (phase === 'start') [before, dragging] = [shown, true];
+            ctx.set({ pts: ctx.params.pts.map((o, j) => (j === i ? q : o)) }, { commit: phase === 'end' });
+            if (phase === 'end') dragging = false;
+          },
+        }),
+    );
+
+    const update = (): void => {
+      const p = ctx.params;
+      if (!dragging && p.pts !== shown) before = shown;
+      shown = p.pts;
+      const list = SHOWN[p.aspect];
+      const curves = list.map((c) => c.curve(p.pts));
+      legend.replaceChildren();
+      const facts: string[] = [];
+      lines.forEach((line, i) => {
+        const c = list[i];
+        if (!c) return line.setCurve(null);
+        line.setColor(color(c.scheme));
+        line.setCurve(curves[i]!);
+        let fact: string;
+        if (p.aspect === 'interpolation') {
+          const miss = missDistance(curves[i]!, p.pts);
+          fact = miss < 1e-3 ? 'passes through all 7' : `misses a point by up to ${miss.toFixed(2)}`;
+        } else if (p.aspect === 'complexity') {
+          fact = `bending energy ${bendingEnergy(curves[i]!).toFixed(0)}`;
+        } else if (p.aspect === 'continuity') {
+          fact = `joints C${lowestOrder(curves[i]!)}`;
+        } else {
+          const m = movedBetween(c.curve(before), curves[i]!, 600, 0.02);
+          fact = m.max <= 0.02 ? 'drag a point' : `${Math.round(100 * m.fraction)}% of it moved`;
+        }
+        facts.push(`${c.name}: ${fact}`);
+        const li = el('li', '', legend);
+        el('span', 'swatch', li).style.background = color(c.scheme);
+        el('span', '', li, `${c.name}: ${fact}`);
+      });
+      ghosts.forEach((g, i) => g.setCurve(p.aspect === 'local' ? list[i]!.curve(before) : null));
+      polygon.setPoints2(p.aspect === 'interpolation' ? p.pts : []);
+      handles.forEach((h, i) => h.set(p.pts[i]!));
+      panel.setCaption(LABELS[p.aspect]);
+      panel.describe(`${LABELS[p.aspect]} on the same 7 points. ${facts.join('. ')}.`);
+      panel.invalidate();
+    };
+    ctx.onParams(update);
+    update();
+    return { dispose: () => handles.forEach((h) => h.dispose()) };
+  },
+});
