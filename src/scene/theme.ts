@@ -29,7 +29,7 @@ const light: Record<Scheme, string> = {
   natural: '#a86400', // orange, darkened
   uniformU: '#c0504d',
   uniformS: '#0072b2',
-  sine: '#2a7ab0', // sky blue, darkened
+  sine: '#a8488a', // reddish purple: sine is compared with parabolic, never with Bézier
   parabolic: '#a86400',
   constant: '#5f5f5f',
   original: '#222222',
@@ -47,7 +47,7 @@ const dark: Record<Scheme, string> = {
   natural: '#f0b000',
   uniformU: '#ff7b5c',
   uniformS: '#56b4e9',
-  sine: '#56b4e9',
+  sine: '#e38fc7',
   parabolic: '#f0b000',
   constant: '#bdbdbd',
   original: '#f2f2f2',
