@@ -8,13 +8,11 @@ import {
   type WebGLRenderer,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { clientToWorld, fitBounds, worldToBox, type Bounds2 } from './mapping';
 import { surface } from './theme';
 import { setViewportUniforms } from './viewport';
 
-export interface Bounds2 {
-  x: readonly [number, number];
-  y: readonly [number, number];
-}
+export type { Bounds2 } from './mapping';
 
 export interface PanelOptions {
   /** '2d': orthographic, for plots and plane curves; '3d': perspective with orbit controls. */
@@ -148,23 +146,9 @@ export class Panel {
       this.camera.aspect = w / h;
       this.camera.updateProjectionMatrix();
     } else {
-      let [x0, x1] = this.bounds.x;
-      let [y0, y1] = this.bounds.y;
-      if (this.aspect === 'equal') {
-        const bw = x1 - x0;
-        const bh = y1 - y0;
-        if (bw / bh < w / h) {
-          const grow = (bh * (w / h) - bw) / 2;
-          x0 -= grow;
-          x1 += grow;
-        } else {
-          const grow = (bw * (h / w) - bh) / 2;
-          y0 -= grow;
-          y1 += grow;
-        }
-      }
-      this.shown = { x: [x0, x1], y: [y0, y1] };
-      Object.assign(this.camera, { left: x0, right: x1, top: y1, bottom: y0 });
+      this.shown = fitBounds(this.bounds, w, h, this.aspect);
+      const { x, y } = this.shown;
+      Object.assign(this.camera, { left: x[0], right: x[1], top: y[1], bottom: y[0] });
       this.camera.updateProjectionMatrix();
     }
     this.emitLayout();
@@ -178,10 +162,7 @@ export class Panel {
 
   /** World point → position in the box as fractions (0..1 from left, 0..1 from top). */
   toBox(p: readonly number[]): [number, number] {
-    if (this.kind === '2d') {
-      const { x, y } = this.shown;
-      return [((p[0] ?? 0) - x[0]) / (x[1] - x[0]), (y[1] - (p[1] ?? 0)) / (y[1] - y[0])];
-    }
+    if (this.kind === '2d') return worldToBox(this.shown, p);
     this.camera.updateMatrixWorld(); // before the first render the camera's world matrix is stale
     const v = tmp.set(p[0] ?? 0, p[1] ?? 0, p[2] ?? 0).project(this.camera);
     return [(v.x + 1) / 2, (1 - v.y) / 2];
@@ -194,12 +175,9 @@ export class Panel {
    */
   fromClient(clientX: number, clientY: number, depthOf?: readonly number[]): number[] {
     const r = this.view.getBoundingClientRect();
+    if (this.kind === '2d') return clientToWorld(this.shown, r, clientX, clientY);
     const fx = (clientX - r.left) / Math.max(1, r.width);
     const fy = (clientY - r.top) / Math.max(1, r.height);
-    if (this.kind === '2d') {
-      const { x, y } = this.shown;
-      return [x[0] + fx * (x[1] - x[0]), y[1] - fy * (y[1] - y[0])];
-    }
     const d = depthOf ?? [0, 0, 0];
     this.camera.updateMatrixWorld();
     const ndcZ = tmp.set(d[0] ?? 0, d[1] ?? 0, d[2] ?? 0).project(this.camera).z;

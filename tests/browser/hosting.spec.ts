@@ -1,0 +1,60 @@
+import { createServer, type Server } from 'node:http';
+import { readFileSync, existsSync, statSync } from 'node:fs';
+import { extname, join, normalize } from 'node:path';
+import type { AddressInfo } from 'node:net';
+import { gzipSync } from 'node:zlib';
+import { expect, expectClean, test } from './fixtures';
+
+const CSP =
+  "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; font-src 'self' data:";
+const TYPES: Record<string, string> = {
+  '.html': 'text/html',
+  '.js': 'text/javascript',
+  '.css': 'text/css',
+  '.woff2': 'font/woff2',
+  '.woff': 'font/woff',
+  '.ttf': 'font/ttf',
+};
+
+// The built site in a sub-folder of a plain static server that sends the strict CSP as a header,
+// as a course author would host it.
+let server: Server;
+let base = '';
+test.beforeAll(async () => {
+  server = createServer((req, res) => {
+    const url = new URL(req.url ?? '/', 'http://x');
+    if (!url.pathname.startsWith('/courses/animation/keyframing/')) return void res.writeHead(404).end();
+    let rel = normalize(decodeURIComponent(url.pathname.slice('/courses/animation/keyframing/'.length)));
+    if (rel === '.' || rel === '') rel = 'index.html';
+    const file = join('dist', rel);
+    if (rel.startsWith('..') || !existsSync(file) || statSync(file).isDirectory()) return void res.writeHead(404).end();
+    res.writeHead(200, { 'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream', 'Content-Security-Policy': CSP });
+    res.end(readFileSync(file));
+  });
+  await new Promise<void>((r) => server.listen(0, '127.0.0.1', r));
+  base = `http://127.0.0.1:${(server.address() as AddressInfo).port}/courses/animation/keyframing/`;
+});
+test.afterAll(() => server.close());
+
+test('served from a sub-folder under the strict CSP: opens at #/title, → turns, ?embed shows one slide', async ({ page, problems }) => {
+  await page.goto(`${base}#/title`);
+  await page.waitForSelector('html[data-ready="1"]');
+  await page.keyboard.press('ArrowRight');
+  await expect(page).toHaveURL(/#\/keyframing$/);
+  await page.goto(`${base}?embed#/title`);
+  await page.waitForSelector('html[data-ready="1"]');
+  await expect(page.locator('section[data-slide]')).toHaveCount(1);
+  // KaTeX and its fonts load on first use, from the same folder, under the same policy.
+  await page.goto(`${base}#/hermite-matrix`);
+  await page.waitForSelector('html[data-ready="1"]');
+  await expect(page.locator('.katex').first()).toBeVisible();
+  expectClean(problems);
+});
+
+test('initial JS + CSS stays under 300 KiB gzip (deterministic: bytes of the build)', () => {
+  const html = readFileSync('dist/index.html', 'utf8');
+  const files = [...html.matchAll(/(?:src|href)="\.\/(assets\/[^"]+\.(?:js|css))"/g)].map((m) => m[1]!);
+  expect(files.length).toBeGreaterThan(0);
+  const bytes = files.reduce((n, f) => n + gzipSync(readFileSync(join('dist', f)), { level: 9 }).length, 0);
+  expect(bytes).toBeLessThan(300 * 1024);
+});
