@@ -27,7 +27,7 @@ export function deCasteljau(p: readonly Point[], u: number): [number[][], number
 /** Slope dy/dx of a 2-D vector in words; "vertical" instead of ±Infinity or NaN. */
 export function slopeText(v: readonly number[]): string {
   const [dx = 0, dy = 0] = v;
-  if (Math.abs(dx) < 1e-9) return Math.abs(dy) < 1e-9 ? 'undefined (p1 = p2)' : 'vertical';
+  if (Math.abs(dx) < 1e-9) return Math.abs(dy) < 1e-9 ? 'none (p1 = p2)' : 'vertical';
   return fmt(dy / dx);
 }
 
