@@ -197,7 +197,7 @@ Ask: which one would you give an animator, and why? (Usually Catmull-Rom: interp
         r.key,
         // Hermite is drawn wide and pale under Catmull-Rom: the two coincide
         new CurveLine(
-          400,
+          240,
           r.key === 'hermite'
             ? { width: 12, color: color('hermite'), opacity: 0.4 }
             : { width: 4, color: color(r.key) },
