@@ -119,8 +119,9 @@ Ask: why "more uniform control knobs" than Hermite? (All four inputs are points,
       const tail1 = p[3]!.map((x, i) => x - ARROW_SCALE * d1[i]!);
       arrow0.set(p[0]!, tip0, head);
       arrow1.set(tail1, p[3]!, head);
-      lab0.set(tip0.map((x, i) => (x + p[0]![i]!) / 2));
-      lab1.set(tail1.map((x, i) => (x + p[3]![i]!) / 2));
+      // labels near the curve's ends, clear of de Casteljau's dots at the middle of the legs
+      lab0.set(tip0.map((x, i) => 0.3 * x + 0.7 * p[0]![i]!));
+      lab1.set(tail1.map((x, i) => 0.3 * x + 0.7 * p[3]![i]!));
       panel.invalidate();
     };
     panel.onLayout(drawArrows);
