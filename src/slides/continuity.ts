@@ -160,6 +160,7 @@ Ask: the C1 pair looks smooth, so why do car designers insist on C2? (The reflec
       min: [-1.5, -1],
       max: [1.5, 1.3],
       color: color('natural'),
+      step: 1.5 * SNAP, // an arrow key must be able to leave the snap zone
       constrain: (q) => (Math.hypot(q[0]!, q[1]!) < SNAP ? [0, 0] : q),
       onMove: (q, phase) => ctx.set({ start: [q] }, { commit: phase === 'end' }),
     });
@@ -171,6 +172,7 @@ Ask: the C1 pair looks smooth, so why do car designers insist on C2? (The reflec
           min: [-2.5, -2.5],
           max: [2.5, 2.5],
           color: color('natural'),
+          step: 1.5 * SNAP,
           onMove: (q, phase) => ctx.set({ b: snapCubic(ctx.params.b, i, q) }, { commit: phase === 'end' }),
         }),
     );

@@ -65,7 +65,7 @@ Ask: for which t1, t2 does the parabolic ease reach exactly the sine's top speed
     const table = el('table', 'ease-peaks', side);
     el('caption', '', table, 'Peaks of each ease');
     const head = el('tr', '', el('thead', '', table));
-    for (const h of ['', 'peak v', 'peak |a|']) el('th', '', head, h);
+    for (const h of ['ease', 'peak v', 'peak |a|']) el('th', '', head, h);
     const body = el('tbody', '', table);
     const cells = (['sine', 'parabolic'] as const).map((name) => {
       const tr = el('tr', '', body);

@@ -53,6 +53,7 @@ export { expect };
 export async function open(page: Page, hash = '#/title', query = ''): Promise<void> {
   await page.goto(`./${query}${hash}`);
   await page.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
+  await page.evaluate(() => document.fonts.ready);
   await page.waitForTimeout(150);
 }
 
