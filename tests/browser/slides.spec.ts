@@ -123,6 +123,12 @@ async function byKeyboard(page: Page, id: string): Promise<void> {
   else {
     await page.keyboard.press('ArrowUp');
     await page.keyboard.press('ArrowRight');
+    // A control already at its maximum only moves the other way.
+    if (JSON.stringify(await params(page)) === before) {
+      await page.keyboard.press('ArrowLeft');
+      await page.keyboard.press('ArrowLeft');
+      await page.keyboard.press('ArrowDown');
+    }
   }
   await page.waitForTimeout(100);
   expect(JSON.stringify(await params(page)), 'the keyboard changed the demo').not.toBe(before);
