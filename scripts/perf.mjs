@@ -62,7 +62,6 @@ await deck.goto('http://127.0.0.1:4280/#/title');
 await deck.waitForSelector('html[data-ready="1"]');
 await deck.waitForFunction(() => window.__deck.firstDrawAt() > 0);
 const firstFrameMs = await deck.evaluate(() => window.__deck.firstDrawAt());
-await blank.goto('http://127.0.0.1:4281/');
 
 /** rAF intervals for `ms` milliseconds, measured in the page. */
 const intervals = (page, ms) =>
@@ -94,10 +93,13 @@ for (const id of ids.filter((i) => !only || only.includes(i))) {
   await deck.bringToFront();
   await deck.evaluate((id) => window.__deck.goTo(id), id);
   await deck.waitForTimeout(300);
-  await deck.evaluate(() => {
+  await deck.evaluate((hide) => {
+    // PERF_PROBE=hide-dom: the slide DOM hidden, to see what the canvas alone costs.
+    if (hide === 'hide-dom') document.querySelector('.reveal').style.visibility = 'hidden';
+    if (hide === 'hide-clock') document.querySelectorAll('.clock-bar').forEach((e) => (e.style.visibility = 'hidden'));
     window.__deck.frameWork();
     window.__deck.play();
-  });
+  }, process.env.PERF_PROBE ?? '');
   const play = await intervals(deck, PLAY_MS);
   await deck.evaluate(() => window.__deck.pause());
   const handle = deck.locator(`section[data-slide="${id}"] .handle:visible`).first();
@@ -118,8 +120,12 @@ for (const id of ids.filter((i) => !only || only.includes(i))) {
     await deck.mouse.up();
   }
   const work = await deck.evaluate(() => window.__deck.frameWork());
+  // The blank page runs only while it is measured: left running, it would compete with the deck.
   await blank.bringToFront();
+  await blank.goto('http://127.0.0.1:4281/');
+  await blank.waitForTimeout(300);
   const base = await intervals(blank, 1500);
+  await blank.goto('about:blank');
   const all = [...play, ...drag];
   rows.push({
     id,
