@@ -30,15 +30,20 @@ export function sharedRenderer(): SharedRenderer {
   canvas.setAttribute('aria-hidden', 'true');
   document.body.prepend(canvas);
   let renderer: WebGLRenderer | null = null;
-  try {
-    // antialias off: MSAA costs 2x frame time in software GL; ribbons smooth their own edges.
-    renderer = new WebGLRenderer({ canvas, antialias: false, alpha: true });
-    renderer.autoClear = false;
-    renderer.setClearColor(0x000000, 0);
-  } catch {
-    renderer = null;
-    document.documentElement.classList.add('no-webgl');
+  // Ask for the context ourselves: where WebGL is off, three.js would log errors; here we just
+  // fall back (stage.ts draws still pictures). antialias off: MSAA doubles the frame time in
+  // software GL, and the ribbons smooth their own edges.
+  const context = canvas.getContext('webgl2', { antialias: false, alpha: true, powerPreference: 'default' });
+  if (context) {
+    try {
+      renderer = new WebGLRenderer({ canvas, context, antialias: false, alpha: true });
+      renderer.autoClear = false;
+      renderer.setClearColor(0x000000, 0);
+    } catch {
+      renderer = null;
+    }
   }
+  if (!renderer) document.documentElement.classList.add('no-webgl');
   const restoreListeners = new Set<() => void>();
   let lost = false;
   canvas.addEventListener('webglcontextlost', (e) => {

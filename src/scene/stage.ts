@@ -1,4 +1,5 @@
 import { Clock, type ClockOptions } from './clock';
+import { drawFallback } from './fallback2d';
 import { Panel, type PanelOptions } from './panel';
 import type { SharedRenderer } from './renderer';
 import { markDrawn, recordFrameWork } from './stats';
@@ -38,8 +39,7 @@ export class Stage {
     if (!this.available) {
       const msg = document.createElement('p');
       msg.className = 'no-webgl-message';
-      msg.textContent =
-        'This demo needs WebGL, which this browser has turned off. The formulas and controls still work.';
+      msg.textContent = 'WebGL is off in this browser: a still picture. The controls and formulas still work.';
       p.view.append(msg);
     }
     this.panels.push(p);
@@ -82,7 +82,11 @@ export class Stage {
   /** Draw every panel now. */
   draw(): void {
     const r = this.shared?.renderer;
-    if (!r || this.shared?.lost) return;
+    if (!r) {
+      for (const p of this.panels) drawFallback(p);
+      return;
+    }
+    if (this.shared?.lost) return;
     this.shared.syncSize();
     r.setScissorTest(false);
     r.setClearColor(0x000000, 0);

@@ -1,0 +1,98 @@
+import { Color, Matrix4, Vector3, type Object3D } from 'three';
+import { Dots } from './dots';
+import type { Panel } from './panel';
+import { Polyline } from './polyline';
+import { Silhouettes } from './silhouette';
+import { surface } from './theme';
+
+/**
+ * Without WebGL (switched off by policy, or a driver blacklist), a still picture instead of an
+ * empty box: the panel's lines, dots and objects drawn once with Canvas 2D from the same buffers
+ * the GPU would read. It is redrawn when the slide's state changes; it does not animate smoothly.
+ */
+export function drawFallback(panel: Panel): void {
+  let canvas = panel.view.querySelector<HTMLCanvasElement>('canvas.fallback-2d');
+  if (!canvas) {
+    canvas = document.createElement('canvas');
+    canvas.className = 'fallback-2d';
+    canvas.setAttribute('aria-hidden', 'true');
+    panel.view.prepend(canvas);
+  }
+  const ratio = Math.min(2, window.devicePixelRatio || 1);
+  const w = Math.max(1, panel.view.clientWidth);
+  const h = Math.max(1, panel.view.clientHeight);
+  if (canvas.width !== Math.round(w * ratio)) canvas.width = Math.round(w * ratio);
+  if (canvas.height !== Math.round(h * ratio)) canvas.height = Math.round(h * ratio);
+  const g = canvas.getContext('2d');
+  if (!g) return;
+  g.setTransform(ratio, 0, 0, ratio, 0, 0);
+  g.fillStyle = surface().panel;
+  g.fillRect(0, 0, w, h);
+  panel.scene.updateMatrixWorld();
+  panel.camera.updateMatrixWorld();
+  const at = (o: Object3D, x: number, y: number, z: number): [number, number] => {
+    const [fx, fy] = panel.toBox(tmp.set(x, y, z).applyMatrix4(o.matrixWorld).toArray());
+    return [fx * w, fy * h];
+  };
+  panel.scene.traverse((o) => {
+    if (!o.visible) return;
+    if (o instanceof Polyline) drawLine(g, o, at);
+    else if (o instanceof Dots) drawDots(g, o, at);
+    else if (o instanceof Silhouettes) drawObjects(g, o, at);
+  });
+}
+
+type At = (o: Object3D, x: number, y: number, z: number) => [number, number];
+
+function css(c: Color, alpha: number): string {
+  return `rgba(${Math.round(c.r * 255)},${Math.round(c.g * 255)},${Math.round(c.b * 255)},${alpha})`;
+}
+
+function drawLine(g: CanvasRenderingContext2D, l: Polyline, at: At): void {
+  const p = l.geometry.getAttribute('position').array as Float32Array;
+  if (l.pointCount < 2) return;
+  const u = l.material.uniforms;
+  g.strokeStyle = css(u.color!.value as Color, u.opacity!.value as number);
+  g.lineWidth = u.width!.value as number;
+  g.lineJoin = 'round';
+  g.beginPath();
+  for (let i = 0; i < l.pointCount; i++) {
+    const [x, y] = at(l, p[6 * i]!, p[6 * i + 1]!, p[6 * i + 2]!);
+    if (i === 0) g.moveTo(x, y);
+    else g.lineTo(x, y);
+  }
+  g.stroke();
+}
+
+function drawDots(g: CanvasRenderingContext2D, d: Dots, at: At): void {
+  const p = d.geometry.getAttribute('position').array as Float32Array;
+  const c = d.geometry.getAttribute('color').array as Float32Array;
+  const r = (d.material.uniforms.size!.value as number) / 2;
+  const n = d.geometry.drawRange.count;
+  for (let i = 0; i < n && Number.isFinite(n); i++) {
+    const [x, y] = at(d, p[3 * i]!, p[3 * i + 1]!, p[3 * i + 2]!);
+    g.fillStyle = `rgb(${Math.round(c[3 * i]! * 255)},${Math.round(c[3 * i + 1]! * 255)},${Math.round(c[3 * i + 2]! * 255)})`;
+    g.beginPath();
+    g.arc(x, y, r, 0, Math.PI * 2);
+    g.fill();
+  }
+}
+
+function drawObjects(g: CanvasRenderingContext2D, s: Silhouettes, at: At): void {
+  const color = new Color();
+  for (let i = 0; i < s.count; i++) {
+    s.getMatrixAt(i, m);
+    const e = m.elements;
+    const [x, y] = at(s, e[12]!, e[13]!, e[14]!);
+    const [x1, y1] = at(s, e[12]! + e[0]! * 0.5, e[13]! + e[1]! * 0.5, e[14]!);
+    if (s.instanceColor) s.getColorAt(i, color);
+    else color.set(0x888888);
+    g.fillStyle = css(color, s.material.opacity);
+    g.beginPath();
+    g.arc(x, y, Math.max(2, Math.hypot(x1 - x, y1 - y)), 0, Math.PI * 2);
+    g.fill();
+  }
+}
+
+const tmp = new Vector3();
+const m = new Matrix4();
