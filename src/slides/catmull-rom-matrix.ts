@@ -2,13 +2,13 @@ import { HERMITE, catmullRom, catmullRomSpline, catmullRomToHermite, type Point 
 import { Arrow } from '../scene/arrow';
 import { CurveLine } from '../scene/curveline';
 import { Formula, bmatrix, num as fmt } from '../scene/formula';
-import { Handle } from '../scene/handle';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { slider } from './kit/controls';
 import { el, para, split } from './kit/layout';
 import { num, points } from './params';
 import { defineSlide } from './types';
+import { pointHandles } from './kit/point-handles';
 
 const BOUNDS = { x: [-2, 2], y: [-1.1, 1.1] } as const;
 /** The lecture's typical tension, kept as a faint reference curve. */
@@ -99,7 +99,7 @@ Ask: which row of the Catmull-Rom matrix never changes with s, and why? (The las
       reference.setCurve(crSegment(p, TYPICAL_S));
       reference.visible = s !== TYPICAL_S;
       polygon.setPoints2(p);
-      handles.forEach((h, i) => h.set(p[i]!));
+      handles.sync();
       drawArrows();
       const [t0, t1] = seg.tangents;
       panel.describe(
@@ -109,20 +109,13 @@ Ask: which row of the Catmull-Rom matrix never changes with s, and why? (The las
       );
     };
 
-    const handles = ctx.params.p.map(
-      (q, i) =>
-        new Handle(panel, {
-          label: `p${i + 1}`,
-          position: q,
-          min: [BOUNDS.x[0], BOUNDS.y[0]],
-          max: [BOUNDS.x[1], BOUNDS.y[1]],
-          color: i === 1 || i === 2 ? color('catmullRom') : color('key'),
-          onMove: (r, phase) =>
-            ctx.set({ p: ctx.params.p.map((o, j) => (j === i ? r : o)) }, { commit: phase === 'end' }),
-        }),
-    );
+    const handles = pointHandles(panel, () => ctx.params.p, (p, commit) => ctx.set({ p }, { commit }), {
+      min: [BOUNDS.x[0], BOUNDS.y[0]],
+      max: [BOUNDS.x[1], BOUNDS.y[1]],
+      color: (i) => (i === 1 || i === 2 ? color('catmullRom') : color('key')),
+    });
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.forEach((h) => h.dispose()) };
+    return { dispose: () => handles.dispose() };
   },
 });

@@ -1,12 +1,12 @@
 import { catmullRomSpline, continuityAt, linearSpline, naturalSpline, type PiecewiseCubic } from '../math';
 import { CurveLine } from '../scene/curveline';
-import { Handle } from '../scene/handle';
 import type { Panel } from '../scene/panel';
 import { color, type Scheme } from '../scene/theme';
 import { choices } from './kit/controls';
 import { bullets, el, readout, split } from './kit/layout';
 import { choice, points } from './params';
 import { defineSlide } from './types';
+import { pointHandles } from './kit/point-handles';
 
 const N = 6;
 const SEGS = N - 1;
@@ -84,19 +84,12 @@ Ask: the natural spline is C2 everywhere, Catmull-Rom only C1. What does the nat
     panel.add(...lines);
     const segLabels = lines.map(() => label(panel));
     const jointLabels = Array.from({ length: SEGS - 1 }, () => label(panel));
-    const handles = ctx.params.pts.map(
-      (p, i) =>
-        new Handle(panel, {
-          label: `p${i + 1}`,
-          position: p,
-          tag: false,
-          min: [-2.2, -1],
-          max: [2.2, 1.1],
-          color: color('key'),
-          onMove: (q, phase) =>
-            ctx.set({ pts: ctx.params.pts.map((o, j) => (j === i ? q : o)) }, { commit: phase === 'end' }),
-        }),
-    );
+    const handles = pointHandles(panel, () => ctx.params.pts, (pts, commit) => ctx.set({ pts }, { commit }), {
+      min: [-2.2, -1],
+      max: [2.2, 1.1],
+      color: color('key'),
+      tag: false,
+    });
 
     const update = (): void => {
       const p = ctx.params;
@@ -127,7 +120,7 @@ Ask: the natural spline is C2 everywhere, Catmull-Rom only C1. What does the nat
       });
       const least = Math.min(...orders) as -1 | 0 | 1 | 2;
       keeps.set(KEEPS[least + 1]!);
-      handles.forEach((h, i) => h.set(p.pts[i]!));
+      handles.sync();
       panel.setCaption(`${NAMES[p.scheme]}: ${SEGS} segments, joints ${orders.map((k) => orderName(k as -1 | 0 | 1 | 2)).join(', ')}`);
       panel.describe(
         `${NAMES[p.scheme]} curve of ${SEGS} segments through ${N} points. The joints between segments are ${orders
@@ -138,6 +131,6 @@ Ask: the natural spline is C2 everywhere, Catmull-Rom only C1. What does the nat
     };
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.forEach((h) => h.dispose()) };
+    return { dispose: () => handles.dispose() };
   },
 });

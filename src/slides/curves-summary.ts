@@ -11,13 +11,13 @@ import {
 } from '../math';
 import { CurveLine } from '../scene/curveline';
 import { num as fmt } from '../scene/formula';
-import { Handle } from '../scene/handle';
 import { Polyline } from '../scene/polyline';
 import { color, surface, type Scheme } from '../scene/theme';
 import { toggle } from './kit/controls';
 import { el, para, split } from './kit/layout';
 import { bool, points } from './params';
 import { defineSlide } from './types';
+import { pointHandles } from './kit/point-handles';
 
 const BOUNDS = { x: [-2, 2], y: [-1.2, 1.2] } as const;
 type Key = 'linear' | 'lagrange' | 'hermite' | 'bezier' | 'catmullRom' | 'natural';
@@ -226,7 +226,7 @@ Ask: which one would you give an animator, and why? (Usually Catmull-Rom: interp
       }
       polygon.visible = v.bezier;
       polygon.setPoints2(v.p);
-      handles.forEach((h, i) => h.set(v.p[i]!));
+      handles.sync();
       const [lo, hi] = [Math.min(...v.p.map((q) => q[1]!)), Math.max(...v.p.map((q) => q[1]!))];
       panel.describe(
         `Seven points with y from ${fmt(lo)} to ${fmt(hi)}. Shown: ${words.length ? words.join('; ') : 'no curve'}. ` +
@@ -235,20 +235,13 @@ Ask: which one would you give an animator, and why? (Usually Catmull-Rom: interp
       panel.invalidate();
     };
 
-    const handles = ctx.params.p.map(
-      (q, i) =>
-        new Handle(panel, {
-          label: `p${i + 1}`,
-          position: q,
-          min: [BOUNDS.x[0], BOUNDS.y[0]],
-          max: [BOUNDS.x[1], BOUNDS.y[1]],
-          color: color('key'),
-          onMove: (r, phase) =>
-            ctx.set({ p: ctx.params.p.map((o, j) => (j === i ? r : o)) }, { commit: phase === 'end' }),
-        }),
-    );
+    const handles = pointHandles(panel, () => ctx.params.p, (p, commit) => ctx.set({ p }, { commit }), {
+      min: [BOUNDS.x[0], BOUNDS.y[0]],
+      max: [BOUNDS.x[1], BOUNDS.y[1]],
+      color: color('key'),
+    });
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.forEach((h) => h.dispose()) };
+    return { dispose: () => handles.dispose() };
   },
 });

@@ -1,11 +1,11 @@
 import { catmullRomSpline } from '../math';
 import { CurveLine } from '../scene/curveline';
-import { Handle } from '../scene/handle';
 import { CHARACTER, Silhouettes, type Pose2 } from '../scene/silhouette';
 import { color, surface } from '../scene/theme';
 import { clockBar } from './kit/clockbar';
 import { slider, toggle } from './kit/controls';
 import { bullets, el, readout, split } from './kit/layout';
+import { pointHandles } from './kit/point-handles';
 import { bool, int, points } from './params';
 import { defineSlide } from './types';
 
@@ -111,7 +111,7 @@ Ask: with zero in-betweens, what does playback look like? (It jumps from key to 
       if (p.onion) for (let f = 0; f <= frames; f++) if (f % (p.inbetweens + 1) !== 0) poses.push(pose(f / frames));
       onion.setPoses(poses);
       keys.setPoses(p.keys.map((_, i) => pose(i / (KEYS - 1))));
-      handles.forEach((h, i) => h.set(p.keys[i]!));
+      handles.sync();
       buildTrack();
       panel.describe(
         `${KEYS} keys joined by a smooth path; ${p.inbetweens} in-betweens between each pair of keys${p.onion ? ', all shown as faint copies' : ''}.`,
@@ -119,21 +119,15 @@ Ask: with zero in-betweens, what does playback look like? (It jumps from key to 
       drawFrame();
     };
 
-    const handles = ctx.params.keys.map(
-      (k, i) =>
-        new Handle(panel, {
-          label: `key ${i + 1}`,
-          position: k,
-          min: [-1.9, -1],
-          max: [1.9, 1],
-          color: color('key'),
-          onMove: (q, phase) =>
-            ctx.set({ keys: ctx.params.keys.map((o, j) => (j === i ? q : o)) }, { commit: phase === 'end' }),
-        }),
-    );
+    const handles = pointHandles(panel, () => ctx.params.keys, (keys, commit) => ctx.set({ keys }, { commit }), {
+      label: (i) => `key ${i + 1}`,
+      min: [-1.9, -1],
+      max: [1.9, 1],
+      color: color('key'),
+    });
     clock.onTick(drawFrame);
     ctx.onParams(rebuild);
     rebuild();
-    return { dispose: () => handles.forEach((h) => h.dispose()) };
+    return { dispose: () => handles.dispose() };
   },
 });

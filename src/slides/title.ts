@@ -1,11 +1,11 @@
 import { catmullRomSpline, moveAlong, sineEase } from '../math';
 import { CurveLine } from '../scene/curveline';
 import { Dots } from '../scene/dots';
-import { Handle } from '../scene/handle';
 import { CHARACTER, Silhouettes } from '../scene/silhouette';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clockbar';
 import { el, para } from './kit/layout';
+import { pointHandles } from './kit/point-handles';
 import { points } from './params';
 import { defineSlide } from './types';
 
@@ -75,30 +75,22 @@ Ask the room: who decided where the faint copies go? (The curve through the keys
       onion.setPoses(Array.from({ length: INBETWEENS + 1 }, (_, i) => poseAt(motion.uAt(i / INBETWEENS))));
       keys.setPoses(pts.map((_, i) => poseAt(i / (pts.length - 1))));
       keyDots.setPoints2(pts);
-      handles.forEach((h, i) => h.set(pts[i]!));
+      handles.sync();
       panel.describe(
         `A character moves along a smooth path through five keys, with ${INBETWEENS} in-betweens spaced closer near the ends, where it eases in and out.`,
       );
       drawMover();
     };
-    const handles = ctx.params.keys.map(
-      (p, i) =>
-        new Handle(panel, {
-          label: `key ${i + 1}`,
-          position: p,
-          min: [-2, -1.05],
-          max: [2, 1.05],
-          color: color('key'),
-          tag: false,
-          onMove: (q, phase) => {
-            const next = ctx.params.keys.map((k, j) => (j === i ? q : k));
-            ctx.set({ keys: next }, { commit: phase === 'end' });
-          },
-        }),
-    );
+    const handles = pointHandles(panel, () => ctx.params.keys, (keys, commit) => ctx.set({ keys }, { commit }), {
+      label: (i) => `key ${i + 1}`,
+      min: [-2, -1.05],
+      max: [2, 1.05],
+      color: color('key'),
+      tag: false,
+    });
     clock.onTick(drawMover);
     ctx.onParams(rebuild);
     rebuild();
-    return { dispose: () => handles.forEach((h) => h.dispose()) };
+    return { dispose: () => handles.dispose() };
   },
 });

@@ -1,5 +1,5 @@
 import { catmullRomSpline, type CatmullRomSpline } from '../../math';
-import { Handle } from '../../scene/handle';
+import { pointHandles } from './point-handles';
 import type { Panel } from '../../scene/panel';
 import { color } from '../../scene/theme';
 import { points } from '../params';
@@ -39,25 +39,11 @@ export function keyHandles(
   get: () => readonly (readonly number[])[],
   set: (keys: number[][], commit: boolean) => void,
 ): { sync(): void; dispose(): void } {
-  const handles: Handle[] = [];
-  panels.forEach((panel, p) =>
-    get().forEach((k, i) =>
-      handles.push(
-        new Handle(panel, {
-          label: panels.length > 1 ? `key ${i + 1} (copy ${p + 1})` : `key ${i + 1}`,
-          position: k,
-          min: [-1.9, -1],
-          max: [1.9, 1],
-          color: color('key'),
-          tag: false,
-          onMove: (q, phase) => set(get().map((o, j) => (j === i ? q : [...o])), phase === 'end'),
-        }),
-      ),
-    ),
-  );
-  const n = get().length;
-  return {
-    sync: () => handles.forEach((h, i) => h.set(get()[i % n]!)),
-    dispose: () => handles.forEach((h) => h.dispose()),
-  };
+  return pointHandles(panels, get, set, {
+    label: (i, copy) => (panels.length > 1 ? `key ${i + 1} (copy ${copy + 1})` : `key ${i + 1}`),
+    min: [-1.9, -1],
+    max: [1.9, 1],
+    color: color('key'),
+    tag: false,
+  });
 }
