@@ -129,6 +129,8 @@ export function startDeck(): void {
     overview: mode !== 'embed',
     touch: true,
     view: mode === 'print' ? 'print' : null,
+    // Not reveal's scroll view on phones: a portrait phone gets a 1080x1920 slide with stacked panels.
+    scrollActivationWidth: 0,
     pdfSeparateFragments: false,
     keyboardCondition: (e: KeyboardEvent) => {
       if (keyBelongsToControl(e)) return false;

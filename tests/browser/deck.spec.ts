@@ -103,3 +103,15 @@ test('50 slide changes leave one WebGL context', async ({ page, problems }) => {
   expect(await glContexts(page)).toBe(1);
   expectClean(problems);
 });
+
+test('on a portrait phone the slide is shown (not reveal\'s scroll view), panels stacked, and it draws', async ({ page, problems }) => {
+  await page.setViewportSize({ width: 390, height: 844 });
+  await open(page, '#/keyframing');
+  await expect(page.locator('html')).toHaveClass(/portrait/);
+  await expect(section(page, 'keyframing')).toHaveClass(/present/);
+  expect(await currentSlide(page)).toBe('keyframing');
+  expect(await drawsInside(page, section(page, 'keyframing').locator('.panel-view').first())).toBe(true);
+  await page.keyboard.press('ArrowRight');
+  await expect(page).toHaveURL(/#\/keys-as-points$/);
+  expectClean(problems);
+});
