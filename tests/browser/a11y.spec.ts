@@ -16,10 +16,18 @@ test.describe('with prefers-reduced-motion', () => {
       await page.evaluate(() => document.fonts.ready);
       await page.waitForTimeout(500);
       expect(await page.evaluate(() => (window as unknown as { __deck: { playing(): boolean } }).__deck.playing()), id).toBe(false);
+      // Still means: two pictures 0.5 s apart are equal, given a moment to settle (a late font or
+      // a formula typeset after KaTeX arrives is not motion). Motion keeps changing the picture.
       const s = section(page, id);
-      const a = await s.screenshot();
-      await page.waitForTimeout(500);
-      if (!(await s.screenshot()).equals(a)) moving.push(id);
+      let a = await s.screenshot();
+      let still = false;
+      for (let i = 0; i < 3 && !still; i++) {
+        await page.waitForTimeout(500);
+        const b = await s.screenshot();
+        still = b.equals(a);
+        a = b;
+      }
+      if (!still) moving.push(id);
       expect(await axe(page, id), `axe ${id}`).toEqual([]);
     }
     expect(moving, 'slides whose picture changed with nobody touching them').toEqual([]);
