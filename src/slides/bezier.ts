@@ -3,12 +3,12 @@ import { Arrow } from '../scene/arrow';
 import { CurveLine } from '../scene/curveline';
 import { Dots } from '../scene/dots';
 import { Formula, bmatrix, num as fmt } from '../scene/formula';
-import { Handle } from '../scene/handle';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { slider, toggle } from './kit/controls';
 import { bullets, readout, split } from './kit/layout';
 import { WorldLabel } from './kit/world-label';
+import { pointHandles } from './kit/point-handles';
 import { bool, num, points } from './params';
 import { defineSlide } from './types';
 
@@ -131,7 +131,7 @@ Ask: why "more uniform control knobs" than Hermite? (All four inputs are points,
       spline = bezierSpline(p);
       curve.setCurve(spline);
       polygon.setPoints2(p);
-      handles.forEach((h, i) => h.set(p[i]!));
+      handles.sync();
       const [l1, l2, pu] = deCasteljau(p, u);
       const onCurve = spline.at(u);
       level1.visible = level2.visible = levelDots.visible = casteljau;
@@ -155,20 +155,13 @@ Ask: why "more uniform control knobs" than Hermite? (All four inputs are points,
       );
     };
 
-    const handles = ctx.params.p.map(
-      (q, i) =>
-        new Handle(panel, {
-          label: `p${i + 1}`,
-          position: q,
-          min: [-2, -1.1],
-          max: [2, 1.2],
-          color: i === 0 || i === 3 ? color('bezier') : color('key'),
-          onMove: (r, phase) =>
-            ctx.set({ p: ctx.params.p.map((o, j) => (j === i ? r : o)) }, { commit: phase === 'end' }),
-        }),
-    );
+    const handles = pointHandles(panel, () => ctx.params.p, (p, commit) => ctx.set({ p }, { commit }), {
+      min: [-2, -1.1],
+      max: [2, 1.2],
+      color: (i) => (i === 0 || i === 3 ? color('bezier') : color('key')),
+    });
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.forEach((h) => h.dispose()) };
+    return { dispose: () => handles.dispose() };
   },
 });

@@ -2,13 +2,13 @@ import { lerp, linearSpline } from '../math';
 import { CurveLine } from '../scene/curveline';
 import { Dots } from '../scene/dots';
 import { Formula, num } from '../scene/formula';
-import { Handle } from '../scene/handle';
 import { Plot } from '../scene/plot';
 import { Polyline } from '../scene/polyline';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clockbar';
 import { slider } from './kit/controls';
 import { split } from './kit/layout';
+import { pointHandles } from './kit/point-handles';
 import { num as numParam, points } from './params';
 import { defineSlide } from './types';
 
@@ -57,7 +57,7 @@ Ask: the two blending functions add up to 1 everywhere. What would go wrong if t
       whole.setCurve(linearSpline(pts));
       seg.setPoints2([pts[0]!, pts[1]!]);
       if (!clock.playing && Math.abs(clock.t - u) > 1e-6) clock.seek(u);
-      handles.forEach((h, i) => h.set(pts[i]!));
+      handles.sync();
       const P = lerp(pts[0]!, pts[1]!, u);
       dot.setPoints([P[0]!, P[1]!, 0]);
       plot.cursor(u, `u = ${u.toFixed(2)}`);
@@ -67,17 +67,11 @@ Ask: the two blending functions add up to 1 everywhere. What would go wrong if t
       );
       panel.invalidate();
     };
-    const handles = ctx.params.pts.map(
-      (p, i) =>
-        new Handle(panel, {
-          label: `p${i + 1}`,
-          position: p,
-          min: [B.x[0], B.y[0]],
-          max: [B.x[1], B.y[1]],
-          color: color('key'),
-          onMove: (q, phase) => ctx.set({ pts: ctx.params.pts.map((o, j) => (j === i ? q : o)) }, { commit: phase === 'end' }),
-        }),
-    );
+    const handles = pointHandles(panel, () => ctx.params.pts, (pts, commit) => ctx.set({ pts }, { commit }), {
+      min: [B.x[0], B.y[0]],
+      max: [B.x[1], B.y[1]],
+      color: color('key'),
+    });
     // Playing sweeps u (transient, not an undo step); a pause commits where it stopped.
     clock.onTick((t) => {
       const u = Math.round(t * 100) / 100;
@@ -85,6 +79,6 @@ Ask: the two blending functions add up to 1 everywhere. What would go wrong if t
     });
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.forEach((h) => h.dispose()) };
+    return { dispose: () => handles.dispose() };
   },
 });

@@ -1,12 +1,12 @@
 import { arcLengthAt, catmullRomSpline, constantSpeed, moveAlong, sineEase, type Curve } from '../math';
 import { CurveLine } from '../scene/curveline';
 import { Dots } from '../scene/dots';
-import { Handle } from '../scene/handle';
 import { CHARACTER, Silhouettes } from '../scene/silhouette';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clockbar';
 import { choices, slider } from './kit/controls';
 import { bullets, para, readout, split } from './kit/layout';
+import { pointHandles } from './kit/point-handles';
 import { choice, int, points } from './params';
 import { defineSlide } from './types';
 
@@ -74,17 +74,11 @@ Drag a point far away in stage one and ask: why do the dots spread out there? (u
       mover.setPoses([{ x: p[0]!, y: p[1]!, angle: Math.hypot(d[0]!, d[1]!) > 1e-9 ? Math.atan2(d[1]!, d[0]!) : 0, scale: 0.22 }]);
       panel.invalidate();
     };
-    const handles = ctx.params.keys.map(
-      (k, i) =>
-        new Handle(panel, {
-          label: `p${i + 1}`,
-          position: k,
-          min: [-1.9, -1],
-          max: [1.9, 1],
-          color: color('key'),
-          onMove: (q, phase) => ctx.set({ keys: ctx.params.keys.map((o, j) => (j === i ? q : o)) }, { commit: phase === 'end' }),
-        }),
-    );
+    const handles = pointHandles(panel, () => ctx.params.keys, (keys, commit) => ctx.set({ keys }, { commit }), {
+      min: [-1.9, -1],
+      max: [1.9, 1],
+      color: color('key'),
+    });
     const rebuild = (): void => {
       const { keys, stage, frames } = ctx.params;
       curve = catmullRomSpline(keys);
@@ -106,13 +100,13 @@ Drag a point far away in stage one and ask: why do the dots spread out there? (u
         speed: 'Ease-in/ease-out in time: frames crowd at the start and end, spread out in the middle.',
       };
       note.firstElementChild!.textContent = say[stage];
-      handles.forEach((h, i) => h.set(keys[i]!));
+      handles.sync();
       panel.describe(`A smooth curve through 5 points with ${frames + 1} frames marked. ${say[stage]} Gaps range from ${lo.toFixed(3)} to ${hi.toFixed(3)} along a path of length ${f.length.toFixed(2)}.`);
       drawNow();
     };
     clock.onTick(drawNow);
     ctx.onParams(rebuild);
     rebuild();
-    return { dispose: () => handles.forEach((h) => h.dispose()) };
+    return { dispose: () => handles.dispose() };
   },
 });

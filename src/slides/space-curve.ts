@@ -2,13 +2,13 @@ import { catmullRomSpline, type Curve } from '../math';
 import { CurveLine } from '../scene/curveline';
 import { Dots } from '../scene/dots';
 import { Formula, bmatrix } from '../scene/formula';
-import { Handle } from '../scene/handle';
 import type { Panel } from '../scene/panel';
 import { Plot } from '../scene/plot';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { slider } from './kit/controls';
 import { bullets, el, row, split } from './kit/layout';
+import { pointHandles } from './kit/point-handles';
 import { num, points } from './params';
 import { defineSlide } from './types';
 
@@ -118,18 +118,11 @@ Ask: the curve loops round in 3-D, yet each of x(u), y(u), z(u) is an ordinary f
     const coord = (k: number) => (u: number) => curve.at(u)[k] ?? 0;
     names.forEach((n, k) => plot.fn(`${n}(u)`, axisColour[k]!, coord(k), 200, 4));
 
-    const handles = ctx.params.keys.map(
-      (p, i) =>
-        new Handle(view, {
-          label: `p${i + 1}`,
-          position: p,
-          min: [-R, -R, -R],
-          max: [R, R, R],
-          color: color('key'),
-          onMove: (q, phase) =>
-            ctx.set({ keys: ctx.params.keys.map((o, j) => (j === i ? q : o)) }, { commit: phase === 'end' }),
-        }),
-    );
+    const handles = pointHandles(view, () => ctx.params.keys, (keys, commit) => ctx.set({ keys }, { commit }), {
+      min: [-R, -R, -R],
+      max: [R, R, R],
+      color: color('key'),
+    });
 
     let lastKeys: unknown = null;
     const update = (): void => {
@@ -139,7 +132,7 @@ Ask: the curve loops round in 3-D, yet each of x(u), y(u), z(u) is an ordinary f
         curve = catmullRomSpline(p.keys);
         path.setCurve(curve);
         keyDots.setPoints(p.keys.flat());
-        handles.forEach((h, i) => h.set(p.keys[i]!));
+        handles.sync();
         names.forEach((n, k) => plot.setFn(`${n}(u)`, coord(k)));
       }
       const at = curve.at(p.u);
@@ -156,6 +149,6 @@ Ask: the curve loops round in 3-D, yet each of x(u), y(u), z(u) is an ordinary f
     };
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.forEach((h) => h.dispose()) };
+    return { dispose: () => handles.dispose() };
   },
 });

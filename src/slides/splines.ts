@@ -7,6 +7,7 @@ import { color, type Scheme } from '../scene/theme';
 import { slider } from './kit/controls';
 import { bullets, el, para, split } from './kit/layout';
 import { tangentOf, tipOf } from './kit/tangent-rig';
+import { pointHandles } from './kit/point-handles';
 import { num, points } from './params';
 import { defineSlide } from './types';
 
@@ -83,7 +84,7 @@ Ask: why can no tangent beat the natural spline? (It is the minimiser: it makes 
       const tip = tipOf(pts[EDIT]!, tangents[EDIT]!);
       arrow.set(pts[EDIT]!, tip, 14 / Math.max(1, panel.pixelsPerUnit()));
       tipHandle.set(tip);
-      handles.forEach((h, i) => h.set(pts[i]!));
+      handles.sync();
       const extra = E[3]! - E[2]!;
       verdict.textContent =
         extra > 0.05
@@ -95,17 +96,11 @@ Ask: why can no tangent beat the natural spline? (It is the minimiser: it makes 
       panel.invalidate();
     };
 
-    const handles = ctx.params.pts.map(
-      (p, i) =>
-        new Handle(panel, {
-          label: `p${i + 1}`,
-          position: p,
-          min: [B.x[0], B.y[0]],
-          max: [B.x[1], B.y[1]],
-          color: color('key'),
-          onMove: (q, phase) => ctx.set({ pts: ctx.params.pts.map((o, j) => (j === i ? q : o)) }, { commit: phase === 'end' }),
-        }),
-    );
+    const handles = pointHandles(panel, () => ctx.params.pts, (pts, commit) => ctx.set({ pts }, { commit }), {
+      min: [B.x[0], B.y[0]],
+      max: [B.x[1], B.y[1]],
+      color: color('key'),
+    });
     // The tip stores only the change from the natural tangent, so moving points keeps the edit meaningful.
     const tipHandle = new Handle(panel, {
       label: 'tangent at p3',
@@ -122,6 +117,6 @@ Ask: why can no tangent beat the natural spline? (It is the minimiser: it makes 
     ctx.onParams(update);
     panel.onLayout(update);
     update();
-    return { dispose: () => [...handles, tipHandle].forEach((h) => h.dispose()) };
+    return { dispose: () => [...handles.handles, tipHandle].forEach((h) => h.dispose()) };
   },
 });
