@@ -115,7 +115,8 @@ export class Panel {
 
   /** The text alternative of the drawing; slides keep it in step with what is shown. */
   describe(text: string): void {
-    if (this.alt.textContent !== text) this.alt.textContent = text;
+    if (this.alt.textContent === text) return;
+    this.alt.textContent = text;
     this.view.setAttribute('aria-label', text);
   }
 
@@ -183,14 +184,6 @@ export class Panel {
     const ndcZ = tmp.set(d[0] ?? 0, d[1] ?? 0, d[2] ?? 0).project(this.camera).z;
     const v = tmp.set(fx * 2 - 1, 1 - fy * 2, ndcZ).unproject(this.camera);
     return [v.x, v.y, v.z];
-  }
-
-  /** Draw this panel through the shared renderer into its box on the window-sized canvas. */
-  render(renderer: WebGLRenderer, viewportHeight: number): void {
-    const r = this.view.getBoundingClientRect();
-    if (r.width < 1 || r.height < 1 || r.bottom < 0 || r.right < 0) return;
-    if (r.top > viewportHeight || r.left > window.innerWidth) return;
-    this.drawAt(renderer, r.left, viewportHeight - r.bottom, r.width, r.height);
   }
 
   /** Draw into the given canvas rectangle (CSS px, origin bottom-left as GL has it). */

@@ -1,17 +1,32 @@
 import { WebGLRenderer } from 'three';
 
+/** A rectangle of the window in CSS pixels. */
+export interface Box {
+  left: number;
+  top: number;
+  width: number;
+  height: number;
+}
+
 /**
  * The one WebGL context of the window. Browsers keep only ~16 live contexts per page, so every
- * slide draws through this renderer into one fixed, full-window canvas behind the slide DOM;
- * panels are scissored viewports over their HTML boxes (see stage.ts).
+ * slide draws through this renderer into one fixed canvas behind the slide DOM; panels are
+ * scissored viewports over their HTML boxes (see stage.ts).
+ *
+ * The canvas covers only the box around the current slide's panels, not the window: without a
+ * GPU the compositor redraws every layer in full on every frame, so each canvas pixel costs on
+ * each frame, and a full-window canvas alone took the deck from 60 to 30-40 frames a second
+ * (BENCHMARKS.md).
  */
 export interface SharedRenderer {
   readonly renderer: WebGLRenderer | null;
   readonly canvas: HTMLCanvasElement;
   /** Device pixels per CSS pixel actually used (devicePixelRatio capped at 2). */
   readonly pixelRatio: number;
-  /** Match the backing store to the window; returns true when it changed. */
-  syncSize(force?: boolean): boolean;
+  /** Place the canvas over `box` (CSS px of the window) with a backing store to match; null hides it. Returns true when it changed. */
+  cover(box: Box | null, force?: boolean): boolean;
+  /** Where the canvas is now (CSS px of the window), null while hidden. */
+  readonly box: Box | null;
   onRestore(cb: () => void): () => void;
   readonly lost: boolean;
 }
@@ -54,9 +69,10 @@ export function sharedRenderer(): SharedRenderer {
     lost = false;
     for (const cb of restoreListeners) cb();
   });
-  let w = 0;
-  let h = 0;
+  let current: Box | null = null;
   let ratio = 1;
+  const same = (a: Box | null, b: Box | null): boolean =>
+    a === b || (!!a && !!b && a.left === b.left && a.top === b.top && a.width === b.width && a.height === b.height);
   const api: SharedRenderer = {
     renderer,
     canvas,
@@ -66,17 +82,25 @@ export function sharedRenderer(): SharedRenderer {
     get lost() {
       return lost;
     },
-    syncSize(force = false) {
-      const nw = Math.max(1, window.innerWidth);
-      const nh = Math.max(1, window.innerHeight);
+    get box() {
+      return current;
+    },
+    cover(box, force = false) {
       const nr = cappedPixelRatio(window.devicePixelRatio);
-      if (!force && nw === w && nh === h && nr === ratio) return false;
-      w = nw;
-      h = nh;
+      const next = box && box.width >= 1 && box.height >= 1 ? { ...box } : null;
+      if (!force && nr === ratio && same(next, current)) return false;
       ratio = nr;
+      current = next;
+      const b = next ?? { left: 0, top: 0, width: 1, height: 1 };
+      canvas.style.visibility = next ? '' : 'hidden';
+      canvas.style.left = `${b.left}px`;
+      canvas.style.top = `${b.top}px`;
       if (renderer) {
         renderer.setPixelRatio(ratio);
-        renderer.setSize(w, h, true);
+        renderer.setSize(b.width, b.height, true);
+      } else {
+        canvas.style.width = `${b.width}px`;
+        canvas.style.height = `${b.height}px`;
       }
       return true;
     },
@@ -85,7 +109,7 @@ export function sharedRenderer(): SharedRenderer {
       return () => restoreListeners.delete(cb);
     },
   };
-  api.syncSize();
+  api.cover(null, true);
   shared = api;
   return api;
 }

@@ -1,7 +1,7 @@
 import { Clock, type ClockOptions } from './clock';
 import { drawFallback } from './fallback2d';
 import { Panel, type PanelOptions } from './panel';
-import type { SharedRenderer } from './renderer';
+import type { Box, SharedRenderer } from './renderer';
 import { markDrawn, recordFrameWork } from './stats';
 
 /**
@@ -16,10 +16,7 @@ export class Stage {
   private last = 0;
   private disposed = false;
   private readonly offRestore: (() => void) | null;
-  private readonly onResize = (): void => {
-    this.shared?.syncSize();
-    this.invalidate();
-  };
+  private readonly onResize = (): void => this.invalidate();
 
   constructor(
     private readonly shared: SharedRenderer | null,
@@ -87,12 +84,20 @@ export class Stage {
       return;
     }
     if (this.shared?.lost) return;
-    this.shared.syncSize();
+    const rects = this.panels.map((p) => p.view.getBoundingClientRect());
+    const box = coverOf(rects, window.innerWidth, window.innerHeight);
+    this.shared.cover(box);
+    if (!box) return;
     r.setScissorTest(false);
     r.setClearColor(0x000000, 0);
     r.clear(true, true, false);
-    const h = window.innerHeight;
-    for (const p of this.panels) p.render(r, h);
+    const bottom = box.top + box.height;
+    this.panels.forEach((p, i) => {
+      const q = rects[i]!;
+      if (q.width < 1 || q.height < 1 || q.bottom <= box.top || q.top >= bottom) return;
+      if (q.right <= box.left || q.left >= box.left + box.width) return;
+      p.drawAt(r, q.left - box.left, bottom - q.bottom, q.width, q.height);
+    });
     markDrawn();
   }
 
@@ -116,7 +121,8 @@ export class Stage {
       img.src = shared.canvas.toDataURL('image/png');
       p.view.prepend(img);
     }
-    shared.syncSize(true);
+    shared.cover(null, true);
+    this.draw();
   }
 
   retheme(): void {
@@ -143,4 +149,28 @@ export class Stage {
       r.clear();
     }
   }
+}
+
+/**
+ * The canvas box for a slide: the whole-pixel rectangle around its panels' boxes, clipped to the
+ * window; null when no panel is on screen.
+ */
+export function coverOf(rects: readonly Box[] | readonly DOMRect[], winWidth: number, winHeight: number): Box | null {
+  let l = Infinity;
+  let t = Infinity;
+  let r = -Infinity;
+  let b = -Infinity;
+  for (const q of rects) {
+    if (!(q.width >= 1 && q.height >= 1)) continue;
+    l = Math.min(l, q.left);
+    t = Math.min(t, q.top);
+    r = Math.max(r, q.left + q.width);
+    b = Math.max(b, q.top + q.height);
+  }
+  l = Math.max(0, Math.floor(l));
+  t = Math.max(0, Math.floor(t));
+  r = Math.min(Math.ceil(winWidth), Math.ceil(r));
+  b = Math.min(Math.ceil(winHeight), Math.ceil(b));
+  if (!(r - l >= 1 && b - t >= 1)) return null;
+  return { left: l, top: t, width: r - l, height: b - t };
 }
