@@ -14,6 +14,12 @@ const PLAY_MS = Number(process.env.PERF_PLAY_MS ?? 3000);
 const DRAG_MS = Number(process.env.PERF_DRAG_MS ?? 2000);
 const CHANGES = Number(process.env.PERF_CHANGES ?? 500);
 const only = process.env.PERF_SLIDES?.split(',');
+// How Chromium runs on a laptop without a GPU: SwiftShader renders WebGL only, the compositor works
+// in software ("WebGL fallback" in Chromium's docs/gpu/swiftshader.md). PERF_COMPOSITING=swiftshader
+// instead runs the compositor on SwiftShader too, as GPU-less test bots do to exercise GPU code
+// paths: every layer is then redrawn through emulated GL on every frame, a heavier and less
+// realistic load, reported beside the first in BENCHMARKS.md.
+const COMPOSITING = process.env.PERF_COMPOSITING === 'swiftshader' ? 'swiftshader' : 'software';
 
 execSync('npx vite build perf --outDir ../dist-perf --emptyOutDir --base ./ --logLevel error', { stdio: 'inherit' });
 
@@ -42,6 +48,7 @@ const browser = await chromium.launch({
   args: [
     '--use-angle=swiftshader',
     '--enable-unsafe-swiftshader',
+    ...(COMPOSITING === 'software' ? ['--disable-gpu-compositing'] : []),
     '--disable-background-networking',
     '--disable-component-update',
     '--no-first-run',
@@ -178,7 +185,7 @@ for (const s of servers) process.kill(-s.pid);
 const f = (x, d = 1) => x.toFixed(d);
 const ok = (b) => (b ? 'ok' : '**over**');
 const lines = [];
-lines.push(`Run: ${new Date().toISOString().slice(0, 10)}, ${W}x${H}, devicePixelRatio 1, headless Chromium (SwiftShader), ${PLAY_MS / 1000} s playing + ${DRAG_MS / 1000} s drag per slide, ${Math.round((Date.now() - t0) / 1000)} s in all.`);
+lines.push(`Run: ${new Date().toISOString().slice(0, 10)}, ${W}x${H}, devicePixelRatio 1, headless Chromium, WebGL on SwiftShader, ${COMPOSITING === 'software' ? 'software compositing (as without a GPU)' : 'compositing on SwiftShader too'}, ${PLAY_MS / 1000} s playing + ${DRAG_MS / 1000} s drag per slide, ${Math.round((Date.now() - t0) / 1000)} s in all.`);
 lines.push('');
 lines.push('| slide | p50 ms | p95 ms | p99 ms | blank p95 ms | p95 / blank | script p95 ms | long frames (drag) | budget |');
 lines.push('|---|---|---|---|---|---|---|---|---|');
