@@ -18,13 +18,43 @@ export function katexReady(): Promise<void> {
 }
 
 /**
+ * The live numbers of a formula: every decimal literal (`-1.25`, `0.50`; what `num` writes) not
+ * directly after `^` or `_`, and the TeX around them. Two formulas with the same `frame` differ
+ * only in these numbers. Integers stay in the frame: they are indices and exponents far more often
+ * than live values.
+ */
+export function liveNumbers(tex: string): { frame: string; values: string[] } {
+  const values: string[] = [];
+  const frame = tex.replace(/(^|[^^_\d.])(-?\d+\.\d+)/g, (_m, before: string, v: string) => {
+    values.push(v);
+    return `${before}\uE000`;
+  });
+  return { frame, values };
+}
+
+/** The TeX that KaTeX typesets: each live number in its own marked group, to be found again. */
+export function markedTex(frame: string, values: readonly string[]): string {
+  let i = 0;
+  return frame.replace(/\uE000/g, () => `\\htmlData{kv=${i}}{${values[i++]}}`);
+}
+
+/** A live number as KaTeX shows it: with a true minus sign. */
+export function shownNumber(v: string): string {
+  return v.replace('-', '\u2212');
+}
+
+/**
  * A formula typeset by KaTeX into the DOM (its HTML-string output would need inline styles that
- * the CSP forbids to be injected as markup). Re-typesets only when the TeX changes, and keeps
- * the box's size between updates so that live numbers do not shake the layout.
+ * the CSP forbids to be injected as markup), and kept current cheaply: when only its numbers
+ * change (a drag), the numbers are rewritten in place instead of typesetting again, which took
+ * 5-15 ms a formula in software; any other change typesets anew.
  */
 export class Formula {
   readonly el: HTMLElement;
   private tex = '';
+  private frame: string | null = null;
+  private values: string[] = [];
+  private slots: HTMLElement[] = [];
 
   constructor(
     parent: HTMLElement,
@@ -41,6 +71,16 @@ export class Formula {
   set(tex: string): void {
     if (tex === this.tex) return;
     this.tex = tex;
+    if (katex && this.frame !== null) {
+      const { frame, values } = liveNumbers(tex);
+      if (frame === this.frame && values.length === this.slots.length) {
+        for (let i = 0; i < values.length; i++) {
+          if (values[i] !== this.values[i]) this.slots[i]!.textContent = shownNumber(values[i]!);
+        }
+        this.values = values;
+        return;
+      }
+    }
     this.render();
   }
 
@@ -52,8 +92,25 @@ export class Formula {
       void katexReady();
       return;
     }
+    const { frame, values } = liveNumbers(this.tex);
+    this.frame = null;
     try {
-      katex.render(this.tex, this.el, { displayMode: this.display, throwOnError: false, output: 'html' });
+      katex.render(markedTex(frame, values), this.el, {
+        displayMode: this.display,
+        throwOnError: false,
+        output: 'html',
+        trust: (t) => t.command === '\\htmlData',
+        strict: 'ignore',
+      });
+      // KaTeX lays a matrix out column by column: find each number by its mark, not by DOM order.
+      const slots: HTMLElement[] = [];
+      for (const e of this.el.querySelectorAll<HTMLElement>('[data-kv]')) slots[Number(e.dataset.kv)] = e;
+      // Numbers KaTeX could not mark (inside an error, say) leave the formula on full typesetting.
+      if (slots.length === values.length && values.every((_, i) => slots[i])) {
+        this.frame = frame;
+        this.values = values;
+        this.slots = slots;
+      }
     } catch {
       this.el.textContent = this.tex;
     }
