@@ -8,6 +8,7 @@ import {
   type WebGLRenderer,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { FrameRect } from './frame-rect';
 import { clientToWorld, fitBounds, worldToBox, type Bounds2 } from './mapping';
 import { surface } from './theme';
 import { setViewportUniforms } from './viewport';
@@ -52,6 +53,9 @@ export class Panel {
   private readonly alt: HTMLElement;
   private readonly caption: HTMLElement | null;
   private readonly background = new Color();
+  private readonly screen: FrameRect;
+  /** The box's layout size (CSS px, before reveal's scale), kept by the resize observer. */
+  private layoutWidth = 1;
   /** World rectangle currently shown (2-D), after the aspect fit. */
   shown: Bounds2;
 
@@ -78,6 +82,7 @@ export class Panel {
     this.overlay.className = 'panel-overlay';
     this.view.append(this.overlay);
     this.el.append(this.view, this.alt);
+    this.screen = new FrameRect(this.view);
     if (opts.caption) {
       this.caption = document.createElement('figcaption');
       this.caption.textContent = opts.caption;
@@ -143,6 +148,7 @@ export class Panel {
   fit(): void {
     const w = Math.max(1, this.view.clientWidth);
     const h = Math.max(1, this.view.clientHeight);
+    this.layoutWidth = w;
     if (this.camera instanceof PerspectiveCamera) {
       this.camera.aspect = w / h;
       this.camera.updateProjectionMatrix();
@@ -156,9 +162,14 @@ export class Panel {
     this.invalidate();
   }
 
+  /** The box on screen (getBoundingClientRect: includes reveal's scale), read once a frame. */
+  screenRect(): DOMRect {
+    return this.screen.get();
+  }
+
   /** Pixels per world unit along x (2-D), in the box's layout pixels. */
   pixelsPerUnit(): number {
-    return this.view.clientWidth / (this.shown.x[1] - this.shown.x[0]);
+    return this.layoutWidth / (this.shown.x[1] - this.shown.x[0]);
   }
 
   /** World point → position in the box as fractions (0..1 from left, 0..1 from top). */
@@ -172,10 +183,10 @@ export class Panel {
   /**
    * A pointer position → world point. 2-D: exact inverse of toBox. 3-D: on the plane facing the
    * camera through `depthOf` (the dragged point), so a drag moves the point parallel to the screen.
-   * Uses getBoundingClientRect, which includes reveal's CSS scale, so picking is right at any size.
+   * Uses the box on screen, which includes reveal's CSS scale, so picking is right at any size.
    */
   fromClient(clientX: number, clientY: number, depthOf?: readonly number[]): number[] {
-    const r = this.view.getBoundingClientRect();
+    const r = this.screenRect();
     if (this.kind === '2d') return clientToWorld(this.shown, r, clientX, clientY);
     const fx = (clientX - r.left) / Math.max(1, r.width);
     const fy = (clientY - r.top) / Math.max(1, r.height);

@@ -14,6 +14,9 @@ export class Stage {
   private readonly frameListeners = new Set<(dt: number) => void>();
   private raf = 0;
   private last = 0;
+  /** A redraw was asked for; when false, a frame only checks that no panel moved. */
+  private dirty = false;
+  private drawn: readonly DOMRect[] = [];
   private disposed = false;
   private readonly offRestore: (() => void) | null;
   private readonly onResize = (): void => this.invalidate();
@@ -59,6 +62,11 @@ export class Stage {
 
   /** Ask for one redraw on the next animation frame. */
   invalidate(): void {
+    this.dirty = true;
+    this.schedule();
+  }
+
+  private schedule(): void {
     if (this.disposed || this.raf) return;
     this.raf = requestAnimationFrame((now) => this.frame(now));
   }
@@ -66,25 +74,38 @@ export class Stage {
   private frame(now: number): void {
     const t0 = performance.now();
     this.raf = 0;
+    // Boxes first, before the clocks and listeners write the DOM (frame-rect.ts).
+    const rects = this.panels.map((p) => p.screenRect());
+    if (!this.dirty) {
+      // The check after a redraw: the page's layout may have moved a panel since it was read.
+      if (!sameRects(rects, this.drawn)) this.drawWith(rects);
+      return;
+    }
+    this.dirty = false;
     const dt = this.last ? (now - this.last) / 1000 : 0;
     const playing = this.clocks.some((c) => c.playing);
     this.last = playing ? now : 0;
     for (const c of this.clocks) c.advance(dt);
     for (const cb of this.frameListeners) cb(dt);
-    this.draw();
+    this.drawWith(rects);
     if (playing) this.invalidate();
+    else this.schedule();
     recordFrameWork(performance.now() - t0);
   }
 
   /** Draw every panel now. */
   draw(): void {
+    this.drawWith(this.panels.map((p) => p.screenRect()));
+  }
+
+  private drawWith(rects: readonly DOMRect[]): void {
+    this.drawn = rects;
     const r = this.shared?.renderer;
     if (!r) {
       for (const p of this.panels) drawFallback(p);
       return;
     }
     if (this.shared?.lost) return;
-    const rects = this.panels.map((p) => p.view.getBoundingClientRect());
     const box = coverOf(rects, window.innerWidth, window.innerHeight);
     this.shared.cover(box);
     if (!box) return;
@@ -173,4 +194,14 @@ export function coverOf(rects: readonly Box[] | readonly DOMRect[], winWidth: nu
   b = Math.min(Math.ceil(winHeight), Math.ceil(b));
   if (!(r - l >= 1 && b - t >= 1)) return null;
   return { left: l, top: t, width: r - l, height: b - t };
+}
+
+function sameRects(a: readonly DOMRect[], b: readonly DOMRect[]): boolean {
+  return (
+    a.length === b.length &&
+    a.every((r, i) => {
+      const q = b[i]!;
+      return r.left === q.left && r.top === q.top && r.width === q.width && r.height === q.height;
+    })
+  );
 }
