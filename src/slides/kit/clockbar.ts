@@ -36,9 +36,13 @@ export function clockBar(parent: HTMLElement, clock: Clock, label = 't'): HTMLEl
     loop.checked = clock.loop;
     speed.value = String(clock.speed);
   };
+  let shown = '';
   const showT = (t: number): void => {
     if (scrub.valueAsNumber !== t) scrub.value = String(t);
+    // The readout changes every few frames, not every frame: touch the DOM only then.
     const text = `${label} = ${t.toFixed(2)}`;
+    if (text === shown) return;
+    shown = text;
     value.textContent = text;
     scrub.setAttribute('aria-valuetext', text);
   };
