@@ -6,7 +6,7 @@ import type { Panel } from '../scene/panel';
 import { color, surface, type Scheme } from '../scene/theme';
 import { slider } from './kit/controls';
 import { bullets, el, readout, row } from './kit/layout';
-import { movedBetween } from './kit/moved';
+import { movedSamples, sampleAtU } from './kit/moved';
 import { num, points } from './params';
 import { defineSlide } from './types';
 
@@ -103,24 +103,32 @@ Ask: you are animating a walk and fix the foot at frame 40. Which curve would yo
     slider(th, ctx, 'threshold', { label: 'Highlight where the curve moved more than' });
     bullets(ctl, ['Faint: the curve before the drag', 'Thick: the part that moved']).style.flex = '1';
 
+    // A drag resamples only the moving state: the state before it is sampled once per drag.
     const flat = new Float32Array(SAMPLES * 3);
+    const now = new Float64Array(SAMPLES * 2);
+    const mask = new Uint8Array(SAMPLES);
+    const past = sides.map(() => ({ of: null as unknown, samples: new Float64Array(SAMPLES * 2) }));
     const update = (): void => {
       const p = ctx.params;
       if (!dragging && p.pts !== shown) before = shown; // a key press, Reset, Undo: compare with the last state
       shown = p.pts;
-      for (const side of sides) {
-        const a = side.make(before);
+      sides.forEach((side, si) => {
+        const old = past[si]!;
+        if (old.of !== before) {
+          const a = side.make(before);
+          side.before.setCurve(a);
+          sampleAtU(a, SAMPLES, old.samples);
+          old.of = before;
+        }
         const b = side.make(p.pts);
-        side.before.setCurve(a);
         side.now.setCurve(b);
-        const m = movedBetween(a, b, SAMPLES, p.threshold);
+        sampleAtU(b, SAMPLES, now);
+        const m = movedSamples(old.samples, now, 2, SAMPLES, p.threshold, mask);
         let k = 0;
-        const pt = new Float64Array(2);
         for (let i = 0; i < SAMPLES; i++) {
           if (!m.mask[i]) continue;
-          b.atInto(i / (SAMPLES - 1), pt);
-          flat[3 * k] = pt[0]!;
-          flat[3 * k + 1] = pt[1]!;
+          flat[3 * k] = now[2 * i]!;
+          flat[3 * k + 1] = now[2 * i + 1]!;
           flat[3 * k + 2] = 0;
           k++;
         }
@@ -134,7 +142,7 @@ Ask: you are animating a walk and fix the foot at frame 40. Which curve would yo
         side.handles.forEach((h, i) => h.set(p.pts[i]!));
         side.panel.describe(`${side.name} through 7 points. Since the last drag ${text}.`);
         side.panel.invalidate();
-      }
+      });
     };
     ctx.onParams(update);
     update();

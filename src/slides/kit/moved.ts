@@ -11,29 +11,45 @@ export interface Moved {
 }
 
 /**
- * Compare two curves at `samples` equally spaced u in [0, 1]: the local- vs global-control test
- * ("does a small change affect the whole curve or just a small segment?"). Same u, since a
- * parametric curve's point u is "the same part of the curve" before and after a drag.
+ * The curve at `samples` equally spaced u in [0, 1], `dimension` numbers per point, written into
+ * `out` when it is big enough (a drag resamples the same curve many times: no new buffer each time).
  */
-export function movedBetween(before: Curve, after: Curve, samples: number, threshold: number): Moved {
+export function sampleAtU(curve: Curve, samples: number, out?: Float64Array): Float64Array {
   const n = Math.max(2, Math.floor(samples));
-  const mask = new Uint8Array(n);
-  const a = new Float64Array(before.dimension);
-  const b = new Float64Array(after.dimension);
+  const d = curve.dimension;
+  const buf = out && out.length >= n * d ? out : new Float64Array(n * d);
+  const p = new Float64Array(d);
+  for (let i = 0; i < n; i++) {
+    curve.atInto(i / (n - 1), p);
+    buf.set(p, i * d);
+  }
+  return buf;
+}
+
+/**
+ * Compare two sampled states of a curve (sampleAtU, same count and dimension), sample by sample:
+ * the local- vs global-control test ("does a small change affect the whole curve or just a small
+ * segment?"). Same u, since a parametric curve's point u is "the same part of the curve" before
+ * and after a drag.
+ */
+export function movedSamples(before: Float64Array, after: Float64Array, dimension: number, samples: number, threshold: number, mask?: Uint8Array): Moved {
+  const n = Math.max(2, Math.floor(samples));
+  const m = mask && mask.length >= n ? mask : new Uint8Array(n);
   let count = 0;
   let max = 0;
   for (let i = 0; i < n; i++) {
-    const u = i / (n - 1);
-    before.atInto(u, a);
-    after.atInto(u, b);
     let d2 = 0;
-    for (let k = 0; k < Math.min(a.length, b.length); k++) d2 += (b[k]! - a[k]!) ** 2;
+    for (let k = 0; k < dimension; k++) d2 += (after[i * dimension + k]! - before[i * dimension + k]!) ** 2;
     const d = Math.sqrt(d2);
     if (d > max) max = d;
-    if (d > threshold) {
-      mask[i] = 1;
-      count++;
-    }
+    m[i] = d > threshold ? 1 : 0;
+    count += m[i]!;
   }
-  return { fraction: count / n, max, mask };
+  return { fraction: count / n, max, mask: m };
+}
+
+/** movedSamples of two curves, each sampled at `samples` equally spaced u. */
+export function movedBetween(before: Curve, after: Curve, samples: number, threshold: number): Moved {
+  if (before.dimension !== after.dimension) throw new Error('movedBetween: the two curves need the same dimension');
+  return movedSamples(sampleAtU(before, samples), sampleAtU(after, samples), before.dimension, samples, threshold);
 }
