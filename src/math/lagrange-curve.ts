@@ -1,5 +1,5 @@
 import { checkPoints, clamp01 } from './checks';
-import { barycentricEval, barycentricWeights } from './lagrange';
+import { barycentricEval, barycentricEvalInto, barycentricWeights } from './lagrange';
 import type { Curve, NumericArray, Point, Side } from './types';
 
 /** A Lagrange curve plus its knots in u. */
@@ -41,9 +41,7 @@ export function lagrangeCurve(points: readonly Point[]): LagrangeCurve {
     return barycentricEval(knots, w, nodeValues(order), clamp01(u));
   }
   function atInto<T extends NumericArray>(u: number, out: T, offset = 0): T {
-    const p = barycentricEval(knots, w, ys, clamp01(u));
-    for (let d = 0; d < dim; d++) out[offset + d] = p[d]!;
-    return out;
+    return barycentricEvalInto(knots, w, ys, clamp01(u), out, offset);
   }
   return {
     dimension: dim,

@@ -1,6 +1,6 @@
 import { checkFinite, checkPoints } from './checks';
 import { solveLinear } from './linsolve';
-import type { Point } from './types';
+import type { NumericArray, Point } from './types';
 
 /** Global polynomial interpolation: one polynomial of degree n − 1 through n points. */
 
@@ -36,18 +36,39 @@ export function barycentricWeights(knots: readonly number[]): number[] {
 
 /** Evaluates the barycentric form at x; exact (a copy) at a knot. */
 export function barycentricEval(knots: readonly number[], w: readonly number[], values: readonly Point[], x: number): number[] {
+  return barycentricEvalInto(knots, w, values, x, new Array<number>(values[0]!.length), 0);
+}
+
+/** Sums of barycentricEvalInto: one buffer, reused (a drag evaluates thousands of points a frame). */
+let sums = new Float64Array(8);
+
+/** barycentricEval written into `out` at `offset`, without allocating; the same arithmetic. */
+export function barycentricEvalInto<T extends NumericArray>(
+  knots: readonly number[],
+  w: readonly number[],
+  values: readonly Point[],
+  x: number,
+  out: T,
+  offset = 0,
+): T {
   const dim = values[0]!.length;
-  const num = new Array<number>(dim).fill(0);
+  if (sums.length < dim) sums = new Float64Array(dim);
+  sums.fill(0, 0, dim);
   let den = 0;
   for (let j = 0; j < knots.length; j++) {
     const diff = x - knots[j]!;
-    if (diff === 0) return values[j]!.slice();
+    if (diff === 0) {
+      const v = values[j]!;
+      for (let d = 0; d < dim; d++) out[offset + d] = v[d]!;
+      return out;
+    }
     const c = w[j]! / diff;
     den += c;
     const v = values[j]!;
-    for (let d = 0; d < dim; d++) num[d] = num[d]! + c * v[d]!;
+    for (let d = 0; d < dim; d++) sums[d] = sums[d]! + c * v[d]!;
   }
-  return num.map((s) => s / den);
+  for (let d = 0; d < dim; d++) out[offset + d] = sums[d]! / den;
+  return out;
 }
 
 /**

@@ -77,3 +77,21 @@ describe('lagrange', () => {
     expect(() => lagrangeCurve([[1]])).toThrow('lagrangeCurve: needs at least 2 points, got 1');
   });
 });
+
+describe('barycentricEvalInto', () => {
+  it('gives exactly what barycentricEval gives, into any buffer, and the knot values exactly at knots', async () => {
+    const { barycentricEval, barycentricEvalInto, barycentricWeights } = await import('../../src/math/lagrange');
+    const knots = [0, 0.2, 0.5, 0.7, 1];
+    const values = [[1, -2, 3], [0.5, 0.25, -1], [-3, 4, 0.125], [2, 2, 2], [0, -1, 7]];
+    const w = barycentricWeights(knots);
+    const out = new Float64Array(5);
+    let seed = 7;
+    const rand = (): number => ((seed = (seed * 16807) % 2147483647) - 1) / 2147483646;
+    for (let i = 0; i < 200; i++) {
+      const x = rand() * 1.4 - 0.2;
+      barycentricEvalInto(knots, w, values, x, out, 2);
+      expect([...out.subarray(2)]).toEqual(barycentricEval(knots, w, values, x));
+    }
+    knots.forEach((k, i) => expect([...barycentricEvalInto(knots, w, values, k, new Float64Array(3))]).toEqual(values[i]));
+  });
+});
