@@ -73,6 +73,8 @@ export class Handle {
 
   /** Move the handle without reporting (the slide's state changed from elsewhere). */
   set(p: readonly number[]): void {
+    // Slides set every handle on every change; only the ones that moved touch the DOM.
+    if (p.length === this.pos.length && p.every((v, i) => v === this.pos[i])) return;
     this.pos = [...p];
     this.place();
   }
@@ -122,18 +124,26 @@ export class Handle {
     const start = this.panel.fromClient(e.clientX, e.clientY, this.pos);
     const offset = start.map((v, i) => (this.pos[i] ?? 0) - v);
     this.opts.onMove([...this.pos], 'start');
+    // Moves are applied once a frame, at its start (Panel.defer): several pointer events in one
+    // frame cost one update, and the slide writes the DOM after the frame has read its layout.
+    let next: number[] | null = null;
+    const flush = (): void => {
+      if (!next || !this.dragging) return;
+      const p = next;
+      next = null;
+      this.apply(p, 'move');
+    };
     const move = (ev: PointerEvent): void => {
       if (!this.dragging) return;
       const t0 = performance.now();
       ev.preventDefault();
       const w = this.panel.fromClient(ev.clientX, ev.clientY, this.pos);
-      this.apply(
-        w.map((v, i) => v + (offset[i] ?? 0)),
-        'move',
-      );
+      next = w.map((v, i) => v + (offset[i] ?? 0));
+      this.panel.defer(this, flush);
       addWork(performance.now() - t0);
     };
     const up = (ev: PointerEvent): void => {
+      flush();
       this.dragging = false;
       this.el.classList.remove('dragging');
       this.el.removeEventListener('pointermove', move);

@@ -54,8 +54,10 @@ export class Panel {
   private readonly caption: HTMLElement | null;
   private readonly background = new Color();
   private readonly screen: FrameRect;
-  /** The box's layout size (CSS px, before reveal's scale), kept by the resize observer. */
+  /** The box's layout (CSS px, before reveal's scale), kept by the resize observer. */
   private layoutWidth = 1;
+  private layout = { left: 0, top: 0, outerWidth: 1, outerHeight: 1, width: 1, height: 1 };
+  private inner: { of: DOMRect | null; rect: DOMRect } = { of: null, rect: new DOMRect() };
   /** World rectangle currently shown (2-D), after the aspect fit. */
   shown: Bounds2;
 
@@ -64,6 +66,11 @@ export class Panel {
     opts: PanelOptions,
     /** Ask the stage for a redraw. */
     readonly invalidate: () => void,
+    /**
+     * Run `fn` at the start of the next frame, once however often it is asked for under the same
+     * key (a drag's moves): input then writes the DOM after the frame has read its boxes.
+     */
+    readonly defer: (key: object, fn: () => void) => void = (_k, fn) => fn(),
   ) {
     this.kind = opts.kind ?? '2d';
     this.bounds = opts.bounds ?? { x: [-1, 1], y: [-1, 1] };
@@ -149,6 +156,8 @@ export class Panel {
     const w = Math.max(1, this.view.clientWidth);
     const h = Math.max(1, this.view.clientHeight);
     this.layoutWidth = w;
+    const v = this.view;
+    this.layout = { left: v.clientLeft, top: v.clientTop, outerWidth: Math.max(1, v.offsetWidth), outerHeight: Math.max(1, v.offsetHeight), width: w, height: h };
     if (this.camera instanceof PerspectiveCamera) {
       this.camera.aspect = w / h;
       this.camera.updateProjectionMatrix();
@@ -162,9 +171,19 @@ export class Panel {
     this.invalidate();
   }
 
-  /** The box on screen (getBoundingClientRect: includes reveal's scale), read once a frame. */
+  /**
+   * The drawing area on screen, inside the box's border (getBoundingClientRect, so it includes
+   * reveal's scale), read once a frame: the area the camera is fitted to and the overlay covers.
+   */
   screenRect(): DOMRect {
-    return this.screen.get();
+    const outer = this.screen.get();
+    if (this.inner.of !== outer) {
+      const l = this.layout;
+      const sx = outer.width / l.outerWidth;
+      const sy = outer.height / l.outerHeight;
+      this.inner = { of: outer, rect: new DOMRect(outer.left + l.left * sx, outer.top + l.top * sy, l.width * sx, l.height * sy) };
+    }
+    return this.inner.rect;
   }
 
   /** Pixels per world unit along x (2-D), in the box's layout pixels. */

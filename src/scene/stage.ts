@@ -17,6 +17,8 @@ export class Stage {
   /** A redraw was asked for; when false, a frame only checks that no panel moved. */
   private dirty = false;
   private drawn: readonly DOMRect[] = [];
+  /** Input waiting for the next frame (Panel.defer), the latest per key. */
+  private readonly pending = new Map<object, () => void>();
   private disposed = false;
   private readonly offRestore: (() => void) | null;
   private readonly onResize = (): void => this.invalidate();
@@ -35,7 +37,15 @@ export class Stage {
   }
 
   panel(parent: HTMLElement, opts: PanelOptions = {}): Panel {
-    const p = new Panel(parent, opts, () => this.invalidate());
+    const p = new Panel(
+      parent,
+      opts,
+      () => this.invalidate(),
+      (key, fn) => {
+        this.pending.set(key, fn);
+        this.invalidate();
+      },
+    );
     if (!this.available) {
       const msg = document.createElement('p');
       msg.className = 'no-webgl-message';
@@ -82,6 +92,11 @@ export class Stage {
       return;
     }
     this.dirty = false;
+    if (this.pending.size) {
+      const inputs = [...this.pending.values()];
+      this.pending.clear();
+      for (const f of inputs) f();
+    }
     const dt = this.last ? (now - this.last) / 1000 : 0;
     const playing = this.clocks.some((c) => c.playing);
     this.last = playing ? now : 0;
@@ -162,6 +177,7 @@ export class Stage {
     for (const p of this.panels) p.dispose(keepDom);
     this.panels.length = 0;
     this.frameListeners.clear();
+    this.pending.clear();
     // Leave the shared canvas empty for the next slide.
     const r = this.shared?.renderer;
     if (r && !this.shared?.lost) {
