@@ -6,7 +6,6 @@ import {
   lagrangeCurve,
   linearSpline,
   naturalSpline,
-  sampleCurve,
   type Curve,
 } from '../math';
 import { CurveLine } from '../scene/curveline';
@@ -15,7 +14,7 @@ import { Polyline } from '../scene/polyline';
 import { color, surface, type Scheme } from '../scene/theme';
 import { choices } from './kit/controls';
 import { bullets, el, split } from './kit/layout';
-import { movedBetween } from './kit/moved';
+import { movedBetween, sampleAtU } from './kit/moved';
 import { choice, points } from './params';
 import { defineSlide } from './types';
 
@@ -30,9 +29,18 @@ const LABELS = {
 
 /** Largest distance from any data point to the curve (0 when the curve interpolates them all). */
 export function missDistance(curve: Curve, pts: Pts, samples = 600): number {
-  const s = sampleCurve(curve, samples);
-  return Math.max(...pts.map((p) => Math.min(...s.map((q) => Math.hypot(q[0]! - p[0]!, q[1]! - p[1]!)))));
+  // Run on every move of a drag: one reused buffer, no arrays per sample.
+  missBuf = sampleAtU(curve, samples + 1, missBuf);
+  const d = curve.dimension;
+  let worst = -Infinity;
+  for (const p of pts) {
+    let near = Infinity;
+    for (let i = 0; i <= samples; i++) near = Math.min(near, Math.hypot(missBuf[i * d]! - p[0]!, missBuf[i * d + 1]! - p[1]!));
+    worst = Math.max(worst, near);
+  }
+  return worst;
 }
+let missBuf: Float64Array = new Float64Array(0);
 
 /** The lowest continuity order over the curve's joints, from continuityAt. */
 function lowestOrder(curve: Curve): number {
@@ -127,13 +135,13 @@ Ask: for a camera path through given positions, which answer would you give to e
         }),
     );
 
+    let legendSays = '';
     const update = (): void => {
       const p = ctx.params;
       if (!dragging && p.pts !== shown) before = shown;
       shown = p.pts;
       const list = SHOWN[p.aspect];
       const curves = list.map((c) => c.curve(p.pts));
-      legend.replaceChildren();
       const facts: string[] = [];
       lines.forEach((line, i) => {
         const c = list[i];
@@ -153,10 +161,18 @@ Ask: for a camera path through given positions, which answer would you give to e
           fact = m.max <= 0.02 ? 'drag a point' : `${Math.round(100 * m.fraction)}% of it moved`;
         }
         facts.push(`${c.name}: ${fact}`);
-        const li = el('li', '', legend);
-        el('span', 'swatch', li).style.background = color(c.scheme);
-        el('span', '', li, `${c.name}: ${fact}`);
       });
+      // The legend is rebuilt only when what it says changes (not on every move of a drag).
+      const said = facts.join('\n');
+      if (said !== legendSays) {
+        legendSays = said;
+        legend.replaceChildren();
+        facts.forEach((f, i) => {
+          const li = el('li', '', legend);
+          el('span', 'swatch', li).style.background = color(list[i]!.scheme);
+          el('span', '', li, f);
+        });
+      }
       ghosts.forEach((g, i) => g.setCurve(p.aspect === 'local' ? list[i]!.curve(before) : null));
       polygon.setPoints2(p.aspect === 'interpolation' ? p.pts : []);
       handles.forEach((h, i) => h.set(p.pts[i]!));
