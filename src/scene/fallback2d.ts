@@ -6,9 +6,10 @@ import { Silhouettes } from './silhouette';
 import { surface } from './theme';
 
 /**
- * Without WebGL (switched off by policy, or a driver blacklist), a still picture instead of an
- * empty box: the panel's lines, dots and objects drawn once with Canvas 2D from the same buffers
- * the GPU would read. It is redrawn when the slide's state changes; it does not animate smoothly.
+ * The panel's lines, dots and objects drawn with Canvas 2D from the same buffers the GPU would
+ * read. Without WebGL (switched off by policy, or a driver blacklist) every panel is drawn so, a
+ * still picture redrawn when the slide's state changes; with WebGL, only panels that ask for it
+ * (PanelOptions.flat).
  */
 export function drawFallback(panel: Panel): void {
   let canvas = panel.view.querySelector<HTMLCanvasElement>('canvas.fallback-2d');
@@ -19,13 +20,15 @@ export function drawFallback(panel: Panel): void {
     panel.view.prepend(canvas);
   }
   const ratio = Math.min(2, window.devicePixelRatio || 1);
-  const w = Math.max(1, panel.view.clientWidth);
-  const h = Math.max(1, panel.view.clientHeight);
+  const { width: w, height: h } = panel.layoutSize();
   if (canvas.width !== Math.round(w * ratio)) canvas.width = Math.round(w * ratio);
   if (canvas.height !== Math.round(h * ratio)) canvas.height = Math.round(h * ratio);
   const g = canvas.getContext('2d');
   if (!g) return;
   g.setTransform(ratio, 0, 0, ratio, 0, 0);
+  // Line widths and dot sizes are screen pixels (as the WebGL ribbons draw them); this canvas is
+  // laid out in the slide's pixels, which reveal scales: divide by the scale to match.
+  const scale = Math.max(0.05, panel.screenRect().width / w);
   g.fillStyle = surface().panel;
   g.fillRect(0, 0, w, h);
   panel.scene.updateMatrixWorld();
@@ -36,24 +39,30 @@ export function drawFallback(panel: Panel): void {
   };
   panel.scene.traverse((o) => {
     if (!o.visible) return;
-    if (o instanceof Polyline) drawLine(g, o, at);
-    else if (o instanceof Dots) drawDots(g, o, at);
+    if (o instanceof Polyline) drawLine(g, o, at, scale);
+    else if (o instanceof Dots) drawDots(g, o, at, scale);
     else if (o instanceof Silhouettes) drawObjects(g, o, at);
   });
 }
 
 type At = (o: Object3D, x: number, y: number, z: number) => [number, number];
 
-function css(c: Color, alpha: number): string {
-  return `rgba(${Math.round(c.r * 255)},${Math.round(c.g * 255)},${Math.round(c.b * 255)},${alpha})`;
+/** A linear colour component (three's working space, what the buffers hold) as an sRGB byte. */
+function byte(v: number): number {
+  const s = v <= 0.0031308 ? 12.92 * v : 1.055 * Math.pow(v, 1 / 2.4) - 0.055;
+  return Math.round(Math.min(1, Math.max(0, s)) * 255);
 }
 
-function drawLine(g: CanvasRenderingContext2D, l: Polyline, at: At): void {
+function css(c: Color, alpha: number): string {
+  return `rgba(${byte(c.r)},${byte(c.g)},${byte(c.b)},${alpha})`;
+}
+
+function drawLine(g: CanvasRenderingContext2D, l: Polyline, at: At, scale: number): void {
   const p = l.geometry.getAttribute('position').array as Float32Array;
   if (l.pointCount < 2) return;
   const u = l.material.uniforms;
   g.strokeStyle = css(u.color!.value as Color, u.opacity!.value as number);
-  g.lineWidth = u.width!.value as number;
+  g.lineWidth = (u.width!.value as number) / scale;
   g.lineJoin = 'round';
   g.beginPath();
   for (let i = 0; i < l.pointCount; i++) {
@@ -64,14 +73,14 @@ function drawLine(g: CanvasRenderingContext2D, l: Polyline, at: At): void {
   g.stroke();
 }
 
-function drawDots(g: CanvasRenderingContext2D, d: Dots, at: At): void {
+function drawDots(g: CanvasRenderingContext2D, d: Dots, at: At, scale: number): void {
   const p = d.geometry.getAttribute('position').array as Float32Array;
   const c = d.geometry.getAttribute('color').array as Float32Array;
-  const r = (d.material.uniforms.size!.value as number) / 2;
+  const r = (d.material.uniforms.size!.value as number) / 2 / scale;
   const n = d.geometry.drawRange.count;
   for (let i = 0; i < n && Number.isFinite(n); i++) {
     const [x, y] = at(d, p[3 * i]!, p[3 * i + 1]!, p[3 * i + 2]!);
-    g.fillStyle = `rgb(${Math.round(c[3 * i]! * 255)},${Math.round(c[3 * i + 1]! * 255)},${Math.round(c[3 * i + 2]! * 255)})`;
+    g.fillStyle = `rgb(${byte(c[3 * i]!)},${byte(c[3 * i + 1]!)},${byte(c[3 * i + 2]!)})`;
     g.beginPath();
     g.arc(x, y, r, 0, Math.PI * 2);
     g.fill();

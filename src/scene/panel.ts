@@ -32,6 +32,12 @@ export interface PanelOptions {
   /** A text alternative for the drawing, kept current by the slide (panel.describe). */
   description?: string;
   className?: string;
+  /**
+   * Draw with Canvas 2D instead of the shared WebGL canvas: for a small, flat plot that sits far
+   * from the slide's other panels. The WebGL canvas covers the box around its panels, and without
+   * a GPU every pixel of it costs on every frame; such a plot would stretch the box over the gap.
+   */
+  flat?: boolean;
 }
 
 /**
@@ -45,6 +51,7 @@ export class Panel {
   readonly scene = new Scene();
   readonly camera: OrthographicCamera | PerspectiveCamera;
   readonly kind: '2d' | '3d';
+  readonly flat: boolean;
   readonly controls: OrbitControls | null = null;
   private readonly bounds: Bounds2;
   private readonly aspect: 'equal' | 'stretch';
@@ -73,6 +80,7 @@ export class Panel {
     readonly defer: (key: object, fn: () => void) => void = (_k, fn) => fn(),
   ) {
     this.kind = opts.kind ?? '2d';
+    this.flat = this.kind === '2d' && !!opts.flat;
     this.bounds = opts.bounds ?? { x: [-1, 1], y: [-1, 1] };
     this.shown = this.bounds;
     this.aspect = opts.aspect ?? 'equal';
@@ -184,6 +192,11 @@ export class Panel {
       this.inner = { of: outer, rect: new DOMRect(outer.left + l.left * sx, outer.top + l.top * sy, l.width * sx, l.height * sy) };
     }
     return this.inner.rect;
+  }
+
+  /** The drawing area's layout size (CSS px, before reveal's scale), as last observed. */
+  layoutSize(): { width: number; height: number } {
+    return { width: this.layout.width, height: this.layout.height };
   }
 
   /** Pixels per world unit along x (2-D), in the box's layout pixels. */

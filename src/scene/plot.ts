@@ -20,6 +20,8 @@ export interface PlotOptions {
   /** Show the legend with a live readout under the cursor. */
   legend?: boolean;
   className?: string;
+  /** Draw with Canvas 2D, outside the shared WebGL canvas (PanelOptions.flat). */
+  flat?: boolean;
 }
 
 interface Series {
@@ -88,6 +90,7 @@ export class Plot {
       caption: opts.caption,
       description: opts.description ?? opts.caption ?? `plot of ${opts.yLabel} against ${opts.xLabel}`,
       className: `plot${opts.className ? ' ' + opts.className : ''}`,
+      flat: opts.flat,
     });
     const colors = surface();
     const xt = opts.xTicks ?? (opts.logX ? decades(opts.x) : niceTicks(opts.x[0], opts.x[1]));

@@ -120,8 +120,13 @@ export class Stage {
       for (const p of this.panels) drawFallback(p);
       return;
     }
+    for (const p of this.panels) if (p.flat) drawFallback(p);
     if (this.shared?.lost) return;
-    const box = coverOf(rects, window.innerWidth, window.innerHeight);
+    const box = coverOf(
+      rects.filter((_, i) => !this.panels[i]!.flat),
+      window.innerWidth,
+      window.innerHeight,
+    );
     this.shared.cover(box);
     if (!box) return;
     r.setScissorTest(false);
@@ -130,6 +135,7 @@ export class Stage {
     const bottom = box.top + box.height;
     this.panels.forEach((p, i) => {
       const q = rects[i]!;
+      if (p.flat) return;
       if (q.width < 1 || q.height < 1 || q.bottom <= box.top || q.top >= bottom) return;
       if (q.right <= box.left || q.left >= box.left + box.width) return;
       p.drawAt(r, q.left - box.left, bottom - q.bottom, q.width, q.height);
@@ -146,6 +152,7 @@ export class Stage {
     const r = shared?.renderer;
     if (!shared || !r) return;
     for (const p of this.panels) {
+      if (p.flat) continue; // its Canvas 2D picture stays in the box
       const w = Math.max(1, Math.round(p.view.clientWidth));
       const h = Math.max(1, Math.round(p.view.clientHeight));
       r.setPixelRatio(2); // print is read up close: draw at twice the CSS size

@@ -55,6 +55,8 @@ Ask: the velocity is continuous, but is the acceleration? (At t = 0 it jumps fro
       yLabel: 'sin',
       caption: 'sin(α), −π/2 ≤ α ≤ π/2',
       legend: false,
+      // Alone in the side column: drawn in Canvas 2D so that the WebGL canvas need not span the gap.
+      flat: true,
     });
     sinPlot.fn('sin α', c, Math.sin, 120);
     const mapping = readout(side, 'Now');
