@@ -152,16 +152,23 @@ export class Stage {
     const r = shared?.renderer;
     if (!shared || !r) return;
     for (const p of this.panels) {
-      if (p.flat) continue; // its Canvas 2D picture stays in the box
-      const w = Math.max(1, Math.round(p.view.clientWidth));
-      const h = Math.max(1, Math.round(p.view.clientHeight));
-      r.setPixelRatio(2); // print is read up close: draw at twice the CSS size
-      r.setSize(w, h, false);
-      p.drawAt(r, 0, 0, w, h);
+      let src: string;
+      if (p.flat) {
+        p.fit(); // its size is otherwise learnt from a resize observer, which may not have run yet
+        drawFallback(p);
+        src = p.view.querySelector<HTMLCanvasElement>('canvas.fallback-2d')?.toDataURL('image/png') ?? '';
+      } else {
+        const w = Math.max(1, Math.round(p.view.clientWidth));
+        const h = Math.max(1, Math.round(p.view.clientHeight));
+        r.setPixelRatio(2); // print is read up close: draw at twice the CSS size
+        r.setSize(w, h, false);
+        p.drawAt(r, 0, 0, w, h);
+        src = shared.canvas.toDataURL('image/png');
+      }
       const img = document.createElement('img');
       img.className = 'panel-snapshot';
       img.alt = p.view.getAttribute('aria-label') ?? '';
-      img.src = shared.canvas.toDataURL('image/png');
+      img.src = src;
       p.view.prepend(img);
     }
     shared.cover(null, true);
