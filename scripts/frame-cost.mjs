@@ -6,21 +6,12 @@
 //   PERF_COMPOSITING=swiftshader  compositor on SwiftShader too (default: software, as without a GPU)
 //   e.g. node scripts/frame-cost.mjs sine-ease "document.querySelector('.reveal .slides').style.visibility='hidden'"
 import { chromium } from '@playwright/test';
-import { spawn } from 'node:child_process';
 import { readdirSync, readFileSync } from 'node:fs';
 import { findChromium } from './ensure-chromium.mjs';
+import { serve } from './serve.mjs';
 
 const [id = 'title', ...tweaks] = process.argv.slice(2);
-const port = 4390 + Math.floor(Math.random() * 100);
-const server = spawn('node_modules/.bin/vite', ['preview', '--bypass-lock', '--port', String(port), '--strictPort', '--host', '127.0.0.1'], { stdio: 'ignore', detached: true });
-for (let i = 0; i < 100; i++) {
-  try {
-    await fetch(`http://127.0.0.1:${port}/`);
-    break;
-  } catch {
-    await new Promise((r) => setTimeout(r, 100));
-  }
-}
+const server = await serve('dist', 4390 + Math.floor(Math.random() * 100));
 const software = process.env.PERF_COMPOSITING !== 'swiftshader';
 const browser = await chromium.launch({
   executablePath: findChromium(),
@@ -60,7 +51,7 @@ const cpu = () => {
 for (const tweak of ['', ...tweaks]) {
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
   const page = await context.newPage();
-  await page.goto(`http://127.0.0.1:${port}/#/${id}`);
+  await page.goto(`${server.url}#/${id}`);
   await page.waitForTimeout(1200);
   if (tweak) await page.evaluate(tweak);
   await page.evaluate(() => window.__deck?.play());
@@ -90,4 +81,4 @@ for (const tweak of ['', ...tweaks]) {
   await context.close();
 }
 await browser.close();
-process.kill(-server.pid);
+server.stop();

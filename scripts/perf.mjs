@@ -3,10 +3,11 @@
 // in headless Chromium with software WebGL at 1280x720, devicePixelRatio 1, against a blank
 // three.js page measured in the same run. Budgets: shared/DESIGN.md. Prints a Markdown table.
 import { chromium } from '@playwright/test';
-import { execSync, spawn } from 'node:child_process';
+import { execSync } from 'node:child_process';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { findChromium } from './ensure-chromium.mjs';
+import { serve } from './serve.mjs';
 
 const W = 1280;
 const H = 720;
@@ -23,25 +24,7 @@ const COMPOSITING = process.env.PERF_COMPOSITING === 'swiftshader' ? 'swiftshade
 
 execSync('npx vite build perf --outDir ../dist-perf --emptyOutDir --base ./ --logLevel error', { stdio: 'inherit' });
 
-const serve = (dir, port) =>
-  spawn('node_modules/.bin/vite', ['preview', '--bypass-lock', '--outDir', dir, '--port', String(port), '--strictPort', '--host', '127.0.0.1'], {
-    stdio: 'ignore',
-    detached: true,
-  });
-const servers = [serve('dist', 4280), serve('dist-perf', 4281)];
-const up = async (port) => {
-  for (let i = 0; i < 200; i++) {
-    try {
-      await fetch(`http://127.0.0.1:${port}/`);
-      return;
-    } catch {
-      await new Promise((r) => setTimeout(r, 100));
-    }
-  }
-  throw new Error(`server on ${port} did not start`);
-};
-await up(4280);
-await up(4281);
+const servers = [await serve('dist', 4280), await serve('dist-perf', 4281)];
 
 const browser = await chromium.launch({
   executablePath: findChromium(),
@@ -180,7 +163,7 @@ const deckBytes = initialBytes('dist');
 const blankBytes = initialBytes('dist-perf');
 
 await browser.close();
-for (const s of servers) process.kill(-s.pid);
+for (const s of servers) s.stop();
 
 const f = (x, d = 1) => x.toFixed(d);
 const ok = (b) => (b ? 'ok' : '**over**');

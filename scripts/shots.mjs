@@ -1,26 +1,17 @@
 // Screenshots of every slide (or those named): node scripts/shots.mjs /tmp/shots [id,id] — serves dist/.
 import { chromium } from '@playwright/test';
-import { spawn } from 'node:child_process';
 import { mkdirSync } from 'node:fs';
 import { findChromium } from './ensure-chromium.mjs';
+import { serve } from './serve.mjs';
 
 const [dir = '/tmp/shots', only = ''] = process.argv.slice(2);
 mkdirSync(dir, { recursive: true });
-const port = 4490 + Math.floor(Math.random() * 100);
-const server = spawn('node_modules/.bin/vite', ['preview', '--bypass-lock', '--port', String(port), '--strictPort', '--host', '127.0.0.1'], { stdio: 'ignore', detached: true });
-for (let i = 0; i < 100; i++) {
-  try {
-    await fetch(`http://127.0.0.1:${port}/`);
-    break;
-  } catch {
-    await new Promise((r) => setTimeout(r, 100));
-  }
-}
+const server = await serve('dist', 4490 + Math.floor(Math.random() * 100));
 const browser = await chromium.launch({ executablePath: findChromium(), args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--no-first-run'] });
 const page = await browser.newPage({ viewport: { width: Number(process.env.W ?? 1280), height: Number(process.env.H ?? 720) } });
 page.on('pageerror', (e) => console.log('pageerror:', e.message));
 page.on('console', (m) => m.type() === 'error' && console.log('console:', m.text()));
-await page.goto(`http://127.0.0.1:${port}/#/title`);
+await page.goto(`${server.url}#/title`);
 await page.waitForSelector('html[data-ready="1"]');
 if (process.env.DARK) await page.keyboard.press('d');
 const ids = only ? only.split(',') : await page.evaluate(() => window.__deck.ids());
@@ -30,5 +21,5 @@ for (const id of ids) {
   await page.screenshot({ path: `${dir}/${id}.png` });
 }
 await browser.close();
-process.kill(-server.pid);
+server.stop();
 console.log(`${ids.length} shots in ${dir}`);
