@@ -62,7 +62,6 @@ export class Panel {
   private readonly background = new Color();
   private readonly screen: FrameRect;
   /** The box's layout (CSS px, before reveal's scale), kept by the resize observer. */
-  private layoutWidth = 1;
   private layout = { left: 0, top: 0, outerWidth: 1, outerHeight: 1, width: 1, height: 1 };
   private inner: { of: DOMRect | null; rect: DOMRect } = { of: null, rect: new DOMRect() };
   /** World rectangle currently shown (2-D), after the aspect fit. */
@@ -163,7 +162,6 @@ export class Panel {
   fit(): void {
     const w = Math.max(1, this.view.clientWidth);
     const h = Math.max(1, this.view.clientHeight);
-    this.layoutWidth = w;
     const v = this.view;
     this.layout = { left: v.clientLeft, top: v.clientTop, outerWidth: Math.max(1, v.offsetWidth), outerHeight: Math.max(1, v.offsetHeight), width: w, height: h };
     if (this.camera instanceof PerspectiveCamera) {
@@ -201,7 +199,7 @@ export class Panel {
 
   /** Pixels per world unit along x (2-D), in the box's layout pixels. */
   pixelsPerUnit(): number {
-    return this.layoutWidth / (this.shown.x[1] - this.shown.x[0]);
+    return this.layout.width / (this.shown.x[1] - this.shown.x[0]);
   }
 
   /** World point → position in the box as fractions (0..1 from left, 0..1 from top). */

@@ -25,8 +25,6 @@ export interface SharedRenderer {
   readonly pixelRatio: number;
   /** Place the canvas over `box` (CSS px of the window) with a backing store to match; null hides it. Returns true when it changed. */
   cover(box: Box | null, force?: boolean): boolean;
-  /** Where the canvas is now (CSS px of the window), null while hidden. */
-  readonly box: Box | null;
   onRestore(cb: () => void): () => void;
   readonly lost: boolean;
 }
@@ -81,9 +79,6 @@ export function sharedRenderer(): SharedRenderer {
     },
     get lost() {
       return lost;
-    },
-    get box() {
-      return current;
     },
     cover(box, force = false) {
       const nr = cappedPixelRatio(window.devicePixelRatio);

@@ -206,7 +206,7 @@ export class Stage {
  * The canvas box for a slide: the whole-pixel rectangle around its panels' boxes, clipped to the
  * window; null when no panel is on screen.
  */
-export function coverOf(rects: readonly Box[] | readonly DOMRect[], winWidth: number, winHeight: number): Box | null {
+export function coverOf(rects: readonly Box[], winWidth: number, winHeight: number): Box | null {
   let l = Infinity;
   let t = Infinity;
   let r = -Infinity;

@@ -1,4 +1,4 @@
-import type { Curve } from '../../math';
+import { sampleInto, type Curve } from '../../math';
 
 /** How much a curve moved between two states, compared at the same u. */
 export interface Moved {
@@ -17,13 +17,7 @@ export interface Moved {
 export function sampleAtU(curve: Curve, samples: number, out?: Float64Array): Float64Array {
   const n = Math.max(2, Math.floor(samples));
   const d = curve.dimension;
-  const buf = out && out.length >= n * d ? out : new Float64Array(n * d);
-  const p = new Float64Array(d);
-  for (let i = 0; i < n; i++) {
-    curve.atInto(i / (n - 1), p);
-    buf.set(p, i * d);
-  }
-  return buf;
+  return sampleInto(curve, n - 1, out && out.length >= n * d ? out : new Float64Array(n * d), d);
 }
 
 /**
