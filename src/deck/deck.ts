@@ -117,6 +117,10 @@ export function startDeck(): void {
     history: false,
     respondToHashChanges: false,
     controls: mode !== 'embed',
+    // Not the bouncing "next" arrow: its CSS animation runs for 100 s after every load until the
+    // first navigation by key or arrow, and restyles the page in every frame of every slide
+    // (the drag and play measurements of `npm run perf` each carried a style recalc per frame).
+    controlsTutorial: false,
     progress: mode !== 'embed',
     slideNumber: mode === 'deck' ? 'c/t' : false,
     center: false,
