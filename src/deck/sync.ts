@@ -44,15 +44,37 @@ export class Sync {
   }
 
   slide(id: string, step: number): void {
+    this.flush(); // values due for the slide being left go first: the other window is still on it
     this.post({ type: 'slide', id, step, sender: this.sender });
   }
 
+  /**
+   * A drag changes the values in every frame: only the last values are posted, from a task of
+   * their own after the current one (when the change came in an animation frame, after that
+   * frame's paint), so the copy for the other window is not made inside the frame it delays.
+   */
   params<S extends ParamSpec>(id: string, values: ParamValues<S>): void {
-    this.post({ type: 'params', id, values, sender: this.sender });
+    const due = !this.due;
+    this.due = { type: 'params', id, values, sender: this.sender };
+    if (due) setTimeout(this.flush, 0);
   }
+
+  private due: SyncMessage | null = null;
+
+  private readonly flush = (): void => {
+    const m = this.due;
+    this.due = null;
+    if (m) this.post(m);
+  };
 
   hello(): void {
     this.post({ type: 'hello', sender: this.sender });
+  }
+
+  /** Stop mirroring (values still due are dropped). */
+  close(): void {
+    this.due = null;
+    this.channel?.close();
   }
 
   private post(m: SyncMessage): void {
