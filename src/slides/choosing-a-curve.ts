@@ -34,11 +34,17 @@ export function missDistance(curve: Curve, pts: Pts, samples = 600): number {
   const d = curve.dimension;
   let worst = -Infinity;
   for (const p of pts) {
+    // squared distances in the loop (Math.hypot per sample cost more than the rest of the move)
     let near = Infinity;
-    for (let i = 0; i <= samples; i++) near = Math.min(near, Math.hypot(missBuf[i * d]! - p[0]!, missBuf[i * d + 1]! - p[1]!));
-    worst = Math.max(worst, near);
+    for (let i = 0; i <= samples; i++) {
+      const dx = missBuf[i * d]! - p[0]!;
+      const dy = missBuf[i * d + 1]! - p[1]!;
+      const q = dx * dx + dy * dy;
+      if (q < near) near = q;
+    }
+    if (near > worst) worst = near;
   }
-  return worst;
+  return Math.sqrt(worst);
 }
 let missBuf: Float64Array = new Float64Array(0);
 

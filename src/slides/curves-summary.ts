@@ -18,6 +18,7 @@ import { el, para, split } from './kit/layout';
 import { bool, points } from './params';
 import { defineSlide } from './types';
 import { pointHandles } from './kit/point-handles';
+import { sampleAtU } from './kit/moved';
 
 const BOUNDS = { x: [-2, 2], y: [-1.2, 1.2] } as const;
 type Key = 'linear' | 'lagrange' | 'hermite' | 'bezier' | 'catmullRom' | 'natural';
@@ -101,17 +102,20 @@ export function jointContinuity(curve: Curve): string {
   return `C${k}`;
 }
 
-/** Lowest and highest y a curve reaches (sampled), for the text alternative. */
+/** Lowest and highest y a curve reaches (sampled), for the text alternative; run on every move. */
 function yRange(curve: Curve, samples = 200): [number, number] {
+  yBuf = sampleAtU(curve, samples + 1, yBuf);
+  const d = curve.dimension;
   let lo = Infinity;
   let hi = -Infinity;
   for (let i = 0; i <= samples; i++) {
-    const y = curve.at(i / samples)[1]!;
-    lo = Math.min(lo, y);
-    hi = Math.max(hi, y);
+    const y = yBuf[i * d + 1]!;
+    if (y < lo) lo = y;
+    if (y > hi) hi = y;
   }
   return [lo, hi];
 }
+let yBuf: Float64Array = new Float64Array(0);
 
 const cellStyle = (c: HTMLElement): void => {
   c.style.padding = '4px 8px';
@@ -218,7 +222,9 @@ Ask: which one would you give an animator, and why? (Usually Catmull-Rom: interp
         const line = lines.get(r.key)!;
         line.setCurve(curve);
         line.visible = v[r.key];
-        contCells.get(r.key)!.textContent = jointContinuity(curve);
+        const cell = contCells.get(r.key)!;
+        const joints = jointContinuity(curve);
+        if (cell.textContent !== joints) cell.textContent = joints; // the DOM only when it changes
         if (v[r.key]) {
           const [lo, hi] = yRange(curve);
           words.push(`${r.name.replace('*', '')} (y from ${fmt(lo)} to ${fmt(hi)})`);

@@ -24,7 +24,8 @@ describe('missDistance', () => {
   });
   it('equals the plain definition for a Bézier curve, which misses its inner points', () => {
     const b = bezierSpline(pts);
-    expect(missDistance(b, pts, 600)).toBe(reference(b, 600));
+    // squared distances and one sqrt against Math.hypot: equal to rounding
+    expect(Math.abs(missDistance(b, pts, 600) - reference(b, 600))).toBeLessThan(1e-12);
     expect(missDistance(b, pts, 600)).toBeGreaterThan(0.05);
   });
 });
