@@ -29,3 +29,16 @@ test('the shared canvas covers the WebGL panels and no more; a flat plot draws i
   expect((await view.screenshot({ animations: 'disabled' })).equals(shown)).toBe(false);
   expectClean(problems);
 });
+
+// A running CSS animation restyles the page before every frame, and the stage's first box read of
+// the frame then pays for it (BENCHMARKS.md: reveal's bouncing arrow and sliding progress bar).
+test('nothing animates in CSS once a slide has been shown: after load and after a slide change', async ({ page, problems }) => {
+  const running = () => document.getAnimations().filter((a) => a.playState === 'running').map((a) => (a as CSSAnimation).animationName ?? (a as CSSTransition).transitionProperty ?? String(a));
+  await open(page, '#/title');
+  await page.waitForTimeout(500);
+  expect(await page.evaluate(running)).toEqual([]);
+  await page.keyboard.press('ArrowRight');
+  await page.waitForTimeout(500);
+  expect(await page.evaluate(running)).toEqual([]);
+  expectClean(problems);
+});
