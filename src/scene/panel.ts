@@ -12,6 +12,7 @@ import { FrameRect } from './frame-rect';
 import { clientToWorld, fitBounds, worldToBox, type Bounds2 } from './mapping';
 import { surface } from './theme';
 import { setViewportUniforms } from './viewport';
+import { everythingDrawn } from './warm';
 
 export type { Bounds2 } from './mapping';
 
@@ -145,7 +146,30 @@ export class Panel {
 
   add(...objects: Object3D[]): void {
     this.scene.add(...objects);
+    this.cold = true;
     this.invalidate();
+  }
+
+  /** Objects were added since the last warm-up draw. */
+  private cold = true;
+
+  /**
+   * Draw every object once, shown or not, empty or not, into one pixel, before the panel's first
+   * real frame. Without a GPU the first draw of each program builds its pipeline (SwiftShader's
+   * JIT, 30-50 ms); a part that is hidden or empty until the student grabs a point (local-vs-global's
+   * moved dots) would otherwise build it in the first frame of the drag, a visible hitch. Done at
+   * mount, it is hidden in the slide change. The caller clears the pixel afterwards.
+   */
+  warm(renderer: WebGLRenderer, force = false): void {
+    if (!this.cold && !force) return;
+    this.cold = false;
+    everythingDrawn(this.scene, () => {
+      renderer.setViewport(0, 0, 1, 1);
+      renderer.setScissor(0, 0, 1, 1);
+      renderer.setScissorTest(true);
+      setViewportUniforms(1, 1, renderer.getPixelRatio());
+      renderer.render(this.scene, this.camera);
+    });
   }
 
   /** Called when the world-to-box mapping changes (resize, orbit): reposition overlays. */

@@ -17,6 +17,7 @@ export class Stage {
   /** A redraw was asked for; when false, a frame only checks that no panel moved. */
   private dirty = false;
   private drawn: readonly DOMRect[] = [];
+  private rewarm = false;
   /** Input waiting for the next frame (Panel.defer), the latest per key. */
   private readonly pending = new Map<object, () => void>();
   private disposed = false;
@@ -28,7 +29,11 @@ export class Stage {
     private readonly opts: { reducedMotion: boolean; print: boolean },
   ) {
     window.addEventListener('resize', this.onResize);
-    this.offRestore = shared?.onRestore(() => this.invalidate()) ?? null;
+    this.offRestore =
+      shared?.onRestore(() => {
+        this.rewarm = true; // a restored context has built no pipeline yet
+        this.invalidate();
+      }) ?? null;
   }
 
   /** True when there is a WebGL context to draw with. */
@@ -129,6 +134,8 @@ export class Stage {
     );
     this.shared.cover(box);
     if (!box) return;
+    for (const p of this.panels) if (!p.flat) p.warm(r, this.rewarm);
+    this.rewarm = false;
     r.setScissorTest(false);
     r.setClearColor(0x000000, 0);
     r.clear(true, true, false);
