@@ -86,7 +86,8 @@ const pct = (xs, p) => {
 // not script work; it shows in the frame-interval budget instead. Both are printed.
 const TRACE = process.env.PERF_TRACE !== '0';
 const TRACE_CATEGORIES = ['devtools.timeline', 'disabled-by-default-devtools.timeline.frame'];
-const SCRIPT_TASKS = new Set(['FireAnimationFrame', 'EventDispatch', 'TimerFire', 'FunctionCall', 'v8.callFunction', 'FireIdleCallback', 'ParseHTML', 'EvaluateScript', 'v8.run']);
+// The script tasks of the traced categories (v8.* events are in a category not traced).
+const SCRIPT_TASKS = new Set(['FireAnimationFrame', 'EventDispatch', 'TimerFire', 'FunctionCall', 'FireIdleCallback', 'EvaluateScript']);
 function scriptCpuPerFrame(events) {
   // The page's main thread: the renderer main thread that fired the most animation frames.
   const count = new Map();

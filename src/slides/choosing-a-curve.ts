@@ -34,7 +34,7 @@ export function missDistance(curve: Curve, pts: Pts, samples = 600): number {
   const d = curve.dimension;
   let worst = -Infinity;
   for (const p of pts) {
-    // squared distances in the loop (Math.hypot per sample cost more than the rest of the move)
+    // squared distances in the loop, one sqrt per point: it runs 601 times per point on every move
     let near = Infinity;
     for (let i = 0; i <= samples; i++) {
       const dx = missBuf[i * d]! - p[0]!;
