@@ -1,12 +1,12 @@
-import { Stage } from '../scene/stage';
-import type { SharedRenderer } from '../scene/renderer';
-import type { ParamSpec, ParamValues } from '../slides/params';
+import { Stage, type SharedRenderer } from '../scene/host';
+import type { ParamSpec, ParamValues } from '../slides/kit/schema';
 import type { Slide, SlideContext, SlideInstance } from '../slides/types';
 import { SlideState, type Source } from './state';
 
 export interface MountOptions {
   shared: SharedRenderer | null;
-  initial: unknown;
+  /** Valid values to start from (the URL codec's or the defaults). */
+  initial: ParamValues<ParamSpec>;
   print: boolean;
   embed: boolean;
   reducedMotion: boolean;
@@ -14,7 +14,7 @@ export interface MountOptions {
   href: (id: string) => string;
   announce: (text: string) => void;
   /** Every change of state, with where it came from (the deck writes the URL and mirrors it). */
-  onChange: (values: ParamValues<ParamSpec>, source: Source, committed: boolean) => void;
+  onChange?: (values: ParamValues<ParamSpec>, source: Source, committed: boolean) => void;
 }
 
 /** A slide while it is on screen: its state, its stage and its own teardown. */
@@ -24,23 +24,18 @@ export class Mounted {
   private readonly instance: SlideInstance | void;
   private readonly stepListeners = new Set<(s: number) => void>();
   private step: number;
-  private lastCommit = false;
 
   constructor(
     readonly slide: Slide<ParamSpec>,
     readonly body: HTMLElement,
     opts: MountOptions,
   ) {
-    this.state = new SlideState(slide.params, opts.initial);
+    const state = new SlideState(slide.params, opts.initial);
+    this.state = state;
     this.stage = new Stage(opts.shared, { reducedMotion: opts.reducedMotion, print: opts.print });
     this.step = opts.step;
-    const state = this.state;
-    const stepListeners = this.stepListeners;
+    if (opts.onChange) state.listen(opts.onChange);
     const currentStep = (): number => this.step;
-    const setCommit = (c: boolean): void => {
-      this.lastCommit = c;
-    };
-    this.state.listen((v, source) => opts.onChange(v, source, this.lastCommit || source !== 'local'));
     const ctx: SlideContext<ParamSpec> = {
       root: body,
       stage: this.stage,
@@ -48,20 +43,12 @@ export class Mounted {
       get params() {
         return state.values;
       },
-      set(patch, o) {
-        setCommit(!!o?.commit);
-        state.set(patch, !!o?.commit);
-        setCommit(false);
-      },
-      onParams(cb) {
-        state.listen((v) => cb(v));
-      },
+      set: (patch, o) => state.set(patch, !!o?.commit),
+      onParams: (cb) => void state.listen((v) => cb(v)),
       get step() {
         return currentStep();
       },
-      onStep(cb) {
-        stepListeners.add(cb);
-      },
+      onStep: (cb) => void this.stepListeners.add(cb),
       print: opts.print,
       embed: opts.embed,
       reducedMotion: opts.reducedMotion,
@@ -81,6 +68,10 @@ export class Mounted {
       this.instance = undefined;
     }
     this.stage.invalidate();
+  }
+
+  get currentStep(): number {
+    return this.step;
   }
 
   setStep(step: number): void {

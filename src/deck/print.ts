@@ -1,6 +1,7 @@
-import { katexReady } from '../scene/formula';
-import type { SharedRenderer } from '../scene/renderer';
-import { defaults, type ParamSpec } from '../slides/params';
+import { katexReady, type SharedRenderer } from '../scene/host';
+import type { ParamSpec } from '../slides/kit/schema';
+import { formatHash } from './codec';
+import { defaults } from './values';
 import type { Slide } from '../slides/types';
 import { Mounted } from './mount';
 
@@ -26,7 +27,7 @@ export async function printAll(
       embed: false,
       reducedMotion: true,
       step: slide.steps ?? 0,
-      href: (id) => `#/${id}`,
+      href: (id) => formatHash(id, ''),
       announce: () => undefined,
       onChange: () => undefined,
     });

@@ -1,5 +1,5 @@
 import type { Slide } from '../slides/types';
-import type { ParamSpec } from '../slides/params';
+import type { ParamSpec } from '../slides/kit/schema';
 
 /**
  * The speaker view's side panel: notes, the next slide, and a timer. The current slide beside it

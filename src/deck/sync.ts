@@ -1,4 +1,5 @@
-import type { ParamValues, ParamSpec } from '../slides/params';
+import type { ParamValues, ParamSpec } from '../slides/kit/schema';
+import { SLIDE_ID } from './codec';
 
 /**
  * Speaker view ⇄ audience window, over a BroadcastChannel: same-origin by construction, so no
@@ -16,7 +17,7 @@ export function parseSyncMessage(data: unknown): SyncMessage | null {
   if (typeof data !== 'object' || data === null) return null;
   const d = data as Record<string, unknown>;
   if (typeof d.sender !== 'string' || d.sender.length > 64) return null;
-  const idOk = typeof d.id === 'string' && /^[a-z0-9-]{1,64}$/.test(d.id);
+  const idOk = typeof d.id === 'string' && SLIDE_ID.test(d.id);
   if (d.type === 'slide' && idOk && typeof d.step === 'number' && Number.isInteger(d.step) && d.step >= 0 && d.step < 100)
     return { type: 'slide', id: d.id as string, step: d.step, sender: d.sender };
   if (d.type === 'params' && idOk && typeof d.values === 'object' && d.values !== null)

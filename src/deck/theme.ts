@@ -1,5 +1,5 @@
 import { readStored, writeStored } from './storage';
-import type { ThemeName } from '../scene/theme';
+import type { ThemeName } from '../scene/host';
 
 const KEY = 'keyframing-theme';
 

@@ -57,6 +57,8 @@ export class Panel {
   private readonly bounds: Bounds2;
   private readonly aspect: 'equal' | 'stretch';
   private readonly layoutListeners = new Set<() => void>();
+  /** What lives on this panel's overlay (handles): given back with the panel. */
+  private readonly owned = new Set<{ dispose(): void }>();
   private readonly resizeObserver: ResizeObserver;
   private readonly alt: HTMLElement;
   private readonly caption: HTMLElement | null;
@@ -172,6 +174,12 @@ export class Panel {
     });
   }
 
+  /** Dispose `part` with the panel (a handle on its overlay); returns a way to let go of it earlier. */
+  own(part: { dispose(): void }): () => void {
+    this.owned.add(part);
+    return () => this.owned.delete(part);
+  }
+
   /** Called when the world-to-box mapping changes (resize, orbit): reposition overlays. */
   onLayout(cb: () => void): () => void {
     this.layoutListeners.add(cb);
@@ -270,6 +278,8 @@ export class Panel {
   dispose(keepDom = false): void {
     this.resizeObserver.disconnect();
     this.controls?.dispose();
+    for (const part of this.owned) part.dispose();
+    this.owned.clear();
     this.scene.traverse((o) => {
       const m = o as unknown as { geometry?: { dispose(): void }; material?: { dispose(): void } };
       m.geometry?.dispose();

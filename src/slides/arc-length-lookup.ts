@@ -14,7 +14,7 @@ import { ARC_BOUNDS, arcCurve, arcKeysParam, keyHandles } from './kit/arc-keys';
 import { ArcTableView } from './kit/arc-table-view';
 import { button, choices, slider } from './kit/controls';
 import { atStep, bullets, el, para, row, split } from './kit/layout';
-import { choice, int, num as numParam } from './params';
+import { choice, int, num as numParam } from './kit/schema';
 import { defineSlide } from './types';
 
 /** Most probes a search over ≤ 40 rows can take (⌈log2 40⌉ + 1 = 7); the param allows more and is clamped. */
@@ -129,13 +129,11 @@ Ask before revealing: with N = 10, how far off is the nearest row, and how much 
       path.describe(
         `Looking up s* = ${num(s)} in a table of ${p.n + 1} rows: ${done ? `the search ended between rows ${lo} and ${hi}; ${p.mode} gives u = ${num(u, 3)}, the precise answer is ${num(uTrue, 3)}` : `after ${k} steps the answer lies between rows ${lo} and ${hi}`}.`,
       );
-      handles.sync();
       path.invalidate();
     };
 
-    const handles = keyHandles([path], () => ctx.params.keys, (keys, commit) => ctx.set({ keys }, { commit }));
+    keyHandles([path], ctx, 'keys');
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.dispose() };
   },
 });

@@ -8,7 +8,7 @@ import { color, surface } from '../scene/theme';
 import { ARC_BOUNDS, arcCurve, arcKeysParam, keyHandles } from './kit/arc-keys';
 import { choices, slider } from './kit/controls';
 import { bullets, para, split } from './kit/layout';
-import { choice, num as numParam } from './params';
+import { choice, num as numParam } from './kit/schema';
 import { defineSlide } from './types';
 
 const SPEED_MAX = 12;
@@ -133,14 +133,12 @@ Ask: when is the chord a good guess? (When the piece is short or nearly straight
         plot.fn('|P′(u)|', color('catmullRom'), speed, 300);
         plotReady = true;
       }
-      handles.sync();
       path.invalidate();
       plot.panel.invalidate();
     };
 
-    const handles = keyHandles([path], () => ctx.params.keys, (keys, commit) => ctx.set({ keys }, { commit }));
+    keyHandles([path], ctx, 'keys');
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.dispose() };
   },
 });

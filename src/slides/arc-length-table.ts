@@ -8,7 +8,7 @@ import { color, surface } from '../scene/theme';
 import { ARC_BOUNDS, arcCurve, arcKeysParam, keyHandles } from './kit/arc-keys';
 import { ArcTableView } from './kit/arc-table-view';
 import { bullets, el, para, readout, row, split } from './kit/layout';
-import { int } from './params';
+import { int } from './kit/schema';
 import { defineSlide } from './types';
 
 /** The slider's stops: N from 2 to 1024, roughly evenly spaced on a log scale. */
@@ -124,13 +124,11 @@ Ask: the error line has slope −2. What does that mean if we double N? (The err
       path.describe(
         `${n} chords between ${n + 1} samples at equal steps of u; their total ${num(table.length, 4)} falls short of the precise length ${num(L, 4)} by ${err.toExponential(1)}.`,
       );
-      handles.sync();
       path.invalidate();
     };
 
-    const handles = keyHandles([path], () => ctx.params.keys, (keys, commit) => ctx.set({ keys }, { commit }));
+    keyHandles([path], ctx, 'keys');
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.dispose() };
   },
 });

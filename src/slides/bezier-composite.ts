@@ -3,13 +3,13 @@ import { Arrow } from '../scene/arrow';
 import { CurveLine } from '../scene/curveline';
 import { Dots } from '../scene/dots';
 import { Formula, num as fmt } from '../scene/formula';
-import { Handle } from '../scene/handle';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { choices } from './kit/controls';
 import { atStep, bullets, el, readout, split } from './kit/layout';
+import { pointHandles } from './kit/point-handles';
 import { WorldLabel } from './kit/world-label';
-import { choice, points } from './params';
+import { choice, points } from './kit/schema';
 import { defineSlide } from './types';
 
 export type JointMode = 'free' | 'collinear' | 'mirrored';
@@ -142,7 +142,6 @@ Ask first (the question is on screen): where must p3 and p5 be for the joint to 
       cont = continuityAt(spline, 0.5);
       curve.setCurve(spline);
       polygon.setPoints2(p);
-      handles.forEach((h, i) => h.set(p[i]!));
       const v = jointVerdict(cont);
       const deg = angleBetween(cont.left[1]!, cont.right[1]!);
       const l = Math.hypot(...cont.left[1]!);
@@ -164,23 +163,13 @@ Ask first (the question is on screen): where must p3 and p5 be for the joint to 
       );
     };
 
-    const handles = ctx.params.p.map(
-      (q, i) =>
-        new Handle(panel, {
-          label: `p${i + 1}`,
-          position: q,
-          min: [BOUNDS.x[0], BOUNDS.y[0]],
-          max: [BOUNDS.x[1], BOUNDS.y[1]],
-          color: i % 3 === 0 ? color('bezier') : color('key'),
-          onMove: (r, phase) => {
-            const before = ctx.params.p;
-            const moved = before.map((o, j) => (j === i ? r : o));
-            ctx.set({ p: enforceJoint(moved, i, ctx.params.joint, before[J]) }, { commit: phase === 'end' });
-          },
-        }),
-    );
+    pointHandles(panel, ctx, 'p', {
+      min: [BOUNDS.x[0], BOUNDS.y[0]],
+      max: [BOUNDS.x[1], BOUNDS.y[1]],
+      color: (i) => (i % 3 === 0 ? color('bezier') : color('key')),
+      rule: (next, moved, before) => enforceJoint(next, moved, ctx.params.joint, before[J]),
+    });
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.forEach((h) => h.dispose()) };
   },
 });

@@ -9,7 +9,7 @@ import { slider, toggle } from './kit/controls';
 import { bullets, readout, split } from './kit/layout';
 import { WorldLabel } from './kit/world-label';
 import { pointHandles } from './kit/point-handles';
-import { bool, num, points } from './params';
+import { bool, num, points } from './kit/schema';
 import { defineSlide } from './types';
 
 /** Tangent arrows are drawn at a third of their length: P′(0)/3 = p2 − p1 runs exactly from p1 to p2. */
@@ -131,7 +131,6 @@ Ask: why "more uniform control knobs" than Hermite? (All four inputs are points,
       spline = bezierSpline(p);
       curve.setCurve(spline);
       polygon.setPoints2(p);
-      handles.sync();
       const [l1, l2, pu] = deCasteljau(p, u);
       const onCurve = spline.at(u);
       level1.visible = level2.visible = levelDots.visible = casteljau;
@@ -155,13 +154,12 @@ Ask: why "more uniform control knobs" than Hermite? (All four inputs are points,
       );
     };
 
-    const handles = pointHandles(panel, () => ctx.params.p, (p, commit) => ctx.set({ p }, { commit }), {
+    pointHandles(panel, ctx, 'p', {
       min: [-2, -1.1],
       max: [2, 1.2],
       color: (i) => (i === 0 || i === 3 ? color('bezier') : color('key')),
     });
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.dispose() };
   },
 });

@@ -6,7 +6,7 @@ import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { slider } from './kit/controls';
 import { el, para, split } from './kit/layout';
-import { num, points } from './params';
+import { num, points } from './kit/schema';
 import { defineSlide } from './types';
 import { pointHandles } from './kit/point-handles';
 
@@ -99,7 +99,6 @@ Ask: which row of the Catmull-Rom matrix never changes with s, and why? (The las
       reference.setCurve(crSegment(p, TYPICAL_S));
       reference.visible = s !== TYPICAL_S;
       polygon.setPoints2(p);
-      handles.sync();
       drawArrows();
       const [t0, t1] = seg.tangents;
       panel.describe(
@@ -109,13 +108,12 @@ Ask: which row of the Catmull-Rom matrix never changes with s, and why? (The las
       );
     };
 
-    const handles = pointHandles(panel, () => ctx.params.p, (p, commit) => ctx.set({ p }, { commit }), {
+    pointHandles(panel, ctx, 'p', {
       min: [BOUNDS.x[0], BOUNDS.y[0]],
       max: [BOUNDS.x[1], BOUNDS.y[1]],
       color: (i) => (i === 1 || i === 2 ? color('catmullRom') : color('key')),
     });
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.dispose() };
   },
 });

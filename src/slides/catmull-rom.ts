@@ -3,12 +3,12 @@ import { Arrow } from '../scene/arrow';
 import { CurveLine } from '../scene/curveline';
 import { Dots } from '../scene/dots';
 import { Formula, num as fmt } from '../scene/formula';
-import { Handle } from '../scene/handle';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { choices, slider } from './kit/controls';
 import { bullets, para, readout, split } from './kit/layout';
-import { choice, int, num, points } from './params';
+import { pointHandles } from './kit/point-handles';
+import { choice, int, num, points } from './kit/schema';
 import { defineSlide } from './types';
 
 const N = 6;
@@ -134,11 +134,6 @@ Ask: the tangent arrow at p3 is parallel to which line? (The chord from p2 to p4
       rings.setPoints2(ext.slice(seg - 1, seg + 3));
       phantoms.setPoints2([spline.before, spline.after]);
       [seg - 1, seg].forEach((k, j) => chords[j]!.setPoints2([ext[k]!, ext[k + 2]!]));
-      handles.forEach((h, i) => h.set(p[i]!));
-      extraHandles.forEach((h, i) => {
-        h.set(extra[i]!);
-        h.setVisible(ends === 'extra points');
-      });
       drawArrows();
       const names = [seg - 1, seg, seg + 1, seg + 2].map((i) => `p${i}`);
       shapers.set(names.join(', '));
@@ -154,33 +149,14 @@ Ask: the tangent arrow at p3 is parallel to which line? (The chord from p2 to p4
       );
     };
 
-    const handles = ctx.params.p.map(
-      (q, i) =>
-        new Handle(panel, {
-          label: `p${i + 1}`,
-          position: q,
-          ...bounds,
-          color: color('catmullRom'),
-          onMove: (r, phase) =>
-            ctx.set({ p: ctx.params.p.map((o, j) => (j === i ? r : o)) }, { commit: phase === 'end' }),
-        }),
-    );
-    const extraHandles = ctx.params.extra.map(
-      (q, i) =>
-        new Handle(panel, {
-          label: i === 0 ? 'p0' : `p${N + 1}`,
-          position: q,
-          ...bounds,
-          color: surface().axis,
-          onMove: (r, phase) =>
-            ctx.set(
-              { extra: ctx.params.extra.map((o, j) => (j === i ? r : o)) },
-              { commit: phase === 'end' },
-            ),
-        }),
-    );
+    pointHandles(panel, ctx, 'p', { ...bounds, color: color('catmullRom') });
+    pointHandles(panel, ctx, 'extra', {
+      ...bounds,
+      color: surface().axis,
+      label: (i) => (i === 0 ? 'p0' : `p${N + 1}`),
+      visible: (p) => p.ends === 'extra points',
+    });
     ctx.onParams(update);
     update();
-    return { dispose: () => [...handles, ...extraHandles].forEach((h) => h.dispose()) };
   },
 });

@@ -9,13 +9,14 @@ import {
   type Curve,
 } from '../math';
 import { CurveLine } from '../scene/curveline';
-import { Handle } from '../scene/handle';
 import { Polyline } from '../scene/polyline';
 import { color, surface, type Scheme } from '../scene/theme';
 import { choices } from './kit/controls';
 import { bullets, el, split } from './kit/layout';
+import { beforeChange } from './kit/before-change';
 import { movedBetween, sampleAtU } from './kit/moved';
-import { choice, points } from './params';
+import { pointHandles } from './kit/point-handles';
+import { choice, points } from './kit/schema';
 import { defineSlide } from './types';
 
 type Pts = readonly (readonly number[])[];
@@ -122,30 +123,13 @@ Ask: for a camera path through given positions, which answer would you give to e
     const lines = [0, 1, 2].map(() => new CurveLine(300, { width: 5 }));
     panel.add(polygon, ...ghosts, ...lines);
 
-    let shown = ctx.params.pts;
-    let before = shown;
-    let dragging = false;
-    const handles = ctx.params.pts.map(
-      (p, i) =>
-        new Handle(panel, {
-          label: `p${i + 1}`,
-          position: p,
-          min: [-2.2, -1.2],
-          max: [2.2, 1.3],
-          color: color('key'),
-          onMove: (q, phase) => {
-            if (phase === 'start') [before, dragging] = [shown, true];
-            ctx.set({ pts: ctx.params.pts.map((o, j) => (j === i ? q : o)) }, { commit: phase === 'end' });
-            if (phase === 'end') dragging = false;
-          },
-        }),
-    );
+    const last = beforeChange(ctx, 'pts');
+    pointHandles(panel, ctx, 'pts', { min: [-2.2, -1.2], max: [2.2, 1.3], color: color('key'), onPhase: last.phase });
 
     let legendSays = '';
     const update = (): void => {
       const p = ctx.params;
-      if (!dragging && p.pts !== shown) before = shown;
-      shown = p.pts;
+      const before = last.before;
       const list = SHOWN[p.aspect];
       const curves = list.map((c) => c.curve(p.pts));
       const facts: string[] = [];
@@ -181,13 +165,11 @@ Ask: for a camera path through given positions, which answer would you give to e
       }
       ghosts.forEach((g, i) => g.setCurve(p.aspect === 'local' ? list[i]!.curve(before) : null));
       polygon.setPoints2(p.aspect === 'interpolation' ? p.pts : []);
-      handles.forEach((h, i) => h.set(p.pts[i]!));
       panel.setCaption(LABELS[p.aspect]);
       panel.describe(`${LABELS[p.aspect]} on the same 7 points. ${facts.join('. ')}.`);
       panel.invalidate();
     };
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.forEach((h) => h.dispose()) };
   },
 });

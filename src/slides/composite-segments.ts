@@ -4,7 +4,7 @@ import type { Panel } from '../scene/panel';
 import { color, type Scheme } from '../scene/theme';
 import { choices } from './kit/controls';
 import { bullets, el, readout, split } from './kit/layout';
-import { choice, points } from './params';
+import { choice, points } from './kit/schema';
 import { defineSlide } from './types';
 import { pointHandles } from './kit/point-handles';
 
@@ -84,7 +84,7 @@ Ask: the natural spline is C2 everywhere, Catmull-Rom only C1. What does the nat
     panel.add(...lines);
     const segLabels = lines.map(() => label(panel));
     const jointLabels = Array.from({ length: SEGS - 1 }, () => label(panel));
-    const handles = pointHandles(panel, () => ctx.params.pts, (pts, commit) => ctx.set({ pts }, { commit }), {
+    pointHandles(panel, ctx, 'pts', {
       min: [-2.2, -1],
       max: [2.2, 1.1],
       color: color('key'),
@@ -120,7 +120,6 @@ Ask: the natural spline is C2 everywhere, Catmull-Rom only C1. What does the nat
       });
       const least = Math.min(...orders) as -1 | 0 | 1 | 2;
       keeps.set(KEEPS[least + 1]!);
-      handles.sync();
       panel.setCaption(`${NAMES[p.scheme]}: ${SEGS} segments, joints ${orders.map((k) => orderName(k as -1 | 0 | 1 | 2)).join(', ')}`);
       panel.describe(
         `${NAMES[p.scheme]} curve of ${SEGS} segments through ${N} points. The joints between segments are ${orders
@@ -131,6 +130,5 @@ Ask: the natural spline is C2 everywhere, Catmull-Rom only C1. What does the nat
     };
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.dispose() };
   },
 });

@@ -5,7 +5,7 @@ import { clockBar } from './kit/clockbar';
 import { fmt, PathRunner, quantityPlot } from './kit/ease-views';
 import { slider } from './kit/controls';
 import { bullets, readout, row, split } from './kit/layout';
-import { int } from './params';
+import { int } from './kit/schema';
 import { defineSlide } from './types';
 
 /** The plots run a little before 0 and after 1, where the object stands still, so the jumps show. */

@@ -1,11 +1,11 @@
 import { BEZIER, continuityAt, curvature, matrixTimesPoints, piecewiseCubic, type Curve, type Side } from '../math';
 import { CurveLine } from '../scene/curveline';
-import { Handle } from '../scene/handle';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { button, slider } from './kit/controls';
 import { el, readout, row, split } from './kit/layout';
-import { num, points } from './params';
+import { pointHandles } from './kit/point-handles';
+import { num, points } from './kit/schema';
 import { defineSlide } from './types';
 
 const L = 1.1; // arc length of each circular arc
@@ -154,28 +154,22 @@ Ask: the C1 pair looks smooth, so why do car designers insist on C2? (The reflec
       panel.add(comb, poly, one, two);
       return { panel, comb, one, two, poly, buf: new Float32Array(COMB * 9) };
     });
-    const arcHandle = new Handle(arcs, {
-      label: 'arc 2 start',
-      position: ctx.params.start[0]!,
+    pointHandles(arcs, ctx, 'start', {
+      label: () => 'arc 2 start',
       min: [-1.5, -1],
       max: [1.5, 1.3],
       color: color('natural'),
       step: 1.5 * SNAP, // an arrow key must be able to leave the snap zone
       constrain: (q) => (Math.hypot(q[0]!, q[1]!) < SNAP ? [0, 0] : q),
-      onMove: (q, phase) => ctx.set({ start: [q] }, { commit: phase === 'end' }),
     });
-    const bHandles = [0, 1, 2].map(
-      (i) =>
-        new Handle(cubics, {
-          label: `b${i}`,
-          position: ctx.params.b[i]!,
-          min: [-2.5, -2.5],
-          max: [2.5, 2.5],
-          color: color('natural'),
-          step: 1.5 * SNAP,
-          onMove: (q, phase) => ctx.set({ b: snapCubic(ctx.params.b, i, q) }, { commit: phase === 'end' }),
-        }),
-    );
+    pointHandles(cubics, ctx, 'b', {
+      label: (i) => `b${i}`,
+      min: [-2.5, -2.5],
+      max: [2.5, 2.5],
+      color: color('natural'),
+      step: 1.5 * SNAP,
+      rule: (next, i, before) => snapCubic(before as Pts, i, next[i]!) as number[][],
+    });
 
     const show = (v: (typeof views)[number], curve: Curve, out: typeof arcOut, jumps: typeof arcOut, what: string): string => {
       v.one.setCurveRange(curve, 0, 0.5 - 1e-9);
@@ -192,8 +186,6 @@ Ask: the C1 pair looks smooth, so why do car designers insist on C2? (The reflec
     };
     const update = (): void => {
       const p = ctx.params;
-      arcHandle.set(p.start[0]!);
-      bHandles.forEach((h, i) => h.set(p.b[i]!));
       // θ within a degree and κ within one slider step count as matching: the slider cannot hit 1e-9.
       const theta = Math.abs(p.theta) < 1 ? 0 : (p.theta * Math.PI) / 180;
       const k2 = Math.abs(p.k2 - K1) < 0.025 ? K1 : p.k2;
@@ -203,6 +195,5 @@ Ask: the C1 pair looks smooth, so why do car designers insist on C2? (The reflec
     };
     ctx.onParams(update);
     update();
-    return { dispose: () => [arcHandle, ...bHandles].forEach((h) => h.dispose()) };
   },
 });

@@ -1,13 +1,13 @@
 import { Dots } from '../scene/dots';
 import { Formula } from '../scene/formula';
-import { Handle } from '../scene/handle';
 import type { Panel } from '../scene/panel';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { clockBar } from './kit/clockbar';
 import { slider } from './kit/controls';
 import { el, readout, row } from './kit/layout';
-import { int, num, points } from './params';
+import { pointHandles } from './kit/point-handles';
+import { int, num, points } from './kit/schema';
 import { defineSlide } from './types';
 
 const CIRCLE = 240;
@@ -114,14 +114,7 @@ Ask: which form would you use to draw 100 points of the curve in order, and whic
     im.panel.add(level, solid);
     const imOut = readout(im.below, 'f(probe) =');
     const imWhere = el('p', 'repr-verdict', im.below);
-    const probe = new Handle(im.panel, {
-      label: 'probe',
-      position: ctx.params.probe[0]!,
-      min: [-1.4, -1.4],
-      max: [1.4, 1.4],
-      color: color('object'),
-      onMove: (q, phase) => ctx.set({ probe: [q] }, { commit: phase === 'end' }),
-    });
+    pointHandles(im.panel, ctx, 'probe', { label: () => 'probe', min: [-1.4, -1.4], max: [1.4, 1.4], color: color('object') });
 
     // Parametric: the clock is u / 2π; points appear in order as u runs.
     const clock = ctx.stage.clock({ duration: 6, loop: true, autoplay: true, start: 0.4 });
@@ -179,7 +172,6 @@ Ask: which form would you use to draw 100 points of the curve in order, and whic
       ex.panel.invalidate();
       // Implicit
       const q = p.probe[0]!;
-      probe.set(q);
       const f = implicitCircle(q[0]!, q[1]!);
       const where = classify(f);
       const r = Math.sqrt(Math.max(0, f + 1));
@@ -196,6 +188,5 @@ Ask: which form would you use to draw 100 points of the curve in order, and whic
     clock.onTick(drawParametric);
     ctx.onParams(update);
     update();
-    return { dispose: () => probe.dispose() };
   },
 });

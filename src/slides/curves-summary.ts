@@ -15,7 +15,7 @@ import { Polyline } from '../scene/polyline';
 import { color, surface, type Scheme } from '../scene/theme';
 import { toggle } from './kit/controls';
 import { el, para, split } from './kit/layout';
-import { bool, points } from './params';
+import { bool, points } from './kit/schema';
 import { defineSlide } from './types';
 import { pointHandles } from './kit/point-handles';
 import { sampleAtU } from './kit/moved';
@@ -232,7 +232,6 @@ Ask: which one would you give an animator, and why? (Usually Catmull-Rom: interp
       }
       polygon.visible = v.bezier;
       polygon.setPoints2(v.p);
-      handles.sync();
       const [lo, hi] = [Math.min(...v.p.map((q) => q[1]!)), Math.max(...v.p.map((q) => q[1]!))];
       panel.describe(
         `Seven points with y from ${fmt(lo)} to ${fmt(hi)}. Shown: ${words.length ? words.join('; ') : 'no curve'}. ` +
@@ -241,13 +240,12 @@ Ask: which one would you give an animator, and why? (Usually Catmull-Rom: interp
       panel.invalidate();
     };
 
-    const handles = pointHandles(panel, () => ctx.params.p, (p, commit) => ctx.set({ p }, { commit }), {
+    pointHandles(panel, ctx, 'p', {
       min: [BOUNDS.x[0], BOUNDS.y[0]],
       max: [BOUNDS.x[1], BOUNDS.y[1]],
       color: color('key'),
     });
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.dispose() };
   },
 });

@@ -6,7 +6,7 @@ import { clockBar } from './kit/clockbar';
 import { slider } from './kit/controls';
 import { fmt, PathRunner, quantityPlot } from './kit/ease-views';
 import { bullets, readout, row, split } from './kit/layout';
-import { int } from './params';
+import { int } from './kit/schema';
 import { defineSlide } from './types';
 
 const MAX_FRAMES = 40;

@@ -7,8 +7,8 @@ import { Plot } from '../scene/plot';
 import { color, type Scheme } from '../scene/theme';
 import { slider } from './kit/controls';
 import { split } from './kit/layout';
-import { TangentRig } from './kit/tangent-rig';
-import { num as numParam, points } from './params';
+import { tangentRig } from './kit/tangent-rig';
+import { num as numParam, points } from './kit/schema';
 import { defineSlide } from './types';
 
 const B = { x: [-2.4, 2.4] as const, y: [-2, 2] as const };
@@ -69,15 +69,15 @@ Ask: the first two weights always add up to 1. Why must they? (A curve must not 
     oLabel.setAttribute('aria-hidden', 'true');
     panel.overlay.append(oLabel);
 
-    const rig = new TangentRig(panel, {
+    tangentRig(panel, ctx, {
+      points: 'p',
+      tangents: 't',
       pointLabels: ['p1', 'p2'],
       tangentLabels: ['p′1', 'p′2'],
       pointColor: color('key'),
       tangentColor: color('accent'),
       min: [B.x[0], B.y[0]],
       max: [B.x[1], B.y[1]],
-      get: () => ctx.params,
-      set: (p, t, phase) => ctx.set({ p, t }, { commit: phase === 'end' }),
     });
 
     const live = new Formula(side, '', true, 'hermite-eqs');
@@ -86,7 +86,6 @@ Ask: the first two weights always add up to 1. Why must they? (A curve must not 
       const { u, p, t } = ctx.params;
       const curve = hermiteSpline(p, t);
       curveLine.setCurve(curve);
-      rig.update(p, t);
       const w = blend(HERMITE, u);
       const geo = [p[0]!, p[1]!, t[0]!, t[1]!];
       // Tip to tail from the origin: O + w1 p1 + w2 p2 + w3 p′1 + w4 p′2 = P(u).
@@ -115,8 +114,6 @@ Ask: the first two weights always add up to 1. Why must they? (A curve must not 
       panel.invalidate();
     };
     ctx.onParams(update);
-    panel.onLayout(update);
     update();
-    return { dispose: () => rig.dispose() };
   },
 });

@@ -5,8 +5,8 @@ import { Formula, bmatrix, num } from '../scene/formula';
 import { color } from '../scene/theme';
 import { slider } from './kit/controls';
 import { split } from './kit/layout';
-import { TangentRig } from './kit/tangent-rig';
-import { int, num as numParam, points } from './params';
+import { tangentRig } from './kit/tangent-rig';
+import { int, num as numParam, points } from './kit/schema';
 import { defineSlide } from './types';
 
 const B = { x: [-2.6, 2.6] as const, y: [-1.8, 1.8] as const };
@@ -46,15 +46,15 @@ Ask: drag the tangent at the joint p2. Which B changes, the first segment's or t
     const part = new CurveLine(150, { width: 6, color: color('hermite') });
     const dot = new Dots({ capacity: 1, size: 20, color: color('object') });
     panel.add(whole, part, dot);
-    const rig = new TangentRig(panel, {
+    tangentRig(panel, ctx, {
+      points: 'p',
+      tangents: 't',
       pointLabels: ['p1', 'p2', 'p3'],
       tangentLabels: ['p′1', 'p′2', 'p′3'],
       pointColor: color('key'),
       tangentColor: color('accent'),
       min: [B.x[0], B.y[0]],
       max: [B.x[1], B.y[1]],
-      get: () => ctx.params,
-      set: (p, t, phase) => ctx.set({ p, t }, { commit: phase === 'end' }),
     });
 
     new Formula(side, 'P(u) = U^T M B, \\quad B = \\begin{bmatrix} p_i \\\\ p_{i+1} \\\\ p\'_i \\\\ p\'_{i+1} \\end{bmatrix}');
@@ -71,7 +71,6 @@ Ask: drag the tangent at the joint p2. Which B changes, the first segment's or t
       const i = seg - 1;
       const n = curve.segments;
       part.setCurveRange(curve, i / n, (i + 1) / n);
-      rig.update(p, t);
       // B of segment i as the math layer stores it: [p_i, p_{i+1}, p′_i, p′_{i+1}] (local u).
       const G = curve.hermiteGeometry(i);
       const P = curve.at((i + u) / n);
@@ -89,8 +88,6 @@ Ask: drag the tangent at the joint p2. Which B changes, the first segment's or t
       panel.invalidate();
     };
     ctx.onParams(update);
-    panel.onLayout(update);
     update();
-    return { dispose: () => rig.dispose() };
   },
 });

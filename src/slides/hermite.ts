@@ -4,8 +4,8 @@ import { Formula, num } from '../scene/formula';
 import { color } from '../scene/theme';
 import { choices } from './kit/controls';
 import { para, split } from './kit/layout';
-import { TangentRig } from './kit/tangent-rig';
-import { choice, points } from './params';
+import { tangentRig } from './kit/tangent-rig';
+import { choice, points } from './kit/schema';
 import { defineSlide } from './types';
 
 const B = { x: [-2.4, 2.4] as const, y: [-2, 2] as const };
@@ -40,15 +40,15 @@ Ask: make P′(0) twice as long without turning it. What happens to the curve ne
     const panel = ctx.stage.panel(main, { bounds: B, caption: 'Hermite curve; arrows: P′(0)/3 and P′(1)/3' });
     const curveLine = new CurveLine(200, { width: 5, color: color('hermite') });
     panel.add(curveLine);
-    const rig = new TangentRig(panel, {
+    tangentRig(panel, ctx, {
+      points: 'p',
+      tangents: 't',
       pointLabels: ['p1 = P(0)', 'p2 = P(1)'],
       tangentLabels: ['P′(0)', 'P′(1)'],
       pointColor: color('key'),
       tangentColor: color('accent'),
       min: [B.x[0], B.y[0]],
       max: [B.x[1], B.y[1]],
-      get: () => ctx.params,
-      set: (p, t, phase) => ctx.set({ p, t }, { commit: phase === 'end' }),
     });
 
     choices(side, ctx, 'component', 'Component', { x: 'x', y: 'y' });
@@ -60,7 +60,6 @@ Ask: make P′(0) twice as long without turning it. What happens to the curve ne
       const { p, t, component } = ctx.params;
       const curve = hermiteSpline(p, t);
       curveLine.setCurve(curve);
-      rig.update(p, t);
       const d = component === 'x' ? 0 : 1;
       // [P(0), P(1), P′(0), P′(1)] and [a, b, c, d] of the single segment, from the math layer.
       const [g0, g1, g2, g3] = curve.hermiteGeometry(0).map((v) => v[d]!);
@@ -79,8 +78,6 @@ Ask: make P′(0) twice as long without turning it. What happens to the curve ne
       );
     };
     ctx.onParams(update);
-    panel.onLayout(update);
     update();
-    return { dispose: () => rig.dispose() };
   },
 });

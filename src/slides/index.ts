@@ -1,4 +1,4 @@
-import type { ParamSpec } from './params';
+import type { ParamSpec } from './kit/schema';
 import type { Slide } from './types';
 
 /**

@@ -1,12 +1,12 @@
 import { catmullRomSpline, lagrangeCurve, linearSpline, sampleCurve, type Curve } from '../math';
 import { CurveLine } from '../scene/curveline';
-import { Handle } from '../scene/handle';
 import { CHARACTER, Silhouettes } from '../scene/silhouette';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clockbar';
 import { choices } from './kit/controls';
 import { atStep, bullets, el, para, readout, row } from './kit/layout';
-import { choice, points } from './params';
+import { pointHandles } from './kit/point-handles';
+import { choice, points } from './kit/schema';
 import { defineSlide } from './types';
 
 const SAMPLES = 400;
@@ -82,19 +82,7 @@ Ask first: which would an animator want, and what is wrong with the other? Then 
       bad.invalidate();
     };
 
-    const handles = [good, bad].flatMap((panel) =>
-      ctx.params.keys.map(
-        (k, i) =>
-          new Handle(panel, {
-            label: `key ${i + 1}`,
-            position: k,
-            ...KEY_BOX,
-            color: color('key'),
-            tag: false,
-            onMove: (q, phase) => ctx.set({ keys: ctx.params.keys.map((o, j) => (j === i ? q : o)) }, { commit: phase === 'end' }),
-          }),
-      ),
-    );
+    pointHandles([good, bad], ctx, 'keys', { label: (i) => `key ${i + 1}`, ...KEY_BOX, color: color('key'), tag: false });
 
     const rebuild = (): void => {
       const { keys, bad: kind } = ctx.params;
@@ -103,7 +91,6 @@ Ask first: which would an animator want, and what is wrong with the other? Then 
       badLine.setCurve(curves[1]);
       badLine.setColor(color(kind));
       bad.setCaption(kind === 'linear' ? 'undesired result: linear (kinks at every key)' : 'undesired result: Lagrange polynomial (overshoots)');
-      handles.forEach((h, i) => h.set(keys[i % keys.length]!));
       const [og, ob] = curves.map((c) => overshoot(c, keys));
       out.set(`Catmull-Rom ${og!.toFixed(2)}, ${kind === 'linear' ? 'linear' : 'Lagrange'} ${ob!.toFixed(2)}`);
       good.describe(`A smooth Catmull-Rom path through the six keys; it leaves their height band by only ${og!.toFixed(2)}.`);
@@ -117,6 +104,5 @@ Ask first: which would an animator want, and what is wrong with the other? Then 
     clock.onTick(drawNow);
     ctx.onParams(rebuild);
     rebuild();
-    return { dispose: () => handles.forEach((h) => h.dispose()) };
   },
 });

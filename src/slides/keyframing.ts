@@ -6,7 +6,7 @@ import { clockBar } from './kit/clockbar';
 import { slider, toggle } from './kit/controls';
 import { bullets, el, readout, split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
-import { bool, int, points } from './params';
+import { bool, int, points } from './kit/schema';
 import { defineSlide } from './types';
 
 const KEYS = 5;
@@ -111,7 +111,6 @@ Ask: with zero in-betweens, what does playback look like? (It jumps from key to 
       if (p.onion) for (let f = 0; f <= frames; f++) if (f % (p.inbetweens + 1) !== 0) poses.push(pose(f / frames));
       onion.setPoses(poses);
       keys.setPoses(p.keys.map((_, i) => pose(i / (KEYS - 1))));
-      handles.sync();
       buildTrack();
       panel.describe(
         `${KEYS} keys joined by a smooth path; ${p.inbetweens} in-betweens between each pair of keys${p.onion ? ', all shown as faint copies' : ''}.`,
@@ -119,7 +118,7 @@ Ask: with zero in-betweens, what does playback look like? (It jumps from key to 
       drawFrame();
     };
 
-    const handles = pointHandles(panel, () => ctx.params.keys, (keys, commit) => ctx.set({ keys }, { commit }), {
+    pointHandles(panel, ctx, 'keys', {
       label: (i) => `key ${i + 1}`,
       min: [-1.9, -1],
       max: [1.9, 1],
@@ -128,6 +127,5 @@ Ask: with zero in-betweens, what does playback look like? (It jumps from key to 
     clock.onTick(drawFrame);
     ctx.onParams(rebuild);
     rebuild();
-    return { dispose: () => handles.dispose() };
   },
 });

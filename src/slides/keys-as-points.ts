@@ -6,7 +6,7 @@ import { clockBar } from './kit/clockbar';
 import { bullets, el, readout, row, split } from './kit/layout';
 import { AVARS, POSE_RANGE, RigFigure, avarSliders, fk, formatAvar, fromUnit, keyPicker, toUnit } from './kit/rig';
 import { WorldLabel } from './kit/world-label';
-import { choice, int, points } from './params';
+import { choice, int, points } from './kit/schema';
 import { defineSlide } from './types';
 
 const AXES = ['x', 'y', 't1', 't2', 't3'] as const;

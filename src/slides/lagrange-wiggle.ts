@@ -6,7 +6,7 @@ import { tex } from '../scene/formula';
 import { color } from '../scene/theme';
 import { slider } from './kit/controls';
 import { atStep, el, para, row, split } from './kit/layout';
-import { int } from './params';
+import { int } from './kit/schema';
 import { defineSlide } from './types';
 
 /** The lecture's "original function": Runge's bell, flat near the ends of [−1, 1]. */

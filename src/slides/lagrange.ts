@@ -1,11 +1,11 @@
 import { lagrangeCoefficients } from '../math';
 import { Dots } from '../scene/dots';
 import { Formula, bmatrix, num } from '../scene/formula';
-import { Handle } from '../scene/handle';
 import { Plot } from '../scene/plot';
 import { color } from '../scene/theme';
 import { bullets, para, split } from './kit/layout';
-import { points } from './params';
+import { pointHandles } from './kit/point-handles';
+import { points } from './kit/schema';
 import { defineSlide } from './types';
 
 const U: readonly [number, number] = [0, 4];
@@ -70,7 +70,6 @@ Ask: drag just one point. Which part of the parabola moves? (All of it: global c
       coef = coefficients[0]!;
       plot.setFn('x(u)', (u) => coef[0]! * u * u + coef[1]! * u + coef[2]!);
       dots.setPoints2(pts);
-      handles.forEach((h, i) => h.set(pts[i]!));
       const rows = matrix.map((r) => r.map((v) => num(v)));
       system.set(
         `${bmatrix(rows)}\\begin{bmatrix}a\\\\b\\\\c\\end{bmatrix} = ${bmatrix(pts.map((p) => [p[1]!]))}`,
@@ -87,27 +86,22 @@ Ask: drag just one point. Which part of the parabola moves? (All of it: global c
       );
     };
 
-    const handles = ctx.params.pts.map(
-      (p, i) =>
-        new Handle(plot.panel, {
-          label: `(u${i + 1}, x${i + 1})`,
-          position: p,
-          min: [U[0], X[0]],
-          max: [U[1], X[1]],
-          color: color('key'),
-          step: 0.05,
-          // Clamp a dragged knot between its neighbours, so no two knots share a u.
-          constrain: (q) => {
-            const us = distinctKnots(ctx.params.pts.map((o) => o[0]!));
-            const lo = i > 0 ? us[i - 1]! + MIN_GAP : U[0];
-            const hi = i < us.length - 1 ? us[i + 1]! - MIN_GAP : U[1];
-            return [Math.min(hi, Math.max(lo, q[0]!)), q[1]!];
-          },
-          onMove: (q, phase) => ctx.set({ pts: ctx.params.pts.map((o, j) => (j === i ? q : o)) }, { commit: phase === 'end' }),
-        }),
-    );
+    pointHandles(plot.panel, ctx, 'pts', {
+      label: (i) => `(u${i + 1}, x${i + 1})`,
+      at: (p, i) => safe(p.pts)[i]!,
+      min: [U[0], X[0]],
+      max: [U[1], X[1]],
+      color: color('key'),
+      step: 0.05,
+      // Clamp a dragged knot between its neighbours, so no two knots share a u.
+      constrain: (q, i) => {
+        const us = distinctKnots(ctx.params.pts.map((o) => o[0]!));
+        const lo = i > 0 ? us[i - 1]! + MIN_GAP : U[0];
+        const hi = i < us.length - 1 ? us[i + 1]! - MIN_GAP : U[1];
+        return [Math.min(hi, Math.max(lo, q[0]!)), q[1]!];
+      },
+    });
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.forEach((h) => h.dispose()) };
   },
 });

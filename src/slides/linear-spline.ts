@@ -9,7 +9,7 @@ import { clockBar } from './kit/clockbar';
 import { slider } from './kit/controls';
 import { split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
-import { num as numParam, points } from './params';
+import { num as numParam, points } from './kit/schema';
 import { defineSlide } from './types';
 
 const B = { x: [-2.4, 2.4] as const, y: [-1.4, 1.4] as const };
@@ -57,7 +57,6 @@ Ask: the two blending functions add up to 1 everywhere. What would go wrong if t
       whole.setCurve(linearSpline(pts));
       seg.setPoints2([pts[0]!, pts[1]!]);
       if (!clock.playing && Math.abs(clock.t - u) > 1e-6) clock.seek(u);
-      handles.sync();
       const P = lerp(pts[0]!, pts[1]!, u);
       dot.setPoints([P[0]!, P[1]!, 0]);
       plot.cursor(u, `u = ${u.toFixed(2)}`);
@@ -67,7 +66,7 @@ Ask: the two blending functions add up to 1 everywhere. What would go wrong if t
       );
       panel.invalidate();
     };
-    const handles = pointHandles(panel, () => ctx.params.pts, (pts, commit) => ctx.set({ pts }, { commit }), {
+    pointHandles(panel, ctx, 'pts', {
       min: [B.x[0], B.y[0]],
       max: [B.x[1], B.y[1]],
       color: color('key'),
@@ -79,6 +78,5 @@ Ask: the two blending functions add up to 1 everywhere. What would go wrong if t
     });
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.dispose() };
   },
 });

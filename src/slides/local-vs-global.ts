@@ -1,13 +1,14 @@
 import { catmullRomSpline, lagrangeCurve, type Curve } from '../math';
 import { CurveLine } from '../scene/curveline';
 import { Dots } from '../scene/dots';
-import { Handle } from '../scene/handle';
 import type { Panel } from '../scene/panel';
 import { color, surface, type Scheme } from '../scene/theme';
 import { slider } from './kit/controls';
 import { bullets, el, readout, row } from './kit/layout';
+import { beforeChange } from './kit/before-change';
 import { movedSamples, sampleAtU } from './kit/moved';
-import { num, points } from './params';
+import { pointHandles } from './kit/point-handles';
+import { num, points } from './kit/schema';
 import { defineSlide } from './types';
 
 /** Dense enough that the highlight dots join up even where the Lagrange curve runs fast. */
@@ -22,7 +23,6 @@ interface Side {
   now: CurveLine;
   moved: Dots;
   out: { set(v: string): void };
-  handles: Handle[];
 }
 
 export default defineSlide({
@@ -57,9 +57,7 @@ Ask: you are animating a walk and fix the foot at frame 40. Which curve would yo
     const s = surface();
 
     // Transient drag feedback: the points at the start of the last change (not a param).
-    let shown = ctx.params.pts;
-    let before = shown;
-    let dragging = false;
+    const last = beforeChange(ctx, 'pts');
 
     const build = (name: string, scheme: Scheme, make: Side['make']): Side => {
       const panel = ctx.stage.panel(panels, { bounds: BOX, caption: name });
@@ -69,30 +67,18 @@ Ask: you are animating a walk and fix the foot at frame 40. Which curve would yo
       const moved = new Dots({ capacity: SAMPLES, size: 13, color: c });
       panel.add(beforeLine, now, moved);
       const out = readout(panel.el, 'Moved:');
-      const handles = ctx.params.pts.map(
-        (p, i) =>
-          new Handle(panel, {
-            label: `p${i + 1}`,
-            position: p,
-            min: [-2.2, -1],
-            max: [2.2, 1.7],
-            color: color('key'),
-            onMove: (q, phase) => {
-              if (phase === 'start') {
-                before = shown;
-                dragging = true;
-              }
-              ctx.set({ pts: ctx.params.pts.map((o, j) => (j === i ? q : o)) }, { commit: phase === 'end' });
-              if (phase === 'end') dragging = false;
-            },
-          }),
-      );
-      return { name, panel, make, before: beforeLine, now, moved, out, handles };
+      return { name, panel, make, before: beforeLine, now, moved, out };
     };
     const sides = [
       build('Lagrange (global)', 'lagrange', (p) => lagrangeCurve(p)),
       build('Catmull-Rom (local)', 'catmullRom', (p) => catmullRomSpline(p)),
     ];
+    pointHandles(
+      sides.map((side) => side.panel),
+      ctx,
+      'pts',
+      { min: [-2.2, -1], max: [2.2, 1.7], color: color('key'), onPhase: last.phase },
+    );
 
     const ctl = el('div', 'lvg-controls', root);
     ctl.style.display = 'flex';
@@ -110,8 +96,7 @@ Ask: you are animating a walk and fix the foot at frame 40. Which curve would yo
     const past = sides.map(() => ({ of: null as unknown, samples: new Float64Array(SAMPLES * 2) }));
     const update = (): void => {
       const p = ctx.params;
-      if (!dragging && p.pts !== shown) before = shown; // a key press, Reset, Undo: compare with the last state
-      shown = p.pts;
+      const before = last.before;
       sides.forEach((side, si) => {
         const old = past[si]!;
         if (old.of !== before) {
@@ -139,13 +124,11 @@ Ask: you are animating a walk and fix the foot at frame 40. Which curve would yo
             ? `nothing moved more than ${p.threshold.toFixed(3)}: drag a point`
             : `${pct}% of the curve (by u), at most ${m.max.toFixed(2)}`;
         side.out.set(text);
-        side.handles.forEach((h, i) => h.set(p.pts[i]!));
         side.panel.describe(`${side.name} through 7 points. Since the last drag ${text}.`);
         side.panel.invalidate();
       });
     };
     ctx.onParams(update);
     update();
-    return { dispose: () => sides.forEach((side) => side.handles.forEach((h) => h.dispose())) };
   },
 });

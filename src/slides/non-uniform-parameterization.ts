@@ -8,7 +8,7 @@ import { ARC_BOUNDS, arcCurve, arcKeysParam, keyHandles } from './kit/arc-keys';
 import { clockBar } from './kit/clockbar';
 import { slider } from './kit/controls';
 import { atStep, bullets, el, para, row, split } from './kit/layout';
-import { int } from './params';
+import { int } from './kit/schema';
 import { defineSlide } from './types';
 
 /** |P′(u)| axis: the default keys reach 8.2; dragged keys can go higher (drawn, clipped by the panel). */
@@ -134,19 +134,13 @@ Ask first: in which segment does the uniform-u object run fastest, and why? (The
         plot.fn('average L', surface().faint, () => L, 2, 3);
         plotReady = true;
       }
-      handles.sync();
       drawFrame(clock.t);
     };
 
     let plotReady = false;
-    const handles = keyHandles(
-      [byU.panel, byS.panel],
-      () => ctx.params.keys,
-      (keys, commit) => ctx.set({ keys }, { commit }),
-    );
+    keyHandles([byU.panel, byS.panel], ctx, 'keys');
     clock.onTick(drawFrame);
     ctx.onParams(rebuild);
     rebuild();
-    return { dispose: () => handles.dispose() };
   },
 });

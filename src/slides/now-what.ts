@@ -7,7 +7,7 @@ import { ARC_BOUNDS, arcCurve, arcKeysParam, keyHandles } from './kit/arc-keys';
 import { clockBar } from './kit/clockbar';
 import { slider } from './kit/controls';
 import { bullets, el, row } from './kit/layout';
-import { int } from './params';
+import { int } from './kit/schema';
 import { defineSlide } from './types';
 
 /** The three timings compared: the same path, three ways of turning time t into a place on it. */
@@ -93,18 +93,12 @@ Ask: which of the three did the curve give us for free? (The left one, u = t, an
         }
         v.marks.setPoints(flat, p.marks + 1);
       });
-      handles.sync();
       drawFrame(clock.t);
     };
 
-    const handles = keyHandles(
-      views.map((v) => v.panel),
-      () => ctx.params.keys,
-      (keys, commit) => ctx.set({ keys }, { commit }),
-    );
+    keyHandles(views.map((v) => v.panel), ctx, 'keys');
     clock.onTick(drawFrame);
     ctx.onParams(rebuild);
     rebuild();
-    return { dispose: () => handles.dispose() };
   },
 });

@@ -1,13 +1,13 @@
 import { parabolicEase, type ParabolicEase } from '../math';
 import { Formula, num as texNum, tex } from '../scene/formula';
-import { Handle } from '../scene/handle';
 import { Polyline } from '../scene/polyline';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clockbar';
 import { slider } from './kit/controls';
-import { fmt, orderKnots, quantity, quantityPlot } from './kit/ease-views';
+import { fmt, quantity, quantityPlot } from './kit/ease-views';
+import { knotHandles } from './kit/knot-handles';
 import { el, row, split } from './kit/layout';
-import { num } from './params';
+import { num } from './kit/schema';
 import { defineSlide } from './types';
 
 /** Hatching under the trapezoid (the kit has no fill): one meander, up, along v, down, along the axis. */
@@ -23,7 +23,7 @@ Drag t1 and t2 on the velocity plot. The trapezoid's area is the distance travel
 Ask: what happens to A as t1 goes to 0? (It grows without bound: an instant start, the constant-speed jolt again.)`,
   params: {
     t1: num(0.3, 0, 1, 0.01, 't1 (end of acceleration)'),
-    t2: num(0.7, 0, 1, 0.01, 't2 (start of deceleration)'),
+    t2: num(0.7, 0, 1, 0.01, 't2 (start of deceleration)', { atLeast: 't1' }),
   },
   mount(ctx) {
     const { main, side } = split(ctx.root, 'wide');
@@ -50,39 +50,21 @@ Ask: what happens to A as t1 goes to 0? (It grows without bound: an instant star
     slider(side, ctx, 't1', { label: 't1: end of acceleration' });
     slider(side, ctx, 't2', { label: 't2: start of deceleration' });
 
-    let last = { t1: ctx.params.t1, t2: ctx.params.t2 };
-    const knot = (key: 't1' | 't2'): Handle =>
-      new Handle(vPlot.panel, {
-        label: key,
-        position: [ctx.params[key], 0],
-        axis: 0,
-        min: [0, 0],
-        max: [1, 3],
-        step: 0.01,
-        color: c,
-        constrain: (p) => [key === 't1' ? Math.min(p[0]!, ctx.params.t2) : Math.max(p[0]!, ctx.params.t1), p[1]!],
-        describe: (p) => `${key} at t = ${fmt(p[0]!)}`,
-        onMove: (p, phase) => ctx.set({ [key]: Math.round(p[0]! * 100) / 100 }, { commit: phase === 'end' }),
-      });
-    const handles = { t1: knot('t1'), t2: knot('t2') };
+    knotHandles(vPlot, ctx, ['t1', 't2'], {
+      color: c,
+      y: (p) => parabolicEase(p.t1, p.t2).v0,
+      describe: (key, t) => `${key} at t = ${fmt(t)}`,
+    });
 
     const draw = (t: number): void => {
       for (const p of [vPlot, aPlot, sPlot]) p.cursor(t);
     };
     const update = (): void => {
-      const p = ctx.params;
-      const [t1, t2] = orderKnots(p.t1, p.t2, p.t1 !== last.t1 ? 'first' : 'second');
-      if (t1 !== p.t1 || t2 !== p.t2) {
-        ctx.set({ t1, t2 }); // listeners run again with ordered knots
-        return;
-      }
-      last = { t1, t2 };
+      const { t1, t2 } = ctx.params;
       ease = parabolicEase(t1, t2);
       vPlot.setFn('v', quantity(ease, 'v'));
       aPlot.setFn('a', quantity(ease, 'a'));
       sPlot.setFn('s', quantity(ease, 's'));
-      handles.t1.set([t1, ease.v0]);
-      handles.t2.set([t2, ease.v0]);
       const pts: number[] = [];
       for (let i = 0; i <= HATCH; i++) {
         const [x, y] = vPlot.world(i / HATCH, ease.velocity(i / HATCH));
@@ -113,6 +95,5 @@ Ask: what happens to A as t1 goes to 0? (It grows without bound: an instant star
     clock.onTick(draw);
     ctx.onParams(update);
     update();
-    return { dispose: () => Object.values(handles).forEach((h) => h.dispose()) };
   },
 });

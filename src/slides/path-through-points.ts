@@ -7,7 +7,7 @@ import { clockBar } from './kit/clockbar';
 import { choices, slider } from './kit/controls';
 import { bullets, para, readout, split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
-import { choice, int, points } from './params';
+import { choice, int, points } from './kit/schema';
 import { defineSlide } from './types';
 
 const MAX_DOTS = 40;
@@ -74,7 +74,7 @@ Drag a point far away in stage one and ask: why do the dots spread out there? (u
       mover.setPoses([{ x: p[0]!, y: p[1]!, angle: Math.hypot(d[0]!, d[1]!) > 1e-9 ? Math.atan2(d[1]!, d[0]!) : 0, scale: 0.22 }]);
       panel.invalidate();
     };
-    const handles = pointHandles(panel, () => ctx.params.keys, (keys, commit) => ctx.set({ keys }, { commit }), {
+    pointHandles(panel, ctx, 'keys', {
       min: [-1.9, -1],
       max: [1.9, 1],
       color: color('key'),
@@ -100,13 +100,11 @@ Drag a point far away in stage one and ask: why do the dots spread out there? (u
         speed: 'Ease-in/ease-out in time: frames crowd at the start and end, spread out in the middle.',
       };
       note.firstElementChild!.textContent = say[stage];
-      handles.sync();
       panel.describe(`A smooth curve through 5 points with ${frames + 1} frames marked. ${say[stage]} Gaps range from ${lo.toFixed(3)} to ${hi.toFixed(3)} along a path of length ${f.length.toFixed(2)}.`);
       drawNow();
     };
     clock.onTick(drawNow);
     ctx.onParams(rebuild);
     rebuild();
-    return { dispose: () => handles.dispose() };
   },
 });

@@ -17,7 +17,7 @@ import { choices, slider } from './kit/controls';
 import { split } from './kit/layout';
 import { POSE_RANGE, RigFigure, avarSliders, fk, fromUnit, keyPicker, toUnit } from './kit/rig';
 import { WorldLabel } from './kit/world-label';
-import { choice, int, points } from './params';
+import { choice, int, points } from './kit/schema';
 import { defineSlide } from './types';
 
 const INTERPS = ['linear', 'catmullRom', 'hermite', 'bezier'] as const;

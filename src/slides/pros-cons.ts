@@ -4,7 +4,7 @@ import { color } from '../scene/theme';
 import { clockBar } from './kit/clockbar';
 import { choices, slider } from './kit/controls';
 import { bullets, el, para, split } from './kit/layout';
-import { choice, int } from './params';
+import { choice, int } from './kit/schema';
 import { defineSlide } from './types';
 
 const MAX_OBJECTS = 1000;

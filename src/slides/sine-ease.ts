@@ -6,7 +6,7 @@ import { clockBar } from './kit/clockbar';
 import { slider } from './kit/controls';
 import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { el, readout, row, split } from './kit/layout';
-import { int } from './params';
+import { int } from './kit/schema';
 import { defineSlide } from './types';
 
 const HALF_PI = Math.PI / 2;

@@ -1,12 +1,12 @@
 import { sineLinearEase, type SineLinearEase } from '../math';
 import { Formula, num as texNum } from '../scene/formula';
-import { Handle } from '../scene/handle';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clockbar';
 import { slider } from './kit/controls';
-import { fmt, orderKnots, PathRunner, quantity, quantityPlot } from './kit/ease-views';
+import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
+import { knotHandles } from './kit/knot-handles';
 import { readout, row, split } from './kit/layout';
-import { num } from './params';
+import { num } from './kit/schema';
 import { defineSlide } from './types';
 
 const FORMULA = String.raw`s(t) = \frac{1}{f}\begin{cases}
@@ -25,7 +25,7 @@ Drag k1 and k2 on the velocity plot (or use the sliders). The pieces alone would
 Ask: if the ease-in and ease-out get shorter, must the cruise velocity go up or down? (Down: towards 1, since less time is spent slow. Longer eases mean a faster cruise.)`,
   params: {
     k1: num(0.25, 0, 1, 0.01, 'k1 (end of ease-in)'),
-    k2: num(0.7, 0, 1, 0.01, 'k2 (start of ease-out)'),
+    k2: num(0.7, 0, 1, 0.01, 'k2 (start of ease-out)', { atLeast: 'k1' }),
   },
   mount(ctx) {
     const { main, side } = split(ctx.root, 'wide');
@@ -47,22 +47,8 @@ Ask: if the ease-in and ease-out get shorter, must the cruise velocity go up or 
     const cruise = readout(side, 'Cruise');
     const ends = readout(side, 'Normalised');
 
-    let last = { k1: ctx.params.k1, k2: ctx.params.k2 };
-    const knotHandle = (key: 'k1' | 'k2'): Handle =>
-      new Handle(vPlot.panel, {
-        label: key,
-        position: [ctx.params[key], 0],
-        axis: 0, // time only: the height follows from the normalisation
-        min: [0, 0],
-        max: [1, 2],
-        step: 0.01,
-        color: c,
-        // Stop at the other knot: k1 never passes k2.
-        constrain: (p) => [key === 'k1' ? Math.min(p[0]!, ctx.params.k2) : Math.max(p[0]!, ctx.params.k1), p[1]!],
-        describe: (p) => `${key} at t = ${fmt(p[0]!)}`,
-        onMove: (p, phase) => ctx.set({ [key]: Math.round(p[0]! * 100) / 100 }, { commit: phase === 'end' }),
-      });
-    const handles = { k1: knotHandle('k1'), k2: knotHandle('k2') };
+    // time only: the height follows from the normalisation
+    knotHandles(vPlot, ctx, ['k1', 'k2'], { color: c, y: (p) => 1 / sineLinearEase(p.k1, p.k2).f, describe: (key, t) => `${key} at t = ${fmt(t)}` });
 
     const draw = (t: number): void => {
       runner.draw(t);
@@ -71,17 +57,9 @@ Ask: if the ease-in and ease-out get shorter, must the cruise velocity go up or 
     };
     const update = (): void => {
       const p = ctx.params;
-      const [k1, k2] = orderKnots(p.k1, p.k2, p.k1 !== last.k1 ? 'first' : 'second');
-      if (k1 !== p.k1 || k2 !== p.k2) {
-        ctx.set({ k1, k2 }); // listeners run again with ordered knots
-        return;
-      }
-      last = { k1: p.k1, k2: p.k2 };
       ease = sineLinearEase(p.k1, p.k2);
       vPlot.setFn('v', quantity(ease, 'v'));
       sPlot.setFn('s', quantity(ease, 's'));
-      handles.k1.set([p.k1, 1 / ease.f]);
-      handles.k2.set([p.k2, 1 / ease.f]);
       norm.set(
         String.raw`f = k_1\tfrac{2}{\pi} + k_2 - k_1 + (1 - k_2)\tfrac{2}{\pi} = ${texNum(ease.f, 3)}`,
       );
@@ -98,6 +76,5 @@ Ask: if the ease-in and ease-out get shorter, must the cruise velocity go up or 
     clock.onTick(draw);
     ctx.onParams(update);
     update();
-    return { dispose: () => Object.values(handles).forEach((h) => h.dispose()) };
   },
 });

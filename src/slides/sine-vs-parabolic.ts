@@ -2,9 +2,9 @@ import { parabolicEase, peakAcceleration, peakVelocity, sineEase, type SpeedProf
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clockbar';
 import { slider } from './kit/controls';
-import { fmt, orderKnots, PathRunner, quantity, quantityPlot, type Quantity } from './kit/ease-views';
+import { fmt, PathRunner, quantity, quantityPlot, type Quantity } from './kit/ease-views';
 import { el, para, readout, row, split } from './kit/layout';
-import { num } from './params';
+import { num } from './kit/schema';
 import { defineSlide } from './types';
 
 /** The two copies of the path, one above the other: sine on top, parabolic below. */
@@ -30,7 +30,7 @@ Play it and watch the two objects: they are never far apart, yet the plots diffe
 Ask: for which t1, t2 does the parabolic ease reach exactly the sine's top speed π/2? (v0 = 2/(1 + t2 − t1) = π/2 when t2 − t1 = 4/π − 1 ≈ 0.27.)`,
   params: {
     t1: num(0.3, 0, 1, 0.01, 't1 (parabolic: end of acceleration)'),
-    t2: num(0.7, 0, 1, 0.01, 't2 (parabolic: start of deceleration)'),
+    t2: num(0.7, 0, 1, 0.01, 't2 (parabolic: start of deceleration)', { atLeast: 't1' }),
   },
   mount(ctx) {
     const { main, side } = split(ctx.root);
@@ -85,15 +85,8 @@ Ask: for which t1, t2 does the parabolic ease reach exactly the sine's top speed
       const d = (sineEase.distance(t) - parabolic.distance(t)) * runner.length;
       gap.set(Math.abs(d) < 5e-3 ? 'side by side' : `${d > 0 ? 'sine' : 'parabolic'} ahead by ${fmt(Math.abs(d))} m`);
     };
-    let last = { t1: ctx.params.t1, t2: ctx.params.t2 };
     const update = (): void => {
-      const p = ctx.params;
-      const [t1, t2] = orderKnots(p.t1, p.t2, p.t1 !== last.t1 ? 'first' : 'second');
-      if (t1 !== p.t1 || t2 !== p.t2) {
-        ctx.set({ t1, t2 }); // listeners run again with ordered knots
-        return;
-      }
-      last = { t1, t2 };
+      const { t1, t2 } = ctx.params;
       parabolic = parabolicEase(t1, t2);
       charts.forEach((c, i) => c.setFn('parabolic', quantity(parabolic, QUANTITIES[i]!)));
       runner.setProfile(0, sineEase, 16);

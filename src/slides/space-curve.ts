@@ -9,7 +9,7 @@ import { color, surface } from '../scene/theme';
 import { slider } from './kit/controls';
 import { bullets, el, row, split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
-import { num, points } from './params';
+import { num, points } from './kit/schema';
 import { defineSlide } from './types';
 
 /** Half the size of the box the curve lives in (world units). */
@@ -118,7 +118,7 @@ Ask: the curve loops round in 3-D, yet each of x(u), y(u), z(u) is an ordinary f
     const coord = (k: number) => (u: number) => curve.at(u)[k] ?? 0;
     names.forEach((n, k) => plot.fn(`${n}(u)`, axisColour[k]!, coord(k), 200, 4));
 
-    const handles = pointHandles(view, () => ctx.params.keys, (keys, commit) => ctx.set({ keys }, { commit }), {
+    pointHandles(view, ctx, 'keys', {
       min: [-R, -R, -R],
       max: [R, R, R],
       color: color('key'),
@@ -132,7 +132,6 @@ Ask: the curve loops round in 3-D, yet each of x(u), y(u), z(u) is an ordinary f
         curve = catmullRomSpline(p.keys);
         path.setCurve(curve);
         keyDots.setPoints(p.keys.flat());
-        handles.sync();
         names.forEach((n, k) => plot.setFn(`${n}(u)`, coord(k)));
       }
       const at = curve.at(p.u);
@@ -149,6 +148,5 @@ Ask: the curve loops round in 3-D, yet each of x(u), y(u), z(u) is an ordinary f
     };
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.dispose() };
   },
 });

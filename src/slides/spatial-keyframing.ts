@@ -8,7 +8,7 @@ import { button } from './kit/controls';
 import { bullets, el, readout, row, split } from './kit/layout';
 import { RigFigure, formatAvar } from './kit/rig';
 import { WorldLabel } from './kit/world-label';
-import { points } from './params';
+import { points } from './kit/schema';
 import { defineSlide } from './types';
 
 const MAX_PATH = 60;
@@ -113,9 +113,11 @@ Ask: where is time in this method? (It comes from the performer's hand: the anim
       space.invalidate();
       posePanel.invalidate();
     };
+    // Where the cursor is drawn: the param, or during playback the point the performance replays.
+    let shown: readonly number[] = ctx.params.cursor[0]!;
     const cursor = new Handle(space, {
       label: 'cursor',
-      position: ctx.params.cursor[0]!,
+      get: () => shown,
       min: [-1.2, -0.6, -1.2],
       max: [1.2, 1.2, 1.2],
       color: color('object'),
@@ -151,7 +153,8 @@ Ask: where is time in this method? (It comes from the performer's hand: the anim
       const path = ctx.params.path;
       if (path.length < 2 || !clock.playing) return;
       const pos = linearSpline(path).at(t); // the performance, replayed at a steady pace
-      cursor.set(pos);
+      shown = pos;
+      cursor.refresh();
       showPose(pos);
     };
     const rebuild = (): void => {
@@ -161,7 +164,8 @@ Ask: where is time in this method? (It comes from the performer's hand: the anim
       recOut.set(`${path.length} of ${MAX_PATH} points${recording ? ' (recording: drag the cursor)' : ''}`);
       depth.value = String(c[0]![2]);
       if (!clock.playing) {
-        cursor.set(c[0]!);
+        shown = c[0]!;
+        cursor.refresh();
         showPose(c[0]!);
       }
       space.describe(
@@ -171,6 +175,5 @@ Ask: where is time in this method? (It comes from the performer's hand: the anim
     clock.onTick(playback);
     ctx.onParams(rebuild);
     rebuild();
-    return { dispose: () => cursor.dispose() };
   },
 });

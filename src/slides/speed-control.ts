@@ -8,7 +8,7 @@ import { ARC_BOUNDS, arcCurve, arcKeysParam, keyHandles } from './kit/arc-keys';
 import { clockBar } from './kit/clockbar';
 import { choices, slider } from './kit/controls';
 import { bullets, readout, row, split } from './kit/layout';
-import { choice, int } from './params';
+import { choice, int } from './kit/schema';
 import { defineSlide } from './types';
 
 const PROFILES = { constant: constantSpeed, ease: sineEase } as const;
@@ -101,14 +101,12 @@ Ask: on the plot, where do you read the speed? (The slope of s(t). Flat means sl
           ? `s(t) = L\\,t = ${L}\\,t`
           : `s(t) = L\\left(\\tfrac{1}{2}\\sin\\!\\left(t\\pi - \\tfrac{\\pi}{2}\\right) + \\tfrac{1}{2}\\right),\\; L = ${L}`,
       );
-      handles.sync();
       drawFrame(clock.t);
     };
 
-    const handles = keyHandles([path], () => ctx.params.keys, (keys, commit) => ctx.set({ keys }, { commit }));
+    keyHandles([path], ctx, 'keys');
     clock.onTick(drawFrame);
     ctx.onParams(rebuild);
     rebuild();
-    return { dispose: () => handles.dispose() };
   },
 });

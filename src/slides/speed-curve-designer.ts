@@ -6,7 +6,7 @@ import { clockBar } from './kit/clockbar';
 import { button } from './kit/controls';
 import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { el, para, row, split } from './kit/layout';
-import { points } from './params';
+import { points } from './kit/schema';
 import { defineSlide } from './types';
 
 const MAX_POINTS = 8;
@@ -119,7 +119,7 @@ Ask: what does a flat piece of s(t) mean for the object? And a steep one? (Stand
       handles = Array.from({ length: n }, (_, i) => {
         return new Handle(sPlot.panel, {
           label: `point ${i + 1}`,
-          position: cur()[i] ?? [0.5, 0.5],
+          get: () => cur()[i] ?? [0.5, 0.5],
           min: [0, 0],
           max: [1, 1],
           step: 0.01,
@@ -147,7 +147,7 @@ Ask: what does a flat piece of s(t) mean for the object? And a steep one? (Stand
     const update = (): void => {
       const pts = sanitizeSpeedPoints(ctx.params.pts);
       if (handles.length !== pts.length) makeHandles(pts.length);
-      handles.forEach((h, i) => h.set(pts[i]!));
+      handles.forEach((h) => h.refresh());
       profile = monotoneSpeedCurve(pts);
       sPlot.setFn('s', quantity(profile, 's'));
       vPlot.setFn('v', quantity(profile, 'v'));
@@ -166,6 +166,5 @@ Ask: what does a flat piece of s(t) mean for the object? And a steep one? (Stand
     clock.onTick(draw);
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.forEach((h) => h.dispose()) };
   },
 });

@@ -8,7 +8,7 @@ import { ARC_BOUNDS, arcCurve, arcKeysParam, keyHandles } from './kit/arc-keys';
 import { clockBar } from './kit/clockbar';
 import { choices, slider } from './kit/controls';
 import { el, row } from './kit/layout';
-import { choice, int } from './params';
+import { choice, int } from './kit/schema';
 import { defineSlide } from './types';
 
 const PROFILES = { constant: constantSpeed, ease: sineEase } as const;
@@ -96,14 +96,12 @@ Ask: which stage does the animator design, and which does the computer derive? (
       const flat: number[] = [];
       xs.forEach((x, i) => flat.push(...tablePlot.world(x, u[i]!), 0));
       rows.setPoints(flat, xs.length);
-      handles.sync();
       drawFrame(clock.t);
     };
 
-    const handles = keyHandles([path], () => ctx.params.keys, (keys, commit) => ctx.set({ keys }, { commit }));
+    keyHandles([path], ctx, 'keys');
     clock.onTick(drawFrame);
     ctx.onParams(rebuild);
     rebuild();
-    return { dispose: () => handles.dispose() };
   },
 });

@@ -8,7 +8,7 @@ import { slider } from './kit/controls';
 import { bullets, el, para, split } from './kit/layout';
 import { tangentOf, tipOf } from './kit/tangent-rig';
 import { pointHandles } from './kit/point-handles';
-import { num, points } from './params';
+import { num, points } from './kit/schema';
 import { defineSlide } from './types';
 
 const B = { x: [-2.5, 2.5] as const, y: [-1.6, 1.6] as const };
@@ -83,8 +83,7 @@ Ask: why can no tangent beat the natural spline? (It is the minimiser: it makes 
       });
       const tip = tipOf(pts[EDIT]!, tangents[EDIT]!);
       arrow.set(pts[EDIT]!, tip, 14 / Math.max(1, panel.pixelsPerUnit()));
-      tipHandle.set(tip);
-      handles.sync();
+      tipHandle.refresh();
       const extra = E[3]! - E[2]!;
       verdict.textContent =
         extra > 0.05
@@ -96,7 +95,7 @@ Ask: why can no tangent beat the natural spline? (It is the minimiser: it makes 
       panel.invalidate();
     };
 
-    const handles = pointHandles(panel, () => ctx.params.pts, (pts, commit) => ctx.set({ pts }, { commit }), {
+    pointHandles(panel, ctx, 'pts', {
       min: [B.x[0], B.y[0]],
       max: [B.x[1], B.y[1]],
       color: color('key'),
@@ -104,7 +103,12 @@ Ask: why can no tangent beat the natural spline? (It is the minimiser: it makes 
     // The tip stores only the change from the natural tangent, so moving points keeps the edit meaningful.
     const tipHandle = new Handle(panel, {
       label: 'tangent at p3',
-      position: tipOf(ctx.params.pts[EDIT]!, [0, 0]),
+      // the natural tangent plus the stored change, as update draws it
+      get: () => {
+        const { pts, dt } = ctx.params;
+        const base = naturalSpline(pts).tangents[EDIT]!;
+        return tipOf(pts[EDIT]!, base.map((v, d) => v + dt[0]![d]!));
+      },
       min: [B.x[0], B.y[0]],
       max: [B.x[1], B.y[1]],
       color: color('hermite'),
@@ -117,6 +121,5 @@ Ask: why can no tangent beat the natural spline? (It is the minimiser: it makes 
     ctx.onParams(update);
     panel.onLayout(update);
     update();
-    return { dispose: () => [...handles.handles, tipHandle].forEach((h) => h.dispose()) };
   },
 });

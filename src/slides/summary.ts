@@ -1,14 +1,14 @@
 import { catmullRomSpline, constantSpeed, moveAlong, parabolicEase, sineEase, type SpeedProfile } from '../math';
 import { CurveLine } from '../scene/curveline';
 import { Dots } from '../scene/dots';
-import { Handle } from '../scene/handle';
 import { CHARACTER, Silhouettes } from '../scene/silhouette';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clockbar';
 import { choices, slider } from './kit/controls';
 import { fmt } from './kit/ease-views';
 import { el, split } from './kit/layout';
-import { choice, int, points } from './params';
+import { pointHandles } from './kit/point-handles';
+import { choice, int, points } from './kit/schema';
 import { defineSlide } from './types';
 
 const KEYS = 5;
@@ -83,17 +83,7 @@ Ask: which stage would you change to make the character pause halfway? (Only the
       mover.setPoses([{ x: p[0]!, y: p[1]!, angle, scale: 0.22 }]);
       panel.invalidate();
     };
-    const handles = ctx.params.keys.map(
-      (k, i) =>
-        new Handle(panel, {
-          label: `key ${i + 1}`,
-          position: k,
-          min: [-1.9, -0.95],
-          max: [1.9, 0.95],
-          color: color('key'),
-          onMove: (q, phase) => ctx.set({ keys: ctx.params.keys.map((o, j) => (j === i ? q : o)) }, { commit: phase === 'end' }),
-        }),
-    );
+    pointHandles(panel, ctx, 'keys', { label: (i) => `key ${i + 1}`, min: [-1.9, -0.95], max: [1.9, 0.95], color: color('key') });
     const update = (): void => {
       const p = ctx.params;
       const ease = p.ease as Ease;
@@ -105,7 +95,6 @@ Ask: which stage would you change to make the character pause halfway? (Only the
       for (let k = 0; k <= n; k++) buf[3 * k + 2] = 0;
       frames.setColor(color(ease));
       frames.setPoints(buf, n + 1);
-      handles.forEach((h, i) => h.set(p.keys[i]!));
       speedLink.href = ctx.href(ease === 'parabolic' ? 'parabolic-ease' : 'sine-ease');
       live.keys.textContent = `${KEYS} keys set by the animator`;
       live.curve.textContent = `through every key, length ${fmt(motion.length)}`;
@@ -121,6 +110,5 @@ Ask: which stage would you change to make the character pause halfway? (Only the
     clock.onTick(draw);
     ctx.onParams(update);
     update();
-    return { dispose: () => handles.forEach((h) => h.dispose()) };
   },
 });

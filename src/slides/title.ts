@@ -6,7 +6,7 @@ import { color } from '../scene/theme';
 import { clockBar } from './kit/clockbar';
 import { el, para } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
-import { points } from './params';
+import { points } from './kit/schema';
 import { defineSlide } from './types';
 
 const INBETWEENS = 16;
@@ -75,13 +75,12 @@ Ask the room: who decided where the faint copies go? (The curve through the keys
       onion.setPoses(Array.from({ length: INBETWEENS + 1 }, (_, i) => poseAt(motion.uAt(i / INBETWEENS))));
       keys.setPoses(pts.map((_, i) => poseAt(i / (pts.length - 1))));
       keyDots.setPoints2(pts);
-      handles.sync();
       panel.describe(
         `A character moves along a smooth path through five keys, with ${INBETWEENS} in-betweens spaced closer near the ends, where it eases in and out.`,
       );
       drawMover();
     };
-    const handles = pointHandles(panel, () => ctx.params.keys, (keys, commit) => ctx.set({ keys }, { commit }), {
+    pointHandles(panel, ctx, 'keys', {
       label: (i) => `key ${i + 1}`,
       min: [-2, -1.05],
       max: [2, 1.05],
@@ -91,6 +90,5 @@ Ask the room: who decided where the faint copies go? (The curve through the keys
     clock.onTick(drawMover);
     ctx.onParams(rebuild);
     rebuild();
-    return { dispose: () => handles.dispose() };
   },
 });

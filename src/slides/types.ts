@@ -1,5 +1,5 @@
 import type { Stage } from '../scene/stage';
-import type { ParamSpec, ParamValues } from './params';
+import { checkSpec, type ParamSpec, type ParamValues } from './kit/schema';
 
 /** What a mounted slide gets from the deck. */
 export interface SlideContext<S extends ParamSpec = ParamSpec> {
@@ -47,7 +47,8 @@ export interface Slide<S extends ParamSpec = ParamSpec> {
   mount(ctx: SlideContext<S>): SlideInstance | void;
 }
 
-/** Declare a slide with its params' types inferred. */
+/** Declare a slide with its params' types inferred (and its spec's cross-field rules checked). */
 export function defineSlide<const S extends ParamSpec>(slide: Slide<S>): Slide<S> {
+  checkSpec(slide.id, slide.params);
   return slide;
 }

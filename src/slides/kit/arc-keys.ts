@@ -2,7 +2,8 @@ import { catmullRomSpline, type CatmullRomSpline } from '../../math';
 import { pointHandles } from './point-handles';
 import type { Panel } from '../../scene/panel';
 import { color } from '../../scene/theme';
-import { points } from '../params';
+import { points, type KeysOfKind, type ParamSpec } from './schema';
+import type { SlideContext } from '../types';
 
 /**
  * The path shared by the speed-control slides (now-what … speed-pipeline): a Catmull-Rom spline
@@ -30,16 +31,13 @@ export function arcCurve(keys: readonly (readonly number[])[]): CatmullRomSpline
   return catmullRomSpline(keys);
 }
 
-/**
- * Draggable keys, the same keys shown on every panel given (two copies of one curve share them).
- * `get` reads the current keys, `set` writes them (commit at a drag's end or a key press).
- */
-export function keyHandles(
+/** Draggable keys bound to the slide's `keys` param, the same keys shown on every panel given. */
+export function keyHandles<S extends ParamSpec>(
   panels: readonly Panel[],
-  get: () => readonly (readonly number[])[],
-  set: (keys: number[][], commit: boolean) => void,
-): { sync(): void; dispose(): void } {
-  return pointHandles(panels, get, set, {
+  ctx: SlideContext<S>,
+  key: KeysOfKind<S, 'points'>,
+): void {
+  pointHandles(panels, ctx, key, {
     label: (i, copy) => (panels.length > 1 ? `key ${i + 1} (copy ${copy + 1})` : `key ${i + 1}`),
     min: [-1.9, -1],
     max: [1.9, 1],

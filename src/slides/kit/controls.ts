@@ -1,12 +1,8 @@
-import type { ParamSpec, ParamValues } from '../params';
+import type { KeysOfKind, ParamSpec, ParamValues } from './schema';
 import type { SlideContext } from '../types';
 import { el } from './layout';
 
-type NumberKeys<S extends ParamSpec> = {
-  [K in keyof S]: S[K] extends { kind: 'number' | 'int' } ? K : never;
-}[keyof S] & string;
-type BoolKeys<S extends ParamSpec> = { [K in keyof S]: S[K] extends { kind: 'bool' } ? K : never }[keyof S] & string;
-type EnumKeys<S extends ParamSpec> = { [K in keyof S]: S[K] extends { kind: 'enum' } ? K : never }[keyof S] & string;
+type NumberKeys<S extends ParamSpec> = KeysOfKind<S, 'number' | 'int'>;
 
 let uid = 0;
 const nextId = (p: string): string => `${p}-${++uid}`;
@@ -55,7 +51,7 @@ export function slider<S extends ParamSpec>(
 export function toggle<S extends ParamSpec>(
   parent: HTMLElement,
   ctx: SlideContext<S>,
-  key: BoolKeys<S>,
+  key: KeysOfKind<S, 'bool'>,
   label: string,
 ): HTMLInputElement {
   const wrap = el('label', 'control control-toggle', parent);
@@ -75,7 +71,7 @@ export function toggle<S extends ParamSpec>(
 export function choices<S extends ParamSpec>(
   parent: HTMLElement,
   ctx: SlideContext<S>,
-  key: EnumKeys<S>,
+  key: KeysOfKind<S, 'enum'>,
   legend: string,
   labels: Record<string, string>,
 ): HTMLFieldSetElement {

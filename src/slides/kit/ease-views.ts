@@ -139,12 +139,3 @@ export function fmt(v: number, digits = 2): string {
   const s = v.toFixed(digits);
   return /^-0\.?0*$/.test(s) ? s.slice(1) : s;
 }
-
-/**
- * Keep two knots ordered (k1 ≤ k2, t1 ≤ t2) whatever the input: the knot the student moved pushes
- * the other along (so a slider never fights the hand); a URL with them crossed opens at b, b.
- */
-export function orderKnots(a: number, b: number, moved: 'first' | 'second'): [number, number] {
-  if (a <= b) return [a, b];
-  return moved === 'second' ? [b, b] : [a, a];
-}

@@ -1,14 +1,21 @@
 import { Arrow } from '../../scene/arrow';
-import { Handle, type Phase } from '../../scene/handle';
+import { Handle } from '../../scene/handle';
 import type { Panel } from '../../scene/panel';
+import type { KeysOfKind, ParamSpec, ParamValues } from './schema';
+import type { SlideContext } from '../types';
 
 /**
  * Tangent arrows are drawn at a third of their length (as on the Bézier slide: P′(0)/3 = p2 − p1),
  * so tangents long enough for a visible curve still fit in the panel.
  */
 export const TANGENT_SCALE = 1 / 3;
+/** Barb length of a tangent arrow, CSS px. */
+const HEAD_PX = 14;
 
-export interface TangentRigOptions {
+export interface TangentRigOptions<S extends ParamSpec> {
+  /** The points param (p1, p2, ...) and the tangents param (P′ at each point), same length. */
+  points: KeysOfKind<S, 'points'>;
+  tangents: KeysOfKind<S, 'points'>;
   /** Labels of the points ('p1') and of their tangents ('P′(0)'), one each per point. */
   pointLabels: readonly string[];
   tangentLabels: readonly string[];
@@ -17,84 +24,64 @@ export interface TangentRigOptions {
   /** World bounds for every handle (tangent tips included). */
   min: readonly number[];
   max: readonly number[];
-  /** Current state (read at the start of every move, so other handles' moves are seen). */
-  get(): { p: readonly (readonly number[])[]; t: readonly (readonly number[])[] };
-  set(p: number[][], t: number[][], phase: Phase): void;
 }
 
 /**
- * Draggable points with a draggable tangent handle at the tip of each one's arrow (Hermite
- * geometry): moving a point carries its tangent along; moving a tip changes only the tangent.
+ * Hermite geometry bound by key: draggable points, and a draggable handle at the tip of each
+ * point's tangent arrow. Moving a point carries its tangent along; moving a tip changes only the
+ * tangent. Arrows and handles follow the params; the handles are disposed with the panel.
  */
-export class TangentRig {
-  private readonly points: Handle[];
-  private readonly tips: Handle[];
-  readonly arrows: Arrow[];
-
-  constructor(
-    private readonly panel: Panel,
-    o: TangentRigOptions,
-  ) {
-    const n = o.pointLabels.length;
-    const init = o.get();
-    this.arrows = Array.from({ length: n }, () => new Arrow({ width: 4, color: o.tangentColor }));
-    panel.add(...this.arrows);
-    const copy = (a: readonly (readonly number[])[]): number[][] => a.map((q) => [...q]);
-    this.tips = Array.from(
-      { length: n },
-      (_, i) =>
-        new Handle(panel, {
-          label: o.tangentLabels[i]!,
-          position: tipOf(init.p[i]!, init.t[i]!),
-          color: o.tangentColor,
-          min: o.min,
-          max: o.max,
-          describe: (q) => {
-            const t = tangentOf(o.get().p[i]!, q);
-            return `${o.tangentLabels[i]!} = (${t.map((v) => v.toFixed(2)).join(', ')})`;
-          },
-          onMove: (q, phase) => {
-            const s = o.get();
-            const t = copy(s.t);
-            t[i] = tangentOf(s.p[i]!, q);
-            o.set(copy(s.p), t, phase);
-          },
-        }),
-    );
-    this.points = Array.from(
-      { length: n },
-      (_, i) =>
-        new Handle(panel, {
-          label: o.pointLabels[i]!,
-          position: init.p[i]!,
-          color: o.pointColor,
-          min: o.min,
-          max: o.max,
-          onMove: (q, phase) => {
-            const s = o.get();
-            const p = copy(s.p);
-            p[i] = q;
-            o.set(p, copy(s.t), phase);
-          },
-        }),
-    );
-  }
-
-  /** Follow the state: handles and arrows. */
-  update(p: readonly (readonly number[])[], t: readonly (readonly number[])[]): void {
-    const head = 14 / Math.max(1, this.panel.pixelsPerUnit());
-    p.forEach((q, i) => {
-      const tip = tipOf(q, t[i]!);
-      this.points[i]?.set(q);
-      this.tips[i]?.set(tip);
-      this.arrows[i]?.set(q, tip, head);
-    });
-    this.panel.invalidate();
-  }
-
-  dispose(): void {
-    for (const h of [...this.points, ...this.tips]) h.dispose();
-  }
+export function tangentRig<S extends ParamSpec>(panel: Panel, ctx: SlideContext<S>, o: TangentRigOptions<S>): Arrow[] {
+  const P = (): readonly (readonly number[])[] => ctx.params[o.points] as number[][];
+  const T = (): readonly (readonly number[])[] => ctx.params[o.tangents] as number[][];
+  const write = (key: string, list: readonly (readonly number[])[], i: number, q: number[], commit: boolean): void =>
+    ctx.set({ [key]: list.map((x, j) => (j === i ? q : x)) } as unknown as Partial<ParamValues<S>>, { commit });
+  const n = o.pointLabels.length;
+  const arrows = Array.from({ length: n }, () => new Arrow({ width: 4, color: o.tangentColor }));
+  panel.add(...arrows);
+  const bounds = { min: o.min, max: o.max };
+  // Tips first, points after: where a tip sits on its point, the point is on top and grabbed.
+  const tips = Array.from(
+    { length: n },
+    (_, i) =>
+      new Handle(panel, {
+        label: o.tangentLabels[i]!,
+        get: () => tipOf(P()[i]!, T()[i]!),
+        color: o.tangentColor,
+        ...bounds,
+        describe: (q) => {
+          const t = tangentOf(P()[i]!, q);
+          return `${o.tangentLabels[i]!} = (${t.map((v) => v.toFixed(2)).join(', ')})`;
+        },
+        onMove: (q, phase) => {
+          if (phase !== 'start') write(o.tangents, T(), i, tangentOf(P()[i]!, q), phase === 'end');
+        },
+      }),
+  );
+  const points = Array.from(
+    { length: n },
+    (_, i) =>
+      new Handle(panel, {
+        label: o.pointLabels[i]!,
+        get: () => P()[i]!,
+        color: o.pointColor,
+        ...bounds,
+        onMove: (q, phase) => {
+          if (phase !== 'start') write(o.points, P(), i, q, phase === 'end');
+        },
+      }),
+  );
+  const handles = [...tips, ...points];
+  const follow = (): void => {
+    const head = HEAD_PX / Math.max(1, panel.pixelsPerUnit());
+    P().forEach((q, i) => arrows[i]?.set(q, tipOf(q, T()[i]!), head));
+    for (const h of handles) h.refresh();
+    panel.invalidate();
+  };
+  ctx.onParams(follow);
+  panel.onLayout(follow);
+  follow();
+  return arrows;
 }
 
 export function tipOf(p: readonly number[], t: readonly number[]): number[] {

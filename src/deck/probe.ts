@@ -1,0 +1,33 @@
+import { firstDrawAt, takeFrameWork, type SharedRenderer } from '../scene/host';
+import type { Mounted } from './mount';
+
+/**
+ * A read-only window for the browser tests and `npm run perf`: what is mounted, its state, the
+ * renderer's memory and draw counts, and a few actions a test needs (play, pause, go to a slide).
+ */
+export function installProbe(src: {
+  shared: SharedRenderer | null;
+  current: () => Mounted | null;
+  ids: () => string[];
+  goTo: (id: string) => void;
+}): void {
+  const clocks = (): Mounted['stage']['clocks'] => src.current()?.stage.clocks ?? [];
+  const copy = <T>(v: T): T => JSON.parse(JSON.stringify(v)) as T;
+  Object.defineProperty(window, '__deck', {
+    value: Object.freeze({
+      memory: () => ({ ...(src.shared?.renderer?.info.memory ?? { geometries: 0, textures: 0 }) }),
+      render: () => ({ ...(src.shared?.renderer?.info.render ?? {}) }),
+      slide: () => src.current()?.slide.id ?? null,
+      ids: () => src.ids(),
+      params: () => (src.current() ? copy(src.current()!.state.values) : null),
+      spec: () => (src.current() ? copy(src.current()!.slide.params) : null),
+      hasWebGL: () => !!src.shared?.renderer,
+      frameWork: () => takeFrameWork(),
+      firstDrawAt: () => firstDrawAt(),
+      play: () => clocks()[0]?.play(),
+      playing: () => clocks().some((c) => c.playing),
+      pause: () => clocks().forEach((c) => c.pause()),
+      goTo: (id: string) => src.goTo(id),
+    }),
+  });
+}

@@ -1,0 +1,54 @@
+import type { Mode } from './mode';
+import { keyBelongsToControl } from './keyboard';
+
+/** The slide size: 16:9 on a projector, 9:16 on a portrait screen (stacked panels). */
+export function slideSize(portrait: boolean): { width: number; height: number } {
+  return portrait ? { width: 1080, height: 1920 } : { width: 1920, height: 1080 };
+}
+
+/** A viewport clearly taller than wide gets the portrait slide. */
+export function isPortrait(): boolean {
+  return window.innerHeight > window.innerWidth * 1.15;
+}
+
+/** reveal.js's configuration for a mode: what it draws, which keys it takes, and what it leaves to us. */
+export function revealOptions(mode: Mode, openSpeaker: () => void): Record<string, unknown> {
+  return {
+    ...slideSize(isPortrait()),
+    margin: mode === 'embed' ? 0.02 : 0.04,
+    minScale: 0.05,
+    maxScale: 4,
+    // The permalink is ours (location.ts): reveal neither reads nor writes the URL.
+    hash: false,
+    history: false,
+    respondToHashChanges: false,
+    controls: mode !== 'embed',
+    // Not the bouncing "next" arrow: its CSS animation runs for 100 s after every load until the
+    // first navigation by key or arrow, and restyles the page in every frame of every slide
+    // (the drag and play measurements of `npm run perf` each carried a style recalc per frame).
+    controlsTutorial: false,
+    progress: mode !== 'embed',
+    slideNumber: mode === 'deck' ? 'c/t' : false,
+    center: false,
+    transition: 'none',
+    backgroundTransition: 'none',
+    embedded: mode === 'embed' || mode === 'speaker',
+    // reveal's postMessage API checks no origin (CVE-2020-8127): off.
+    postMessage: false,
+    postMessageEvents: false,
+    help: true,
+    overview: mode !== 'embed',
+    touch: true,
+    view: mode === 'print' ? 'print' : null,
+    // Not reveal's scroll view on phones: a portrait phone gets a 1080x1920 slide with stacked panels.
+    scrollActivationWidth: 0,
+    pdfSeparateFragments: false,
+    keyboardCondition: (e: KeyboardEvent) => {
+      if (keyBelongsToControl(e)) return false;
+      // Embedded: keys only while the frame has focus (a page scrolled past must not turn it).
+      return mode !== 'embed' || document.hasFocus();
+    },
+    keyboard: mode === 'deck' ? { 83: openSpeaker } : { 83: () => undefined }, // S: our speaker view
+    plugins: [],
+  };
+}
