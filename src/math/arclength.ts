@@ -81,19 +81,38 @@ export function preciseArcLengthTable(curve: CurveLike, samples: number): ArcLen
 
 /** Bisection depth limit of the adaptive quadrature (kinks of |P′| at zero speed need ~20 levels). */
 const MAX_DEPTH = 24;
+/** Speed evaluations of one adaptive step: 8-point Gauss–Legendre on each half. */
+const STEP_COST = 16;
 
-function adaptive(ev: Evaluator, a: number, b: number, whole: number, tol: number, depth: number): number {
+/** What stops the bisection besides the tolerance: the integrand's own accuracy and a budget. */
+interface Limits {
+  /** Absolute speed noise: a difference below 2·noise·width is rounding, not quadrature error. */
+  readonly noise: number;
+  /** No half narrower than this. */
+  readonly resolution: number;
+  /** Speed evaluations left (shared by all pieces). */
+  budget: number;
+}
+
+function adaptive(ev: Evaluator, a: number, b: number, whole: number, tol: number, depth: number, lim: Limits): number {
   const f = (x: number): number => ev.speed(x, 'right');
   const m = (a + b) / 2;
   const l = gaussLegendre(f, a, m, 8);
   const r = gaussLegendre(f, m, b, 8);
-  if (depth >= MAX_DEPTH || Math.abs(l + r - whole) <= Math.max(tol, 1e-15 * (l + r))) return l + r;
-  return adaptive(ev, a, m, l, tol / 2, depth + 1) + adaptive(ev, m, b, r, tol / 2, depth + 1);
+  lim.budget -= STEP_COST;
+  const floor = Math.max(tol, 1e-15 * (l + r), 2 * lim.noise * (b - a));
+  const last = depth >= MAX_DEPTH || m - a < 2 * lim.resolution || lim.budget < 2 * STEP_COST;
+  if (last || Math.abs(l + r - whole) <= floor) return l + r;
+  return adaptive(ev, a, m, l, tol / 2, depth + 1, lim) + adaptive(ev, m, b, r, tol / 2, depth + 1, lim);
 }
 
 /**
  * Precise arc length between u0 and u1 (clamped; negative if u1 < u0): adaptive 8-point Gauss–Legendre
- * on |P′(u)|, split at the segment joints, to about 1e-12 relative (plain functions: see `evaluator`).
+ * on |P′(u)|, split at the segment joints, to about 1e-12 relative for a Curve. A plain function's
+ * finite differences carry rounding noise (about 1e-12 of its coordinates' size per speed value): the
+ * bisection stops where only that noise is left, never goes below the difference step, and spends at
+ * most about 16 000 function calls: smooth functions come out to 1e-10 relative or better (what the
+ * finite differences themselves allow; coordinates far from the origin scale the noise up).
  */
 export function arcLength(curve: CurveLike, u0 = 0, u1 = 1): number {
   const ev = evaluator('arcLength', curve);
@@ -110,9 +129,12 @@ export function arcLength(curve: CurveLike, u0 = 0, u1 = 1): number {
   const pieces = cuts.slice(1).map((x, i) => gaussLegendre(f, cuts[i]!, x, 8));
   const estimate = pieces.reduce((p, q) => p + q, 0);
   const tol = 1e-14 * Math.max(estimate, 1e-300);
+  // asked after the first estimate, so the noise reflects the size of the points seen
+  const { noise, resolution, budget } = ev.accuracy();
+  const lim: Limits = { noise, resolution, budget: budget - 8 * pieces.length };
   let total = 0;
   pieces.forEach((w, i) => {
-    total += adaptive(ev, cuts[i]!, cuts[i + 1]!, w, tol / pieces.length, 0);
+    total += adaptive(ev, cuts[i]!, cuts[i + 1]!, w, tol / pieces.length, 0, lim);
   });
   return sign * total;
 }

@@ -11,10 +11,16 @@ import {
   preciseArcLengthTable,
   uAtArcLength,
 } from '../../src/math';
-import { IDENTITY } from './tolerances';
+import { IDENTITY, PLAIN_ARC_LENGTH, PRECISE_ARC_LENGTH as PRECISE } from './tolerances';
 
-/** Relative accuracy of the precise arc length. */
-const PRECISE = 1e-12;
+/** Most calls of a plain function one arcLength may make (the promise of arcLength's doc comment). */
+const PLAIN_CALLS = 20000;
+
+/** Wraps f so that its calls are counted. */
+function counted(f: (u: number) => number[]): { f: (u: number) => number[]; calls: () => number } {
+  let n = 0;
+  return { f: (u) => (n++, f(u)), calls: () => n };
+}
 
 describe('arc length', () => {
   it('the Bézier (0,0),(0,1),(1,1),(1,0) has length exactly 2: its speed is 3(1 − 2u + 2u²)', () => {
@@ -95,5 +101,58 @@ describe('arc length', () => {
     expect(() => uAtArcLength(arcLengthTable(c, 2), NaN)).toThrow('uAtArcLength: s must be finite');
     expect(() => arcLength(c, 0, Infinity)).toThrow('arcLength: u1 must be finite');
     expect(() => arcLength({} as never)).toThrow('arcLength: curve must be a Curve or a function of u');
+  });
+});
+
+describe('arc length of plain functions (finite-difference derivative)', () => {
+  const controls = [[0, 0], [0, 1], [1, 1], [1, 0]];
+  const bezier = bezierSpline(controls);
+  const rel = (x: number, ref: number): number => Math.abs(x - ref) / Math.abs(ref);
+
+  it('the Bézier as u => bezierSpline(pts).at(u) finishes in bounded calls, to 1e-10 of the Curve', () => {
+    // the regression: 7.9 million calls (31 s) when the tolerance sat below the finite-difference noise
+    const c = counted((u) => bezierSpline(controls).at(u));
+    const L = arcLength(c.f);
+    expect(c.calls()).toBeLessThanOrEqual(PLAIN_CALLS);
+    expect(rel(L, arcLength(bezier))).toBeLessThanOrEqual(PLAIN_ARC_LENGTH);
+    const part = counted((u) => bezier.at(u));
+    expect(rel(arcLength(part.f, 0.2, 0.7), arcLength(bezier, 0.2, 0.7))).toBeLessThanOrEqual(PLAIN_ARC_LENGTH);
+    expect(part.calls()).toBeLessThanOrEqual(PLAIN_CALLS);
+  });
+  it('a circle arc of radius 3 through 2 radians (not a polynomial) has length 6', () => {
+    const c = counted((u) => [3 * Math.cos(2 * u), 3 * Math.sin(2 * u)]);
+    expect(rel(arcLength(c.f), 6)).toBeLessThanOrEqual(PLAIN_ARC_LENGTH);
+    expect(c.calls()).toBeLessThanOrEqual(PLAIN_CALLS);
+  });
+  it('far from the origin the noise floor grows with the coordinates, and the calls stay bounded', () => {
+    const far = bezierSpline(controls.map(([x, y]) => [x! + 1000, y! + 1000]));
+    const c = counted((u) => far.at(u));
+    // rounding of coordinates near 1000 is 1000 times larger than near 1: so is the error allowed
+    expect(rel(arcLength(c.f), 2)).toBeLessThanOrEqual(1000 * PLAIN_ARC_LENGTH);
+    expect(c.calls()).toBeLessThanOrEqual(PLAIN_CALLS);
+  });
+  it('kinked and constant plain functions stay within the budget and finite', () => {
+    const wave = counted((u) => [u, Math.abs(Math.sin(50 * u))]); // 16 kinks
+    expect(Number.isFinite(arcLength(wave.f))).toBe(true);
+    expect(wave.calls()).toBeLessThanOrEqual(PLAIN_CALLS);
+    const still = counted(() => [2, 2]);
+    expect(arcLength(still.f)).toBe(0);
+    expect(still.calls()).toBeLessThanOrEqual(PLAIN_CALLS);
+  });
+  it('tables and their inverse behave on plain functions as on the Curve', () => {
+    const f = (u: number): number[] => bezier.at(u);
+    // chord tables only evaluate points: the same rows, bit for bit
+    const chords = arcLengthTable(f, 50);
+    expect(Array.from(chords.s)).toEqual(Array.from(arcLengthTable(bezier, 50).s));
+    const pt = preciseArcLengthTable(f, 64);
+    const ref = preciseArcLengthTable(bezier, 64);
+    expect(rel(pt.length, arcLength(bezier))).toBeLessThanOrEqual(PLAIN_ARC_LENGTH);
+    for (let i = 1; i < pt.s.length; i++) expect(pt.s[i]!).toBeGreaterThan(pt.s[i - 1]!);
+    // the curve is symmetric about u = 1/2, where half its length (1) is reached
+    for (const mode of ['linear', 'cubic'] as const) {
+      expect(Math.abs(uAtArcLength(pt, 1, mode) - uAtArcLength(ref, 1, mode))).toBeLessThan(PLAIN_ARC_LENGTH);
+    }
+    expect(Math.abs(uAtArcLength(pt, 1, 'cubic') - 0.5)).toBeLessThan(PLAIN_ARC_LENGTH);
+    expect(uAtArcLength(pt, pt.length)).toBe(1);
   });
 });
