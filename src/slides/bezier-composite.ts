@@ -1,4 +1,4 @@
-import { bezierSpline, continuityAt, type Continuity, type Point } from '../math';
+import { bezierSpline, continuityAt, enforceJoint, type Continuity } from '../math';
 import { Arrow } from '../scene/arrow';
 import { CurveLine } from '../scene/curveline';
 import { Dots } from '../scene/dots';
@@ -12,39 +12,9 @@ import { WorldLabel } from './kit/world-label';
 import { choice, points } from './kit/schema';
 import { defineSlide } from './types';
 
-export type JointMode = 'free' | 'collinear' | 'mirrored';
 /** Index of the joint p4 and of its neighbours p3, p5 in the 7 controls. */
 const J = 3;
 const BOUNDS = { x: [-2, 2], y: [-1.1, 1.1] } as const;
-
-/**
- * The controls after control `moved` went to its new place, with the joint rule applied:
- * moving p4 carries p3 and p5 along; moving p3 (or p5) turns the partner through p4 onto the
- * same line (collinear keeps the partner's distance, mirrored copies the mover's). A handle on
- * top of p4 has no direction, so the partner stays.
- */
-export function enforceJoint(
-  p: readonly Point[],
-  moved: number,
-  mode: JointMode,
-  previous?: Point,
-): number[][] {
-  const q = p.map((x) => [...x]);
-  const joint = q[J]!;
-  if (moved === J && previous) {
-    const d = joint.map((x, k) => x - previous[k]!);
-    for (const i of [J - 1, J + 1]) q[i] = q[i]!.map((x, k) => x + d[k]!);
-    return q;
-  }
-  if (mode === 'free' || (moved !== J - 1 && moved !== J + 1)) return q;
-  const partner = moved === J - 1 ? J + 1 : J - 1;
-  const away = joint.map((x, k) => x - q[moved]![k]!);
-  const len = Math.hypot(...away);
-  if (!(len > 1e-9)) return q;
-  const keep = mode === 'mirrored' ? len : Math.hypot(...q[partner]!.map((x, k) => x - joint[k]!));
-  q[partner] = joint.map((x, k) => x + (away[k]! / len) * keep);
-  return q;
-}
 
 /** The verdict at the joint in words, from continuityAt. */
 export function jointVerdict(c: Continuity): { short: string; long: string } {

@@ -1,4 +1,4 @@
-import { BEZIER, BEZIER_TO_HERMITE, HERMITE, bezierSpline, lerp, type Point } from '../math';
+import { BEZIER, BEZIER_TO_HERMITE, HERMITE, bezierSpline, deCasteljau } from '../math';
 import { Arrow } from '../scene/arrow';
 import { CurveLine } from '../scene/curveline';
 import { Dots } from '../scene/dots';
@@ -16,13 +16,6 @@ import { defineSlide } from './types';
 const ARROW_SCALE = 1 / 3;
 /** Barb length of the arrows in CSS px. */
 const HEAD_PX = 18;
-
-/** de Casteljau's levels at u: 3 points, then 2, then the curve point (lerps from src/math). */
-export function deCasteljau(p: readonly Point[], u: number): [number[][], number[][], number[]] {
-  const l1 = [0, 1, 2].map((i) => lerp(p[i]!, p[i + 1]!, u));
-  const l2 = [0, 1].map((i) => lerp(l1[i]!, l1[i + 1]!, u));
-  return [l1, l2, lerp(l2[0]!, l2[1]!, u)];
-}
 
 /** Slope dy/dx of a 2-D vector in words; "vertical" instead of ±Infinity or NaN. */
 export function slopeText(v: readonly number[]): string {
@@ -131,7 +124,8 @@ Ask: why "more uniform control knobs" than Hermite? (All four inputs are points,
       spline = bezierSpline(p);
       curve.setCurve(spline);
       polygon.setPoints2(p);
-      const [l1, l2, pu] = deCasteljau(p, u);
+      const levels = deCasteljau(p, u);
+      const [l1, l2, pu] = [levels[1]!, levels[2]!, levels[3]![0]!];
       const onCurve = spline.at(u);
       level1.visible = level2.visible = levelDots.visible = casteljau;
       level1.setPoints2(l1);

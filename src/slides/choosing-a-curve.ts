@@ -5,6 +5,8 @@ import {
   continuityAt,
   lagrangeCurve,
   linearSpline,
+  missDistance,
+  movedBetween,
   naturalSpline,
   type Curve,
 } from '../math';
@@ -14,7 +16,6 @@ import { color, surface, type Scheme } from '../scene/theme';
 import { choices } from './kit/controls';
 import { bullets, el, split } from './kit/layout';
 import { beforeChange } from './kit/before-change';
-import { movedBetween, sampleAtU } from './kit/moved';
 import { pointHandles } from './kit/point-handles';
 import { choice, points } from './kit/schema';
 import { defineSlide } from './types';
@@ -27,27 +28,6 @@ const LABELS = {
   continuity: 'Continuity',
   local: 'Global vs. local control',
 };
-
-/** Largest distance from any data point to the curve (0 when the curve interpolates them all). */
-export function missDistance(curve: Curve, pts: Pts, samples = 600): number {
-  // Run on every move of a drag: one reused buffer, no arrays per sample.
-  missBuf = sampleAtU(curve, samples + 1, missBuf);
-  const d = curve.dimension;
-  let worst = -Infinity;
-  for (const p of pts) {
-    // squared distances in the loop, one sqrt per point: it runs 601 times per point on every move
-    let near = Infinity;
-    for (let i = 0; i <= samples; i++) {
-      const dx = missBuf[i * d]! - p[0]!;
-      const dy = missBuf[i * d + 1]! - p[1]!;
-      const q = dx * dx + dy * dy;
-      if (q < near) near = q;
-    }
-    if (near > worst) worst = near;
-  }
-  return Math.sqrt(worst);
-}
-let missBuf: Float64Array = new Float64Array(0);
 
 /** The lowest continuity order over the curve's joints, from continuityAt. */
 function lowestOrder(curve: Curve): number {

@@ -1,4 +1,4 @@
-import { BEZIER, continuityAt, curvature, matrixTimesPoints, piecewiseCubic, type Curve, type Side } from '../math';
+import { BEZIER, c1Partner, c2Targets, circularArcs, continuityAt, curvatureCombInto, matrixTimesPoints, piecewiseCubic, type Curve } from '../math';
 import { CurveLine } from '../scene/curveline';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
@@ -15,82 +15,21 @@ const COMB = 300; // comb buffer capacity (samples)
 const TEETH = 30; // teeth per segment: sparse enough to read as a comb
 const A = [[-2, -0.6], [-1.6, 0.4], [-0.7, 0.5], [0, 0]] as const; // first cubic's Bézier controls
 
-/** Point, dP/ds and d²P/ds² of a circular arc (straight if κ = 0) from q heading φ, at arc length s. */
-function arc(q: readonly number[], phi: number, k: number, s: number, order: number): number[] {
-  const a = phi + k * s;
-  if (order === 1) return [Math.cos(a), Math.sin(a)];
-  if (order === 2) return [-k * Math.sin(a), k * Math.cos(a)];
-  if (order > 2) return [0, 0];
-  if (Math.abs(k) < 1e-9) return [q[0]! + s * Math.cos(phi), q[1]! + s * Math.sin(phi)];
-  return [q[0]! + (Math.sin(a) - Math.sin(phi)) / k, q[1]! + (Math.cos(phi) - Math.cos(a)) / k];
-}
-
 /**
  * Two circular arcs as one Curve over u in [0, 1]: the first ends at the origin heading +x with
  * curvature 1, the second starts at `start` heading `theta` with curvature `k2`. Same length, so
  * equal unit tangents mean equal P′ (C1), and equal curvature then means equal P″ (C2).
  */
-export function arcPair(start: readonly number[], theta: number, k2: number): Curve {
-  const seg = (u: number, side: Side): [number, number] => {
-    const x = Math.min(1, Math.max(0, Number.isFinite(u) ? u : 0)) * 2;
-    const i = x < 1 || (x === 1 && side === 'left') ? 0 : 1;
-    return [i, x - i];
-  };
-  const eval_ = (u: number, order: number, side: Side): number[] => {
-    const [i, t] = seg(u, side);
-    const scale = (2 * L) ** order; // d/du = 2L d/ds
-    const v = i === 0 ? arc([0, 0], 0, K1, L * (t - 1), order) : arc(start, theta, k2, L * t, order);
-    return order === 0 ? v : v.map((c) => c * scale);
-  };
-  return {
-    dimension: 2,
-    segments: 2,
-    degree: 3, // not a polynomial; 3 tells samplers it is smooth inside each segment
-    at: (u) => eval_(u, 0, 'right'),
-    atInto(u, out, offset = 0) {
-      const p = eval_(u, 0, 'right');
-      out[offset] = p[0]!;
-      out[offset + 1] = p[1]!;
-      return out;
-    },
-    derivative: (u, order = 1) => eval_(u, order, 'right'),
-    derivativeSided: (u, order, side) => eval_(u, order, side),
-    derivativeInto(u, order, out, side = 'right') {
-      const p = eval_(u, order, side);
-      out[0] = p[0]!;
-      out[1] = p[1]!;
-      return out;
-    },
-    segmentOf: (u) => {
-      const [index, localU] = seg(u, 'right');
-      return { index, localU };
-    },
-  };
-}
+export const arcPair = (start: readonly number[], theta: number, k2: number): Curve =>
+  circularArcs([
+    { point: [0, 0], heading: 0, curvature: K1, length: L, anchor: 'end' },
+    { point: start, heading: theta, curvature: k2, length: L },
+  ]);
 
 /** Two cubic Bézier segments: the fixed first one, and one starting with the dragged b0, b1, b2. */
 export function cubicPair(b: readonly (readonly number[])[]): Curve {
   const B: number[][] = [[...b[0]!], [...b[1]!], [...b[2]!], [1.9, -0.3]];
   return piecewiseCubic([A[0], B[0]!, B[3]!], [matrixTimesPoints(BEZIER, A), matrixTimesPoints(BEZIER, B)], 3);
-}
-
-/** The comb: a tooth −κ·N at each sample (outside the bend), drawn as one there-and-back polyline. */
-function combPoints(curve: Curve, scale: number, out: Float32Array): number {
-  let n = 0;
-  for (let seg = 0; seg < 2; seg++) {
-    for (let i = 0; i < TEETH; i++) {
-      const u = (seg + i / (TEETH - 1)) / 2 + (i === TEETH - 1 ? -1e-9 : 0);
-      const p = curve.at(u);
-      const d1 = curve.derivative(u, 1);
-      const d2 = curve.derivative(u, 2);
-      const len = Math.hypot(d1[0]!, d1[1]!) || 1;
-      const sign = d1[0]! * d2[1]! - d1[1]! * d2[0]! >= 0 ? 1 : -1;
-      const k = sign * curvature(curve, u) * scale;
-      const tip = [p[0]! + (d1[1]! / len) * k, p[1]! - (d1[0]! / len) * k];
-      out.set([p[0]!, p[1]!, 0, tip[0]!, tip[1]!, 0, p[0]!, p[1]!, 0], 9 * n++);
-    }
-  }
-  return 3 * n;
 }
 
 const ORDER_NAMES = ['none (position jumps)', 'C0: position', 'C1: tangent', 'C2: curvature'];
@@ -104,7 +43,7 @@ const PRESETS: Record<string, { start: Pts; theta: number; k2: number; b: Pts }>
 
 /** Snap b0, b1, b2 to the positions that make the joint C0, C1, C2 when they are close. */
 function snapCubic(b: Pts, i: number, q: number[]): Pts {
-  const target = [A[3], [2 * A[3][0] - A[2][0], 2 * A[3][1] - A[2][1]], [A[1][0] - 4 * A[2][0] + 4 * A[3][0], A[1][1] - 4 * A[2][1] + 4 * A[3][1]]][i]!;
+  const target = [A[3], c1Partner(A[2], A[3]), c2Targets(A[1], A[2], A[3]).p6][i]!;
   const near = Math.hypot(q[0]! - target[0], q[1]! - target[1]) < SNAP;
   return b.map((o, j) => (j === i ? (near ? [...target] : q) : o));
 }
@@ -174,7 +113,8 @@ Ask: the C1 pair looks smooth, so why do car designers insist on C2? (The reflec
     const show = (v: (typeof views)[number], curve: Curve, out: typeof arcOut, jumps: typeof arcOut, what: string): string => {
       v.one.setCurveRange(curve, 0, 0.5 - 1e-9);
       v.two.setCurveRange(curve, 0.5, 1);
-      v.comb.setPoints(v.buf, combPoints(curve, 0.25, v.buf));
+      // the teeth outside the bend: −κN, a quarter of κ long
+      v.comb.setPoints(v.buf, curvatureCombInto(curve, TEETH, -0.25, v.buf, { layout: 'path' }));
       const c = continuityAt(curve, 0.5, 1e-6);
       const [j0, j1, j2] = c.jumps.map((j) => j.toFixed(2));
       out.set(ORDER_NAMES[c.k + 1]!);

@@ -8,6 +8,7 @@ import {
   naturalSpline,
   type Curve,
   type Point,
+  sampleAtU,
 } from '../math';
 import { CurveLine } from '../scene/curveline';
 import { num as fmt } from '../scene/formula';
@@ -18,7 +19,6 @@ import { el, para, split } from './kit/layout';
 import { bool, points } from './kit/schema';
 import { defineSlide } from './types';
 import { pointHandles } from './kit/point-handles';
-import { sampleAtU } from './kit/moved';
 
 const BOUNDS = { x: [-2, 2], y: [-1.2, 1.2] } as const;
 type Key = 'linear' | 'lagrange' | 'hermite' | 'bezier' | 'catmullRom' | 'natural';

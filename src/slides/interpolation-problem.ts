@@ -1,4 +1,4 @@
-import { catmullRomSpline, lagrangeCurve, linearSpline, sampleCurve, type Curve } from '../math';
+import { catmullRomSpline, heading, lagrangeCurve, linearSpline, sampleCurve, type Curve } from '../math';
 import { CurveLine } from '../scene/curveline';
 import { CHARACTER, Silhouettes } from '../scene/silhouette';
 import { color } from '../scene/theme';
@@ -72,8 +72,7 @@ Ask first: which would an animator want, and what is wrong with the other? Then 
     let curves: [Curve, Curve] = [catmullRomSpline(ctx.params.keys), lagrangeCurve(ctx.params.keys)];
     const pose = (c: Curve): { x: number; y: number; angle: number; scale: number } => {
       const p = c.at(clock.t);
-      const d = c.derivative(clock.t);
-      return { x: p[0]!, y: p[1]!, angle: Math.hypot(d[0]!, d[1]!) > 1e-9 ? Math.atan2(d[1]!, d[0]!) : 0, scale: 0.22 };
+      return { x: p[0]!, y: p[1]!, angle: heading(c, clock.t), scale: 0.22 };
     };
     const drawNow = (): void => {
       goodMover.setPoses([pose(curves[0])]);

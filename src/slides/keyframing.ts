@@ -1,4 +1,4 @@
-import { catmullRomSpline } from '../math';
+import { catmullRomSpline, heading } from '../math';
 import { CurveLine } from '../scene/curveline';
 import { CHARACTER, Silhouettes, type Pose2 } from '../scene/silhouette';
 import { color, surface } from '../scene/theme';
@@ -69,8 +69,7 @@ Ask: with zero in-betweens, what does playback look like? (It jumps from key to 
     let curve = catmullRomSpline(ctx.params.keys);
     const pose = (u: number): Pose2 => {
       const p = curve.at(u);
-      const d = curve.derivative(u);
-      return { x: p[0]!, y: p[1]!, angle: Math.hypot(d[0]!, d[1]!) > 1e-9 ? Math.atan2(d[1]!, d[0]!) : 0, scale: 0.26 };
+      return { x: p[0]!, y: p[1]!, angle: heading(curve, u), scale: 0.26 };
     };
 
     const buildTrack = (): void => {

@@ -1,4 +1,4 @@
-import { lagrange, naturalSpline } from '../math';
+import { equallySpaced, lagrange, largestError, naturalSplineGraph, runge } from '../math';
 import { Dots } from '../scene/dots';
 import { Plot } from '../scene/plot';
 import { Polyline } from '../scene/polyline';
@@ -8,42 +8,6 @@ import { slider } from './kit/controls';
 import { atStep, el, para, row, split } from './kit/layout';
 import { int } from './kit/schema';
 import { defineSlide } from './types';
-
-/** The lecture's "original function": Runge's bell, flat near the ends of [−1, 1]. */
-export const runge = (x: number): number => 1 / (1 + 25 * x * x);
-
-/** n + 1 equally spaced knots on [−1, 1] (the ends exact). */
-export function equallySpaced(n: number): number[] {
-  return Array.from({ length: n + 1 }, (_, i) => (i === n ? 1 : -1 + (2 * i) / n));
-}
-
-/**
- * The natural cubic spline through (x_i, y_i) as a function of x. With equally spaced knots the
- * spline's x-coordinate is exactly linear in u (a natural spline reproduces straight lines), so
- * u = (x − x0)/(xn − x0) reads the graph y(x) off the 2-D curve.
- */
-export function splineGraph(xs: readonly number[], ys: readonly number[]): (x: number) => number {
-  const curve = naturalSpline(xs.map((x, i) => [x, ys[i]!]));
-  const x0 = xs[0]!;
-  const span = xs[xs.length - 1]! - x0;
-  return (x) => curve.at((x - x0) / span)[1]!;
-}
-
-/** Where |f − g| is largest on [−1, 1], by dense sampling (fine next to the curves' wiggle scale). */
-export function largestError(
-  f: (x: number) => number,
-  g: (x: number) => number,
-  samples = 2000,
-): { x: number; error: number; value: number } {
-  let best = { x: -1, error: 0, value: g(-1) };
-  for (let i = 0; i <= samples; i++) {
-    const x = -1 + (2 * i) / samples;
-    const v = g(x);
-    const e = Math.abs(v - f(x));
-    if (e > best.error + 1e-12) best = { x, error: e, value: v };
-  }
-  return best;
-}
 
 const SAMPLES = 400;
 const Y: readonly [number, number] = [-1.5, 2];
@@ -114,7 +78,7 @@ Ask: more data made the polynomial worse. Why? (Every knot affects the whole pol
       const vals = knots.map(runge);
       const P = lagrange(knots, vals.map((v) => [v]));
       const lag = (x: number): number => P(x)[0]!;
-      const nat = splineGraph(knots, vals);
+      const nat = naturalSplineGraph(knots, vals);
       const revealed = ctx.print || ctx.step >= 1;
       for (let i = 0; i <= SAMPLES; i++) ys[i] = clampY(lag(xsDense[i]!));
       left.data('Lagrange Pₙ', cLag, revealed ? xsDense : [], revealed ? ys : []);

@@ -1,4 +1,4 @@
-import { catmullRomSpline, lagrangeCurve, type Curve } from '../math';
+import { catmullRomSpline, lagrangeCurve, movedSamples, sampleAtU, type Curve } from '../math';
 import { CurveLine } from '../scene/curveline';
 import { Dots } from '../scene/dots';
 import type { Panel } from '../scene/panel';
@@ -6,7 +6,6 @@ import { color, surface, type Scheme } from '../scene/theme';
 import { slider } from './kit/controls';
 import { bullets, el, readout, row } from './kit/layout';
 import { beforeChange } from './kit/before-change';
-import { movedSamples, sampleAtU } from './kit/moved';
 import { pointHandles } from './kit/point-handles';
 import { num, points } from './kit/schema';
 import { defineSlide } from './types';

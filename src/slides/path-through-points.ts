@@ -1,4 +1,4 @@
-import { arcLengthAt, catmullRomSpline, constantSpeed, moveAlong, sineEase, type Curve } from '../math';
+import { arcLengthAt, catmullRomSpline, constantSpeed, heading, moveAlong, sineEase, type Curve } from '../math';
 import { CurveLine } from '../scene/curveline';
 import { Dots } from '../scene/dots';
 import { CHARACTER, Silhouettes } from '../scene/silhouette';
@@ -70,8 +70,7 @@ Drag a point far away in stage one and ask: why do the dots spread out there? (u
     const drawNow = (): void => {
       const u = at(clock.t);
       const p = curve.at(u);
-      const d = curve.derivative(u);
-      mover.setPoses([{ x: p[0]!, y: p[1]!, angle: Math.hypot(d[0]!, d[1]!) > 1e-9 ? Math.atan2(d[1]!, d[0]!) : 0, scale: 0.22 }]);
+      mover.setPoses([{ x: p[0]!, y: p[1]!, angle: heading(curve, u), scale: 0.22 }]);
       panel.invalidate();
     };
     pointHandles(panel, ctx, 'keys', {

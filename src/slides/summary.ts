@@ -1,4 +1,4 @@
-import { catmullRomSpline, constantSpeed, moveAlong, parabolicEase, sineEase, type SpeedProfile } from '../math';
+import { catmullRomSpline, constantSpeed, heading, moveAlong, parabolicEase, sineEase, type SpeedProfile } from '../math';
 import { CurveLine } from '../scene/curveline';
 import { Dots } from '../scene/dots';
 import { CHARACTER, Silhouettes } from '../scene/silhouette';
@@ -78,8 +78,7 @@ Ask: which stage would you change to make the character pause halfway? (Only the
     const draw = (t: number): void => {
       const u = motion.uAt(t);
       const p = curve.at(u);
-      const d = curve.derivative(u);
-      const angle = Math.hypot(d[0]!, d[1]!) > 1e-9 ? Math.atan2(d[1]!, d[0]!) : 0;
+      const angle = heading(curve, u);
       mover.setPoses([{ x: p[0]!, y: p[1]!, angle, scale: 0.22 }]);
       panel.invalidate();
     };

@@ -1,4 +1,4 @@
-import { catmullRomSpline, moveAlong, sineEase } from '../math';
+import { catmullRomSpline, heading, moveAlong, sineEase } from '../math';
 import { CurveLine } from '../scene/curveline';
 import { Dots } from '../scene/dots';
 import { CHARACTER, Silhouettes } from '../scene/silhouette';
@@ -59,8 +59,7 @@ Ask the room: who decided where the faint copies go? (The curve through the keys
     let curve = catmullRomSpline(ctx.params.keys);
     const poseAt = (u: number): { x: number; y: number; angle: number; scale: number } => {
       const p = curve.at(u);
-      const d = curve.derivative(u);
-      const angle = Math.hypot(d[0]!, d[1]!) > 1e-9 ? Math.atan2(d[1]!, d[0]!) : 0;
+      const angle = heading(curve, u);
       return { x: p[0]!, y: p[1]!, angle, scale: 0.24 };
     };
     const drawMover = (): void => {

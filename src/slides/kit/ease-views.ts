@@ -1,4 +1,4 @@
-import { catmullRomSpline, moveAlong, type Curve, type Motion, type SpeedProfile } from '../../math';
+import { catmullRomSpline, heading, moveAlong, type Curve, type Motion, type SpeedProfile } from '../../math';
 import { CurveLine } from '../../scene/curveline';
 import { Dots } from '../../scene/dots';
 import type { Panel } from '../../scene/panel';
@@ -94,9 +94,8 @@ export class PathRunner {
   private pose(m: Motion, t: number, i: number): Pose2 {
     const u = m.uAt(t);
     const p = this.curve.at(u);
-    const d = this.curve.derivative(u);
     const [dx, dy] = this.offsets[i]!;
-    const angle = Math.hypot(d[0]!, d[1]!) > 1e-9 ? Math.atan2(d[1]!, d[0]!) : 0;
+    const angle = heading(this.curve, u);
     return { x: p[0]! + dx, y: p[1]! + dy, angle, scale: 0.2 };
   }
 }

@@ -1,3 +1,4 @@
+import { clampToRanges, forwardKinematics, rangeToUnit, unitToRange } from '../../math';
 import { Dots } from '../../scene/dots';
 import { Polyline } from '../../scene/polyline';
 import { el } from './layout';
@@ -33,41 +34,24 @@ export const BONES = [0.75, 0.6, 0.32] as const;
 export const POSE_RANGE = { min: -180, max: 180 } as const;
 
 /** Clamp every avar into its range (and non-finite values to its middle): a pose is always drawable. */
-export function clampPose(pose: readonly number[]): number[] {
-  return AVARS.map((a, i) => {
-    const v = pose[i] ?? 0;
-    return Number.isFinite(v) ? Math.min(a.max, Math.max(a.min, v)) : (a.min + a.max) / 2;
-  });
-}
+export const clampPose = (pose: readonly number[]): number[] => clampToRanges(pose, AVARS);
+
+const DEG = Math.PI / 180;
 
 /**
- * Forward kinematics: joint positions [root, elbow, wrist, tip] of a pose. θ1 is measured from +x,
- * θ2 and θ3 relative to the bone before (each joint turns everything after it).
+ * Joint positions [root, elbow, wrist, tip] of a pose: θ1 is measured from +x, θ2 and θ3 relative to
+ * the bone before (each joint turns everything after it); the formula is math's forwardKinematics.
  */
 export function fk(pose: readonly number[]): [number, number][] {
-  const p = clampPose(pose);
-  let x = p[0]!;
-  let y = p[1]!;
-  let a = 0;
-  const out: [number, number][] = [[x, y]];
-  for (let j = 0; j < BONES.length; j++) {
-    a += (p[2 + j]! * Math.PI) / 180;
-    x += BONES[j]! * Math.cos(a);
-    y += BONES[j]! * Math.sin(a);
-    out.push([x, y]);
-  }
-  return out;
+  const q = clampPose(pose);
+  return forwardKinematics([q[0]!, q[1]!], [q[2]! * DEG, q[3]! * DEG, q[4]! * DEG], BONES) as [number, number][];
 }
 
 /** Pose → [-1, 1]^5, so that metres and degrees weigh alike in parameter space (axes, arc length). */
-export function toUnit(pose: readonly number[]): number[] {
-  return AVARS.map((a, i) => (2 * ((pose[i] ?? 0) - a.min)) / (a.max - a.min) - 1);
-}
+export const toUnit = (pose: readonly number[]): number[] => rangeToUnit(pose, AVARS);
 
 /** The inverse of toUnit. Every interpolation of the slides is affine invariant, so either space gives the same in-betweens. */
-export function fromUnit(v: ArrayLike<number>): number[] {
-  return AVARS.map((a, i) => a.min + (((v[i] ?? 0) + 1) / 2) * (a.max - a.min));
-}
+export const fromUnit = (v: ArrayLike<number>): number[] => unitToRange(v, AVARS);
 
 export function formatAvar(i: number, v: number): string {
   const a = AVARS[i]!;
