@@ -31,7 +31,7 @@ function denoise(x: number): number {
  * Clamp, snap, clamp again: idempotent even when min or max is off the grid
  * (the second clamp keeps the result in range, the first keeps snapping monotone).
  */
-export function quantise(field: NumberField | IntField, x: number): number {
+function quantise(field: NumberField | IntField, x: number): number {
   const { min, max } = field;
   if (x === field.default) return x + 0; // the default is valid even when it is off the grid
   const c = clamp(x, min, max);

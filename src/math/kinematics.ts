@@ -8,6 +8,7 @@ import type { NumericArray, Point } from './types';
  */
 
 function check(fn: string, root: Point, angles: readonly number[], bones: readonly number[]): void {
+  if (valid(root, angles, bones)) return; // the messages below are built only for bad input
   checkPoint(fn, 'root', root, 2);
   if (!Array.isArray(angles)) throw new TypeError(`${fn}: angles must be an array of numbers`);
   if (!Array.isArray(bones)) throw new TypeError(`${fn}: bones must be an array of numbers`);
@@ -18,6 +19,21 @@ function check(fn: string, root: Point, angles: readonly number[], bones: readon
     checkFinite(fn, `angles[${j}]`, angles[j]);
     if (checkFinite(fn, `bones[${j}]`, bones[j]) < 0) throw new RangeError(`${fn}: bones[${j}] must be >= 0, got ${bones[j]}`);
   }
+}
+
+/** The fast path of check: the same rules, tested without building a message (per-frame drawing). */
+function valid(root: Point, angles: readonly number[], bones: readonly number[]): boolean {
+  if (!(Array.isArray(root) || ArrayBuffer.isView(root)) || root.length !== 2) return false;
+  if (!Array.isArray(angles) || !Array.isArray(bones) || angles.length !== bones.length) return false;
+  const x: unknown = root[0];
+  const y: unknown = root[1];
+  if (typeof x !== 'number' || typeof y !== 'number' || !Number.isFinite(x) || !Number.isFinite(y)) return false;
+  for (let j = 0; j < bones.length; j++) {
+    const a: unknown = angles[j];
+    const b: unknown = bones[j];
+    if (typeof a !== 'number' || !Number.isFinite(a) || typeof b !== 'number' || !Number.isFinite(b) || b < 0) return false;
+  }
+  return true;
 }
 
 /**

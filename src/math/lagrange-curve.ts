@@ -54,9 +54,12 @@ export function lagrangeCurve(points: readonly Point[]): LagrangeCurve {
     derivative: (u, order = 1) => derivativeAt(u, order),
     derivativeSided: (u, order, _side: Side) => derivativeAt(u, order),
     derivativeInto<T extends NumericArray>(u: number, order: number, out: T): T {
-      const p = derivativeAt(u, order);
-      for (let d = 0; d < dim; d++) out[d] = p[d]!;
-      return out;
+      if (!Number.isInteger(order) || order < 0) throw new RangeError(`derivative: order must be an integer >= 0, got ${order}`);
+      if (order >= m) {
+        for (let d = 0; d < dim; d++) out[d] = 0;
+        return out;
+      }
+      return barycentricEvalInto(knots, w, nodeValues(order), clamp01(u), out); // no allocation once the order's node values exist
     },
     segmentOf: (u) => ({ index: 0, localU: clamp01(u) }),
   };

@@ -25,11 +25,6 @@ export function multiply4(a: Matrix4, b: Matrix4): Matrix4 {
   return matrix4(rows);
 }
 
-/** Transpose of a 4x4 matrix. */
-export function transpose4(m: Matrix4): Matrix4 {
-  return matrix4([0, 1, 2, 3].map((j) => [m[0][j]!, m[1][j]!, m[2][j]!, m[3][j]!]));
-}
-
 /** Row vector times matrix: vᵀ M (four numbers). */
 export function rowTimesMatrix4(v: readonly number[], m: Matrix4): [number, number, number, number] {
   const out: [number, number, number, number] = [0, 0, 0, 0];
@@ -51,11 +46,4 @@ export function matrixTimesPoints(m: Matrix4, g: readonly Point[]): number[][] {
     }
     return out;
   });
-}
-
-/** Largest absolute entry-wise difference of two 4x4 matrices (for identity tests and slides). */
-export function maxAbsDiff4(a: Matrix4, b: Matrix4): number {
-  let m = 0;
-  for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) m = Math.max(m, Math.abs(a[i]![j]! - b[i]![j]!));
-  return m;
 }

@@ -15,11 +15,14 @@ export interface ValueRange {
 
 function checkRanges(fn: string, ranges: readonly ValueRange[]): void {
   if (!Array.isArray(ranges)) throw new TypeError(`${fn}: ranges must be an array of { min, max }`);
-  ranges.forEach((r, i) => {
+  for (let i = 0; i < ranges.length; i++) {
+    const r = ranges[i];
+    // the names of the message are built only for a bad range: a mover converts every frame
+    if (r && Number.isFinite(r.min) && Number.isFinite(r.max) && r.min <= r.max) continue;
     checkFinite(fn, `ranges[${i}].min`, r?.min);
-    checkFinite(fn, `ranges[${i}].max`, r.max);
-    checkOrdered(fn, `ranges[${i}].min`, r.min, `ranges[${i}].max`, r.max);
-  });
+    checkFinite(fn, `ranges[${i}].max`, r!.max);
+    checkOrdered(fn, `ranges[${i}].min`, r!.min, `ranges[${i}].max`, r!.max);
+  }
 }
 
 /**
@@ -27,11 +30,23 @@ function checkRanges(fn: string, ranges: readonly ValueRange[]): void {
  * middle of its range, so whatever arrives (a hand-edited permalink) is a drawable pose.
  */
 export function clampToRanges(values: ArrayLike<number>, ranges: readonly ValueRange[]): number[] {
-  checkRanges('clampToRanges', ranges);
-  return ranges.map((r, i) => {
+  return clampInto('clampToRanges', values, ranges, new Array<number>(ranges.length));
+}
+
+/** clampToRanges written into `out` without allocating (a mover clamps every frame); returns `out`. */
+export function clampToRangesInto<T extends number[] | Float64Array>(values: ArrayLike<number>, ranges: readonly ValueRange[], out: T): T {
+  return clampInto('clampToRangesInto', values, ranges, out);
+}
+
+function clampInto<T extends number[] | Float64Array>(fn: string, values: ArrayLike<number>, ranges: readonly ValueRange[], out: T): T {
+  checkRanges(fn, ranges);
+  if (out.length < ranges.length) throw new RangeError(`${fn}: out needs at least ${ranges.length} numbers, got ${out.length}`);
+  for (let i = 0; i < ranges.length; i++) {
+    const r = ranges[i]!;
     const v = values[i] ?? 0;
-    return Number.isFinite(v) ? Math.min(r.max, Math.max(r.min, v)) : (r.min + r.max) / 2;
-  });
+    out[i] = Number.isFinite(v) ? Math.min(r.max, Math.max(r.min, v)) : (r.min + r.max) / 2;
+  }
+  return out;
 }
 
 /** [min, max] → [−1, 1] per range, ends exact; a range of zero width maps to 0. Not clamped. */

@@ -24,6 +24,8 @@ export interface Motion {
   readonly method: 'table' | 'precise';
   /** The curve parameter u at time t. */
   uAt(t: number): number;
+  /** The arc length s = distance(t)·L travelled by time t (the pipeline's second stage). */
+  sAt(t: number): number;
   stages(t: number): MotionStages;
   /** Writes the point at time t into out (no allocation). */
   atInto<T extends NumericArray>(t: number, out: T, offset?: number): T;
@@ -63,6 +65,7 @@ export function moveAlong(curve: Curve, profile: SpeedProfile, options: MoveAlon
     table,
     method,
     uAt,
+    sAt,
     stages(t: number): MotionStages {
       const u = uAt(t);
       return { t, s: sAt(t), u, point: curve.at(u) };

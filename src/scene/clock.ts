@@ -26,6 +26,7 @@ export class Clock {
   private held = 0;
   private readonly listeners = new Set<(t: number) => void>();
   private readonly stateListeners = new Set<() => void>();
+  private readonly callTick = (cb: (t: number) => void): void => cb(this.t);
 
   constructor(opts: ClockOptions = {}) {
     this.duration = opts.duration && opts.duration > 0 ? opts.duration : 4;
@@ -105,7 +106,7 @@ export class Clock {
   }
 
   private emit(): void {
-    for (const cb of this.listeners) cb(this.t);
+    this.listeners.forEach(this.callTick); // a bound callback: no iterator, no closure per tick
   }
 
   private emitState(): void {

@@ -4,6 +4,8 @@ import { Polyline, type PolylineOptions } from './polyline';
 /** A curve of the math layer drawn as a thick line, resampled in place whenever the curve changes. */
 export class CurveLine extends Polyline {
   private readonly buf: Float32Array;
+  /** One point of the curve (setCurveRange), kept: a highlighted piece is redrawn every frame. */
+  private point = new Float64Array(3);
 
   constructor(
     private readonly samples: number,
@@ -23,7 +25,8 @@ export class CurveLine extends Polyline {
   setCurveRange(curve: Curve, u0: number, u1: number): void {
     const n = this.samples;
     const d = curve.dimension;
-    const tmp = new Float64Array(d);
+    if (this.point.length < d) this.point = new Float64Array(d);
+    const tmp = this.point;
     for (let i = 0; i <= n; i++) {
       curve.atInto(u0 + ((u1 - u0) * i) / n, tmp);
       this.buf[3 * i] = tmp[0] ?? 0;

@@ -1,4 +1,5 @@
 import { BufferAttribute, BufferGeometry, Color, Points, ShaderMaterial } from 'three';
+import { uploadFirst, type UpdateRange } from './upload';
 import { viewportUniforms } from './viewport';
 
 /**
@@ -33,6 +34,9 @@ void main() {
   #include <colorspace_fragment> // linear colours back to sRGB, as the palette means them
 }`;
 
+/** The attributes setPoints rewrites. */
+const DOT_ATTRIBUTES = ['position', 'color'] as const;
+
 export interface DotsOptions {
   capacity: number;
   /** Diameter in CSS pixels. */
@@ -49,6 +53,8 @@ export class Dots extends Points<BufferGeometry, ShaderMaterial> {
   private readonly col: Float32Array;
   private readonly base = new Color();
   private readonly tmp = new Color();
+  /** The upload ranges of position and color, reused by every setPoints. */
+  private readonly ranges: UpdateRange[] = DOT_ATTRIBUTES.map(() => ({ start: 0, count: 0 }));
 
   constructor(opts: DotsOptions) {
     const cap = Math.max(1, Math.floor(opts.capacity));
@@ -108,11 +114,8 @@ export class Dots extends Points<BufferGeometry, ShaderMaterial> {
       this.col[3 * i + 2] = c.b;
     }
     const g = this.geometry;
-    for (const name of ['position', 'color'] as const) {
-      const attr = g.getAttribute(name) as BufferAttribute;
-      attr.clearUpdateRanges();
-      attr.addUpdateRange(0, count * 3);
-      attr.needsUpdate = true;
+    for (let a = 0; a < DOT_ATTRIBUTES.length; a++) {
+      uploadFirst(g.getAttribute(DOT_ATTRIBUTES[a]!) as BufferAttribute, this.ranges[a]!, count * 3);
     }
     g.setDrawRange(0, count);
   }
@@ -120,7 +123,8 @@ export class Dots extends Points<BufferGeometry, ShaderMaterial> {
   /** Convenience for 2-D: dots at [x, y] pairs. */
   setPoints2(points: readonly (readonly number[])[], colors?: readonly (string | number)[]): void {
     const n = Math.min(points.length, this.capacity);
-    const flat = new Float32Array(n * 3);
+    if (scratch.length < n * 3) scratch = new Float32Array(n * 3);
+    const flat = scratch;
     for (let i = 0; i < n; i++) {
       flat[3 * i] = points[i]![0] ?? 0;
       flat[3 * i + 1] = points[i]![1] ?? 0;
@@ -134,3 +138,6 @@ export class Dots extends Points<BufferGeometry, ShaderMaterial> {
     this.material.dispose();
   }
 }
+
+/** One scratch buffer shared by the setPoints2 calls (single-threaded, copied at once, never kept). */
+let scratch = new Float32Array(3 * 64);

@@ -33,9 +33,12 @@ export function drawFallback(panel: Panel): void {
   g.fillRect(0, 0, w, h);
   panel.scene.updateMatrixWorld();
   panel.camera.updateMatrixWorld();
-  const at = (o: Object3D, x: number, y: number, z: number): [number, number] => {
-    const [fx, fy] = panel.toBox(tmp.set(x, y, z).applyMatrix4(o.matrixWorld).toArray());
-    return [fx * w, fy * h];
+  // A flat panel is drawn so every frame of a playing clock: points go through one scratch pair.
+  const at = (o: Object3D, x: number, y: number, z: number): Float64Array => {
+    panel.toBoxInto(tmp.set(x, y, z).applyMatrix4(o.matrixWorld), xy);
+    xy[0] = xy[0]! * w;
+    xy[1] = xy[1]! * h;
+    return xy;
   };
   panel.scene.traverse((o) => {
     if (!o.visible) return;
@@ -45,7 +48,8 @@ export function drawFallback(panel: Panel): void {
   });
 }
 
-type At = (o: Object3D, x: number, y: number, z: number) => [number, number];
+/** A point of an object → canvas pixels, in a scratch pair that the next call overwrites. */
+type At = (o: Object3D, x: number, y: number, z: number) => Float64Array;
 
 /** A linear colour component (three's working space, what the buffers hold) as an sRGB byte. */
 function byte(v: number): number {
@@ -66,9 +70,9 @@ function drawLine(g: CanvasRenderingContext2D, l: Polyline, at: At, scale: numbe
   g.lineJoin = 'round';
   g.beginPath();
   for (let i = 0; i < l.pointCount; i++) {
-    const [x, y] = at(l, p[6 * i]!, p[6 * i + 1]!, p[6 * i + 2]!);
-    if (i === 0) g.moveTo(x, y);
-    else g.lineTo(x, y);
+    const q = at(l, p[6 * i]!, p[6 * i + 1]!, p[6 * i + 2]!);
+    if (i === 0) g.moveTo(q[0]!, q[1]!);
+    else g.lineTo(q[0]!, q[1]!);
   }
   g.stroke();
 }
@@ -79,7 +83,9 @@ function drawDots(g: CanvasRenderingContext2D, d: Dots, at: At, scale: number): 
   const r = (d.material.uniforms.size!.value as number) / 2 / scale;
   const n = d.geometry.drawRange.count;
   for (let i = 0; i < n && Number.isFinite(n); i++) {
-    const [x, y] = at(d, p[3 * i]!, p[3 * i + 1]!, p[3 * i + 2]!);
+    const q = at(d, p[3 * i]!, p[3 * i + 1]!, p[3 * i + 2]!);
+    const x = q[0]!;
+    const y = q[1]!;
     g.fillStyle = `rgb(${byte(c[3 * i]!)},${byte(c[3 * i + 1]!)},${byte(c[3 * i + 2]!)})`;
     g.beginPath();
     g.arc(x, y, r, 0, Math.PI * 2);
@@ -88,12 +94,15 @@ function drawDots(g: CanvasRenderingContext2D, d: Dots, at: At, scale: number): 
 }
 
 function drawObjects(g: CanvasRenderingContext2D, s: Silhouettes, at: At): void {
-  const color = new Color();
   for (let i = 0; i < s.count; i++) {
     s.getMatrixAt(i, m);
     const e = m.elements;
-    const [x, y] = at(s, e[12]!, e[13]!, e[14]!);
-    const [x1, y1] = at(s, e[12]! + e[0]! * 0.5, e[13]! + e[1]! * 0.5, e[14]!);
+    const q = at(s, e[12]!, e[13]!, e[14]!);
+    const x = q[0]!;
+    const y = q[1]!;
+    const q1 = at(s, e[12]! + e[0]! * 0.5, e[13]! + e[1]! * 0.5, e[14]!);
+    const x1 = q1[0]!;
+    const y1 = q1[1]!;
     if (s.instanceColor) s.getColorAt(i, color);
     else color.set(0x888888);
     g.fillStyle = css(color, s.material.opacity);
@@ -105,3 +114,5 @@ function drawObjects(g: CanvasRenderingContext2D, s: Silhouettes, at: At): void 
 
 const tmp = new Vector3();
 const m = new Matrix4();
+const xy = new Float64Array(2);
+const color = new Color();

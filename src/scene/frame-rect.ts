@@ -10,6 +10,7 @@
 let stamp = 0;
 let ticking = false;
 let afterPaint: MessagePort | null = null;
+const postAfterPaint = (): void => afterPaint?.postMessage(null);
 
 function tick(): void {
   stamp++;
@@ -17,7 +18,7 @@ function tick(): void {
 }
 
 /** The current frame's number; it moves on after the next frame is painted. */
-export function frameStamp(): number {
+function frameStamp(): number {
   if (!ticking) {
     ticking = true;
     if (!afterPaint) {
@@ -26,8 +27,7 @@ export function frameStamp(): number {
       afterPaint = channel.port2;
     }
     // A message posted from an animation frame callback arrives after that frame's paint.
-    const port = afterPaint;
-    requestAnimationFrame(() => port.postMessage(null));
+    requestAnimationFrame(postAfterPaint);
   }
   return stamp;
 }

@@ -46,8 +46,16 @@ export function fitBounds(b: Bounds2, w: number, h: number, aspect: 'equal' | 's
 
 /** World point → fractions of the box (0 at the left, 0 at the top). */
 export function worldToBox(shown: Bounds2, p: readonly number[]): [number, number] {
+  const out: [number, number] = [0, 0];
+  return worldToBoxInto(shown, p[0] ?? 0, p[1] ?? 0, out);
+}
+
+/** worldToBox of the point (px, py) written into `out` (fx, fy), for drawing every frame. */
+export function worldToBoxInto<T extends { [i: number]: number }>(shown: Bounds2, px: number, py: number, out: T): T {
   const { x, y } = shown;
-  return [((p[0] ?? 0) - x[0]) / (x[1] - x[0]), (y[1] - (p[1] ?? 0)) / (y[1] - y[0])];
+  out[0] = (px - x[0]) / (x[1] - x[0]);
+  out[1] = (y[1] - py) / (y[1] - y[0]);
+  return out;
 }
 
 /** Pointer position → world point: the exact inverse of worldToBox composed with the box's rect. */

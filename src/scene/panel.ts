@@ -9,7 +9,7 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { FrameRect } from './frame-rect';
-import { clientToWorld, fitBounds, worldToBox, type Bounds2 } from './mapping';
+import { clientToWorld, fitBounds, worldToBox, worldToBoxInto, type Bounds2 } from './mapping';
 import { surface } from './theme';
 import { setViewportUniforms } from './viewport';
 import { everythingDrawn } from './warm';
@@ -66,7 +66,11 @@ export class Panel {
   private readonly screen: FrameRect;
   /** The box's layout (CSS px, before reveal's scale), kept by the resize observer. */
   private layout = { left: 0, top: 0, outerWidth: 1, outerHeight: 1, width: 1, height: 1 };
-  private inner: { of: DOMRect | null; rect: DOMRect } = { of: null, rect: new DOMRect() };
+  /** The drawing area on screen (screenRect), rewritten in place, and the border box it was computed from. */
+  private readonly inner = new DOMRect();
+  private innerOf: DOMRect | null = null;
+  /** The text alternative last written (describe), compared without reading the DOM. */
+  private described: string | null = null;
   /** World rectangle currently shown (2-D), after the aspect fit. */
   shown: Bounds2;
 
@@ -137,7 +141,8 @@ export class Panel {
 
   /** The text alternative of the drawing; slides keep it in step with what is shown. */
   describe(text: string): void {
-    if (this.alt.textContent === text) return;
+    if (this.described === text) return;
+    this.described = text;
     this.alt.textContent = text;
     this.view.setAttribute('aria-label', text);
   }
@@ -212,16 +217,22 @@ export class Panel {
   /**
    * The drawing area on screen, inside the box's border (getBoundingClientRect, so it includes
    * reveal's scale), read once a frame: the area the camera is fitted to and the overlay covers.
+   * The same DOMRect every time, updated in place: read its numbers, do not keep it.
    */
   screenRect(): DOMRect {
     const outer = this.screen.get();
-    if (this.inner.of !== outer) {
+    if (this.innerOf !== outer) {
       const l = this.layout;
       const sx = outer.width / l.outerWidth;
       const sy = outer.height / l.outerHeight;
-      this.inner = { of: outer, rect: new DOMRect(outer.left + l.left * sx, outer.top + l.top * sy, l.width * sx, l.height * sy) };
+      const r = this.inner; // one object for the panel's life: the stage keeps the numbers it drew with
+      r.x = outer.left + l.left * sx;
+      r.y = outer.top + l.top * sy;
+      r.width = l.width * sx;
+      r.height = l.height * sy;
+      this.innerOf = outer;
     }
-    return this.inner.rect;
+    return this.inner;
   }
 
   /** The drawing area's layout size (CSS px, before reveal's scale), as last observed. */
@@ -240,6 +251,16 @@ export class Panel {
     this.camera.updateMatrixWorld(); // before the first render the camera's world matrix is stale
     const v = tmp.set(p[0] ?? 0, p[1] ?? 0, p[2] ?? 0).project(this.camera);
     return [(v.x + 1) / 2, (1 - v.y) / 2];
+  }
+
+  /** toBox of a point given as a vector, written into `out` (fx, fy): no allocation, for drawing every frame. */
+  toBoxInto(p: Readonly<Vector3>, out: Float64Array): Float64Array {
+    if (this.kind === '2d') return worldToBoxInto(this.shown, p.x, p.y, out);
+    this.camera.updateMatrixWorld();
+    const v = tmp.copy(p).project(this.camera);
+    out[0] = (v.x + 1) / 2;
+    out[1] = (1 - v.y) / 2;
+    return out;
   }
 
   /**

@@ -1,3 +1,4 @@
+import { Color } from 'three';
 import { Dots } from './dots';
 import type { Panel } from './panel';
 import { Polyline } from './polyline';
@@ -27,13 +28,27 @@ export interface PlotOptions {
 interface Series {
   name: string;
   color: string;
+  /** The colour as a number, for the cursor's dot (a CSS string would be parsed on every move). */
+  hex: number;
   line: Polyline;
+  /** The line's points, xyz, filled in place (capacity fixed at creation like the line's). */
+  buf: Float32Array;
   value: (x: number) => number;
   readout: HTMLElement | null;
+  /** The readout's last value and text, so that an unchanged reading costs nothing. */
+  readValue: number | null;
+  readText: string;
+  /** A data series' points (Plot.data), kept in place, and how many. */
+  xs: Float64Array | null;
+  ys: Float64Array | null;
+  n: number;
 }
 
+/** Dots the cursor can show: one per series. */
+const CURSOR_DOTS = 16;
+
 /** Numbers for tick labels: short, and without float noise. */
-export function formatTick(v: number): string {
+function formatTick(v: number): string {
   if (v === 0) return '0';
   const a = Math.abs(v);
   if (a >= 1e4 || a < 1e-3) {
@@ -50,7 +65,7 @@ function superscript(n: number): string {
 }
 
 /** Evenly spaced "nice" ticks covering [lo, hi]. */
-export function niceTicks(lo: number, hi: number, count = 5): number[] {
+function niceTicks(lo: number, hi: number, count = 5): number[] {
   const span = hi - lo;
   if (!(span > 0) || !Number.isFinite(span)) return [lo];
   const raw = span / Math.max(1, count);
@@ -75,6 +90,12 @@ export class Plot {
   private readonly legendEl: HTMLElement | null;
   private cursorX: number | null = null;
   private readonly cursorLabel: HTMLElement;
+  private cursorText = '';
+  private cursorLeft = NaN;
+  /** The cursor's line, dots and dot colours, rewritten in place on every move. */
+  private readonly cursorLineXyz = new Float32Array(6);
+  private readonly cursorXyz = new Float32Array(CURSOR_DOTS * 3);
+  private readonly cursorColors: number[] = new Array<number>(CURSOR_DOTS).fill(0);
 
   constructor(
     stage: Stage,
@@ -105,7 +126,7 @@ export class Plot {
     const axes = new Polyline({ capacity: 3, width: 2, color: colors.axis });
     axes.setPoints([x0, y1, 0, x0, y0, 0, x1, y0, 0]);
     this.cursorLine = new Polyline({ capacity: 2, width: 2, color: colors.axis, opacity: 0.7, onTop: true });
-    this.cursorDots = new Dots({ capacity: 16, size: 14 });
+    this.cursorDots = new Dots({ capacity: CURSOR_DOTS, size: 14 });
     this.panel.add(grid, axes, this.cursorLine, this.cursorDots);
 
     const o = this.panel.overlay;
@@ -138,11 +159,29 @@ export class Plot {
 
   /** Add a series drawn from a function of x, sampled at `samples` points. */
   fn(name: string, color: string, f: (x: number) => number, samples = 240, width = 4): void {
-    const line = new Polyline({ capacity: samples + 1, width, color });
-    this.panel.add(line);
-    const s: Series = { name, color, line, value: f, readout: this.legendItem(name, color) };
-    this.series.push(s);
+    const s = this.addSeries(name, color, samples + 1, width, f);
     this.redraw(s, samples);
+  }
+
+  private addSeries(name: string, color: string, capacity: number, width: number, value: (x: number) => number): Series {
+    const line = new Polyline({ capacity, width, color });
+    this.panel.add(line);
+    const s: Series = {
+      name,
+      color,
+      hex: new Color(color).getHex(),
+      line,
+      buf: new Float32Array(line.capacity * 3),
+      value,
+      readout: this.legendItem(name, color),
+      readValue: null,
+      readText: '',
+      xs: null,
+      ys: null,
+      n: 0,
+    };
+    this.series.push(s);
+    return s;
   }
 
   /** Replace the function of a named series (the slide's state changed). */
@@ -155,30 +194,30 @@ export class Plot {
 
   /** Add or replace a series given as data points (x ascending). */
   data(name: string, color: string, xs: ArrayLike<number>, ys: ArrayLike<number>, width = 4): void {
-    let s = this.series.find((q) => q.name === name);
-    if (!s) {
-      const line = new Polyline({ capacity: Math.max(2, xs.length, 512), width, color });
-      this.panel.add(line);
-      s = { name, color, line, value: () => NaN, readout: this.legendItem(name, color) };
-      this.series.push(s);
-    }
+    const s = this.series.find((q) => q.name === name) ?? this.addSeries(name, color, Math.max(2, xs.length, 512), width, () => NaN);
     const n = Math.min(xs.length, ys.length, s.line.capacity);
-    const flat = new Float32Array(n * 3);
+    const flat = s.buf;
+    if (!s.xs || !s.ys) {
+      const X = (s.xs = new Float64Array(s.line.capacity));
+      const Y = (s.ys = new Float64Array(s.line.capacity));
+      s.value = (x) => interpolate(X, Y, s.n, x);
+    }
     for (let i = 0; i < n; i++) {
+      s.xs[i] = xs[i]!;
+      s.ys[i] = ys[i]!;
       flat[3 * i] = this.tx(xs[i]!);
       flat[3 * i + 1] = this.ty(ys[i]!);
+      flat[3 * i + 2] = 0;
     }
+    s.n = n;
     s.line.setPoints(flat, n);
-    const X = Array.from({ length: n }, (_, i) => xs[i]!);
-    const Y = Array.from({ length: n }, (_, i) => ys[i]!);
-    s.value = (x) => interpolate(X, Y, x);
     this.panel.invalidate();
     this.updateCursor();
   }
 
   private redraw(s: Series, samples: number): void {
     const [a, b] = this.opts.x;
-    const flat = new Float32Array((samples + 1) * 3);
+    const flat = s.buf; // samples + 1 = the line's capacity, fixed when the series was made
     for (let i = 0; i <= samples; i++) {
       const x = this.opts.logX ? a * (b / a) ** (i / samples) : a + ((b - a) * i) / samples;
       flat[3 * i] = this.tx(x);
@@ -207,43 +246,75 @@ export class Plot {
   /** Put the cursor at x (null hides it); the legend reads out each series there. */
   cursor(x: number | null, label?: string): void {
     this.cursorX = x;
-    if (label !== undefined) this.cursorLabel.textContent = label;
+    if (label !== undefined && label !== this.cursorText) {
+      this.cursorText = label;
+      this.cursorLabel.textContent = label;
+    }
     this.updateCursor();
   }
 
+  /** Runs on every cursor move (every tick of a playing clock): writes into the plot's own buffers. */
   private updateCursor(): void {
     const x = this.cursorX;
     if (x === null) {
-      this.cursorLine.setPoints([], 0);
-      this.cursorDots.setPoints([], 0);
+      this.cursorLine.setPoints(this.cursorLineXyz, 0);
+      this.cursorDots.setPoints(this.cursorXyz, 0);
       this.cursorLabel.hidden = true;
-      for (const s of this.series) if (s.readout) s.readout.textContent = '';
+      for (const s of this.series) this.read(s, null);
       this.panel.invalidate();
       return;
     }
     const X = this.tx(x);
     const { y } = this.panel.shown;
-    this.cursorLine.setPoints([X, y[0], 0, X, y[1], 0]);
-    const flat: number[] = [];
-    const cols: string[] = [];
-    for (const s of this.series) {
+    const line = this.cursorLineXyz;
+    line[0] = line[3] = X;
+    line[1] = y[0];
+    line[4] = y[1];
+    this.cursorLine.setPoints(line, 2);
+    const flat = this.cursorXyz;
+    const cols = this.cursorColors;
+    let n = 0;
+    for (let i = 0; i < this.series.length; i++) {
+      const s = this.series[i]!;
       const v = s.value(x);
-      if (Number.isFinite(v)) {
-        flat.push(X, this.ty(v), 0);
-        cols.push(s.color);
+      if (Number.isFinite(v) && n < CURSOR_DOTS) {
+        flat[3 * n] = X;
+        flat[3 * n + 1] = this.ty(v);
+        flat[3 * n + 2] = 0;
+        cols[n++] = s.hex;
       }
-      if (s.readout) s.readout.textContent = Number.isFinite(v) ? ` = ${v.toFixed(3)}` : '';
+      this.read(s, v);
     }
-    this.cursorDots.setPoints(flat, cols.length, cols);
+    this.cursorDots.setPoints(flat, n, cols);
     const fx = (X - this.panel.shown.x[0]) / (this.panel.shown.x[1] - this.panel.shown.x[0]);
-    this.cursorLabel.style.left = `${(fx * 100).toFixed(2)}%`;
-    this.cursorLabel.hidden = !this.cursorLabel.textContent;
+    if (fx !== this.cursorLeft) {
+      this.cursorLeft = fx;
+      this.cursorLabel.style.left = `${(fx * 100).toFixed(2)}%`;
+    }
+    this.cursorLabel.hidden = !this.cursorText;
     this.panel.invalidate();
+  }
+
+  /** The legend's live readout of series s at the cursor (null: no cursor); the DOM only on a change. */
+  private read(s: Series, v: number | null): void {
+    if (!s.readout || v === s.readValue) return;
+    s.readValue = v;
+    const text = v !== null && Number.isFinite(v) ? ` = ${v.toFixed(3)}` : '';
+    if (text === s.readText) return;
+    s.readText = text;
+    s.readout.textContent = text;
   }
 
   /** The plot value → world (for slides adding their own marks to the plot's panel). */
   world(x: number, y: number): [number, number] {
     return [this.tx(x), this.ty(y)];
+  }
+
+  /** world() written into `out` at `offset` (x, y), for a mark moved every tick. */
+  worldInto<T extends { [i: number]: number }>(x: number, y: number, out: T, offset = 0): T {
+    out[offset] = this.tx(x);
+    out[offset + 1] = this.ty(y);
+    return out;
   }
 }
 
@@ -266,8 +337,8 @@ function clampFinite(v: number): number {
   return Number.isFinite(v) ? Math.max(-1e6, Math.min(1e6, v)) : 0;
 }
 
-function interpolate(xs: readonly number[], ys: readonly number[], x: number): number {
-  const n = xs.length;
+/** Linear interpolation in the first n points of (xs, ys), xs ascending; held at the ends. */
+function interpolate(xs: Float64Array, ys: Float64Array, n: number, x: number): number {
   if (n === 0) return NaN;
   if (x <= xs[0]!) return ys[0]!;
   if (x >= xs[n - 1]!) return ys[n - 1]!;

@@ -1,4 +1,5 @@
 import { BufferAttribute, BufferGeometry, Color, DoubleSide, Mesh, ShaderMaterial } from 'three';
+import { uploadFirst, type UpdateRange } from './upload';
 import { viewportUniforms } from './viewport';
 
 /**
@@ -52,6 +53,9 @@ void main() {
   #include <colorspace_fragment> // uniforms hold linear colours (three converts on set): back to sRGB
 }`;
 
+/** The attributes setPoints rewrites. */
+const RIBBON_ATTRIBUTES = ['position', 'previous', 'next'] as const;
+
 export interface PolylineOptions {
   /** Most points the line will ever hold. */
   capacity: number;
@@ -70,6 +74,8 @@ export class Polyline extends Mesh<BufferGeometry, ShaderMaterial> {
   private readonly nxt: Float32Array;
   /** Points currently drawn. */
   pointCount = 0;
+  /** The upload ranges of position, previous and next, reused by every setPoints. */
+  private readonly ranges: UpdateRange[] = RIBBON_ATTRIBUTES.map(() => ({ start: 0, count: 0 }));
 
   constructor(opts: PolylineOptions) {
     const cap = Math.max(2, Math.floor(opts.capacity));
@@ -154,11 +160,8 @@ export class Polyline extends Mesh<BufferGeometry, ShaderMaterial> {
     }
     this.pointCount = count;
     const g = this.geometry;
-    for (const name of ['position', 'previous', 'next'] as const) {
-      const attr = g.getAttribute(name) as BufferAttribute;
-      attr.clearUpdateRanges();
-      attr.addUpdateRange(0, count * 6);
-      attr.needsUpdate = true;
+    for (let a = 0; a < RIBBON_ATTRIBUTES.length; a++) {
+      uploadFirst(g.getAttribute(RIBBON_ATTRIBUTES[a]!) as BufferAttribute, this.ranges[a]!, count * 6);
     }
     g.setDrawRange(0, count >= 2 ? (count - 1) * 6 : 0);
   }

@@ -30,7 +30,7 @@ export interface SharedRenderer {
 }
 
 /** The devicePixelRatio, capped at 2: beyond that the fill rate costs more than the eye sees. */
-export function cappedPixelRatio(dpr: number): number {
+function cappedPixelRatio(dpr: number): number {
   return Number.isFinite(dpr) && dpr > 0 ? Math.min(dpr, 2) : 1;
 }
 
@@ -82,8 +82,9 @@ export function sharedRenderer(): SharedRenderer {
     },
     cover(box, force = false) {
       const nr = cappedPixelRatio(window.devicePixelRatio);
-      const next = box && box.width >= 1 && box.height >= 1 ? { ...box } : null;
-      if (!force && nr === ratio && same(next, current)) return false;
+      const given = box && box.width >= 1 && box.height >= 1 ? box : null;
+      if (!force && nr === ratio && same(given, current)) return false; // every frame: compare, copy nothing
+      const next = given ? { ...given } : null;
       ratio = nr;
       current = next;
       const b = next ?? { left: 0, top: 0, width: 1, height: 1 };

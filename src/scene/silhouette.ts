@@ -45,19 +45,33 @@ export class Silhouettes extends InstancedMesh<ShapeGeometry, MeshBasicMaterial>
     for (let i = 0; i < capacity; i++) this.setColorAt(i, this.c);
   }
 
-  setPoses(poses: readonly Pose2[], colors?: readonly string[]): void {
-    const n = Math.min(poses.length, this.instanceMatrix.count);
+  /** Show a copy at each pose (colours per copy optional); `count` takes only the first poses of a longer list. */
+  setPoses(poses: readonly Pose2[], colors?: readonly string[], count = poses.length): void {
+    const n = Math.min(count, poses.length, this.instanceMatrix.count);
     for (let i = 0; i < n; i++) {
-      const p = poses[i]!;
-      const k = p.scale ?? 1;
-      this.q.setFromAxisAngle(this.z, fin(p.angle ?? 0));
-      this.m.compose(this.v.set(fin(p.x), fin(p.y), 0), this.q, this.s.set(k * (p.sx ?? 1), k * (p.sy ?? 1), 1));
-      this.setMatrixAt(i, this.m);
+      this.write(i, poses[i]!);
       if (colors?.[i]) this.setColorAt(i, this.c.set(colors[i]!));
     }
     this.count = n;
     this.instanceMatrix.needsUpdate = true;
     if (colors && this.instanceColor) this.instanceColor.needsUpdate = true;
+  }
+
+  /**
+   * Show one copy only, at `pose`: the moving object of a slide, placed every frame. Builds no list;
+   * `pose` may be a scratch object the caller rewrites.
+   */
+  setPose(pose: Pose2): void {
+    this.write(0, pose);
+    this.count = 1;
+    this.instanceMatrix.needsUpdate = true;
+  }
+
+  private write(i: number, p: Pose2): void {
+    const k = p.scale ?? 1;
+    this.q.setFromAxisAngle(this.z, fin(p.angle ?? 0));
+    this.m.compose(this.v.set(fin(p.x), fin(p.y), 0), this.q, this.s.set(k * (p.sx ?? 1), k * (p.sy ?? 1), 1));
+    this.setMatrixAt(i, this.m);
   }
 
   override dispose(): void {

@@ -16,10 +16,26 @@ export class Stage {
   private last = 0;
   /** A redraw was asked for; when false, a frame only checks that no panel moved. */
   private dirty = false;
-  private drawn: readonly DOMRect[] = [];
+  /** Each panel's box on screen, read at the start of a frame (one array, refilled: no allocation). */
+  private readonly rects: DOMRect[] = [];
+  /**
+   * The boxes last drawn, as numbers (left, top, width, height per panel), and how many: a panel
+   * rewrites its screen rectangle in place (Panel.screenRect), so the stage keeps the values.
+   */
+  private drawn = new Float64Array(0);
+  private drawnCount = -1;
+  /** The canvas box of the last draw, rewritten in place (coverOf's `out`). */
+  private readonly box: Box = { left: 0, top: 0, width: 0, height: 0 };
+  private readonly isFlat = (i: number): boolean => this.panels[i]!.flat;
+  private readonly runInput = (f: () => void): void => f();
+  private readonly onAnimationFrame = (now: number): void => this.frame(now);
+  private frameDt = 0;
+  private readonly callFrameListener = (cb: (dt: number) => void): void => cb(this.frameDt);
   private rewarm = false;
   /** Input waiting for the next frame (Panel.defer), the latest per key. */
-  private readonly pending = new Map<object, () => void>();
+  private pending = new Map<object, () => void>();
+  /** The other map of the pair: a frame runs one while new input collects in the other. */
+  private spare = new Map<object, () => void>();
   private disposed = false;
   private readonly offRestore: (() => void) | null;
   private readonly onResize = (): void => this.invalidate();
@@ -83,30 +99,35 @@ export class Stage {
 
   private schedule(): void {
     if (this.disposed || this.raf) return;
-    this.raf = requestAnimationFrame((now) => this.frame(now));
+    this.raf = requestAnimationFrame(this.onAnimationFrame);
   }
 
   private frame(now: number): void {
     const t0 = performance.now();
     this.raf = 0;
     // Boxes first, before the clocks and listeners write the DOM (frame-rect.ts).
-    const rects = this.panels.map((p) => p.screenRect());
+    const rects = this.readRects();
     if (!this.dirty) {
       // The check after a redraw: the page's layout may have moved a panel since it was read.
-      if (!sameRects(rects, this.drawn)) this.drawWith(rects);
+      if (!this.sameAsDrawn(rects)) this.drawWith(rects);
       return;
     }
     this.dirty = false;
     if (this.pending.size) {
-      const inputs = [...this.pending.values()];
-      this.pending.clear();
-      for (const f of inputs) f();
+      // Swap the pair, so that input deferred while these run waits for the next frame.
+      const inputs = this.pending;
+      this.pending = this.spare;
+      this.spare = inputs;
+      inputs.forEach(this.runInput);
+      inputs.clear();
     }
     const dt = this.last ? (now - this.last) / 1000 : 0;
-    const playing = this.clocks.some((c) => c.playing);
+    let playing = false;
+    for (let i = 0; i < this.clocks.length; i++) playing ||= this.clocks[i]!.playing;
     this.last = playing ? now : 0;
-    for (const c of this.clocks) c.advance(dt);
-    for (const cb of this.frameListeners) cb(dt);
+    for (let i = 0; i < this.clocks.length; i++) this.clocks[i]!.advance(dt);
+    this.frameDt = dt;
+    this.frameListeners.forEach(this.callFrameListener);
     this.drawWith(rects);
     if (playing) this.invalidate();
     else this.schedule();
@@ -115,11 +136,37 @@ export class Stage {
 
   /** Draw every panel now. */
   draw(): void {
-    this.drawWith(this.panels.map((p) => p.screenRect()));
+    this.drawWith(this.readRects());
+  }
+
+  /** Every panel's screen rectangle, into the stage's one array. */
+  private readRects(): readonly DOMRect[] {
+    const n = this.panels.length;
+    this.rects.length = n;
+    for (let i = 0; i < n; i++) this.rects[i] = this.panels[i]!.screenRect();
+    return this.rects;
+  }
+
+  private sameAsDrawn(rects: readonly DOMRect[]): boolean {
+    if (rects.length !== this.drawnCount) return false;
+    const d = this.drawn;
+    for (let i = 0; i < rects.length; i++) {
+      const r = rects[i]!;
+      if (r.left !== d[4 * i] || r.top !== d[4 * i + 1] || r.width !== d[4 * i + 2] || r.height !== d[4 * i + 3]) return false;
+    }
+    return true;
   }
 
   private drawWith(rects: readonly DOMRect[]): void {
-    this.drawn = rects;
+    if (this.drawn.length < 4 * rects.length) this.drawn = new Float64Array(4 * rects.length);
+    for (let i = 0; i < rects.length; i++) {
+      const q = rects[i]!;
+      this.drawn[4 * i] = q.left;
+      this.drawn[4 * i + 1] = q.top;
+      this.drawn[4 * i + 2] = q.width;
+      this.drawn[4 * i + 3] = q.height;
+    }
+    this.drawnCount = rects.length;
     const r = this.shared?.renderer;
     if (!r) {
       for (const p of this.panels) drawFallback(p);
@@ -127,11 +174,7 @@ export class Stage {
     }
     for (const p of this.panels) if (p.flat) drawFallback(p);
     if (this.shared?.lost) return;
-    const box = coverOf(
-      rects.filter((_, i) => !this.panels[i]!.flat),
-      window.innerWidth,
-      window.innerHeight,
-    );
+    const box = coverOf(rects, window.innerWidth, window.innerHeight, this.isFlat, this.box);
     this.shared.cover(box);
     if (!box) return;
     for (const p of this.panels) if (!p.flat) p.warm(r, this.rewarm);
@@ -140,13 +183,14 @@ export class Stage {
     r.setClearColor(0x000000, 0);
     r.clear(true, true, false);
     const bottom = box.top + box.height;
-    this.panels.forEach((p, i) => {
+    for (let i = 0; i < this.panels.length; i++) {
+      const p = this.panels[i]!;
       const q = rects[i]!;
-      if (p.flat) return;
-      if (q.width < 1 || q.height < 1 || q.bottom <= box.top || q.top >= bottom) return;
-      if (q.right <= box.left || q.left >= box.left + box.width) return;
+      if (p.flat) continue;
+      if (q.width < 1 || q.height < 1 || q.bottom <= box.top || q.top >= bottom) continue;
+      if (q.right <= box.left || q.left >= box.left + box.width) continue;
       p.drawAt(r, q.left - box.left, bottom - q.bottom, q.width, q.height);
-    });
+    }
     markDrawn();
   }
 
@@ -199,6 +243,7 @@ export class Stage {
     this.panels.length = 0;
     this.frameListeners.clear();
     this.pending.clear();
+    this.spare.clear();
     // Leave the shared canvas empty for the next slide.
     const r = this.shared?.renderer;
     if (r && !this.shared?.lost) {
@@ -211,15 +256,23 @@ export class Stage {
 
 /**
  * The canvas box for a slide: the whole-pixel rectangle around its panels' boxes, clipped to the
- * window; null when no panel is on screen.
+ * window; null when no panel is on screen. `skip(i)` leaves box i out (a flat panel draws itself);
+ * `out`, when given, receives the box (and is returned), so that a frame allocates nothing.
  */
-export function coverOf(rects: readonly Box[], winWidth: number, winHeight: number): Box | null {
+export function coverOf(
+  rects: readonly Box[],
+  winWidth: number,
+  winHeight: number,
+  skip?: (index: number) => boolean,
+  out?: Box,
+): Box | null {
   let l = Infinity;
   let t = Infinity;
   let r = -Infinity;
   let b = -Infinity;
-  for (const q of rects) {
-    if (!(q.width >= 1 && q.height >= 1)) continue;
+  for (let i = 0; i < rects.length; i++) {
+    const q = rects[i]!;
+    if (skip?.(i) || !(q.width >= 1 && q.height >= 1)) continue;
     l = Math.min(l, q.left);
     t = Math.min(t, q.top);
     r = Math.max(r, q.left + q.width);
@@ -230,15 +283,10 @@ export function coverOf(rects: readonly Box[], winWidth: number, winHeight: numb
   r = Math.min(Math.ceil(winWidth), Math.ceil(r));
   b = Math.min(Math.ceil(winHeight), Math.ceil(b));
   if (!(r - l >= 1 && b - t >= 1)) return null;
-  return { left: l, top: t, width: r - l, height: b - t };
-}
-
-function sameRects(a: readonly DOMRect[], b: readonly DOMRect[]): boolean {
-  return (
-    a.length === b.length &&
-    a.every((r, i) => {
-      const q = b[i]!;
-      return r.left === q.left && r.top === q.top && r.width === q.width && r.height === q.height;
-    })
-  );
+  const box = out ?? { left: 0, top: 0, width: 0, height: 0 };
+  box.left = l;
+  box.top = t;
+  box.width = r - l;
+  box.height = b - t;
+  return box;
 }

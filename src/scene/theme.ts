@@ -58,7 +58,7 @@ const dark: Record<Scheme, string> = {
 
 export type ThemeName = 'light' | 'dark';
 
-export function currentTheme(): ThemeName {
+function currentTheme(): ThemeName {
   return document.documentElement.dataset.theme === 'dark' ? 'dark' : 'light';
 }
 

@@ -12,7 +12,7 @@ import { int } from './kit/schema';
 import { defineSlide } from './types';
 
 /** The slider's stops: N from 2 to 1024, roughly evenly spaced on a log scale. */
-export const SAMPLE_STOPS = [
+const SAMPLE_STOPS = [
   2, 3, 4, 5, 6, 8, 10, 12, 16, 20, 25, 32, 40, 50, 64, 80, 100, 128, 160, 200, 256, 320, 400, 512, 640, 800, 1024,
 ] as const;
 const MAX_N = 1024;
@@ -20,7 +20,7 @@ const MAX_N = 1024;
 const ERR_FLOOR = 1e-7;
 
 /** Index of the stop nearest to n on the log scale (a URL may carry any N). */
-export function nearestStop(n: number): number {
+function nearestStop(n: number): number {
   let best = 0;
   SAMPLE_STOPS.forEach((s, i) => {
     if (Math.abs(Math.log(s / n)) < Math.abs(Math.log(SAMPLE_STOPS[best]! / n))) best = i;

@@ -15,7 +15,7 @@ const BOUNDS = { x: [-2, 2], y: [-1.1, 1.1] } as const;
 const TYPICAL_S = 0.5;
 
 /** The one segment from p2 to p3 that p1..p4 determine, with tension s. */
-export function crSegment(p: readonly Point[], s: number): ReturnType<typeof catmullRomSpline> {
+function crSegment(p: readonly Point[], s: number): ReturnType<typeof catmullRomSpline> {
   return catmullRomSpline([p[1]!, p[2]!], { tension: s, ends: { before: p[0]!, after: p[3]! } });
 }
 

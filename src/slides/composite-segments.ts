@@ -22,7 +22,7 @@ const NAMES: Record<SchemeId, string> = { linear: 'Linear', catmullRom: 'Catmull
 const KEEPS = ['none: a gap', 'C0: position', 'C1: tangent', 'C2: curvature'] as const;
 
 /** The name of the continuity order k (−1..2) for a joint's tag. */
-export function orderName(k: -1 | 0 | 1 | 2): string {
+function orderName(k: -1 | 0 | 1 | 2): string {
   return k < 0 ? 'none' : `C${k}`;
 }
 

@@ -12,7 +12,7 @@ import { defineSlide } from './types';
 const T_RANGE: [number, number] = [-0.2, 1.2];
 
 /** v(t) of the constant-speed motion on the whole time line: at rest outside [0, 1]. */
-export function constantVelocityOnLine(t: number): number {
+function constantVelocityOnLine(t: number): number {
   return t < 0 || t > 1 ? 0 : constantSpeed.velocity(t);
 }
 

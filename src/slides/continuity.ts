@@ -20,14 +20,14 @@ const A = [[-2, -0.6], [-1.6, 0.4], [-0.7, 0.5], [0, 0]] as const; // first cubi
  * curvature 1, the second starts at `start` heading `theta` with curvature `k2`. Same length, so
  * equal unit tangents mean equal P′ (C1), and equal curvature then means equal P″ (C2).
  */
-export const arcPair = (start: readonly number[], theta: number, k2: number): Curve =>
+const arcPair = (start: readonly number[], theta: number, k2: number): Curve =>
   circularArcs([
     { point: [0, 0], heading: 0, curvature: K1, length: L, anchor: 'end' },
     { point: start, heading: theta, curvature: k2, length: L },
   ]);
 
 /** Two cubic Bézier segments: the fixed first one, and one starting with the dragged b0, b1, b2. */
-export function cubicPair(b: readonly (readonly number[])[]): Curve {
+function cubicPair(b: readonly (readonly number[])[]): Curve {
   const B: number[][] = [[...b[0]!], [...b[1]!], [...b[2]!], [1.9, -0.3]];
   return piecewiseCubic([A[0], B[0]!, B[3]!], [matrixTimesPoints(BEZIER, A), matrixTimesPoints(BEZIER, B)], 3);
 }

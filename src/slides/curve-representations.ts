@@ -4,6 +4,7 @@ import type { Panel } from '../scene/panel';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { clockBar } from './kit/clockbar';
+import { describeWhenStill } from './kit/describe-still';
 import { slider } from './kit/controls';
 import { el, readout, row } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
@@ -15,17 +16,17 @@ const CIRCLE = 240;
 const ON_TOL = 0.03;
 
 /** The unit circle's implicit function f(x, y) = x² + y² − 1 (0 on the curve). */
-export function implicitCircle(x: number, y: number): number {
+function implicitCircle(x: number, y: number): number {
   return x * x + y * y - 1;
 }
 
 /** Where the probe is, in the lecture's words: inside (f < 0), on (f ≈ 0) or outside (f > 0). */
-export function classify(f: number, tol = ON_TOL): 'inside' | 'on' | 'outside' {
+function classify(f: number, tol = ON_TOL): 'inside' | 'on' | 'outside' {
   return Math.abs(f) <= tol ? 'on' : f < 0 ? 'inside' : 'outside';
 }
 
 /** The explicit branches y = ±√(1 − x²): none for |x| > 1, one at |x| = 1, two inside. */
-export function explicitBranches(x: number): number[] {
+function explicitBranches(x: number): number[] {
   const r = 1 - x * x;
   if (r < -1e-12) return [];
   if (Math.abs(r) <= 1e-12) return [0];
@@ -126,34 +127,59 @@ Ask: which form would you use to draw 100 points of the curve in order, and whic
     slider(pa.below, ctx, 'n', { label: 'Points generated per turn (0 < u < 2π)' });
     const paOut = readout(pa.below, 'u =');
     clockBar(root, clock, 'u/2π');
+    // The swept arc: the circle's points, fixed, then the head (cos u, sin u) in the slot after the
+    // last one passed; a tick only moves the head and puts back the circle point it covered.
     const sweptBuf = new Float32Array((CIRCLE + 2) * 3);
+    for (let i = 0; i <= CIRCLE; i++) {
+      const a = (2 * Math.PI * i) / CIRCLE;
+      sweptBuf[3 * i] = Math.cos(a);
+      sweptBuf[3 * i + 1] = Math.sin(a);
+    }
+    let headSlot = -1;
+    const genBuf = new Float32Array(gen.capacity * 3);
+    const headBuf = new Float32Array(3);
+    const spokeBuf = new Float32Array(6);
+    /** How many of the n points u has generated so far (k = 0 at u = 0). */
+    const generated = (u: number, n: number): number => {
+      let k = 0;
+      while (k < n && (2 * Math.PI * k) / n <= u + 1e-9) k++;
+      return k;
+    };
 
     const drawParametric = (t: number): void => {
       const u = 2 * Math.PI * t;
       const m = Math.floor(t * CIRCLE);
-      for (let i = 0; i <= m; i++) {
-        const a = (2 * Math.PI * i) / CIRCLE;
-        sweptBuf[3 * i] = Math.cos(a);
-        sweptBuf[3 * i + 1] = Math.sin(a);
+      if (headSlot >= 0 && headSlot <= CIRCLE) {
+        const a = (2 * Math.PI * headSlot) / CIRCLE;
+        sweptBuf[3 * headSlot] = Math.cos(a);
+        sweptBuf[3 * headSlot + 1] = Math.sin(a);
       }
-      sweptBuf[3 * (m + 1)] = Math.cos(u);
-      sweptBuf[3 * (m + 1) + 1] = Math.sin(u);
+      headSlot = m + 1;
+      const x = Math.cos(u);
+      const y = Math.sin(u);
+      sweptBuf[3 * headSlot] = x;
+      sweptBuf[3 * headSlot + 1] = y;
       swept.setPoints(sweptBuf, m + 2);
       const n = ctx.params.n;
-      const shown: number[][] = [];
-      for (let k = 0; k < n && (2 * Math.PI * k) / n <= u + 1e-9; k++) {
+      const count = generated(u, n);
+      for (let k = 0; k < count; k++) {
         const a = (2 * Math.PI * k) / n;
-        shown.push([Math.cos(a), Math.sin(a)]);
+        genBuf[3 * k] = Math.cos(a);
+        genBuf[3 * k + 1] = Math.sin(a);
       }
-      gen.setPoints2(shown);
-      head.setPoints2([[Math.cos(u), Math.sin(u)]]);
-      spoke.setPoints([0, 0, 0, Math.cos(u), Math.sin(u), 0]);
-      paOut.set(`${u.toFixed(2)} → (${Math.cos(u).toFixed(2)}, ${Math.sin(u).toFixed(2)}), point ${shown.length} of ${n}`);
-      pa.panel.describe(
-        `u = ${u.toFixed(2)}: the point (cos u, sin u) = (${Math.cos(u).toFixed(2)}, ${Math.sin(u).toFixed(2)}); ${shown.length} of ${n} points generated so far, in order around the circle.`,
-      );
+      gen.setPoints(genBuf, count);
+      headBuf[0] = spokeBuf[3] = x;
+      headBuf[1] = spokeBuf[4] = y;
+      head.setPoints(headBuf, 1);
+      spoke.setPoints(spokeBuf, 2);
+      paOut.set(`${u.toFixed(2)} → (${x.toFixed(2)}, ${y.toFixed(2)}), point ${count} of ${n}`);
       pa.panel.invalidate();
     };
+    const describeParametric = describeWhenStill(clock, pa.panel, (t) => {
+      const u = 2 * Math.PI * t;
+      const n = ctx.params.n;
+      return `u = ${u.toFixed(2)}: the point (cos u, sin u) = (${Math.cos(u).toFixed(2)}, ${Math.sin(u).toFixed(2)}); ${generated(u, n)} of ${n} points generated so far, in order around the circle.`;
+    });
 
     const update = (): void => {
       const p = ctx.params;
@@ -184,6 +210,7 @@ Ask: which form would you use to draw 100 points of the curve in order, and whic
       im.panel.describe(`Probe at (${q[0]!.toFixed(2)}, ${q[1]!.toFixed(2)}): f = ${f.toFixed(2)}, so it is ${where} the circle.`);
       im.panel.invalidate();
       drawParametric(clock.t);
+      describeParametric();
     };
     clock.onTick(drawParametric);
     ctx.onParams(update);

@@ -12,7 +12,7 @@ import { defineSlide } from './types';
 const MAX_FRAMES = 40;
 
 /** Arc length (fraction of the path) covered in each frame of n equal time steps. */
-export function frameSteps(distance: (t: number) => number, n: number): number[] {
+function frameSteps(distance: (t: number) => number, n: number): number[] {
   return Array.from({ length: n }, (_, k) => distance((k + 1) / n) - distance(k / n));
 }
 

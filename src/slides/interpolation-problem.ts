@@ -13,7 +13,7 @@ const SAMPLES = 400;
 const KEY_BOX = { min: [-1.9, -1], max: [1.9, 1] };
 
 /** How far a curve leaves the band of its keys' heights (0 when it stays within it). */
-export function overshoot(curve: Curve, keys: readonly (readonly number[])[]): number {
+function overshoot(curve: Curve, keys: readonly (readonly number[])[]): number {
   const ys = keys.map((k) => k[1] ?? 0);
   const lo = Math.min(...ys);
   const hi = Math.max(...ys);
@@ -70,13 +70,20 @@ Ask first: which would an animator want, and what is wrong with the other? Then 
     bad.add(badLine, badMover);
 
     let curves: [Curve, Curve] = [catmullRomSpline(ctx.params.keys), lagrangeCurve(ctx.params.keys)];
-    const pose = (c: Curve): { x: number; y: number; angle: number; scale: number } => {
-      const p = c.at(clock.t);
-      return { x: p[0]!, y: p[1]!, angle: heading(c, clock.t), scale: 0.22 };
+    // Both movers' poses, rewritten in place every tick.
+    const at = new Float64Array(2);
+    const goodPose = { x: 0, y: 0, angle: 0, scale: 0.22 };
+    const badPose = { x: 0, y: 0, angle: 0, scale: 0.22 };
+    const place = (c: Curve, pose: typeof goodPose): typeof goodPose => {
+      c.atInto(clock.t, at);
+      pose.x = at[0]!;
+      pose.y = at[1]!;
+      pose.angle = heading(c, clock.t);
+      return pose;
     };
     const drawNow = (): void => {
-      goodMover.setPoses([pose(curves[0])]);
-      badMover.setPoses([pose(curves[1])]);
+      goodMover.setPose(place(curves[0], goodPose));
+      badMover.setPose(place(curves[1], badPose));
       good.invalidate();
       bad.invalidate();
     };

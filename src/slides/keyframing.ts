@@ -12,7 +12,7 @@ import { defineSlide } from './types';
 const KEYS = 5;
 
 /** Frame f of F, and whether it is a key: keys sit every (n + 1) frames. */
-export function frameInfo(t: number, inbetweens: number): { frame: number; frames: number; key: number | null } {
+function frameInfo(t: number, inbetweens: number): { frame: number; frames: number; key: number | null } {
   const per = inbetweens + 1;
   const frames = (KEYS - 1) * per;
   const frame = Math.min(frames, Math.max(0, Math.round(t * frames)));
@@ -91,14 +91,28 @@ Ask: with zero in-betweens, what does playback look like? (It jumps from key to 
       }
     };
 
+    // The mover's pose and the frame on show, rewritten in place: the playhead and the readout
+    // change only when the frame does, not on every tick.
+    const at = new Float64Array(2);
+    const moverPose = { x: 0, y: 0, angle: 0, scale: 0.26 };
+    let shownFrame = -1;
+    let shownFrames = -1;
     const drawFrame = (): void => {
       const info = frameInfo(clock.t, ctx.params.inbetweens);
-      mover.setPoses([pose(info.frame / info.frames)]);
+      const u = info.frame / info.frames;
+      curve.atInto(u, at);
+      moverPose.x = at[0]!;
+      moverPose.y = at[1]!;
+      moverPose.angle = heading(curve, u);
+      mover.setPose(moverPose);
+      panel.invalidate();
+      if (info.frame === shownFrame && info.frames === shownFrames) return;
+      shownFrame = info.frame;
+      shownFrames = info.frames;
       playhead.style.left = `${(100 * info.frame) / info.frames}%`;
       frameOut.set(
         `${info.frame} of ${info.frames}: ${info.key !== null ? `key ${info.key}, set by the animator` : 'an in-between, made by the computer'}`,
       );
-      panel.invalidate();
     };
 
     const rebuild = (): void => {

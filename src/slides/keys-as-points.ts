@@ -3,8 +3,9 @@ import { Dots } from '../scene/dots';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { clockBar } from './kit/clockbar';
+import { describeWhenStill } from './kit/describe-still';
 import { bullets, el, readout, row, split } from './kit/layout';
-import { AVARS, POSE_RANGE, RigFigure, avarSliders, fk, formatAvar, fromUnit, keyPicker, toUnit } from './kit/rig';
+import { AVARS, POSE_RANGE, RigFigure, avarSliders, fk, formatAvar, fromUnit, fromUnitInto, keyPicker, toUnit } from './kit/rig';
 import { WorldLabel } from './kit/world-label';
 import { choice, int, points } from './kit/schema';
 import { defineSlide } from './types';
@@ -102,20 +103,32 @@ Mention that Pixar characters have hundreds of avars (the face alone many dozens
     const tipBuf = new Float32Array((SAMPLES + 1) * 3);
     const idx = (): number[] => [ctx.params.ax, ctx.params.ay, ctx.params.az].map((a) => AXES.indexOf(a));
 
+    // The moving dot and the pose, rewritten in place every tick.
+    const dot = new Float64Array(3);
+    const pose = new Float64Array(AVARS.length);
     const drawNow = (): void => {
-      const [a, b, c] = idx();
+      const a = AXES.indexOf(ctx.params.ax);
+      const b = AXES.indexOf(ctx.params.ay);
+      const c = AXES.indexOf(ctx.params.az);
       curve.atInto(clock.t, unit);
-      now.setPoints([unit[a!]!, unit[b!]!, unit[c!]!], 1);
-      const pose = fromUnit(unit);
+      dot[0] = unit[a]!;
+      dot[1] = unit[b]!;
+      dot[2] = unit[c]!;
+      now.setPoints(dot, 1);
+      fromUnitInto(unit, pose);
       figure.setPose(pose);
-      poseOut.set(`(${pose.map((v, i) => formatAvar(i, v)).join(', ')})`);
-      const names = [a, b, c].map((i) => AVARS[i!]!.name);
-      space.describe(
-        `Parameter space with axes ${names.join(', ')}. The four keys are points joined by a smooth Catmull-Rom path; at t = ${clock.t.toFixed(2)} the moving dot is at ${[a, b, c].map((i) => formatAvar(i!, pose[i!]!)).join(', ')}.`,
-      );
+      let text = '(';
+      for (let i = 0; i < pose.length; i++) text += (i ? ', ' : '') + formatAvar(i, pose[i]!);
+      poseOut.set(`${text})`);
       rig.invalidate();
       space.invalidate();
     };
+    const describe = describeWhenStill(clock, space, (t) => {
+      const [a, b, c] = idx();
+      const at = fromUnit(curve.at(t));
+      const names = [a, b, c].map((i) => AVARS[i!]!.name);
+      return `Parameter space with axes ${names.join(', ')}. The four keys are points joined by a smooth Catmull-Rom path; at t = ${t.toFixed(2)} the moving dot is at ${[a, b, c].map((i) => formatAvar(i!, at[i!]!)).join(', ')}.`;
+    });
 
     const rebuild = (): void => {
       const p = ctx.params;
@@ -151,6 +164,7 @@ Mention that Pixar characters have hundreds of avars (the face alone many dozens
         `A planar arm with a root and three joints, drawn at the current in-between; the four keys are faint copies, key ${p.sel + 1} darker. The green line is the path of the hand.`,
       );
       drawNow();
+      describe();
     };
     clock.onTick(drawNow);
     ctx.onParams(rebuild);

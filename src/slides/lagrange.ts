@@ -11,13 +11,13 @@ import { defineSlide } from './types';
 const U: readonly [number, number] = [0, 4];
 const X: readonly [number, number] = [-2, 3];
 /** Knots closer than this in u make the system nearly singular: a drag stops there. */
-export const MIN_GAP = 0.1;
+const MIN_GAP = 0.1;
 
 /**
  * Keep the three knots ordered and at least `gap` apart inside [lo, hi] (a drag, or a permalink
  * with u1 = u2): the 3×3 system then always has one solution.
  */
-export function distinctKnots(us: readonly number[], gap = MIN_GAP, lo = U[0], hi = U[1]): number[] {
+function distinctKnots(us: readonly number[], gap = MIN_GAP, lo = U[0], hi = U[1]): number[] {
   const n = us.length;
   const out = us.map((u) => Math.min(hi, Math.max(lo, u)));
   for (let i = 0; i < n; i++) out[i] = Math.min(hi - (n - 1 - i) * gap, Math.max(out[i]!, i > 0 ? out[i - 1]! + gap : lo));

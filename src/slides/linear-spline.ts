@@ -52,20 +52,37 @@ Ask: the two blending functions add up to 1 everywhere. What would go wrong if t
     plot.fn('u (p2)', color('hermite'), (u) => u, 2, 4);
 
     // The first segment is the lecture's "each segment": p1 = pts[0], p2 = pts[1].
-    const update = (): void => {
+    const describe = (): void => {
       const { u, pts } = ctx.params;
-      whole.setCurve(linearSpline(pts));
-      seg.setPoints2([pts[0]!, pts[1]!]);
-      if (!clock.playing && Math.abs(clock.t - u) > 1e-6) clock.seek(u);
       const P = lerp(pts[0]!, pts[1]!, u);
-      dot.setPoints([P[0]!, P[1]!, 0]);
-      plot.cursor(u, `u = ${u.toFixed(2)}`);
-      live.set(`P(${num(u)}) = ${num(1 - u)}\\,p_1 + ${num(u)}\\,p_2 = (${num(P[0]!)},\\ ${num(P[1]!)})`);
       panel.describe(
         `Straight segments through ${pts.length} points. On the first segment at u = ${u.toFixed(2)}, P is ${num(1 - u)} of p1 plus ${num(u)} of p2: (${num(P[0]!)}, ${num(P[1]!)}).`,
       );
+    };
+    // Playing sweeps u through the state: the points' part is redone only when the points change
+    // (a list the change did not touch keeps its identity), and the panel is described at rest.
+    let drawnPts: typeof ctx.params.pts | null = null;
+    const dotXyz = new Float64Array(3);
+    const update = (): void => {
+      const { u, pts } = ctx.params;
+      if (pts !== drawnPts) {
+        drawnPts = pts;
+        whole.setCurve(linearSpline(pts));
+        seg.setPoints2([pts[0]!, pts[1]!]);
+      }
+      if (!clock.playing && Math.abs(clock.t - u) > 1e-6) clock.seek(u);
+      const P = lerp(pts[0]!, pts[1]!, u);
+      dotXyz[0] = P[0]!;
+      dotXyz[1] = P[1]!;
+      dot.setPoints(dotXyz, 1);
+      plot.cursor(u, `u = ${u.toFixed(2)}`);
+      live.set(`P(${num(u)}) = ${num(1 - u)}\\,p_1 + ${num(u)}\\,p_2 = (${num(P[0]!)},\\ ${num(P[1]!)})`);
+      if (!clock.playing) describe();
       panel.invalidate();
     };
+    clock.onState(() => {
+      if (!clock.playing) describe();
+    });
     pointHandles(panel, ctx, 'pts', {
       min: [B.x[0], B.y[0]],
       max: [B.x[1], B.y[1]],

@@ -6,6 +6,7 @@ import { Plot } from '../scene/plot';
 import { color, surface, type Scheme } from '../scene/theme';
 import { ARC_BOUNDS, arcCurve, arcKeysParam, keyHandles } from './kit/arc-keys';
 import { clockBar } from './kit/clockbar';
+import { describeWhenStill } from './kit/describe-still';
 import { slider } from './kit/controls';
 import { atStep, bullets, el, para, row, split } from './kit/layout';
 import { int } from './kit/schema';
@@ -14,10 +15,9 @@ import { defineSlide } from './types';
 /** |P′(u)| axis: the default keys reach 8.2; dragged keys can go higher (drawn, clipped by the panel). */
 const SPEED_MAX = 12;
 
-/** The time step [k/n, (k+1)/n] that contains t (the last step at t = 1). */
-export function stepAt(t: number, n: number): [number, number] {
-  const k = Math.min(n - 1, Math.max(0, Math.floor(t * n)));
-  return [k / n, (k + 1) / n];
+/** The index k of the time step [k/n, (k+1)/n] that contains t (the last step at t = 1). */
+function stepAt(t: number, n: number): number {
+  return Math.min(n - 1, Math.max(0, Math.floor(t * n)));
 }
 
 export default defineSlide({
@@ -74,42 +74,99 @@ Ask first: in which segment does the uniform-u object run fastest, and why? (The
 
     let curve: Curve = arcCurve(ctx.params.keys);
     let motion: Motion = moveAlong(curve, constantSpeed, { method: 'precise' });
-    const speed = (u: number): number => Math.hypot(...curve.derivative(u));
+    const d1 = new Float64Array(2);
+    const speed = (u: number): number => {
+      curve.derivativeInto(u, 1, d1);
+      return Math.hypot(d1[0]!, d1[1]!);
+    };
 
+    // What depends on the state only, computed once per change (rebuild) and read by the tick: for
+    // each time step k, where the uniform-s object starts and ends it (a, b), and the fraction of the
+    // length each object covers in it (precise integrals, not the table); and the u at which the
+    // uniform-u object has covered (j + ½) % of the path, so that the tick rounds to a whole percent
+    // by counting, without integrating.
+    let stepA = new Float64Array(0);
+    let stepB = new Float64Array(0);
+    let stepFracU = new Float64Array(0);
+    let stepFracS = new Float64Array(0);
+    const halfPercents = new Float64Array(100);
+    const percentOfPath = (u: number): number => {
+      let lo = 0;
+      let hi = halfPercents.length;
+      while (lo < hi) {
+        const mid = (lo + hi) >> 1;
+        if (halfPercents[mid]! <= u) lo = mid + 1;
+        else hi = mid;
+      }
+      return lo;
+    };
+    const measure = (n: number): void => {
+      const L = motion.length;
+      stepA = new Float64Array(n);
+      stepB = new Float64Array(n);
+      stepFracU = new Float64Array(n);
+      stepFracS = new Float64Array(n);
+      for (let k = 0; k < n; k++) {
+        const t1 = k / n;
+        const t2 = (k + 1) / n;
+        const a = motion.uAt(t1);
+        const b = motion.uAt(t2);
+        stepA[k] = a;
+        stepB[k] = b;
+        stepFracU[k] = L > 0 ? arcLength(curve, t1, t2) / L : 0;
+        stepFracS[k] = L > 0 ? arcLength(curve, a, b) / L : 0;
+      }
+      for (let j = 0; j < halfPercents.length; j++) halfPercents[j] = L > 0 ? motion.uAt((j + 0.5) / 100) : Infinity;
+    };
+
+    const pU = new Float64Array(3);
+    const pS = new Float64Array(3);
+    const speedMark = new Float64Array(3);
+    /** The step whose texts are on screen (-1: none yet, or the state changed), and the tags' texts. */
+    let shownStep = -1;
+    let tagU = '';
+    let tagS = '';
     const drawFrame = (t: number): void => {
       const n = ctx.params.steps;
-      const L = motion.length;
-      const [t1, t2] = stepAt(t, n);
-      const pU = curve.at(t);
-      const st = motion.stages(t);
-      byU.mover.setPoints([pU[0]!, pU[1]!, 0], 1);
-      byS.mover.setPoints([st.point[0]!, st.point[1]!, 0], 1);
+      const k = stepAt(t, n);
+      const t1 = k / n;
+      const t2 = (k + 1) / n;
+      const u = motion.uAt(t);
+      curve.atInto(t, pU);
+      curve.atInto(u, pS);
+      byU.mover.setPoints(pU, 1);
+      byS.mover.setPoints(pS, 1);
       byU.piece.setCurveRange(curve, t1, t2);
-      const [a, b] = [motion.uAt(t1), motion.uAt(t2)];
-      byS.piece.setCurveRange(curve, a, b);
-      // this time step, measured along the curve as a fraction of L (precise integral, not the table)
-      const fracU = L > 0 ? arcLength(curve, t1, t2) / L : 0;
-      const fracS = L > 0 ? arcLength(curve, a, b) / L : 0;
-      law.set(
-        `u_2 - u_1 = ${num(t2 - t1)} \\;\\neq\\; s(u_2) - s(u_1) = ${num(fracU)}`,
-      );
-      byU.tag.textContent = `u = ${t.toFixed(2)}, ${Math.round(100 * (L > 0 ? arcLength(curve, 0, t) / L : 0))} % of the path`;
-      byS.tag.textContent = `u = ${st.u.toFixed(2)}, ${Math.round(100 * t)} % of the path`;
-      stepOut.textContent = (`In this step Δt = ${num(t2 - t1)}, uniform u covers ${Math.round(100 * fracU)} %, uniform s ${Math.round(100 * fracS)} % of the path`);
+      byS.piece.setCurveRange(curve, stepA[k]!, stepB[k]!);
+      const fracU = stepFracU[k]!;
+      const fracS = stepFracS[k]!;
+      if (k !== shownStep) {
+        shownStep = k;
+        law.set(`u_2 - u_1 = ${num(t2 - t1)} \\;\\neq\\; s(u_2) - s(u_1) = ${num(fracU)}`);
+        stepOut.textContent = `In this step Δt = ${num(t2 - t1)}, uniform u covers ${Math.round(100 * fracU)} %, uniform s ${Math.round(100 * fracS)} % of the path`;
+      }
+      const textU = `u = ${t.toFixed(2)}, ${percentOfPath(t)} % of the path`;
+      if (textU !== tagU) byU.tag.textContent = tagU = textU;
+      const textS = `u = ${u.toFixed(2)}, ${Math.round(100 * t)} % of the path`;
+      if (textS !== tagS) byS.tag.textContent = tagS = textS;
       plot.cursor(t, `u = t = ${t.toFixed(2)}`);
-      sDot.setPoints([...plot.world(st.u, Math.min(SPEED_MAX, speed(st.u))), 0], 1);
-      byU.panel.describe(
-        `At t = ${t.toFixed(2)}: the uniform-u object is at u = ${t.toFixed(2)} where the speed |P′(u)| is ${num(speed(t))} (average ${num(L)}); in this time step it covers ${Math.round(100 * fracU)} % of the path, the uniform arc-length object ${Math.round(100 * fracS)} %.`,
-      );
+      plot.worldInto(u, Math.min(SPEED_MAX, speed(u)), speedMark);
+      sDot.setPoints(speedMark, 1);
       byU.panel.invalidate();
       byS.panel.invalidate();
     };
+    const describe = describeWhenStill(clock, byU.panel, (t) => {
+      const k = stepAt(t, ctx.params.steps);
+      return `At t = ${t.toFixed(2)}: the uniform-u object is at u = ${t.toFixed(2)} where the speed |P′(u)| is ${num(speed(t))} (average ${num(motion.length)}); in this time step it covers ${Math.round(100 * stepFracU[k]!)} % of the path, the uniform arc-length object ${Math.round(100 * stepFracS[k]!)} %.`;
+    });
 
     const rebuild = (): void => {
       const p = ctx.params;
       curve = arcCurve(p.keys);
       motion = moveAlong(curve, constantSpeed, { method: 'precise' });
       const L = motion.length;
+      measure(p.steps);
+      shownStep = -1;
       for (const c of [byU, byS]) c.path.setCurve(curve);
       const fu: number[] = [];
       const fs: number[] = [];
@@ -135,6 +192,7 @@ Ask first: in which segment does the uniform-u object run fastest, and why? (The
         plotReady = true;
       }
       drawFrame(clock.t);
+      describe();
     };
 
     let plotReady = false;

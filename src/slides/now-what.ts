@@ -5,6 +5,7 @@ import type { Panel } from '../scene/panel';
 import { color, surface, type Scheme } from '../scene/theme';
 import { ARC_BOUNDS, arcCurve, arcKeysParam, keyHandles } from './kit/arc-keys';
 import { clockBar } from './kit/clockbar';
+import { describeWhenStill } from './kit/describe-still';
 import { slider } from './kit/controls';
 import { bullets, el, row } from './kit/layout';
 import { int } from './kit/schema';
@@ -52,32 +53,38 @@ Ask: which of the three did the curve give us for free? (The left one, u = t, an
       const keys = new Dots({ capacity: 5, size: 10, color: color('key') });
       const mover = new Dots({ capacity: 1, size: 28, color: color(tm.scheme) });
       panel.add(path, marks, keys, mover);
-      return { ...tm, panel, tag, path, marks, keys, mover };
+      return { ...tm, panel, tag, path, marks, keys, mover, percent: -1 };
     });
 
     let curve: Curve = arcCurve(ctx.params.keys);
     let motions: Motion[] = [];
-    /** Place on the path at time t for timing i: [x, y, fraction of the length covered]. */
-    const at = (i: number, t: number): [number, number, number] => {
+    /** Place on the path at time t for timing i: writes x, y into `out` at `offset`, returns the fraction of the length covered. */
+    const placeAt = (i: number, t: number, out: Float64Array, offset = 0): number => {
       const m = motions[i - 1];
       const u = m ? m.uAt(t) : t;
-      const p = curve.at(u);
+      curve.atInto(u, out, offset);
       const L = motions[0]!.length;
-      const s = m ? m.stages(t).s : arcLengthAt(motions[0]!.table, u);
-      return [p[0]!, p[1]!, L > 0 ? s / L : 0];
+      const s = m ? m.sAt(t) : arcLengthAt(motions[0]!.table, u);
+      return L > 0 ? s / L : 0;
     };
+    const point = new Float64Array(3); // x, y, 0: a mover, rewritten in place every tick
 
     const drawFrame = (t: number): void => {
-      const said: string[] = [];
-      views.forEach((v, i) => {
-        const [x, y, f] = at(i, t);
-        v.mover.setPoints([x, y, 0], 1);
-        v.tag.textContent = `${v.rule}: ${Math.round(100 * f)} % of the path`;
-        said.push(`${v.name.toLowerCase()} has covered ${Math.round(100 * f)} %`);
+      for (let i = 0; i < views.length; i++) {
+        const v = views[i]!;
+        const percent = Math.round(100 * placeAt(i, t, point));
+        v.mover.setPoints(point, 1);
+        if (percent !== v.percent) {
+          v.percent = percent;
+          v.tag.textContent = `${v.rule}: ${percent} % of the path`;
+        }
         v.panel.invalidate();
-      });
-      views[0]!.panel.describe(`At t = ${t.toFixed(2)} on the same curve: ${said.join('; ')} of the path.`);
+      }
     };
+    const describe = describeWhenStill(clock, views[0]!.panel, (t) => {
+      const said = views.map((v, i) => `${v.name.toLowerCase()} has covered ${Math.round(100 * placeAt(i, t, new Float64Array(3)))} %`);
+      return `At t = ${t.toFixed(2)} on the same curve: ${said.join('; ')} of the path.`;
+    });
 
     const rebuild = (): void => {
       const p = ctx.params;
@@ -86,14 +93,12 @@ Ask: which of the three did the curve give us for free? (The left one, u = t, an
       views.forEach((v, i) => {
         v.path.setCurve(curve);
         v.keys.setPoints2(p.keys);
-        const flat: number[] = [];
-        for (let k = 0; k <= p.marks; k++) {
-          const [x, y] = at(i, k / p.marks);
-          flat.push(x, y, 0);
-        }
+        const flat = new Float64Array(3 * (p.marks + 1));
+        for (let k = 0; k <= p.marks; k++) placeAt(i, k / p.marks, flat, 3 * k);
         v.marks.setPoints(flat, p.marks + 1);
       });
       drawFrame(clock.t);
+      describe();
     };
 
     keyHandles(views.map((v) => v.panel), ctx, 'keys');

@@ -56,8 +56,9 @@ Ask: what happens to A as t1 goes to 0? (It grows without bound: an instant star
       describe: (key, t) => `${key} at t = ${fmt(t)}`,
     });
 
+    const timePlots = [vPlot, aPlot, sPlot];
     const draw = (t: number): void => {
-      for (const p of [vPlot, aPlot, sPlot]) p.cursor(t);
+      for (const p of timePlots) p.cursor(t);
     };
     const update = (): void => {
       const { t1, t2 } = ctx.params;

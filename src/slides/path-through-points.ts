@@ -14,7 +14,7 @@ const MAX_DOTS = 40;
 type Stage = 'curve' | 'even' | 'speed';
 
 /** The curve parameter of each of n + 1 frames at t = i/n, for each stage of the solution. */
-export function frameParams(curve: Curve, stage: Stage, n: number): { us: number[]; at: (t: number) => number; length: number } {
+function frameParams(curve: Curve, stage: Stage, n: number): { us: number[]; at: (t: number) => number; length: number } {
   if (stage === 'curve') {
     const m = moveAlong(curve, constantSpeed, { samples: 200 }); // only for its table's length
     return { us: Array.from({ length: n + 1 }, (_, i) => i / n), at: (t) => t, length: m.length };
@@ -67,10 +67,15 @@ Drag a point far away in stage one and ask: why do the dots spread out there? (u
 
     let curve: Curve = catmullRomSpline(ctx.params.keys);
     let at = (t: number): number => t;
+    const point = new Float64Array(2);
+    const moverPose = { x: 0, y: 0, angle: 0, scale: 0.22 }; // rewritten in place every tick
     const drawNow = (): void => {
       const u = at(clock.t);
-      const p = curve.at(u);
-      mover.setPoses([{ x: p[0]!, y: p[1]!, angle: heading(curve, u), scale: 0.22 }]);
+      curve.atInto(u, point);
+      moverPose.x = point[0]!;
+      moverPose.y = point[1]!;
+      moverPose.angle = heading(curve, u);
+      mover.setPose(moverPose);
       panel.invalidate();
     };
     pointHandles(panel, ctx, 'keys', {

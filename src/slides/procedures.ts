@@ -15,7 +15,7 @@ import { color } from '../scene/theme';
 import { clockBar } from './kit/clockbar';
 import { choices, slider } from './kit/controls';
 import { split } from './kit/layout';
-import { POSE_RANGE, RigFigure, avarSliders, fk, fromUnit, keyPicker, toUnit } from './kit/rig';
+import { POSE_RANGE, RigFigure, avarSliders, fk, fromUnit, fromUnitInto, keyPicker, toUnit } from './kit/rig';
 import { WorldLabel } from './kit/world-label';
 import { choice, int, points } from './kit/schema';
 import { defineSlide } from './types';
@@ -97,9 +97,10 @@ Ask: with Bézier, why does the arm never reach keys 2 and 3 exactly? (They are 
     const pathBuf = new Float32Array((PATH_SAMPLES + 1) * 3);
     const dotBuf = new Float32Array(MAX_FRAMES * 3);
 
+    const moverPose = new Float64Array(5);
     const drawNow = (): void => {
       motion.atInto(clock.t, unit);
-      mover.setPose(fromUnit(unit));
+      mover.setPose(fromUnitInto(unit, moverPose));
       panel.invalidate();
     };
 

@@ -9,12 +9,12 @@ import { defineSlide } from './types';
 
 const MAX_OBJECTS = 1000;
 /** A key every 4 frames at 24 frames per second: a common density for hand-keyed motion. */
-export const KEYS_PER_SECOND = 6;
+const KEYS_PER_SECOND = 6;
 /** Avars per object: a grass blade bends at its base, middle and tip; a walking person about 30. */
-export const AVARS_PER_OBJECT = { grass: 3, crowd: 30 } as const;
+const AVARS_PER_OBJECT = { grass: 3, crowd: 30 } as const;
 
 /** Keys an animator would set: objects × avars × keys per avar. */
-export function keyCount(objects: number, avars: number, seconds: number): number {
+function keyCount(objects: number, avars: number, seconds: number): number {
   return Math.max(0, Math.round(objects)) * Math.max(0, Math.round(avars)) * Math.max(0, Math.round(seconds * KEYS_PER_SECOND));
 }
 
@@ -93,7 +93,7 @@ Ask: how long would a thousand blades of grass in the wind take to keyframe, at 
           p.scale = 0.1;
         }
       }
-      (scene === 'grass' ? grass : crowd).setPoses(poses.slice(0, n));
+      (scene === 'grass' ? grass : crowd).setPoses(poses, undefined, n);
       panel.invalidate();
     };
 

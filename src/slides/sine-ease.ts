@@ -12,7 +12,7 @@ import { defineSlide } from './types';
 const HALF_PI = Math.PI / 2;
 
 /** The angle on the sine piece that time t maps to: α = tπ − π/2. */
-export function sineAngle(t: number): number {
+function sineAngle(t: number): number {
   return Math.min(1, Math.max(0, t)) * Math.PI - HALF_PI;
 }
 
@@ -64,9 +64,10 @@ Ask: the velocity is continuous, but is the acceleration? (At t = 0 it jumps fro
     const peaks = readout(side, 'Peaks');
     peaks.set(`v = ${fmt(peakVelocity(sineEase))} (π/2), |a| = ${fmt(peakAcceleration(sineEase))} (π²/2)`);
 
+    const timePlots = [sPlot, vPlot, aPlot];
     const draw = (t: number): void => {
       runner.draw(t);
-      for (const p of [sPlot, vPlot, aPlot]) p.cursor(t);
+      for (const p of timePlots) p.cursor(t);
       const alpha = sineAngle(t);
       sinPlot.cursor(alpha);
       mapping.set(`t = ${fmt(t)} → α = ${fmt(alpha)}, sin α = ${fmt(Math.sin(alpha))} → s = ${fmt(sineEase.distance(t), 3)}`);

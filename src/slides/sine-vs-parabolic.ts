@@ -12,7 +12,7 @@ const OFFSET = 0.42;
 const QUANTITIES: readonly Quantity[] = ['s', 'v', 'a'];
 
 /** Which ease is gentler on each measure (smaller peak), in words for the readout and the description. */
-export function compareProfiles(sine: SpeedProfile, para: SpeedProfile): { velocity: string; acceleration: string } {
+function compareProfiles(sine: SpeedProfile, para: SpeedProfile): { velocity: string; acceleration: string } {
   const word = (a: number, b: number): string => (Math.abs(a - b) < 5e-3 ? 'equal' : a < b ? 'sine lower' : 'parabolic lower');
   return {
     velocity: word(peakVelocity(sine), peakVelocity(para)),

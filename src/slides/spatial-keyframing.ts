@@ -1,4 +1,4 @@
-import { linearSpline, spatialKeyframes } from '../math';
+import { linearSpline, spatialKeyframes, type Curve } from '../math';
 import { Dots } from '../scene/dots';
 import { Handle } from '../scene/handle';
 import { Polyline } from '../scene/polyline';
@@ -13,7 +13,7 @@ import { defineSlide } from './types';
 
 const MAX_PATH = 60;
 /** Marker positions in 3-D: a tetrahedron, so every direction of the cursor changes the blend. */
-export const MARKERS: readonly (readonly number[])[] = [
+const MARKERS: readonly (readonly number[])[] = [
   [-1, -0.6, -0.6],
   [1, -0.6, -0.6],
   [0, -0.6, 1],
@@ -21,7 +21,7 @@ export const MARKERS: readonly (readonly number[])[] = [
 ];
 const NAMES = ['reach', 'wave', 'droop', 'curl'];
 /** One key pose (root x, root y, θ1, θ2, θ3) per marker. */
-export const POSES: readonly (readonly number[])[] = [
+const POSES: readonly (readonly number[])[] = [
   [0, -0.5, 10, 5, 0],
   [0, -0.5, 60, 80, 60],
   [0, -0.5, -70, -20, -20],
@@ -102,14 +102,22 @@ Ask: where is time in this method? (It comes from the performer's hand: the anim
 
     let recording = false;
     let lastRec = 0;
+    const dropXyz = new Float64Array(6); // the cursor and its foot on the floor
     const showPose = (pos: readonly number[]): void => {
       const pose = blend(pos);
       figure.setPose(pose);
-      drop.setPoints2([pos, [pos[0]!, -0.6, pos[2]!]]);
-      poseOut.set(`θ = (${pose.slice(2).map((v, i) => formatAvar(i + 2, v)).join(', ')})`);
-      posePanel.describe(
-        `The arm blends the four key poses for the cursor at (${pos.map((v) => v.toFixed(2)).join(', ')}): joint angles ${pose.slice(2).map((v, i) => formatAvar(i + 2, v)).join(', ')}.`,
-      );
+      dropXyz[0] = dropXyz[3] = pos[0]!;
+      dropXyz[1] = pos[1]!;
+      dropXyz[4] = -0.6;
+      dropXyz[2] = dropXyz[5] = pos[2]!;
+      drop.setPoints(dropXyz, 2);
+      let angles = '';
+      for (let i = 2; i < pose.length; i++) angles += (i > 2 ? ', ' : '') + formatAvar(i, pose[i]!);
+      poseOut.set(`θ = (${angles})`);
+      // played back, the cursor moves every tick: describe where it rests, not each step
+      if (!clock.playing) {
+        posePanel.describe(`The arm blends the four key poses for the cursor at (${pos.map((v) => v.toFixed(2)).join(', ')}): joint angles ${angles}.`);
+      }
       space.invalidate();
       posePanel.invalidate();
     };
@@ -149,14 +157,21 @@ Ask: where is time in this method? (It comes from the performer's hand: the anim
       ctx.set({ path: [ctx.params.cursor[0]!] }, { commit: true });
     };
 
+    // The performance as a curve, built when the recorded path changes, not on every tick.
+    let performed: { path: readonly (readonly number[])[]; curve: Curve } | null = null;
     const playback = (t: number): void => {
       const path = ctx.params.path;
       if (path.length < 2 || !clock.playing) return;
-      const pos = linearSpline(path).at(t); // the performance, replayed at a steady pace
+      if (performed?.path !== path) performed = { path, curve: linearSpline(path) };
+      const pos = performed.curve.at(t); // the performance, replayed at a steady pace
       shown = pos;
       cursor.refresh();
       showPose(pos);
     };
+    // Where playback stops (the end, or a pause), say where the cursor rests.
+    clock.onState(() => {
+      if (!clock.playing) showPose(shown);
+    });
     const rebuild = (): void => {
       const { cursor: c, path } = ctx.params;
       pathLine.setPoints2(path);

@@ -6,6 +6,7 @@ import { Plot } from '../scene/plot';
 import { color, surface } from '../scene/theme';
 import { ARC_BOUNDS, arcCurve, arcKeysParam, keyHandles } from './kit/arc-keys';
 import { clockBar } from './kit/clockbar';
+import { describeWhenStill } from './kit/describe-still';
 import { choices, slider } from './kit/controls';
 import { bullets, readout, row, split } from './kit/layout';
 import { choice, int } from './kit/schema';
@@ -64,18 +65,22 @@ Ask: on the plot, where do you read the speed? (The slope of s(t). Flat means sl
     let curve: Curve = arcCurve(ctx.params.keys);
     let motion: Motion = moveAlong(curve, constantSpeed);
 
+    const point = new Float64Array(3); // the mover, rewritten in place every tick
     const drawFrame = (t: number): void => {
-      const st = motion.stages(t);
+      const u = motion.uAt(t);
       const L = motion.length;
-      mover.setPoints([st.point[0]!, st.point[1]!, 0], 1);
-      done.setCurveRange(curve, 0, st.u);
+      curve.atInto(u, point);
+      mover.setPoints(point, 1);
+      done.setCurveRange(curve, 0, u);
       plot.cursor(t, `t = ${t.toFixed(2)}`);
-      now.set(`t = ${t.toFixed(2)} → s = ${num(st.s)} of L = ${num(L)}`);
-      path.describe(
-        `At time t = ${t.toFixed(2)} the point has travelled s = ${num(st.s)} of the path's ${num(L)} (${Math.round(L > 0 ? (100 * st.s) / L : 0)} %), ${ctx.params.profile === 'constant' ? 'at constant velocity' : 'easing in and out'}.`,
-      );
+      now.set(`t = ${t.toFixed(2)} → s = ${num(motion.sAt(t))} of L = ${num(L)}`);
       path.invalidate();
     };
+    const describe = describeWhenStill(clock, path, (t) => {
+      const s = motion.sAt(t);
+      const L = motion.length;
+      return `At time t = ${t.toFixed(2)} the point has travelled s = ${num(s)} of the path's ${num(L)} (${Math.round(L > 0 ? (100 * s) / L : 0)} %), ${ctx.params.profile === 'constant' ? 'at constant velocity' : 'easing in and out'}.`;
+    });
 
     const rebuild = (): void => {
       const p = ctx.params;
@@ -102,6 +107,7 @@ Ask: on the plot, where do you read the speed? (The slope of s(t). Flat means sl
           : `s(t) = L\\left(\\tfrac{1}{2}\\sin\\!\\left(t\\pi - \\tfrac{\\pi}{2}\\right) + \\tfrac{1}{2}\\right),\\; L = ${L}`,
       );
       drawFrame(clock.t);
+      describe();
     };
 
     keyHandles([path], ctx, 'keys');

@@ -17,7 +17,7 @@ const GAP = 0.02;
  * Any list of inner (t, s) points → a valid one for monotoneSpeedCurve: sorted by t, t strictly
  * inside (0, 1) and at least GAP apart, s in [0, 1] and never decreasing. (A URL may hold anything.)
  */
-export function sanitizeSpeedPoints(pts: readonly (readonly number[])[]): number[][] {
+function sanitizeSpeedPoints(pts: readonly (readonly number[])[]): number[][] {
   const sorted = pts
     .filter((p) => p.length === 2 && p.every(Number.isFinite))
     .map((p) => [p[0]!, p[1]!])
@@ -39,13 +39,13 @@ export function sanitizeSpeedPoints(pts: readonly (readonly number[])[]): number
 const round4 = (v: number): number => Math.round(v * 1e4) / 1e4;
 
 /** The exported file: the interpolant's name and every point, ends included. */
-export function speedCurveJson(inner: readonly (readonly number[])[]): string {
+function speedCurveJson(inner: readonly (readonly number[])[]): string {
   const all = [[0, 0], ...inner.map((p) => [p[0]!, p[1]!]), [1, 1]];
   return JSON.stringify({ type: 'monotone-cubic', points: all });
 }
 
 /** A new point in the widest gap in t, halfway in t and in s. */
-export function addSpeedPoint(inner: readonly (readonly number[])[]): number[][] {
+function addSpeedPoint(inner: readonly (readonly number[])[]): number[][] {
   const all = [[0, 0], ...inner, [1, 1]];
   let best = 0;
   for (let i = 1; i < all.length - 1; i++) if (all[i + 1]![0]! - all[i]![0]! > all[best + 1]![0]! - all[best]![0]!) best = i;

@@ -6,6 +6,7 @@ import { Plot } from '../scene/plot';
 import { color, surface } from '../scene/theme';
 import { ARC_BOUNDS, arcCurve, arcKeysParam, keyHandles } from './kit/arc-keys';
 import { clockBar } from './kit/clockbar';
+import { describeWhenStill } from './kit/describe-still';
 import { choices, slider } from './kit/controls';
 import { el, row } from './kit/layout';
 import { choice, int } from './kit/schema';
@@ -67,19 +68,24 @@ Ask: which stage does the animator design, and which does the computer derive? (
     let motion: Motion = moveAlong(curve, PROFILES[ctx.params.profile], { samples: ctx.params.n });
     speedPlot.fn('s/L', color('accent'), (t) => PROFILES[ctx.params.profile].distance(t));
 
-    const drawFrame = (t: number): void => {
+    // The point P(u*), written in place every tick (x, y, z for the mover's dot).
+    const point = new Float64Array(3);
+    const describe = describeWhenStill(clock, path, (t) => {
       const st = motion.stages(t);
+      return `At t* = ${t.toFixed(2)} the speed curve asks for s* = ${num(st.s)} of the length ${num(motion.length)}; the table gives u* = ${num(st.u, 3)}; the point is P(u*) = (${num(st.point[0]!)}, ${num(st.point[1]!)}).`;
+    });
+    const drawFrame = (t: number): void => {
+      const u = motion.uAt(t);
+      const s = motion.sAt(t);
       const L = motion.length;
-      const f = L > 0 ? st.s / L : 0;
+      const f = L > 0 ? s / L : 0;
       speedPlot.cursor(t, `t* = ${t.toFixed(2)}`);
       tablePlot.cursor(f, `s*/L = ${num(f)}`);
-      mover.setPoints([st.point[0]!, st.point[1]!, 0], 1);
-      done.setCurveRange(curve, 0, st.u);
+      curve.atInto(u, point);
+      mover.setPoints(point, 1);
+      done.setCurveRange(curve, 0, u);
       chain.set(
-        `P(u^*) = (${num(st.point[0]!)}, ${num(st.point[1]!)}) \\;\\leftarrow\\; u^* = ${num(st.u, 3)} \\;\\leftarrow\\; s^* = ${num(st.s)} \\;\\leftarrow\\; t^* = ${t.toFixed(2)}`,
-      );
-      path.describe(
-        `At t* = ${t.toFixed(2)} the speed curve asks for s* = ${num(st.s)} of the length ${num(L)}; the table gives u* = ${num(st.u, 3)}; the point is P(u*) = (${num(st.point[0]!)}, ${num(st.point[1]!)}).`,
+        `P(u^*) = (${num(point[0]!)}, ${num(point[1]!)}) \\;\\leftarrow\\; u^* = ${num(u, 3)} \\;\\leftarrow\\; s^* = ${num(s)} \\;\\leftarrow\\; t^* = ${t.toFixed(2)}`,
       );
       path.invalidate();
     };
@@ -97,6 +103,7 @@ Ask: which stage does the animator design, and which does the computer derive? (
       xs.forEach((x, i) => flat.push(...tablePlot.world(x, u[i]!), 0));
       rows.setPoints(flat, xs.length);
       drawFrame(clock.t);
+      describe();
     };
 
     keyHandles([path], ctx, 'keys');

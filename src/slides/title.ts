@@ -62,8 +62,16 @@ Ask the room: who decided where the faint copies go? (The curve through the keys
       const angle = heading(curve, u);
       return { x: p[0]!, y: p[1]!, angle, scale: 0.24 };
     };
+    // The mover's pose, rewritten in place every tick.
+    const at = new Float64Array(2);
+    const moverPose = { x: 0, y: 0, angle: 0, scale: 0.24 };
     const drawMover = (): void => {
-      mover.setPoses([poseAt(motion.uAt(clock.t))]);
+      const u = motion.uAt(clock.t);
+      curve.atInto(u, at);
+      moverPose.x = at[0]!;
+      moverPose.y = at[1]!;
+      moverPose.angle = heading(curve, u);
+      mover.setPose(moverPose);
       panel.invalidate();
     };
     const rebuild = (): void => {

@@ -10,12 +10,19 @@ import {
   evalCubic,
   evalCubicDerivative,
   lerp,
-  maxAbsDiff4,
   matrix4,
   multiply4,
   powerBasis,
+  type Matrix4,
 } from '../../src/math';
-import { IDENTITY } from './tolerances';
+import { CENTRAL_DIFFERENCE, IDENTITY } from './tolerances';
+
+/** Largest absolute entry-wise difference of two 4x4 matrices. */
+function maxAbsDiff4(a: Matrix4, b: Matrix4): number {
+  let m = 0;
+  for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) m = Math.max(m, Math.abs(a[i]![j]! - b[i]![j]!));
+  return m;
+}
 
 const printedBezier = matrix4([
   [-1, 3, -3, 1],
@@ -87,7 +94,7 @@ describe('basis matrices', () => {
     const u = 0.37;
     const d2 = evalCubicDerivative(HERMITE, G, u, 2);
     const fd = evalCubicDerivative(HERMITE, G, u + h, 1).map((x, d) => (x - evalCubicDerivative(HERMITE, G, u - h, 1)[d]!) / (2 * h));
-    d2.forEach((x, d) => expect(Math.abs(x - fd[d]!)).toBeLessThan(1e-8));
+    d2.forEach((x, d) => expect(Math.abs(x - fd[d]!)).toBeLessThan(CENTRAL_DIFFERENCE));
   });
   it('lerp is exact at the ends', () => {
     const a = [0.1, -0];

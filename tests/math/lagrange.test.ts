@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { lagrange, lagrangeCoefficients, lagrangeCurve, naturalSpline, vandermonde } from '../../src/math';
-import { IDENTITY } from './tolerances';
+import { IDENTITY, POWER_FORM_DERIVATIVE, SAMPLING } from './tolerances';
 
 const runge = (x: number): number => 1 / (1 + 25 * x * x);
 
@@ -40,7 +40,7 @@ describe('lagrange', () => {
     // Measured: P2 0.646, P4 0.438, P6 0.617, P8 1.045. The error is not monotone from P2 to P4 (P2
     // simply misses the peak); from P4 on it grows with the degree, and P8 overshoots by more than 1.
     const expected = [0.6462, 0.4384, 0.6169, 1.0452];
-    errors.forEach((e, i) => expect(Math.abs(e - expected[i]!)).toBeLessThan(1e-3));
+    errors.forEach((e, i) => expect(Math.abs(e - expected[i]!)).toBeLessThan(SAMPLING));
     expect(errors[2]!).toBeGreaterThan(errors[1]!);
     expect(errors[3]!).toBeGreaterThan(errors[2]!);
     expect(errors[3]!).toBeGreaterThan(1);
@@ -63,10 +63,17 @@ describe('lagrange', () => {
     const { coefficients } = lagrangeCoefficients(c.knots, pts);
     const u = 0.37;
     const [a, b, cc] = coefficients[0]! as [number, number, number, number];
-    expect(Math.abs(c.derivative(u, 1)[0]! - (3 * a * u * u + 2 * b * u + cc))).toBeLessThan(1e-11);
-    expect(Math.abs(c.derivative(u, 2)[0]! - (6 * a * u + 2 * b))).toBeLessThan(1e-10);
-    expect(Math.abs(c.derivative(u, 3)[0]! - 6 * a)).toBeLessThan(1e-9);
+    expect(Math.abs(c.derivative(u, 1)[0]! - (3 * a * u * u + 2 * b * u + cc))).toBeLessThan(POWER_FORM_DERIVATIVE[1]!);
+    expect(Math.abs(c.derivative(u, 2)[0]! - (6 * a * u + 2 * b))).toBeLessThan(POWER_FORM_DERIVATIVE[2]!);
+    expect(Math.abs(c.derivative(u, 3)[0]! - 6 * a)).toBeLessThan(POWER_FORM_DERIVATIVE[3]!);
     expect(c.derivative(u, 4)).toEqual([0, 0]);
+    // the allocation-free variant gives the same numbers, bit for bit, into the buffer it is given
+    const out = new Float64Array(2);
+    for (const order of [0, 1, 2, 3, 4, 7]) {
+      expect(c.derivativeInto(u, order, out)).toBe(out);
+      expect([...out]).toEqual(c.derivative(u, order));
+    }
+    expect(() => c.derivativeInto(u, -1, out)).toThrow('derivative: order must be an integer >= 0, got -1');
   });
   it('rejects bad input', () => {
     expect(() => lagrange([0, 1, NaN], [[0], [1], [2]])).toThrow('lagrange: knots[2] is not finite');

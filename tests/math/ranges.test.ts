@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { clampToRanges, rangeToUnit, unitToRange, unitToRangeInto } from '../../src/math';
+import { clampToRanges, clampToRangesInto, rangeToUnit, unitToRange, unitToRangeInto } from '../../src/math';
 import { IDENTITY } from './tolerances';
 
 /** The keyframing rig's avar ranges (root x, root y, three angles in degrees). */
@@ -41,6 +41,13 @@ describe('avar ranges', () => {
       }),
       { seed: 20261214, numRuns: 200 },
     );
+  });
+  it('clampToRangesInto clamps as clampToRanges does, into the buffer it is given', () => {
+    const out = new Float64Array(5);
+    expect(clampToRangesInto([5, -5, 200, NaN, Infinity], RANGES, out)).toBe(out);
+    expect([...out]).toEqual(clampToRanges([5, -5, 200, NaN, Infinity], RANGES));
+    expect(() => clampToRangesInto([0], RANGES, new Float64Array(4))).toThrow('clampToRangesInto: out needs at least 5 numbers, got 4');
+    expect(() => clampToRangesInto([0], [{ min: 0, max: Infinity }], out)).toThrow('clampToRangesInto: ranges[0].max must be finite, got Infinity');
   });
   it('unitToRangeInto writes into the buffer it is given', () => {
     const out = new Float64Array(5);

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { arcLength, catmullRomSpline, constantSpeed, linearSpline, moveAlong, sineEase } from '../../src/math';
 import { BENCH_POINTS, spacingErrors } from './spacing';
+import { IDENTITY, PRECISE_ARC_LENGTH, PRECISE_POSITION, PRECISE_SPACING, TABLE_SPACING } from './tolerances';
 
 describe('moveAlong', () => {
   const curve = catmullRomSpline(BENCH_POINTS);
@@ -10,8 +11,12 @@ describe('moveAlong', () => {
     expect(m(1)).toEqual(BENCH_POINTS[7]);
     const st = m.stages(0.5);
     expect(st.t).toBe(0.5);
-    expect(Math.abs(st.s - m.length / 2)).toBeLessThan(1e-12 * m.length);
+    expect(Math.abs(st.s - m.length / 2)).toBeLessThan(IDENTITY * m.length);
     expect(st.point).toEqual(curve.at(st.u));
+    // the allocation-free readings give the same numbers as the stages
+    expect(m.sAt(0.5)).toBe(st.s);
+    expect(m.uAt(0.5)).toBe(st.u);
+    expect([...m.atInto(0.5, new Float64Array(curve.dimension))]).toEqual(st.point);
     expect(m.table.u.length).toBe(101);
     expect(m.length).toBe(m.table.length);
   });
@@ -22,10 +27,10 @@ describe('moveAlong', () => {
     };
     const table = spacingErrors(curve, us('table'));
     const precise = spacingErrors(curve, us('precise'));
-    expect(table.spacing).toBeLessThan(0.03);
-    expect(precise.spacing).toBeLessThan(3e-4);
-    expect(precise.position).toBeLessThan(1e-6);
-    expect(Math.abs(moveAlong(curve, constantSpeed, { method: 'precise' }).length - arcLength(curve))).toBeLessThan(1e-12 * arcLength(curve));
+    expect(table.spacing).toBeLessThan(TABLE_SPACING);
+    expect(precise.spacing).toBeLessThan(PRECISE_SPACING);
+    expect(precise.position).toBeLessThan(PRECISE_POSITION);
+    expect(Math.abs(moveAlong(curve, constantSpeed, { method: 'precise' }).length - arcLength(curve))).toBeLessThan(PRECISE_ARC_LENGTH * arcLength(curve));
   });
   it('zero-length paths stay put, finite', () => {
     const m = moveAlong(linearSpline([[2, 2], [2, 2]]), sineEase, { method: 'precise' });

@@ -1,9 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { clientToWorld, fitBounds, worldToBox } from '../../src/scene/mapping';
-
-// Two affine maps and their inverses over coordinates up to 1e3: a few ulps of 1e3, relative.
-const ROUND_TRIP = 1e-10;
+import { clientToWorld, fitBounds, worldToBox, worldToBoxInto } from '../../src/scene/mapping';
+import { ROUND_TRIP } from '../math/tolerances';
 
 describe('fitBounds', () => {
   it('grows the short side so that one unit is as long across as up', () => {
@@ -28,6 +26,9 @@ describe('world ↔ box ↔ client', () => {
     expect(worldToBox(shown, [-2, 1])).toEqual([0, 0]);
     expect(worldToBox(shown, [2, -1])).toEqual([1, 1]);
     expect(worldToBox(shown, [0, 0])).toEqual([0.5, 0.5]);
+    const out = new Float64Array(2);
+    expect(worldToBoxInto(shown, 0.3, -0.7, out)).toBe(out);
+    expect([...out]).toEqual(worldToBox(shown, [0.3, -0.7]));
   });
   it('picks the same world point at any CSS scale of the box (reveal scales slides)', () => {
     const full = { left: 100, top: 50, width: 800, height: 400 };

@@ -10,7 +10,7 @@ import type { SlideContext } from '../types';
  * through five keys spaced very unevenly, so that each segment gets the same quarter of u but
  * lengths from 0.4 to 1.8: equal steps of u are visibly unequal along the curve (|P′| from 1.5 to 8).
  */
-export const ARC_KEYS: readonly (readonly number[])[] = [
+const ARC_KEYS: readonly (readonly number[])[] = [
   [-1.7, -0.55],
   [-1.25, 0.25],
   [-0.85, 0.45],

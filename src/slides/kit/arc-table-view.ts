@@ -57,7 +57,7 @@ export class ArcTableView {
  * Which of the rows 0..last to show in `budget` lines (gaps "⋮" count as lines): all if they fit,
  * else 0, last, the focus rows and their neighbours outwards, or the first rows when nothing is in focus.
  */
-export function visibleRows(last: number, focus: readonly number[], budget: number): number[] {
+function visibleRows(last: number, focus: readonly number[], budget: number): number[] {
   if (last + 1 <= budget) return Array.from({ length: last + 1 }, (_, i) => i);
   const set = new Set<number>([0, last]);
   const cost = (): number => {

@@ -13,7 +13,7 @@ import { surface } from '../../scene/theme';
  */
 
 /** The path every speed slide runs on (a gentle wave, so two copies fit one above the other). */
-export const EASE_PATH: readonly (readonly number[])[] = [
+const EASE_PATH: readonly (readonly number[])[] = [
   [-1.7, -0.22],
   [-0.85, 0.26],
   [0, -0.2],
@@ -40,6 +40,8 @@ export class PathRunner {
   private readonly movers: Silhouettes[] = [];
   private readonly buf: Float32Array;
   private readonly offsets: (readonly [number, number])[];
+  private readonly at = new Float64Array(2);
+  private readonly moverPose: Pose2 = { x: 0, y: 0, angle: 0, scale: 0.2 };
 
   constructor(
     stage: Stage,
@@ -85,18 +87,20 @@ export class PathRunner {
     this.panel.invalidate();
   }
 
-  /** Put every runner's object at time t. */
+  /** Put every runner's object at time t (every tick: through the scratch point and pose, no allocation). */
   draw(t: number): void {
-    this.motions.forEach((m, i) => this.movers[i]!.setPoses([this.pose(m, t, i)]));
+    for (let i = 0; i < this.motions.length; i++) {
+      const m = this.motions[i];
+      if (!m) continue;
+      const u = m.uAt(t);
+      this.curve.atInto(u, this.at);
+      const offset = this.offsets[i]!;
+      this.moverPose.x = this.at[0]! + offset[0];
+      this.moverPose.y = this.at[1]! + offset[1];
+      this.moverPose.angle = heading(this.curve, u);
+      this.movers[i]!.setPose(this.moverPose);
+    }
     this.panel.invalidate();
-  }
-
-  private pose(m: Motion, t: number, i: number): Pose2 {
-    const u = m.uAt(t);
-    const p = this.curve.at(u);
-    const [dx, dy] = this.offsets[i]!;
-    const angle = heading(this.curve, u);
-    return { x: p[0]! + dx, y: p[1]! + dy, angle, scale: 0.2 };
   }
 }
 

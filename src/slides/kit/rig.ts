@@ -1,4 +1,4 @@
-import { clampToRanges, forwardKinematics, rangeToUnit, unitToRange } from '../../math';
+import { clampToRanges, clampToRangesInto, forwardKinematics, forwardKinematicsInto, rangeToUnit, unitToRange, unitToRangeInto } from '../../math';
 import { Dots } from '../../scene/dots';
 import { Polyline } from '../../scene/polyline';
 import { el } from './layout';
@@ -28,13 +28,13 @@ export const AVARS: readonly Avar[] = [
 ];
 
 /** Bone lengths, longest first, so the limb reads as upper arm, forearm, hand. */
-export const BONES = [0.75, 0.6, 0.32] as const;
+const BONES = [0.75, 0.6, 0.32] as const;
 
 /** The range a points param of poses must allow (the widest avar). */
 export const POSE_RANGE = { min: -180, max: 180 } as const;
 
 /** Clamp every avar into its range (and non-finite values to its middle): a pose is always drawable. */
-export const clampPose = (pose: readonly number[]): number[] => clampToRanges(pose, AVARS);
+const clampPose = (pose: readonly number[]): number[] => clampToRanges(pose, AVARS);
 
 const DEG = Math.PI / 180;
 
@@ -52,6 +52,15 @@ export const toUnit = (pose: readonly number[]): number[] => rangeToUnit(pose, A
 
 /** The inverse of toUnit. Every interpolation of the slides is affine invariant, so either space gives the same in-betweens. */
 export const fromUnit = (v: ArrayLike<number>): number[] => unitToRange(v, AVARS);
+
+/** fromUnit written into `out` (5 numbers), for a mover converted every frame. */
+export const fromUnitInto = (v: ArrayLike<number>, out: Float64Array): Float64Array => unitToRangeInto(v, AVARS, out);
+
+/** Scratch of RigFigure.setPose (single-threaded, used and dropped within the call). */
+const clamped = new Float64Array(AVARS.length);
+const rootXY = [0, 0];
+const jointAngles = [0, 0, 0];
+const joints = new Float64Array(2 * (BONES.length + 1));
 
 export function formatAvar(i: number, v: number): string {
   const a = AVARS[i]!;
@@ -81,11 +90,18 @@ export class RigFigure {
     return [this.bones, this.joints];
   }
 
-  setPose(pose: readonly number[]): void {
-    const j = fk(pose);
+  /** Draw the rig at `pose` (avars, as in fk); runs every tick on some slides, so it allocates nothing. */
+  setPose(pose: ArrayLike<number>): void {
+    const q = clampToRangesInto(pose, AVARS, clamped);
+    rootXY[0] = q[0]!;
+    rootXY[1] = q[1]!;
+    jointAngles[0] = q[2]! * DEG;
+    jointAngles[1] = q[3]! * DEG;
+    jointAngles[2] = q[4]! * DEG;
+    const j = forwardKinematicsInto(rootXY, jointAngles, BONES, joints);
     for (let i = 0; i < 4; i++) {
-      this.xyz[3 * i] = this.offset[0] + this.scale * j[i]![0];
-      this.xyz[3 * i + 1] = this.offset[1] + this.scale * j[i]![1];
+      this.xyz[3 * i] = this.offset[0] + this.scale * j[2 * i]!;
+      this.xyz[3 * i + 1] = this.offset[1] + this.scale * j[2 * i + 1]!;
       this.xyz[3 * i + 2] = 0;
     }
     this.bones.setPoints(this.xyz, 4);

@@ -8,7 +8,7 @@ import type { SlideContext } from '../types';
  * Tangent arrows are drawn at a third of their length (as on the Bézier slide: P′(0)/3 = p2 − p1),
  * so tangents long enough for a visible curve still fit in the panel.
  */
-export const TANGENT_SCALE = 1 / 3;
+const TANGENT_SCALE = 1 / 3;
 /** Barb length of a tangent arrow, CSS px. */
 const HEAD_PX = 14;
 
