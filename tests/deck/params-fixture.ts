@@ -3,6 +3,7 @@ import { isDeepStrictEqual } from 'node:util';
 import fc from 'fast-check';
 import { bool, choice, int, num, points, type ParamField, type ParamSpec, type ParamValues } from '../../src/slides/kit/schema';
 import { clampParams, defaults } from '../../src/deck/values';
+import { ON_GRID } from '../math/tolerances';
 
 /** A spec with every kind and the awkward cases, and seeded arbitraries over it (values and codec tests). */
 
@@ -41,7 +42,7 @@ export function problems(s: ParamSpec, v: unknown): string[] {
   const rec = v as Record<string, unknown>;
   const onGrid = (x: number, base: number, step: number): boolean => {
     const k = (x - base) / step;
-    return Math.abs(k - Math.round(k)) < 1e-6;
+    return Math.abs(k - Math.round(k)) < ON_GRID;
   };
   const inRange = (x: unknown, min: number, max: number): boolean =>
     typeof x === 'number' && Number.isFinite(x) && !Object.is(x, -0) && x >= min && x <= max;

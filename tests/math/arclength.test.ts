@@ -11,7 +11,7 @@ import {
   preciseArcLengthTable,
   uAtArcLength,
 } from '../../src/math';
-import { IDENTITY, PLAIN_ARC_LENGTH, PRECISE_ARC_LENGTH as PRECISE } from './tolerances';
+import { IDENTITY, PLAIN_ARC_LENGTH, PRECISE_ARC_LENGTH as PRECISE, TABLE_ROUND_TRIP } from './tolerances';
 
 /** Most calls of a plain function one arcLength may make (the promise of arcLength's doc comment). */
 const PLAIN_CALLS = 20000;
@@ -34,14 +34,14 @@ describe('arc length', () => {
       const c = (i + 1) / N;
       simpson += ((c - a) / 6) * (speed(a) + 4 * speed((a + c) / 2) + speed(c));
     }
-    expect(Math.abs(simpson - 2)).toBeLessThan(1e-12);
+    expect(Math.abs(simpson - 2)).toBeLessThan(IDENTITY); // Simpson is exact on a quadratic speed
     expect(Math.abs(arcLength(b) - 2)).toBeLessThan(2 * PRECISE);
     expect(Math.abs(arcLength(b, 0, 0.5) - 1)).toBeLessThan(2 * PRECISE);
     expect(Math.abs(arcLength(b, 0.5, 0) + 1)).toBeLessThan(2 * PRECISE);
   });
   it('a plain function works (finite differences): the unit circle quarter is π/2', () => {
     const quarter = (u: number) => [Math.cos((u * Math.PI) / 2), Math.sin((u * Math.PI) / 2)];
-    expect(Math.abs(arcLength(quarter) - Math.PI / 2)).toBeLessThan(1e-9);
+    expect(Math.abs(arcLength(quarter) - Math.PI / 2)).toBeLessThan(PLAIN_ARC_LENGTH * (Math.PI / 2));
     expect(Math.abs(arcLengthTable(quarter, 1).length - Math.SQRT2)).toBeLessThan(IDENTITY);
   });
   it('chord sums worked out by hand for a small table', () => {
@@ -85,7 +85,7 @@ describe('arc length', () => {
         const sc = Math.min(Math.max(s, 0), t.length);
         const u = uAtArcLength(t, s);
         expect(Number.isFinite(u)).toBe(true);
-        expect(Math.abs(arcLengthAt(t, u) - sc)).toBeLessThanOrEqual(1e-9 * Math.max(1, t.length));
+        expect(Math.abs(arcLengthAt(t, u) - sc)).toBeLessThanOrEqual(TABLE_ROUND_TRIP * Math.max(1, t.length));
         const pt = preciseArcLengthTable(c, 64);
         for (const mode of ['nearest', 'linear', 'cubic'] as const) {
           const v = uAtArcLength(pt, x * pt.length, mode);

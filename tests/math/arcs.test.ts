@@ -81,12 +81,13 @@ describe('circularArcs', () => {
   });
   it('straight pieces and tiny curvature agree (no cancellation); zero length is a point, never NaN', () => {
     const straight = circularArcs([{ point: [1, 2], heading: 0.3, curvature: 0, length: 2 }]);
-    const bent = circularArcs([{ point: [1, 2], heading: 0.3, curvature: 1e-9, length: 2 }]);
+    const kappa = 1e-9;
+    const bent = circularArcs([{ point: [1, 2], heading: 0.3, curvature: kappa, length: 2 }]);
     for (const u of [0, 0.3, 1]) {
       const p = straight.at(u);
       expect(Math.abs(p[0]! - (1 + 2 * u * Math.cos(0.3)))).toBeLessThan(IDENTITY);
-      // the bent arc leaves the line by κ s²/2 at most
-      expect(Math.hypot(...bent.at(u).map((x, d) => x - p[d]!))).toBeLessThan(1e-9 * 2 + IDENTITY);
+      // the bent arc leaves the line by κ s²/2 at most, s <= 2
+      expect(Math.hypot(...bent.at(u).map((x, d) => x - p[d]!))).toBeLessThan((kappa * 2 * 2) / 2 + IDENTITY);
     }
     expect(straight.derivative(0.5, 2)).toEqual([0, 0]);
     const dot = circularArcs([{ point: [1, 1], heading: 2, curvature: 1e6, length: 0 }]);

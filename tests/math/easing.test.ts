@@ -2,10 +2,7 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { constantSpeed, gaussLegendre, monotoneSpeedCurve, parabolicEase, sineEase, sineLinearEase } from '../../src/math';
 import type { SpeedProfile } from '../../src/math';
-import { IDENTITY } from './tolerances';
-
-/** Velocity continuity across a phase boundary: compare both sides at ±1e-9. */
-const CONTINUITY = 1e-7;
+import { CONTINUITY, IDENTITY, SECOND_DIFFERENCE } from './tolerances';
 
 function integral(f: (t: number) => number, cuts: number[]): number {
   let sum = 0;
@@ -47,8 +44,8 @@ describe('speed profiles', () => {
     // second differences of distance are constant inside a phase
     const h = 0.01;
     const dd = (t: number) => (e.distance(t + h) - 2 * e.distance(t) + e.distance(t - h)) / (h * h);
-    expect(Math.abs(dd(0.1) - e.A)).toBeLessThan(1e-9);
-    expect(Math.abs(dd(0.8) + e.D)).toBeLessThan(1e-9);
+    expect(Math.abs(dd(0.1) - e.A)).toBeLessThan(SECOND_DIFFERENCE);
+    expect(Math.abs(dd(0.8) + e.D)).toBeLessThan(SECOND_DIFFERENCE);
   });
   it('degenerate parameters give finite numbers, never NaN', () => {
     const cases = [sineLinearEase(0, 0), sineLinearEase(0, 1), sineLinearEase(1, 1), sineLinearEase(0.5, 0.5), parabolicEase(0, 1), parabolicEase(0, 0), parabolicEase(1, 1), parabolicEase(0.5, 0.5)];
@@ -77,7 +74,7 @@ describe('speed profiles', () => {
           let bad = 0;
           for (let k = 0; k <= 200; k++) {
             const d = p.distance(k / 200);
-            if (!(d >= prev - 1e-12 && d >= 0 && d <= 1)) bad++;
+            if (!(d >= prev - IDENTITY && d >= 0 && d <= 1)) bad++;
             prev = d;
           }
           expect(bad).toBe(0);

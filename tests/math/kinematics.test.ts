@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { forwardKinematics, forwardKinematicsInto } from '../../src/math';
-import { IDENTITY } from './tolerances';
+import { FLOAT32, IDENTITY } from './tolerances';
 
 type M3 = number[][];
 const mul = (a: M3, b: M3): M3 => a.map((row) => b[0]!.map((_, j) => row.reduce((s, x, k) => s + x * b[k]![j]!, 0)));
@@ -56,8 +56,8 @@ describe('forwardKinematics', () => {
     const out = new Float32Array(12).fill(7);
     forwardKinematicsInto([0, 0], [0, Math.PI / 2, 0], [1, 1, 1], out, 3);
     expect(Array.from(out.filter((_, i) => i % 3 === 2))).toEqual([7, 7, 7, 7]);
-    expect(Math.abs(out[9]! - 1)).toBeLessThan(1e-6); // float32 storage
-    expect(Math.abs(out[10]! - 2)).toBeLessThan(1e-6);
+    expect(Math.abs(out[9]! - 1)).toBeLessThan(FLOAT32);
+    expect(Math.abs(out[10]! - 2)).toBeLessThan(FLOAT32);
   });
   it('rejects bad input, naming function, argument and rule', () => {
     expect(() => forwardKinematics([0, 0], [0], [1, 2])).toThrow('forwardKinematics: needs one angle per bone, got 1 angles for 2 bones');

@@ -1,12 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { equallySpaced, lagrange, largestError, runge } from '../../src/math';
-import { IDENTITY } from './tolerances';
-
-/**
- * Largest error of the default 2000-sample scan: the error curve is ~1.9·cos over wiggles about 0.1
- * wide near the ends, so a sample within 5e-4 of the peak sees (2π·5e-4/0.1)²/2 × 1.9 ≈ 1e-3 less.
- */
-const SAMPLING = 1e-3;
+import { IDENTITY, SAMPLING } from './tolerances';
 
 /** Independent interpolant: Newton's divided differences (not the barycentric form of src/math). */
 function newton(xs: readonly number[]): (x: number) => number {

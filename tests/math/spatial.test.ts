@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { spatialKeyframes } from '../../src/math';
-import { IDENTITY } from './tolerances';
+import { IDENTITY, NEAR_MARKER } from './tolerances';
 
 describe('spatialKeyframes', () => {
   const markers = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1]];
@@ -9,7 +9,7 @@ describe('spatialKeyframes', () => {
     const f = spatialKeyframes(markers, poses);
     markers.forEach((m, i) => expect(f(m)).toEqual(poses[i]));
     const near = f([1e-9, 0, 0]);
-    near.forEach((x, d) => expect(Math.abs(x - poses[0]![d]!)).toBeLessThan(1e-6));
+    near.forEach((x, d) => expect(Math.abs(x - poses[0]![d]!)).toBeLessThan(NEAR_MARKER));
   });
   it('reproduces a linear pose field exactly (linear polynomial term)', () => {
     const lin = (p: readonly number[]) => [2 * p[0]! - p[1]! + 3 * p[2]! + 1];
