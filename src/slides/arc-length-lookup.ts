@@ -16,6 +16,7 @@ import { button, choices, slider } from './kit/controls';
 import { atStep, bullets, el, para, row, split } from './kit/layout';
 import { choice, int, num as numParam } from './params';
 import { defineSlide } from './types';
+import './arc-length-lookup.css';
 
 /** Most probes a search over ≤ 40 rows can take (⌈log2 40⌉ + 1 = 7); the param allows more and is clamped. */
 const MAX_PROBE = 12;

@@ -10,6 +10,8 @@ import { split } from './kit/layout';
 import { TangentRig } from './kit/tangent-rig';
 import { num as numParam, points } from './params';
 import { defineSlide } from './types';
+import './hermite.css';
+import './hermite-blending.css';
 
 const B = { x: [-2.4, 2.4] as const, y: [-2, 2] as const };
 /** The four blending functions, named as the lecture writes them; hues from the deck's palette. */

@@ -8,6 +8,7 @@ import { split } from './kit/layout';
 import { TangentRig } from './kit/tangent-rig';
 import { int, num as numParam, points } from './params';
 import { defineSlide } from './types';
+import './hermite.css';
 
 const B = { x: [-2.6, 2.6] as const, y: [-1.8, 1.8] as const };
 

@@ -7,6 +7,7 @@ import { para, split } from './kit/layout';
 import { TangentRig } from './kit/tangent-rig';
 import { choice, points } from './params';
 import { defineSlide } from './types';
+import './hermite.css';
 
 const B = { x: [-2.4, 2.4] as const, y: [-2, 2] as const };
 

@@ -8,6 +8,7 @@ import { choices } from './kit/controls';
 import { atStep, bullets, el, para, readout, row } from './kit/layout';
 import { choice, points } from './params';
 import { defineSlide } from './types';
+import './interpolation-problem.css';
 
 const SAMPLES = 400;
 const KEY_BOX = { min: [-1.9, -1], max: [1.9, 1] };

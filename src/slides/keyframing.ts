@@ -8,6 +8,7 @@ import { bullets, el, readout, split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
 import { bool, int, points } from './params';
 import { defineSlide } from './types';
+import './keyframing.css';
 
 const KEYS = 5;
 

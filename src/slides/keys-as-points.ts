@@ -8,6 +8,7 @@ import { AVARS, POSE_RANGE, RigFigure, avarSliders, fk, formatAvar, fromUnit, ke
 import { WorldLabel } from './kit/world-label';
 import { choice, int, points } from './params';
 import { defineSlide } from './types';
+import './keys-as-points.css';
 
 const AXES = ['x', 'y', 't1', 't2', 't3'] as const;
 const SAMPLES = 200;

@@ -8,6 +8,7 @@ import { slider } from './kit/controls';
 import { atStep, el, para, row, split } from './kit/layout';
 import { int } from './params';
 import { defineSlide } from './types';
+import './lagrange-wiggle.css';
 
 /** The lecture's "original function": Runge's bell, flat near the ends of [−1, 1]. */
 export const runge = (x: number): number => 1 / (1 + 25 * x * x);

@@ -11,6 +11,8 @@ import { split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
 import { num as numParam, points } from './params';
 import { defineSlide } from './types';
+import './hermite.css';
+import './hermite-blending.css';
 
 const B = { x: [-2.4, 2.4] as const, y: [-1.4, 1.4] as const };
 

@@ -10,6 +10,7 @@ import { slider } from './kit/controls';
 import { atStep, bullets, el, para, row, split } from './kit/layout';
 import { int } from './params';
 import { defineSlide } from './types';
+import './non-uniform-parameterization.css';
 
 /** |P′(u)| axis: the default keys reach 8.2; dragged keys can go higher (drawn, clipped by the panel). */
 const SPEED_MAX = 12;

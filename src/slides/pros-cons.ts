@@ -6,6 +6,7 @@ import { choices, slider } from './kit/controls';
 import { bullets, el, para, split } from './kit/layout';
 import { choice, int } from './params';
 import { defineSlide } from './types';
+import './pros-cons.css';
 
 const MAX_OBJECTS = 1000;
 /** A key every 4 frames at 24 frames per second: a common density for hand-keyed motion. */

@@ -8,6 +8,7 @@ import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { el, readout, row, split } from './kit/layout';
 import { int } from './params';
 import { defineSlide } from './types';
+import './sine-ease.css';
 
 const HALF_PI = Math.PI / 2;
 

@@ -8,6 +8,7 @@ import { fmt, orderKnots, PathRunner, quantity, quantityPlot } from './kit/ease-
 import { readout, row, split } from './kit/layout';
 import { num } from './params';
 import { defineSlide } from './types';
+import './sine-linear-ease.css';
 
 const FORMULA = String.raw`s(t) = \frac{1}{f}\begin{cases}
 k_1\frac{2}{\pi}\left(\sin\left(\frac{t}{k_1}\frac{\pi}{2} - \frac{\pi}{2}\right) + 1\right) & t \le k_1 \\

@@ -6,6 +6,7 @@ import { fmt, orderKnots, PathRunner, quantity, quantityPlot, type Quantity } fr
 import { el, para, readout, row, split } from './kit/layout';
 import { num } from './params';
 import { defineSlide } from './types';
+import './sine-vs-parabolic.css';
 
 /** The two copies of the path, one above the other: sine on top, parabolic below. */
 const OFFSET = 0.42;

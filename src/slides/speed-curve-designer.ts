@@ -8,6 +8,7 @@ import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { el, para, row, split } from './kit/layout';
 import { points } from './params';
 import { defineSlide } from './types';
+import './speed-curve-designer.css';
 
 const MAX_POINTS = 8;
 /** Smallest gap in t between neighbours, so t increases strictly (the interpolant needs it). */

@@ -10,6 +10,7 @@ import { choices, slider } from './kit/controls';
 import { el, row } from './kit/layout';
 import { choice, int } from './params';
 import { defineSlide } from './types';
+import './speed-pipeline.css';
 
 const PROFILES = { constant: constantSpeed, ease: sineEase } as const;
 

@@ -10,6 +10,7 @@ import { fmt } from './kit/ease-views';
 import { el, split } from './kit/layout';
 import { choice, int, points } from './params';
 import { defineSlide } from './types';
+import './summary.css';
 
 const KEYS = 5;
 const MAX_FRAMES = 40;

@@ -8,6 +8,7 @@ import { el, para } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
 import { points } from './params';
 import { defineSlide } from './types';
+import './title.css';
 
 const INBETWEENS = 16;
 
