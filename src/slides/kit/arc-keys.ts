@@ -3,6 +3,7 @@ import { pointHandles } from './point-handles';
 import type { Panel } from '../../scene/panel';
 import { color } from '../../scene/theme';
 import { points } from '../params';
+import './arc-keys.css';
 
 /**
  * The path shared by the speed-control slides (now-what … speed-pipeline): a Catmull-Rom spline

@@ -1,6 +1,7 @@
 import type { ArcLengthTable } from '../../math';
 import { num } from '../../scene/formula';
 import { el } from './layout';
+import './arc-table-view.css';
 
 /**
  * The lecture's two-column table (u, arc length) as a real HTML table. Long tables are summarised:

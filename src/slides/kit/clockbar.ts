@@ -1,5 +1,6 @@
 import { type Clock, SPEEDS } from '../../scene/clock';
 import { el } from './layout';
+import './clockbar.css';
 
 /**
  * Visible controls for a slide's clock: play/pause, scrub, loop, speed. The keys K (play),

@@ -1,6 +1,7 @@
 import type { ParamSpec, ParamValues } from '../params';
 import type { SlideContext } from '../types';
 import { el } from './layout';
+import './controls.css';
 
 type NumberKeys<S extends ParamSpec> = {
   [K in keyof S]: S[K] extends { kind: 'number' | 'int' } ? K : never;

@@ -6,6 +6,7 @@ import { Plot } from '../../scene/plot';
 import { CHARACTER, Silhouettes, type Pose2 } from '../../scene/silhouette';
 import type { Stage } from '../../scene/stage';
 import { surface } from '../../scene/theme';
+import './ease-views.css';
 
 /**
  * Shared views of the speed-curve slides (constant speed … summary): one fixed path, so that between

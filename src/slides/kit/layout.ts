@@ -1,5 +1,7 @@
 /** Layout pieces every slide uses, so that all slides look and behave alike. */
 
+import './layout.css';
+
 /** Main demo area (panels) on the left, a side column (text, formulas, controls) on the right. */
 export function split(root: HTMLElement, side: 'narrow' | 'wide' = 'narrow'): { main: HTMLElement; side: HTMLElement } {
   root.classList.add('split', `split-${side}`);

@@ -1,6 +1,7 @@
 import { Dots } from '../../scene/dots';
 import { Polyline } from '../../scene/polyline';
 import { el } from './layout';
+import './rig.css';
 
 /**
  * The small planar rig of the keyframing slides: a root (x, y) and a three-joint limb (shoulder,

@@ -1,4 +1,5 @@
 import type { Panel } from '../../scene/panel';
+import './world-label.css';
 
 /**
  * A text label pinned to a world position of a 2-D panel ("kink", "P′(0)"), kept in place when
