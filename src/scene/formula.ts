@@ -1,3 +1,5 @@
+import './formula.css';
+
 type Katex = typeof import('katex').default;
 
 let katex: Katex | null = null;

@@ -1,5 +1,6 @@
 import type { Panel } from './panel';
 import { addWork } from './stats';
+import './handle.css';
 
 export type Phase = 'start' | 'move' | 'end';
 

@@ -13,6 +13,7 @@ import { clientToWorld, fitBounds, worldToBox, type Bounds2 } from './mapping';
 import { surface } from './theme';
 import { setViewportUniforms } from './viewport';
 import { everythingDrawn } from './warm';
+import './panel.css';
 
 export type { Bounds2 } from './mapping';
 

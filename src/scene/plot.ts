@@ -3,6 +3,8 @@ import type { Panel } from './panel';
 import { Polyline } from './polyline';
 import type { Stage } from './stage';
 import { surface } from './theme';
+import './panel.css';
+import './plot.css';
 
 export interface PlotOptions {
   x: readonly [number, number];

@@ -1,4 +1,5 @@
 import { WebGLRenderer } from 'three';
+import './renderer.css';
 
 /** A rectangle of the window in CSS pixels. */
 export interface Box {

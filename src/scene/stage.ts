@@ -3,6 +3,7 @@ import { drawFallback } from './fallback2d';
 import { Panel, type PanelOptions } from './panel';
 import type { Box, SharedRenderer } from './renderer';
 import { markDrawn, recordFrameWork } from './stats';
+import './stage.css';
 
 /**
  * Everything one mounted slide draws: its panels, its clock, and the render loop. It draws only

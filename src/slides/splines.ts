@@ -10,6 +10,7 @@ import { tangentOf, tipOf } from './kit/tangent-rig';
 import { pointHandles } from './kit/point-handles';
 import { num, points } from './params';
 import { defineSlide } from './types';
+import '../scene/plot.css';
 import './splines.css';
 
 const B = { x: [-2.5, 2.5] as const, y: [-1.6, 1.6] as const };

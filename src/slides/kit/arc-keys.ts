@@ -3,6 +3,7 @@ import { pointHandles } from './point-handles';
 import type { Panel } from '../../scene/panel';
 import { color } from '../../scene/theme';
 import { points } from '../params';
+import '../../scene/panel.css';
 import './arc-keys.css';
 
 /**

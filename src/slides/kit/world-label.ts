@@ -1,4 +1,5 @@
 import type { Panel } from '../../scene/panel';
+import '../../scene/panel.css';
 import './world-label.css';
 
 /**
