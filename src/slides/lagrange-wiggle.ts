@@ -8,6 +8,7 @@ import { slider } from './kit/controls';
 import { atStep, el, para, row, split } from './kit/layout';
 import { int } from './kit/schema';
 import { defineSlide } from './types';
+import './lagrange-wiggle.css';
 
 const SAMPLES = 400;
 const Y: readonly [number, number] = [-1.5, 2];

@@ -11,6 +11,7 @@ import { choices, slider } from './kit/controls';
 import { el, row } from './kit/layout';
 import { choice, int } from './kit/schema';
 import { defineSlide } from './types';
+import './speed-pipeline.css';
 
 const PROFILES = { constant: constantSpeed, ease: sineEase } as const;
 

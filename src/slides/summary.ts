@@ -10,6 +10,7 @@ import { el, split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
 import { choice, int, points } from './kit/schema';
 import { defineSlide } from './types';
+import './summary.css';
 
 const KEYS = 5;
 const MAX_FRAMES = 40;

@@ -4,6 +4,8 @@ import type { Panel } from '../../scene/panel';
 import { color } from '../../scene/theme';
 import { points, type KeysOfKind, type ParamSpec } from './schema';
 import type { SlideContext } from '../types';
+import '../../scene/panel.css';
+import './arc-keys.css';
 
 /**
  * The path shared by the speed-control slides (now-what … speed-pipeline): a Catmull-Rom spline

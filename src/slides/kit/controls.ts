@@ -1,6 +1,7 @@
 import type { KeysOfKind, ParamSpec, ParamValues } from './schema';
 import type { SlideContext } from '../types';
 import { el } from './layout';
+import './controls.css';
 
 type NumberKeys<S extends ParamSpec> = KeysOfKind<S, 'number' | 'int'>;
 

@@ -1,4 +1,6 @@
 import type { Panel } from '../../scene/panel';
+import '../../scene/panel.css';
+import './world-label.css';
 
 /**
  * A text label pinned to a world position of a 2-D panel ("kink", "P′(0)"), kept in place when
