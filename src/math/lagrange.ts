@@ -1,5 +1,5 @@
 import { checkFinite, checkPoints } from './checks';
-import { solveLinear } from './linsolve';
+import { solveLinear } from './lin-solve';
 import type { NumericArray, Point } from './types';
 
 /** Global polynomial interpolation: one polynomial of degree n − 1 through n points. */

@@ -1,5 +1,5 @@
 import { checkPoint, checkPoints } from './checks';
-import { solveLinear } from './linsolve';
+import { solveLinear } from './lin-solve';
 import type { Point } from './types';
 
 /**

@@ -1,6 +1,6 @@
-import { arcLengthTable, preciseArcLengthTable } from './arclength';
-import type { ArcLengthTable } from './arclength';
-import { arcLengthInverse } from './arclength-lookup';
+import { arcLengthTable, preciseArcLengthTable } from './arc-length';
+import type { ArcLengthTable } from './arc-length';
+import { arcLengthInverse } from './arc-length-lookup';
 import { checkInteger } from './checks';
 import type { SpeedProfile } from './easing';
 import type { Curve, NumericArray } from './types';

@@ -1,5 +1,5 @@
 import { Clock, type ClockOptions } from './clock';
-import { drawFallback } from './fallback2d';
+import { drawFallback } from './fallback-2d';
 import { Panel, type PanelOptions } from './panel';
 import type { Box, SharedRenderer } from './renderer';
 import { markDrawn, recordFrameWork } from './stats';

@@ -6,7 +6,7 @@ import {
   uAtArcLength,
   type Curve,
 } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { Formula, num } from '../scene/formula';
 import { color, surface } from '../scene/theme';

@@ -1,5 +1,5 @@
 import { arcLength, arcLengthTable, type ArcLengthTable, type Curve } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { num } from '../scene/formula';
 import { Plot } from '../scene/plot';

@@ -1,6 +1,6 @@
 import { bezierSpline, continuityAt, enforceJoint, type Continuity } from '../math';
 import { Arrow } from '../scene/arrow';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { Formula, num as fmt } from '../scene/formula';
 import { Polyline } from '../scene/polyline';

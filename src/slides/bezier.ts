@@ -1,6 +1,6 @@
 import { BEZIER, BEZIER_TO_HERMITE, HERMITE, bezierSpline, deCasteljau } from '../math';
 import { Arrow } from '../scene/arrow';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { Formula, bmatrix, num as fmt } from '../scene/formula';
 import { Polyline } from '../scene/polyline';

@@ -1,6 +1,6 @@
 import { HERMITE, catmullRom, catmullRomSpline, catmullRomToHermite, type Point } from '../math';
 import { Arrow } from '../scene/arrow';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Formula, bmatrix, num as fmt } from '../scene/formula';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';

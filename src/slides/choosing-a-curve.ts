@@ -10,7 +10,7 @@ import {
   naturalSpline,
   type Curve,
 } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Polyline } from '../scene/polyline';
 import { color, surface, type Scheme } from '../scene/theme';
 import { choices } from './kit/controls';

@@ -1,5 +1,5 @@
 import { catmullRomSpline, continuityAt, linearSpline, naturalSpline, type PiecewiseCubic } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import type { Panel } from '../scene/panel';
 import { color, type Scheme } from '../scene/theme';
 import { choices } from './kit/controls';

@@ -1,7 +1,7 @@
 import { constantSpeed } from '../math';
 import { tex } from '../scene/formula';
 import { color } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { fmt, PathRunner, quantityPlot } from './kit/ease-views';
 import { slider } from './kit/controls';
 import { bullets, readout, row, split } from './kit/layout';

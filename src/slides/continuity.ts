@@ -1,5 +1,5 @@
 import { BEZIER, c1Partner, c2Targets, circularArcs, continuityAt, curvatureCombInto, matrixTimesPoints, piecewiseCubic, type Curve } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { button, slider } from './kit/controls';

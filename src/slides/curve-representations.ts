@@ -3,7 +3,7 @@ import { Formula } from '../scene/formula';
 import type { Panel } from '../scene/panel';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { describeWhenStill } from './kit/describe-still';
 import { slider } from './kit/controls';
 import { el, readout, row } from './kit/layout';

@@ -10,7 +10,7 @@ import {
   type Point,
   sampleAtU,
 } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { num as fmt } from '../scene/formula';
 import { Polyline } from '../scene/polyline';
 import { color, surface, type Scheme } from '../scene/theme';

@@ -2,7 +2,7 @@ import { sineEase } from '../math';
 import { Dots } from '../scene/dots';
 import { Polyline } from '../scene/polyline';
 import { color } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
 import { fmt, PathRunner, quantityPlot } from './kit/ease-views';
 import { bullets, readout, row, split } from './kit/layout';

@@ -1,6 +1,6 @@
 import { HERMITE, blend, hermiteSpline } from '../math';
 import { Arrow } from '../scene/arrow';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { Formula, num } from '../scene/formula';
 import { Plot } from '../scene/plot';

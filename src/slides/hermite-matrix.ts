@@ -1,5 +1,5 @@
 import { HERMITE, hermiteSpline, powerBasis } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { Formula, bmatrix, num } from '../scene/formula';
 import { color } from '../scene/theme';

@@ -1,5 +1,5 @@
 import { hermiteSpline } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Formula, num } from '../scene/formula';
 import { color } from '../scene/theme';
 import { choices } from './kit/controls';

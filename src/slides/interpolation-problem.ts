@@ -1,8 +1,8 @@
 import { catmullRomSpline, heading, lagrangeCurve, linearSpline, sampleCurve, type Curve } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { CHARACTER, Silhouettes } from '../scene/silhouette';
 import { color } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { choices } from './kit/controls';
 import { atStep, bullets, el, para, readout, row } from './kit/layout';
 import { pointHandles } from './kit/point-handles';

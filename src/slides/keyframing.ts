@@ -1,8 +1,8 @@
 import { catmullRomSpline, heading } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { CHARACTER, Silhouettes, type Pose2 } from '../scene/silhouette';
 import { color, surface } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { slider, toggle } from './kit/controls';
 import { bullets, el, readout, split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';

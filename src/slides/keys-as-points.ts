@@ -2,7 +2,7 @@ import { catmullRomSpline, type Curve } from '../math';
 import { Dots } from '../scene/dots';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { describeWhenStill } from './kit/describe-still';
 import { bullets, el, readout, row, split } from './kit/layout';
 import { AVARS, POSE_RANGE, RigFigure, avarSliders, fk, formatAvar, fromUnit, fromUnitInto, keyPicker, toUnit } from './kit/rig';

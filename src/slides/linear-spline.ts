@@ -1,11 +1,11 @@
 import { lerp, linearSpline } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { Formula, num } from '../scene/formula';
 import { Plot } from '../scene/plot';
 import { Polyline } from '../scene/polyline';
 import { color } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
 import { split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';

@@ -1,5 +1,5 @@
 import { catmullRomSpline, lagrangeCurve, movedSamples, sampleAtU, type Curve } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import type { Panel } from '../scene/panel';
 import { color, surface, type Scheme } from '../scene/theme';

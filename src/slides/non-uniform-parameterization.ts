@@ -1,11 +1,11 @@
 import { arcLength, constantSpeed, moveAlong, type Curve, type Motion } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { Formula, num } from '../scene/formula';
 import { Plot } from '../scene/plot';
 import { color, surface, type Scheme } from '../scene/theme';
 import { ARC_BOUNDS, arcCurve, arcKeysParam, keyHandles } from './kit/arc-keys';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { describeWhenStill } from './kit/describe-still';
 import { slider } from './kit/controls';
 import { atStep, bullets, el, para, row, split } from './kit/layout';

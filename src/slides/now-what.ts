@@ -1,10 +1,10 @@
 import { arcLengthAt, constantSpeed, moveAlong, sineEase, type Curve, type Motion } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import type { Panel } from '../scene/panel';
 import { color, surface, type Scheme } from '../scene/theme';
 import { ARC_BOUNDS, arcCurve, arcKeysParam, keyHandles } from './kit/arc-keys';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { describeWhenStill } from './kit/describe-still';
 import { slider } from './kit/controls';
 import { bullets, el, row } from './kit/layout';

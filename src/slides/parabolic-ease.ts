@@ -2,7 +2,7 @@ import { parabolicEase, type ParabolicEase } from '../math';
 import { Formula, num as texNum, tex } from '../scene/formula';
 import { Polyline } from '../scene/polyline';
 import { color } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
 import { fmt, quantity, quantityPlot } from './kit/ease-views';
 import { knotHandles } from './kit/knot-handles';

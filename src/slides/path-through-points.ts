@@ -1,9 +1,9 @@
 import { arcLengthAt, catmullRomSpline, constantSpeed, heading, moveAlong, sineEase, type Curve } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { CHARACTER, Silhouettes } from '../scene/silhouette';
 import { color } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { choices, slider } from './kit/controls';
 import { bullets, para, readout, split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';

@@ -12,7 +12,7 @@ import {
 import { Dots } from '../scene/dots';
 import { Polyline } from '../scene/polyline';
 import { color } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { choices, slider } from './kit/controls';
 import { split } from './kit/layout';
 import { POSE_RANGE, RigFigure, avarSliders, fk, fromUnit, fromUnitInto, keyPicker, toUnit } from './kit/rig';

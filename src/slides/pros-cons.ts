@@ -1,7 +1,7 @@
 import { Formula } from '../scene/formula';
 import { CHARACTER, Silhouettes, type Pose2 } from '../scene/silhouette';
 import { color } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { choices, slider } from './kit/controls';
 import { bullets, el, para, split } from './kit/layout';
 import { choice, int } from './kit/schema';

@@ -2,7 +2,7 @@ import { peakAcceleration, peakVelocity, sineEase } from '../math';
 import { tex } from '../scene/formula';
 import { Plot } from '../scene/plot';
 import { color } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
 import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { el, readout, row, split } from './kit/layout';

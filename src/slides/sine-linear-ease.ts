@@ -1,7 +1,7 @@
 import { sineLinearEase, type SineLinearEase } from '../math';
 import { Formula, num as texNum } from '../scene/formula';
 import { color } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
 import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { knotHandles } from './kit/knot-handles';

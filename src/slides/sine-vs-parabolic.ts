@@ -1,6 +1,6 @@
 import { parabolicEase, peakAcceleration, peakVelocity, sineEase, type SpeedProfile } from '../math';
 import { color } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
 import { fmt, PathRunner, quantity, quantityPlot, type Quantity } from './kit/ease-views';
 import { el, para, readout, row, split } from './kit/layout';

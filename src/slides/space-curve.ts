@@ -1,5 +1,5 @@
 import { catmullRomSpline, type Curve } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { Formula, bmatrix } from '../scene/formula';
 import type { Panel } from '../scene/panel';

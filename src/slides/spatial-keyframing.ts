@@ -3,7 +3,7 @@ import { Dots } from '../scene/dots';
 import { Handle } from '../scene/handle';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { button } from './kit/controls';
 import { bullets, el, readout, row, split } from './kit/layout';
 import { RigFigure, formatAvar } from './kit/rig';

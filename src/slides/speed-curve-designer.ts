@@ -2,7 +2,7 @@ import { monotoneSpeedCurve, type SpeedProfile } from '../math';
 import { Dots } from '../scene/dots';
 import { Handle } from '../scene/handle';
 import { color } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { button } from './kit/controls';
 import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { el, para, row, split } from './kit/layout';

@@ -1,11 +1,11 @@
 import { constantSpeed, moveAlong, sineEase, type Curve, type Motion } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { Formula, num } from '../scene/formula';
 import { Plot } from '../scene/plot';
 import { color, surface } from '../scene/theme';
 import { ARC_BOUNDS, arcCurve, arcKeysParam, keyHandles } from './kit/arc-keys';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { describeWhenStill } from './kit/describe-still';
 import { choices, slider } from './kit/controls';
 import { el, row } from './kit/layout';

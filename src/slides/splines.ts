@@ -1,6 +1,6 @@
 import { bendingEnergy, catmullRomSpline, hermiteSpline, lagrangeCurve, naturalSpline, type Curve } from '../math';
 import { Arrow } from '../scene/arrow';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Formula } from '../scene/formula';
 import { Handle } from '../scene/handle';
 import { color, type Scheme } from '../scene/theme';

@@ -1,9 +1,9 @@
 import { catmullRomSpline, constantSpeed, heading, moveAlong, parabolicEase, sineEase, type SpeedProfile } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { CHARACTER, Silhouettes } from '../scene/silhouette';
 import { color } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { choices, slider } from './kit/controls';
 import { fmt } from './kit/ease-views';
 import { el, split } from './kit/layout';

@@ -1,9 +1,9 @@
 import { catmullRomSpline, heading, moveAlong, sineEase } from '../math';
-import { CurveLine } from '../scene/curveline';
+import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { CHARACTER, Silhouettes } from '../scene/silhouette';
 import { color } from '../scene/theme';
-import { clockBar } from './kit/clockbar';
+import { clockBar } from './kit/clock-bar';
 import { el, para } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
 import { points } from './kit/schema';

@@ -1,5 +1,5 @@
 import { catmullRomSpline, heading, moveAlong, type Curve, type Motion, type SpeedProfile } from '../../math';
-import { CurveLine } from '../../scene/curveline';
+import { CurveLine } from '../../scene/curve-line';
 import { Dots } from '../../scene/dots';
 import type { Panel } from '../../scene/panel';
 import { Plot } from '../../scene/plot';

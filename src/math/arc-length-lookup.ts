@@ -1,5 +1,5 @@
 import { checkFinite, clamp01 } from './checks';
-import type { ArcLengthTable } from './arclength';
+import type { ArcLengthTable } from './arc-length';
 
 /** Inverting the arc-length table: binary search for the bracketing rows, then pick or interpolate. */
 

@@ -1,6 +1,6 @@
 import { type Clock, SPEEDS } from '../../scene/clock';
 import { el } from './layout';
-import './clockbar.css';
+import './clock-bar.css';
 
 /**
  * Visible controls for a slide's clock: play/pause, scrub, loop, speed. The keys K (play),

@@ -4,7 +4,7 @@ import type { Panel } from './panel';
 import { Polyline } from './polyline';
 import { Silhouettes } from './silhouette';
 import { surface } from './theme';
-import './fallback2d.css';
+import './fallback-2d.css';
 
 /**
  * The panel's lines, dots and objects drawn with Canvas 2D from the same buffers the GPU would

@@ -1,6 +1,6 @@
 import { checkFinite, checkInteger, clamp01 } from './checks';
-import { evaluator } from './curvelike';
-import type { Evaluator } from './curvelike';
+import { evaluator } from './curve-like';
+import type { Evaluator } from './curve-like';
 import { gaussLegendre } from './gauss';
 import type { CurveLike } from './types';
 
