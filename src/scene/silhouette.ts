@@ -9,6 +9,9 @@ import {
   Vector2,
   Vector3,
 } from 'three';
+import { heading, type Curve } from '../math';
+
+const NO_OFFSET = [0, 0] as const;
 
 /** A pose of a flat object: where it is, how it is turned (radians), how big. */
 export interface Pose2 {
@@ -66,6 +69,23 @@ export class Silhouettes extends InstancedMesh<ShapeGeometry, MeshBasicMaterial>
     this.count = 1;
     this.instanceMatrix.needsUpdate = true;
   }
+
+  /**
+   * Show one copy only, on `curve` at u, facing the way the curve travels, `scale` big and moved by
+   * `offset` (a copy of the path drawn elsewhere): the object that runs along a slide's path.
+   */
+  setOnCurve(curve: Curve, u: number, scale: number, offset: readonly [number, number] = NO_OFFSET): void {
+    curve.atInto(u, this.at);
+    const p = this.onCurve;
+    p.x = this.at[0]! + offset[0];
+    p.y = this.at[1]! + offset[1];
+    p.angle = heading(curve, u);
+    p.scale = scale;
+    this.setPose(p);
+  }
+
+  private readonly at = new Float64Array(3);
+  private readonly onCurve: Pose2 = { x: 0, y: 0, angle: 0, scale: 1 };
 
   private write(i: number, p: Pose2): void {
     const k = p.scale ?? 1;

@@ -71,16 +71,7 @@ Ask: the first two weights always add up to 1. Why must they? (A curve must not 
     oLabel.setAttribute('aria-hidden', 'true');
     panel.overlay.append(oLabel);
 
-    tangentRig(panel, ctx, {
-      points: 'p',
-      tangents: 't',
-      pointLabels: ['p1', 'p2'],
-      tangentLabels: ['p′1', 'p′2'],
-      pointColor: color('key'),
-      tangentColor: color('accent'),
-      min: [B.x[0], B.y[0]],
-      max: [B.x[1], B.y[1]],
-    });
+    tangentRig(panel, ctx, { points: 'p', tangents: 't', bounds: B, pointLabels: ['p1', 'p2'], tangentLabels: ['p′1', 'p′2'] });
 
     const live = new Formula(side, '', true, 'hermite-eqs');
 

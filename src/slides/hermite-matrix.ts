@@ -47,16 +47,7 @@ Ask: drag the tangent at the joint p2. Which B changes, the first segment's or t
     const part = new CurveLine(150, { width: 6, color: color('hermite') });
     const dot = new Dots({ capacity: 1, size: 20, color: color('object') });
     panel.add(whole, part, dot);
-    tangentRig(panel, ctx, {
-      points: 'p',
-      tangents: 't',
-      pointLabels: ['p1', 'p2', 'p3'],
-      tangentLabels: ['p′1', 'p′2', 'p′3'],
-      pointColor: color('key'),
-      tangentColor: color('accent'),
-      min: [B.x[0], B.y[0]],
-      max: [B.x[1], B.y[1]],
-    });
+    tangentRig(panel, ctx, { points: 'p', tangents: 't', bounds: B, pointLabels: ['p1', 'p2', 'p3'], tangentLabels: ['p′1', 'p′2', 'p′3'] });
 
     new Formula(side, 'P(u) = U^T M B, \\quad B = \\begin{bmatrix} p_i \\\\ p_{i+1} \\\\ p\'_i \\\\ p\'_{i+1} \\end{bmatrix}');
     slider(side, ctx, 'seg', { label: 'Segment i', format: (v) => `p${v} → p${v + 1}` });

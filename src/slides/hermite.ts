@@ -41,16 +41,7 @@ Ask: make P′(0) twice as long without turning it. What happens to the curve ne
     const panel = ctx.stage.panel(main, { bounds: B, caption: 'Hermite curve; arrows: P′(0)/3 and P′(1)/3' });
     const curveLine = new CurveLine(200, { width: 5, color: color('hermite') });
     panel.add(curveLine);
-    tangentRig(panel, ctx, {
-      points: 'p',
-      tangents: 't',
-      pointLabels: ['p1 = P(0)', 'p2 = P(1)'],
-      tangentLabels: ['P′(0)', 'P′(1)'],
-      pointColor: color('key'),
-      tangentColor: color('accent'),
-      min: [B.x[0], B.y[0]],
-      max: [B.x[1], B.y[1]],
-    });
+    tangentRig(panel, ctx, { points: 'p', tangents: 't', bounds: B, pointLabels: ['p1 = P(0)', 'p2 = P(1)'], tangentLabels: ['P′(0)', 'P′(1)'] });
 
     choices(side, ctx, 'component', 'Component', { x: 'x', y: 'y' });
     const given = new Formula(side, '', true, 'hermite-eqs');

@@ -1,4 +1,4 @@
-import { catmullRomSpline, heading, lagrangeCurve, linearSpline, sampleCurve, type Curve } from '../math';
+import { catmullRomSpline, lagrangeCurve, linearSpline, sampleCurve, type Curve } from '../math';
 import { CurveLine } from '../scene/curve-line';
 import { CHARACTER, Silhouettes } from '../scene/silhouette';
 import { color } from '../scene/theme';
@@ -71,20 +71,9 @@ Ask first: which would an animator want, and what is wrong with the other? Then 
     bad.add(badLine, badMover);
 
     let curves: [Curve, Curve] = [catmullRomSpline(ctx.params.keys), lagrangeCurve(ctx.params.keys)];
-    // Both movers' poses, rewritten in place every tick.
-    const at = new Float64Array(2);
-    const goodPose = { x: 0, y: 0, angle: 0, scale: 0.22 };
-    const badPose = { x: 0, y: 0, angle: 0, scale: 0.22 };
-    const place = (c: Curve, pose: typeof goodPose): typeof goodPose => {
-      c.atInto(clock.t, at);
-      pose.x = at[0]!;
-      pose.y = at[1]!;
-      pose.angle = heading(c, clock.t);
-      return pose;
-    };
     const drawNow = (): void => {
-      goodMover.setPose(place(curves[0], goodPose));
-      badMover.setPose(place(curves[1], badPose));
+      goodMover.setOnCurve(curves[0], clock.t, 0.22);
+      badMover.setOnCurve(curves[1], clock.t, 0.22);
       good.invalidate();
       bad.invalidate();
     };

@@ -94,18 +94,12 @@ Ask: with zero in-betweens, what does playback look like? (It jumps from key to 
 
     // The mover's pose and the frame on show, rewritten in place: the playhead and the readout
     // change only when the frame does, not on every tick.
-    const at = new Float64Array(2);
-    const moverPose = { x: 0, y: 0, angle: 0, scale: 0.26 };
     let shownFrame = -1;
     let shownFrames = -1;
     const drawFrame = (): void => {
       const info = frameInfo(clock.t, ctx.params.inbetweens);
       const u = info.frame / info.frames;
-      curve.atInto(u, at);
-      moverPose.x = at[0]!;
-      moverPose.y = at[1]!;
-      moverPose.angle = heading(curve, u);
-      mover.setPose(moverPose);
+      mover.setOnCurve(curve, u, 0.26);
       panel.invalidate();
       if (info.frame === shownFrame && info.frames === shownFrames) return;
       shownFrame = info.frame;

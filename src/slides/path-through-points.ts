@@ -1,4 +1,4 @@
-import { arcLengthAt, catmullRomSpline, constantSpeed, heading, moveAlong, sineEase, type Curve } from '../math';
+import { arcLengthAt, catmullRomSpline, constantSpeed, moveAlong, sineEase, type Curve } from '../math';
 import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { CHARACTER, Silhouettes } from '../scene/silhouette';
@@ -67,15 +67,9 @@ Drag a point far away in stage one and ask: why do the dots spread out there? (u
 
     let curve: Curve = catmullRomSpline(ctx.params.keys);
     let at = (t: number): number => t;
-    const point = new Float64Array(2);
-    const moverPose = { x: 0, y: 0, angle: 0, scale: 0.22 }; // rewritten in place every tick
     const drawNow = (): void => {
       const u = at(clock.t);
-      curve.atInto(u, point);
-      moverPose.x = point[0]!;
-      moverPose.y = point[1]!;
-      moverPose.angle = heading(curve, u);
-      mover.setPose(moverPose);
+      mover.setOnCurve(curve, u, 0.22);
       panel.invalidate();
     };
     pointHandles(panel, ctx, 'keys', {

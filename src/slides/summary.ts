@@ -1,4 +1,4 @@
-import { catmullRomSpline, constantSpeed, heading, moveAlong, parabolicEase, sineEase, type SpeedProfile } from '../math';
+import { catmullRomSpline, constantSpeed, moveAlong, parabolicEase, sineEase, type SpeedProfile } from '../math';
 import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { CHARACTER, Silhouettes } from '../scene/silhouette';
@@ -76,15 +76,9 @@ Ask: which stage would you change to make the character pause halfway? (Only the
 
     let curve = catmullRomSpline(ctx.params.keys);
     let motion = moveAlong(curve, sineEase);
-    const point = new Float64Array(2);
-    const moverPose = { x: 0, y: 0, angle: 0, scale: 0.22 }; // rewritten in place every tick
     const draw = (t: number): void => {
       const u = motion.uAt(t);
-      curve.atInto(u, point);
-      moverPose.x = point[0]!;
-      moverPose.y = point[1]!;
-      moverPose.angle = heading(curve, u);
-      mover.setPose(moverPose);
+      mover.setOnCurve(curve, u, 0.22);
       panel.invalidate();
     };
     pointHandles(panel, ctx, 'keys', { label: (i) => `key ${i + 1}`, min: [-1.9, -0.95], max: [1.9, 0.95], color: color('key') });

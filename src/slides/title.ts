@@ -63,16 +63,8 @@ Ask the room: who decided where the faint copies go? (The curve through the keys
       const angle = heading(curve, u);
       return { x: p[0]!, y: p[1]!, angle, scale: 0.24 };
     };
-    // The mover's pose, rewritten in place every tick.
-    const at = new Float64Array(2);
-    const moverPose = { x: 0, y: 0, angle: 0, scale: 0.24 };
     const drawMover = (): void => {
-      const u = motion.uAt(clock.t);
-      curve.atInto(u, at);
-      moverPose.x = at[0]!;
-      moverPose.y = at[1]!;
-      moverPose.angle = heading(curve, u);
-      mover.setPose(moverPose);
+      mover.setOnCurve(curve, motion.uAt(clock.t), 0.24);
       panel.invalidate();
     };
     const rebuild = (): void => {

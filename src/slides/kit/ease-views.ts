@@ -1,4 +1,4 @@
-import { catmullRomSpline, heading, moveAlong, type Curve, type Motion, type SpeedProfile } from '../../math';
+import { catmullRomSpline, moveAlong, type Curve, type Motion, type SpeedProfile } from '../../math';
 import { CurveLine } from '../../scene/curve-line';
 import { Dots } from '../../scene/dots';
 import type { Panel } from '../../scene/panel';
@@ -93,13 +93,7 @@ export class PathRunner {
     for (let i = 0; i < this.motions.length; i++) {
       const m = this.motions[i];
       if (!m) continue;
-      const u = m.uAt(t);
-      this.curve.atInto(u, this.at);
-      const offset = this.offsets[i]!;
-      this.moverPose.x = this.at[0]! + offset[0];
-      this.moverPose.y = this.at[1]! + offset[1];
-      this.moverPose.angle = heading(this.curve, u);
-      this.movers[i]!.setPose(this.moverPose);
+      this.movers[i]!.setOnCurve(this.curve, m.uAt(t), 0.2, this.offsets[i]);
     }
     this.panel.invalidate();
   }

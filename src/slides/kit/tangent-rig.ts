@@ -1,6 +1,7 @@
 import { Arrow } from '../../scene/arrow';
 import { Handle } from '../../scene/handle';
-import type { Panel } from '../../scene/panel';
+import type { Bounds2, Panel } from '../../scene/panel';
+import { color } from '../../scene/theme';
 import type { KeysOfKind, ParamSpec, ParamValues } from './schema';
 import type { SlideContext } from '../types';
 
@@ -19,11 +20,11 @@ export interface TangentRigOptions<S extends ParamSpec> {
   /** Labels of the points ('p1') and of their tangents ('P′(0)'), one each per point. */
   pointLabels: readonly string[];
   tangentLabels: readonly string[];
-  pointColor: string;
-  tangentColor: string;
-  /** World bounds for every handle (tangent tips included). */
-  min: readonly number[];
-  max: readonly number[];
+  /** Default: the key colour for points, the accent colour for tangents (as on every Hermite slide). */
+  pointColor?: string;
+  tangentColor?: string;
+  /** The panel's world rectangle: every handle (tangent tips included) stays inside it. */
+  bounds: Bounds2;
 }
 
 /**
@@ -37,9 +38,11 @@ export function tangentRig<S extends ParamSpec>(panel: Panel, ctx: SlideContext<
   const write = (key: string, list: readonly (readonly number[])[], i: number, q: number[], commit: boolean): void =>
     ctx.set({ [key]: list.map((x, j) => (j === i ? q : x)) } as unknown as Partial<ParamValues<S>>, { commit });
   const n = o.pointLabels.length;
-  const arrows = Array.from({ length: n }, () => new Arrow({ width: 4, color: o.tangentColor }));
+  const pointColor = o.pointColor ?? color('key');
+  const tangentColor = o.tangentColor ?? color('accent');
+  const arrows = Array.from({ length: n }, () => new Arrow({ width: 4, color: tangentColor }));
   panel.add(...arrows);
-  const bounds = { min: o.min, max: o.max };
+  const bounds = { min: [o.bounds.x[0], o.bounds.y[0]], max: [o.bounds.x[1], o.bounds.y[1]] };
   // Tips first, points after: where a tip sits on its point, the point is on top and grabbed.
   const tips = Array.from(
     { length: n },
@@ -47,7 +50,7 @@ export function tangentRig<S extends ParamSpec>(panel: Panel, ctx: SlideContext<
       new Handle(panel, {
         label: o.tangentLabels[i]!,
         get: () => tipOf(P()[i]!, T()[i]!),
-        color: o.tangentColor,
+        color: tangentColor,
         ...bounds,
         describe: (q) => {
           const t = tangentOf(P()[i]!, q);
@@ -64,7 +67,7 @@ export function tangentRig<S extends ParamSpec>(panel: Panel, ctx: SlideContext<
       new Handle(panel, {
         label: o.pointLabels[i]!,
         get: () => P()[i]!,
-        color: o.pointColor,
+        color: pointColor,
         ...bounds,
         onMove: (q, phase) => {
           if (phase !== 'start') write(o.points, P(), i, q, phase === 'end');
