@@ -38,11 +38,28 @@ export class CurrentSlide {
     return m ? serializeParams(m.slide.params, m.state.values) : '';
   }
 
-  show(slide: Slide<ParamSpec>, initial: ParamValues<ParamSpec>): Mounted {
+  /** The latest slide asked for: a demo that arrives after another slide was asked for is not mounted. */
+  private asked = 0;
+
+  /**
+   * Show `slide` with `initial` values: the slide before is given back at once, the demo's chunk is
+   * fetched (the first time), and it is mounted unless another slide was asked for meanwhile.
+   * Resolves with the mounted slide, or null when it was overtaken or its chunk could not be fetched.
+   */
+  async show(slide: Slide<ParamSpec>, initial: ParamValues<ParamSpec>): Promise<Mounted | null> {
+    const ticket = ++this.asked;
     this.mounted?.dispose();
     this.mounted = null;
     const body = this.o.bodies.get(slide.id)!;
-    const m = new Mounted(slide, body, {
+    let mount;
+    try {
+      mount = await slide.load();
+    } catch (err) {
+      if (ticket === this.asked) unavailable(body, err);
+      return null;
+    }
+    if (ticket !== this.asked) return null;
+    const m = new Mounted(slide, mount, body, {
       shared: this.o.shared,
       initial,
       print: false,
@@ -68,7 +85,17 @@ export class CurrentSlide {
   }
 
   dispose(): void {
+    this.asked++;
     this.mounted?.dispose();
     this.mounted = null;
   }
+}
+
+/** Say where the demo would be that it could not be fetched (offline, or a new build replaced the old). */
+function unavailable(body: HTMLElement, err: unknown): void {
+  console.error('a slide\'s demo could not be loaded', err);
+  const p = document.createElement('p');
+  p.className = 'mount-error';
+  p.textContent = 'This demo could not be loaded. Check the connection and reload the page.';
+  body.replaceChildren(p);
 }

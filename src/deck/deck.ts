@@ -105,9 +105,16 @@ export function startDeck(): void {
   });
   installProbe({ shared, current: () => current.mounted, ids: () => deckSlides.map((s) => s.id), goTo: (id) => goTo(id) });
 
-  const goTo = (id: string): void => {
+  /** The slide last asked for, mounted (what `goTo` waits for). */
+  let shown: Promise<unknown> = Promise.resolve();
+  const goTo = (id: string): Promise<unknown> => {
     const i = indexOf(id);
     if (i >= 0) deck.slide(i);
+    return shown;
+  };
+  /** The neighbours' demos are fetched ahead, so → shows the next slide without waiting. */
+  const prefetch = (i: number): void => {
+    for (const j of [i + 1, i - 1]) void deckSlides[j]?.load().catch(() => undefined);
   };
 
   /** Mount the slide reveal now shows, with the URL's state when the URL names it. */
@@ -116,10 +123,14 @@ export function startDeck(): void {
     const slide = deckSlides[i];
     if (!slide || current.id === slide.id) return;
     const here = loc.read();
-    current.show(slide, here.id === slide.id ? parseParams(slide.params, here.query) : defaults(slide.params));
+    const initial = here.id === slide.id ? parseParams(slide.params, here.query) : defaults(slide.params);
+    shown = current.show(slide, initial).then((m) => {
+      if (!m) return;
+      // A slide change is a history entry; a link's state is written back as it is shown (canonical).
+      loc.write(here.id !== slide.id);
+      prefetch(i);
+    });
     speaker?.show(slide, deckSlides[i + 1] ?? null);
-    // A slide change is a history entry; a link's state written back as it is shown (canonical).
-    loc.write(here.id !== slide.id);
     if (!applyingRemote) sync.slide(slide.id, stepOfDeck());
     announce(`Slide ${i + 1} of ${deckSlides.length}: ${slide.title}`);
   };
@@ -156,14 +167,15 @@ export function startDeck(): void {
       toggleTheme();
       const m = current.mounted;
       // Colours are read at mount: remount the slide in its current state.
-      if (m) current.show(m.slide, m.state.values);
+      const slide = deckSlides[indexOf(m?.slide.id ?? null)];
+      if (m && slide) shown = current.show(slide, m.state.values);
     },
     clock: () => current.mounted?.stage.clocks[0],
     active: () => mode !== 'embed' || document.hasFocus(),
     announce,
   });
 
-  void deck.initialize().then(() => {
+  void deck.initialize().then(async () => {
     // Reveal reads out each slide's whole text in its own live region; ours says it once, briefly.
     const status = reveal.querySelector('.aria-status');
     status?.setAttribute('aria-live', 'off');
@@ -178,6 +190,7 @@ export function startDeck(): void {
     const start = Math.max(0, indexOf(first.id));
     if (deck.getIndices().h !== start) deck.slide(start);
     onSlideChanged();
+    await shown;
     if (first.asked && indexOf(first.id) < 0 && mode !== 'embed') {
       announce(`There is no slide called “${first.asked}”; showing the first slide.`, true);
     }

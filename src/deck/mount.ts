@@ -1,6 +1,6 @@
 import { Stage, type SharedRenderer } from '../scene/host';
 import type { ParamSpec, ParamValues } from '../slides/kit/schema';
-import type { Slide, SlideContext, SlideInstance } from '../slides/types';
+import type { Mount, SlideContext, SlideInstance, SlideMeta } from '../slides/types';
 import { SlideState, type Source } from './state';
 
 export interface MountOptions {
@@ -17,7 +17,7 @@ export interface MountOptions {
   onChange?: (values: ParamValues<ParamSpec>, source: Source, committed: boolean) => void;
 }
 
-/** A slide while it is on screen: its state, its stage and its own teardown. */
+/** A slide while it is on screen (its demo loaded): its state, its stage and its own teardown. */
 export class Mounted {
   readonly state: SlideState<ParamSpec>;
   readonly stage: Stage;
@@ -26,7 +26,8 @@ export class Mounted {
   private step: number;
 
   constructor(
-    readonly slide: Slide<ParamSpec>,
+    readonly slide: SlideMeta<ParamSpec>,
+    mount: Mount<ParamSpec>,
     readonly body: HTMLElement,
     opts: MountOptions,
   ) {
@@ -57,7 +58,7 @@ export class Mounted {
     };
     body.replaceChildren();
     try {
-      this.instance = slide.mount(ctx);
+      this.instance = mount(ctx);
     } catch (err) {
       // A slide that fails must not take the deck down: say so where its demo would be.
       console.error(`slide ${slide.id} failed to mount`, err);

@@ -20,7 +20,7 @@ export async function printAll(
   for (const slide of slides) {
     const body = bodies.get(slide.id);
     if (!body) continue;
-    const m = new Mounted(slide, body, {
+    const m = new Mounted(slide, await slide.load(), body, {
       shared,
       initial: defaults(slide.params),
       print: true,

@@ -9,7 +9,8 @@ export function installProbe(src: {
   shared: SharedRenderer | null;
   current: () => Mounted | null;
   ids: () => string[];
-  goTo: (id: string) => void;
+  /** Go to a slide; resolves once its demo is mounted. */
+  goTo: (id: string) => Promise<unknown>;
 }): void {
   const clocks = (): Mounted['stage']['clocks'] => src.current()?.stage.clocks ?? [];
   const copy = <T>(v: T): T => JSON.parse(JSON.stringify(v)) as T;
@@ -27,7 +28,7 @@ export function installProbe(src: {
       play: () => clocks()[0]?.play(),
       playing: () => clocks().some((c) => c.playing),
       pause: () => clocks().forEach((c) => c.pause()),
-      goTo: (id: string) => src.goTo(id),
+      goTo: (id: string) => src.goTo(id).then(() => undefined),
     }),
   });
 }

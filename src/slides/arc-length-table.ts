@@ -1,32 +1,8 @@
-import { arcLength, arcLengthTable, type ArcLengthTable, type Curve } from '../math';
-import { CurveLine } from '../scene/curve-line';
-import { Dots } from '../scene/dots';
-import { num } from '../scene/formula';
-import { Plot } from '../scene/plot';
-import { Polyline } from '../scene/polyline';
-import { color, surface } from '../scene/theme';
-import { ARC_BOUNDS, arcCurve, arcKeysParam, keyHandles } from './kit/arc-keys';
-import { ArcTableView } from './kit/arc-table-view';
-import { bullets, el, para, readout, row, split } from './kit/layout';
+import { arcKeysParam } from './kit/arc-path';
 import { int } from './kit/schema';
 import { defineSlide } from './types';
 
-/** The slider's stops: N from 2 to 1024, roughly evenly spaced on a log scale. */
-const SAMPLE_STOPS = [
-  2, 3, 4, 5, 6, 8, 10, 12, 16, 20, 25, 32, 40, 50, 64, 80, 100, 128, 160, 200, 256, 320, 400, 512, 640, 800, 1024,
-] as const;
-const MAX_N = 1024;
-/** Errors below this are drawn on the floor of the log plot (a zero-length curve has error 0). */
-const ERR_FLOOR = 1e-7;
-
-/** Index of the stop nearest to n on the log scale (a URL may carry any N). */
-function nearestStop(n: number): number {
-  let best = 0;
-  SAMPLE_STOPS.forEach((s, i) => {
-    if (Math.abs(Math.log(s / n)) < Math.abs(Math.log(SAMPLE_STOPS[best]! / n))) best = i;
-  });
-  return best;
-}
+export const MAX_N = 1024;
 
 export default defineSlide({
   id: 'arc-length-table',
@@ -39,96 +15,5 @@ Ask: the error line has slope −2. What does that mean if we double N? (The err
   params: {
     keys: arcKeysParam(),
     n: int(10, 2, MAX_N, 'samples N'),
-  },
-  mount(ctx) {
-    const { main, side } = split(ctx.root);
-    bullets(side, [
-      'Sample the curve at small intervals of the parameter',
-      'Compute the distance between samples',
-      'Build a table of arc length for the curve',
-    ]);
-    // N on a log scale: an index into SAMPLE_STOPS, written back to the param n
-    const wrap = el('div', 'control control-slider', side);
-    const lab = el('label', '', wrap, 'Number of samples N');
-    const input = el('input', '', wrap);
-    input.type = 'range';
-    input.id = `arc-n-${Math.random().toString(36).slice(2, 8)}`;
-    lab.htmlFor = input.id;
-    input.min = '0';
-    input.max = String(SAMPLE_STOPS.length - 1);
-    input.step = '1';
-    const out = el('output', 'control-value', wrap);
-    const setN = (commit: boolean): void => ctx.set({ n: SAMPLE_STOPS[input.valueAsNumber]! }, { commit });
-    input.addEventListener('input', () => setN(false));
-    input.addEventListener('change', () => setN(true));
-    const totals = readout(side, 'Table');
-    const precise = readout(side, 'Precise');
-    const errOut = para(side, '', 'arc-result');
-
-    const top = row(main);
-    top.style.flex = '1.4';
-    const path = ctx.stage.panel(top, { bounds: ARC_BOUNDS, caption: 'Chords between the samples' });
-    path.el.style.flex = '1.6';
-    const tableBox = el('div', 'arc-table-box', top);
-    const view = new ArcTableView(tableBox, 12, 'Arc length table');
-    const plot = new Plot(ctx.stage, main, {
-      x: [2, MAX_N],
-      y: [ERR_FLOOR, 10],
-      logX: true,
-      logY: true,
-      xLabel: 'N',
-      yLabel: 'error',
-      caption: 'Error: precise length minus table length, against N',
-      legend: false, // its 3-decimal readout would say 0.000 for N > 100; the side gives the error
-    });
-
-    const faint = new CurveLine(400, { width: 8, color: surface().faint, opacity: 0.5 });
-    const chords = new Polyline({ capacity: MAX_N + 1, width: 3, color: color('linear') });
-    const samples = new Dots({ capacity: MAX_N + 1, size: 11, color: color('uniformU') });
-    path.add(faint, chords, samples);
-    const mark = new Dots({ capacity: 1, size: 20, color: color('uniformU') });
-    plot.panel.add(mark);
-    const buf = new Float32Array((MAX_N + 1) * 3);
-    let curve: Curve = arcCurve(ctx.params.keys);
-    let plotReady = false;
-
-    const update = (): void => {
-      const p = ctx.params;
-      const n = p.n;
-      curve = arcCurve(p.keys);
-      faint.setCurve(curve);
-      const table: ArcLengthTable = arcLengthTable(curve, n);
-      for (let i = 0; i <= n; i++) curve.atInto(table.u[i]!, buf, 3 * i);
-      for (let i = 0; i <= n; i++) buf[3 * i + 2] = 0;
-      chords.setPoints(buf, n + 1);
-      samples.setPoints(buf, n + 1);
-      samples.setSize(n > 200 ? 6 : n > 50 ? 8 : 11);
-      view.set(table);
-      const L = arcLength(curve);
-      const err = L - table.length;
-      const errs = SAMPLE_STOPS.map((m) => Math.max(ERR_FLOOR, L - arcLengthTable(curve, m).length));
-      if (plotReady) plot.data('error', color('uniformU'), SAMPLE_STOPS, errs);
-      else {
-        plot.data('error', color('uniformU'), SAMPLE_STOPS, errs);
-        plotReady = true;
-      }
-      mark.setPoints([...plot.world(n, Math.max(ERR_FLOOR, err)), 0], 1);
-      plot.cursor(n, `N = ${n}`);
-      const k = nearestStop(n);
-      if (input.valueAsNumber !== k) input.value = String(k);
-      out.textContent = String(n);
-      input.setAttribute('aria-valuetext', `N = ${n} samples`);
-      totals.set(`N = ${n}: length ${num(table.length, 4)}`);
-      precise.set(`arcLength = ${num(L, 4)}`);
-      errOut.textContent = `Error ${err.toExponential(1)} (${num(L > 0 ? (100 * err) / L : 0, 3)} % short)`;
-      path.describe(
-        `${n} chords between ${n + 1} samples at equal steps of u; their total ${num(table.length, 4)} falls short of the precise length ${num(L, 4)} by ${err.toExponential(1)}.`,
-      );
-      path.invalidate();
-    };
-
-    keyHandles([path], ctx, 'keys');
-    ctx.onParams(update);
-    update();
   },
 });

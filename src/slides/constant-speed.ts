@@ -1,20 +1,5 @@
-import { constantSpeed } from '../math';
-import { tex } from '../scene/formula';
-import { color } from '../scene/theme';
-import { clockBar } from './kit/clock-bar';
-import { fmt, PathRunner, quantityPlot } from './kit/ease-views';
-import { slider } from './kit/controls';
-import { bullets, readout, row, split } from './kit/layout';
 import { int } from './kit/schema';
 import { defineSlide } from './types';
-
-/** The plots run a little before 0 and after 1, where the object stands still, so the jumps show. */
-const T_RANGE: [number, number] = [-0.2, 1.2];
-
-/** v(t) of the constant-speed motion on the whole time line: at rest outside [0, 1]. */
-function constantVelocityOnLine(t: number): number {
-  return t < 0 || t > 1 ? 0 : constantSpeed.velocity(t);
-}
 
 export default defineSlide({
   id: 'constant-speed',
@@ -26,47 +11,5 @@ Play it and watch the marks on the path: equal steps of time give equal steps al
 Ask: what would a real object feel at t = 0? (An infinite acceleration, a jolt: this is why the lecture calls it too simple.)`,
   params: {
     frames: int(16, 4, 40, 'frames'),
-  },
-  mount(ctx) {
-    const { main, side } = split(ctx.root);
-    const runner = new PathRunner(ctx.stage, main, {
-      caption: 'Marks at equal time steps are equally spaced',
-      runners: [{ color: color('constant') }],
-    });
-    const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.35 });
-    clockBar(main, clock);
-    const plots = row(main);
-    const sPlot = quantityPlot(ctx.stage, plots, 's', { x: T_RANGE, y: [-0.1, 1.1] });
-    const vPlot = quantityPlot(ctx.stage, plots, 'v', { x: T_RANGE, y: [-0.1, 1.5] });
-    // Many samples so the jump at t = 0 and t = 1 is drawn as a (nearly) vertical step.
-    sPlot.fn('s = t', color('constant'), (t) => constantSpeed.distance(t), 700);
-    vPlot.fn('v = 1', color('constant'), constantVelocityOnLine, 700);
-
-    bullets(side, ['Moving at 1 m/s if meters and seconds are the units', 'Too simple to be what we want']);
-    tex(side, 's(t) = t, \\quad v(t) = \\frac{ds}{dt} = 1', true);
-    slider(side, ctx, 'frames', { label: 'Frames (equal time steps)' });
-    const step = readout(side, 'Step per frame');
-    const jump = readout(side, 'Velocity jump at t = 0');
-
-    const draw = (t: number): void => {
-      runner.draw(t);
-      sPlot.cursor(t);
-      vPlot.cursor(t);
-    };
-    const update = (): void => {
-      const n = ctx.params.frames;
-      runner.setProfile(0, constantSpeed, n);
-      const ds = constantSpeed.distance(1 / n);
-      step.set(`Δs = ${fmt(ds, 3)} of the path (${fmt(ds * runner.length, 2)} m) every frame`);
-      jump.set(`0 → ${fmt(constantSpeed.velocity(0), 0)} instantly: an abrupt start and stop`);
-      runner.panel.describe(
-        `Constant speed along a ${fmt(runner.length, 1)} m path: ${n} frames, each moving the same ${fmt(ds * runner.length, 2)} m. ` +
-          'The velocity steps from 0 to 1 at t = 0 and back to 0 at t = 1, so the object starts and stops abruptly.',
-      );
-      draw(clock.t);
-    };
-    clock.onTick(draw);
-    ctx.onParams(update);
-    update();
   },
 });

@@ -1,9 +1,10 @@
 import type { ParamSpec } from './kit/schema';
-import type { Slide } from './types';
+import type { Mount, Slide, SlideMeta } from './types';
 
 /**
  * The lecture in order. Ids are fixed by the issues and deep-linked from course pages: never
- * rename one. Each slide is the default export of `src/slides/<id>.ts`.
+ * rename one. Slide `<id>` is `src/slides/<id>.ts` (its metadata, loaded with the deck) and
+ * `src/slides/<id>.mount.ts` (its demo, a chunk of its own, loaded when it is shown).
  */
 export const ORDER = [
   'title',
@@ -49,10 +50,30 @@ export const ORDER = [
   'summary',
 ] as const;
 
-const modules = import.meta.glob<{ default: Slide<ParamSpec> }>('./*.ts', { eager: true });
+const metas = import.meta.glob<SlideMeta<ParamSpec>>(['./*.ts', '!./*.mount.ts', '!./index.ts', '!./types.ts'], {
+  eager: true,
+  import: 'default',
+});
+const mounts = import.meta.glob<Mount<ParamSpec>>('./*.mount.ts', { import: 'default' });
+
+/** A slide of the registry: `load` fetches its demo once and keeps the promise. */
+function withDemo(meta: SlideMeta<ParamSpec>, fetch: () => Promise<Mount<ParamSpec>>): Slide<ParamSpec> {
+  let loading: Promise<Mount<ParamSpec>> | null = null;
+  return Object.freeze({
+    ...meta,
+    load() {
+      loading ??= fetch().catch((err: unknown) => {
+        loading = null; // a failed fetch (offline, a new build) may succeed when asked again
+        throw err;
+      });
+      return loading;
+    },
+  });
+}
 
 /** The slides that exist, in lecture order. */
 export const slides: readonly Slide<ParamSpec>[] = ORDER.flatMap((id) => {
-  const m = modules[`./${id}.ts`];
-  return m ? [m.default] : [];
+  const meta = metas[`./${id}.ts`];
+  const mount = mounts[`./${id}.mount.ts`];
+  return meta && mount ? [withDemo(meta, mount)] : [];
 });

@@ -1,17 +1,5 @@
-import { parabolicEase, type ParabolicEase } from '../math';
-import { Formula, num as texNum, tex } from '../scene/formula';
-import { Polyline } from '../scene/polyline';
-import { color } from '../scene/theme';
-import { clockBar } from './kit/clock-bar';
-import { slider } from './kit/controls';
-import { fmt, quantity, quantityPlot } from './kit/ease-views';
-import { knotHandles } from './kit/knot-handles';
-import { el, row, split } from './kit/layout';
 import { num } from './kit/schema';
 import { defineSlide } from './types';
-
-/** Hatching under the trapezoid (the kit has no fill): one meander, up, along v, down, along the axis. */
-const HATCH = 48;
 
 export default defineSlide({
   id: 'parabolic-ease',
@@ -24,77 +12,5 @@ Ask: what happens to A as t1 goes to 0? (It grows without bound: an instant star
   params: {
     t1: num(0.3, 0, 1, 0.01, 't1 (end of acceleration)'),
     t2: num(0.7, 0, 1, 0.01, 't2 (start of deceleration)', { atLeast: 't1' }),
-  },
-  mount(ctx) {
-    const { main, side } = split(ctx.root, 'wide');
-    const c = color('parabolic');
-    const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.45 });
-    const vPlot = quantityPlot(ctx.stage, main, 'v', { y: [0, 2.2], caption: 'v(t): a trapezoid of area 1; drag t1 and t2', legend: false });
-    const hatch = new Polyline({ capacity: HATCH * 2 + 2, width: 2, color: c, opacity: 0.35 });
-    vPlot.panel.add(hatch);
-    const areaLabel = el('span', 'world-label', vPlot.panel.overlay);
-    clockBar(main, clock);
-    const plots = row(main);
-    const aPlot = quantityPlot(ctx.stage, plots, 'a', { y: [-10, 10], caption: 'a(t): A, 0, deceleration', legend: false });
-    const sPlot = quantityPlot(ctx.stage, plots, 's', { caption: 's(t)', legend: false });
-    let ease: ParabolicEase = parabolicEase(ctx.params.t1, ctx.params.t2);
-    vPlot.fn('v', c, quantity(ease, 'v'), 400);
-    aPlot.fn('a', c, quantity(ease, 'a'), 400);
-    sPlot.fn('s', c, quantity(ease, 's'));
-
-    tex(side, String.raw`V_1 = V_2 \rightarrow A * t_1 = -D * (1 - t_2)`, true);
-    const live = new Formula(side, '');
-    tex(side, String.raw`v_0 = \frac{2}{1 + t_2 - t_1}`, true);
-    const v0Live = new Formula(side, '');
-    el('p', 'ease-note', side, 'The lecture’s D is signed: a deceleration is a negative acceleration, so D < 0 and −D·(1 − t2) > 0.');
-    slider(side, ctx, 't1', { label: 't1: end of acceleration' });
-    slider(side, ctx, 't2', { label: 't2: start of deceleration' });
-
-    knotHandles(vPlot, ctx, ['t1', 't2'], {
-      color: c,
-      y: (p) => parabolicEase(p.t1, p.t2).v0,
-      describe: (key, t) => `${key} at t = ${fmt(t)}`,
-    });
-
-    const timePlots = [vPlot, aPlot, sPlot];
-    const draw = (t: number): void => {
-      for (const p of timePlots) p.cursor(t);
-    };
-    const update = (): void => {
-      const { t1, t2 } = ctx.params;
-      ease = parabolicEase(t1, t2);
-      vPlot.setFn('v', quantity(ease, 'v'));
-      aPlot.setFn('a', quantity(ease, 'a'));
-      sPlot.setFn('s', quantity(ease, 's'));
-      const pts: number[] = [];
-      for (let i = 0; i <= HATCH; i++) {
-        const [x, y] = vPlot.world(i / HATCH, ease.velocity(i / HATCH));
-        if (i % 2 === 0) pts.push(x, 0, 0, x, y, 0);
-        else pts.push(x, y, 0, x, 0, 0);
-      }
-      hatch.setPoints(pts);
-      const area = ease.distance(1) - ease.distance(0);
-      areaLabel.textContent = `area = ${fmt(area, 3)}`;
-      const [fx, fy] = vPlot.panel.toBox(vPlot.world(0.5, ease.v0 / 2));
-      areaLabel.style.left = `${fx * 100}%`;
-      areaLabel.style.top = `${fy * 100 + 6}%`;
-      const D = -ease.D; // the lecture's signed deceleration
-      const inf = (v: number): string => (Number.isFinite(v) ? texNum(v, 2) : '\\infty');
-      live.set(
-        t1 > 0 && t2 < 1
-          ? String.raw`${inf(ease.A)} \cdot ${texNum(t1)} = -(${inf(D)}) \cdot ${texNum(1 - t2)} = ${texNum(ease.A * t1, 3)}`
-          : String.raw`${t1 === 0 ? 'A = \\infty' : `A = ${inf(ease.A)}`},\; ${t2 === 1 ? 'D = -\\infty' : `D = ${inf(D)}`}\;\text{(a jump)}`,
-      );
-      v0Live.set(String.raw`v_0 = \frac{2}{1 + ${texNum(t2)} - ${texNum(t1)}} = ${texNum(ease.v0, 3)}`);
-      vPlot.panel.describe(
-        `Velocity rises at A = ${fmt(ease.A)} until t1 = ${fmt(t1)}, stays at v0 = ${fmt(ease.v0, 3)} until t2 = ${fmt(t2)}, then falls at ${fmt(ease.D)} per unit time to 0. ` +
-          `The trapezoid's area, the distance travelled, is ${fmt(area, 3)}.`,
-      );
-      vPlot.panel.invalidate();
-      draw(clock.t);
-    };
-    clock.onTick(draw);
-    ctx.onParams(update);
-    update();
   },
 });

@@ -1,20 +1,5 @@
-import { sineLinearEase, type SineLinearEase } from '../math';
-import { Formula, num as texNum } from '../scene/formula';
-import { color } from '../scene/theme';
-import { clockBar } from './kit/clock-bar';
-import { slider } from './kit/controls';
-import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
-import { knotHandles } from './kit/knot-handles';
-import { readout, row, split } from './kit/layout';
 import { num } from './kit/schema';
 import { defineSlide } from './types';
-import './sine-linear-ease.css';
-
-const FORMULA = String.raw`s(t) = \frac{1}{f}\begin{cases}
-k_1\frac{2}{\pi}\left(\sin\left(\frac{t}{k_1}\frac{\pi}{2} - \frac{\pi}{2}\right) + 1\right) & t \le k_1 \\
-k_1\frac{2}{\pi} + t - k_1 & k_1 \le t \le k_2 \\
-k_1\frac{2}{\pi} + k_2 - k_1 + (1 - k_2)\frac{2}{\pi}\sin\left(\frac{t - k_2}{1 - k_2}\frac{\pi}{2}\right) & k_2 \le t
-\end{cases}`;
 
 export default defineSlide({
   id: 'sine-linear-ease',
@@ -27,55 +12,5 @@ Ask: if the ease-in and ease-out get shorter, must the cruise velocity go up or 
   params: {
     k1: num(0.25, 0, 1, 0.01, 'k1 (end of ease-in)'),
     k2: num(0.7, 0, 1, 0.01, 'k2 (start of ease-out)', { atLeast: 'k1' }),
-  },
-  mount(ctx) {
-    const { main, side } = split(ctx.root, 'wide');
-    const c = color('sine');
-    const runner = new PathRunner(ctx.stage, main, { caption: 'Spacing chart', runners: [{ color: c }] });
-    const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.3 });
-    clockBar(main, clock);
-    const plots = row(main);
-    const vPlot = quantityPlot(ctx.stage, plots, 'v', { y: [0, 1.8], caption: 'v(t): drag k1 and k2', legend: false });
-    const sPlot = quantityPlot(ctx.stage, plots, 's', { caption: 's(t)', legend: false });
-    let ease: SineLinearEase = sineLinearEase(0.25, 0.7);
-    vPlot.fn('v', c, quantity(ease, 'v'));
-    sPlot.fn('s', c, quantity(ease, 's'));
-
-    new Formula(side, FORMULA, true, 'ease-formula-small');
-    const norm = new Formula(side, '');
-    slider(side, ctx, 'k1', { label: 'k1: end of ease-in' });
-    slider(side, ctx, 'k2', { label: 'k2: start of ease-out' });
-    const cruise = readout(side, 'Cruise');
-    const ends = readout(side, 'Normalised');
-
-    // time only: the height follows from the normalisation
-    knotHandles(vPlot, ctx, ['k1', 'k2'], { color: c, y: (p) => 1 / sineLinearEase(p.k1, p.k2).f, describe: (key, t) => `${key} at t = ${fmt(t)}` });
-
-    const draw = (t: number): void => {
-      runner.draw(t);
-      vPlot.cursor(t);
-      sPlot.cursor(t);
-    };
-    const update = (): void => {
-      const p = ctx.params;
-      ease = sineLinearEase(p.k1, p.k2);
-      vPlot.setFn('v', quantity(ease, 'v'));
-      sPlot.setFn('s', quantity(ease, 's'));
-      norm.set(
-        String.raw`f = k_1\tfrac{2}{\pi} + k_2 - k_1 + (1 - k_2)\tfrac{2}{\pi} = ${texNum(ease.f, 3)}`,
-      );
-      cruise.set(`v = 1/f = ${fmt(ease.peakVelocity, 3)}, peak |a| = ${fmt(ease.peakAcceleration)}`);
-      ends.set(`s(1) = ${fmt(ease.distance(1), 3)}, v(0) = ${fmt(ease.velocity(0), 3)}, v(1) = ${fmt(ease.velocity(1), 3)}`);
-      runner.setProfile(0, ease, 16);
-      const eases = [p.k1 > 0 ? `eases in until t = ${fmt(p.k1)}` : 'starts abruptly (k1 = 0)', p.k2 < 1 ? `eases out from t = ${fmt(p.k2)}` : 'stops abruptly (k2 = 1)'];
-      runner.panel.describe(
-        `Sine ease-in, constant velocity, sine ease-out: the object ${eases[0]}, cruises at ${fmt(1 / ease.f, 3)} between, and ${eases[1]}. ` +
-          `The pieces cover f = ${fmt(ease.f, 3)}; dividing by f makes s(1) = 1.`,
-      );
-      draw(clock.t);
-    };
-    clock.onTick(draw);
-    ctx.onParams(update);
-    update();
   },
 });

@@ -35,7 +35,15 @@ export interface SlideInstance {
   dispose?(): void;
 }
 
-export interface Slide<S extends ParamSpec = ParamSpec> {
+/** A slide's demo: builds it into `ctx.root`, binds its controls, returns its teardown. */
+export type Mount<S extends ParamSpec = ParamSpec> = (ctx: SlideContext<S>) => SlideInstance | void;
+
+/**
+ * What the deck knows of a slide without loading its demo (`src/slides/<id>.ts`): the deck's
+ * sections, the speaker notes, the permalink's schema. The demo is `src/slides/<id>.mount.ts`,
+ * a chunk of its own, loaded when the slide is shown.
+ */
+export interface SlideMeta<S extends ParamSpec = ParamSpec> {
   /** Stable id: `#/<id>` opens the slide; course pages deep-link to it, so it never changes. */
   readonly id: string;
   readonly title: string;
@@ -44,11 +52,16 @@ export interface Slide<S extends ParamSpec = ParamSpec> {
   readonly params: S;
   /** Extra reveal steps after the first view: a question first, then its answer. */
   readonly steps?: number;
-  mount(ctx: SlideContext<S>): SlideInstance | void;
 }
 
-/** Declare a slide with its params' types inferred (and its spec's cross-field rules checked). */
-export function defineSlide<const S extends ParamSpec>(slide: Slide<S>): Slide<S> {
+/** A slide of the registry: its metadata and the way to its demo. */
+export interface Slide<S extends ParamSpec = ParamSpec> extends SlideMeta<S> {
+  /** The demo's chunk, loaded once (and prefetched for the neighbours in the deck). */
+  load(): Promise<Mount<S>>;
+}
+
+/** Declare a slide's metadata with its params' types inferred (and its spec's cross-field rules checked). */
+export function defineSlide<const S extends ParamSpec>(slide: SlideMeta<S>): SlideMeta<S> {
   checkSpec(slide.id, slide.params);
   return slide;
 }

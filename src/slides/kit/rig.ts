@@ -1,6 +1,7 @@
 import { clampToRanges, clampToRangesInto, forwardKinematics, forwardKinematicsInto, rangeToUnit, unitToRange, unitToRangeInto } from '../../math';
 import { Dots } from '../../scene/dots';
 import { Polyline } from '../../scene/polyline';
+import { AVARS } from './avars';
 import { el } from './layout';
 import './rig.css';
 
@@ -10,29 +11,9 @@ import './rig.css';
  * the lecture's point: keys are points, in-betweens interpolate them. Forward kinematics here.
  */
 
-export interface Avar {
-  readonly name: string;
-  /** Short name for tight places (axis pickers, labels). */
-  readonly short: string;
-  readonly min: number;
-  readonly max: number;
-  readonly unit: string;
-}
-
-/** Avars in pose order. Angles in degrees (readable in the permalink), lengths in world units. */
-export const AVARS: readonly Avar[] = [
-  { name: 'root x', short: 'x', min: -1, max: 1, unit: '' },
-  { name: 'root y', short: 'y', min: -0.6, max: 0.6, unit: '' },
-  { name: 'shoulder θ1', short: 'θ1', min: -180, max: 180, unit: '°' },
-  { name: 'elbow θ2', short: 'θ2', min: -150, max: 150, unit: '°' },
-  { name: 'wrist θ3', short: 'θ3', min: -120, max: 120, unit: '°' },
-];
-
 /** Bone lengths, longest first, so the limb reads as upper arm, forearm, hand. */
 const BONES = [0.75, 0.6, 0.32] as const;
 
-/** The range a points param of poses must allow (the widest avar). */
-export const POSE_RANGE = { min: -180, max: 180 } as const;
 
 /** Clamp every avar into its range (and non-finite values to its middle): a pose is always drawable. */
 const clampPose = (pose: readonly number[]): number[] => clampToRanges(pose, AVARS);

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { cardinalTension, slideSpline } from '../../src/slides/catmull-rom';
+import { cardinalTension, slideSpline } from '../../src/slides/catmull-rom.mount';
 
 const P = [
   [-1.9, -0.5],

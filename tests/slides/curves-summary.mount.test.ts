@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { bezierSpline, catmullRomSpline, lagrangeCurve, linearSpline, naturalSpline } from '../../src/math';
-import { jointContinuity } from '../../src/slides/curves-summary';
+import { jointContinuity } from '../../src/slides/curves-summary.mount';
 
 const P = [
   [-1.8, -0.5],

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { bezierSpline, continuityAt, enforceJoint } from '../../src/math';
-import { angleBetween, jointVerdict } from '../../src/slides/bezier-composite';
+import { angleBetween, jointVerdict } from '../../src/slides/bezier-composite.mount';
 import { IDENTITY } from '../math/tolerances';
 
 const P = [

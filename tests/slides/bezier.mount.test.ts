@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { slopeText } from '../../src/slides/bezier';
+import { slopeText } from '../../src/slides/bezier.mount';
 
 describe('slopeText', () => {
   it('never shows Infinity or NaN', () => {

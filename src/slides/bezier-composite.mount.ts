@@ -1,0 +1,118 @@
+import { bezierSpline, continuityAt, enforceJoint, type Continuity } from '../math';
+import { Arrow } from '../scene/arrow';
+import { CurveLine } from '../scene/curve-line';
+import { Dots } from '../scene/dots';
+import { Formula, num as fmt } from '../scene/formula';
+import { Polyline } from '../scene/polyline';
+import { color, surface } from '../scene/theme';
+import { choices } from './kit/controls';
+import { atStep, bullets, el, readout, split } from './kit/layout';
+import { pointHandles } from './kit/point-handles';
+import { WorldLabel } from './kit/world-label';
+import type slide from './bezier-composite';
+import type { SlideContext, SlideInstance } from './types';
+
+/** Index of the joint p4 and of its neighbours p3, p5 in the 7 controls. */
+const J = 3;
+const BOUNDS = { x: [-2, 2], y: [-1.1, 1.1] } as const;
+/** The verdict at the joint in words, from continuityAt. */
+export function jointVerdict(c: Continuity): { short: string; long: string } {
+  if (c.k >= 1) return { short: 'C1: smooth', long: 'C1: same direction and same speed on both sides' };
+  if (c.g1) return { short: 'G1 only', long: 'G1: same direction, but the speed jumps (not C1)' };
+  return { short: 'kink!', long: 'a kink: the slope is discontinuous (only C0)' };
+}
+/** Angle in degrees between two vectors (0 when either is zero). */
+export function angleBetween(a: readonly number[], b: readonly number[]): number {
+  const la = Math.hypot(...a);
+  const lb = Math.hypot(...b);
+  if (!(la > 0 && lb > 0)) return 0;
+  const c = a.reduce((s, x, i) => s + x * b[i]!, 0) / (la * lb);
+  return (Math.acos(Math.max(-1, Math.min(1, c))) * 180) / Math.PI;
+}
+
+export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
+  const { main, side } = split(ctx.root);
+  const panel = ctx.stage.panel(main, { bounds: BOUNDS, caption: 'Segment 1: p1..p4, segment 2: p4..p7' });
+  bullets(side, [
+    'Control points at consecutive segments need be collinear to avoid a discontinuity of slope',
+  ]);
+  choices(side, ctx, 'joint', 'p3 and p5 around the joint p4', {
+    free: 'free',
+    collinear: 'keep collinear',
+    mirrored: 'collinear, equal spacing',
+  });
+  const verdict = el('p', '', side);
+  verdict.style.fontWeight = '700';
+  const legend = el('p', '', side);
+  el('span', '', legend, '→ end tangent of segment 1').style.color = color('hermite');
+  el('br', '', legend);
+  el('span', '', legend, '→ start tangent of segment 2').style.color = color('accent');
+  const angle = readout(side, 'angle between tangents:');
+  const speed = readout(side, 'speed right / left:');
+  el('p', 'question', side, 'Where must p3 and p5 be for a smooth joint?');
+  const answer = el('div', 'answer', side);
+  new Formula(answer, `G^1:\\ p_3,\\,p_4,\\,p_5 \\text{ collinear} \\qquad C^1:\\ p_4 - p_3 = p_5 - p_4`);
+  atStep(ctx, answer, 1);
+
+  const polygon = new Polyline({ capacity: 7, width: 3, color: surface().faint });
+  const curve = new CurveLine(300, { width: 5, color: color('bezier') });
+  const kink = new Dots({ capacity: 1, size: 44, ring: 5, color: color('lagrange') });
+  const left = new Arrow({ width: 4, color: color('hermite') });
+  const right = new Arrow({ width: 4, color: color('accent') });
+  panel.add(polygon, curve, left, right, kink);
+  const jointLabel = new WorldLabel(panel, '', color('lagrange'));
+
+  let cont: Continuity = continuityAt(bezierSpline(ctx.params.p), 0.5);
+  const drawArrows = (): void => {
+    const p4 = ctx.params.p[J]!;
+    const head = 18 / Math.max(1e-6, panel.pixelsPerUnit());
+    // Global P′ at the joint is 2 × 3(p4 − p3): a sixth of it is the polygon leg, drawn from p4.
+    const tipL = p4.map((x, k) => x + cont.left[1]![k]! / 6);
+    const tipR = p4.map((x, k) => x + cont.right[1]![k]! / 6);
+    left.set(p4, tipL, head);
+    right.set(p4, tipR, head);
+    panel.invalidate();
+  };
+  panel.onLayout(drawArrows);
+
+  let lastMode = ctx.params.joint;
+  const update = (): void => {
+    const { p, joint } = ctx.params;
+    if (joint !== lastMode) {
+      lastMode = joint;
+      if (joint !== 'free') return ctx.set({ p: enforceJoint(p, J - 1, joint) }, { commit: true });
+    }
+    const spline = bezierSpline(p);
+    cont = continuityAt(spline, 0.5);
+    curve.setCurve(spline);
+    polygon.setPoints2(p);
+    const v = jointVerdict(cont);
+    const deg = angleBetween(cont.left[1]!, cont.right[1]!);
+    const l = Math.hypot(...cont.left[1]!);
+    const ratio = l > 1e-9 ? Math.hypot(...cont.right[1]!) / l : 0;
+    kink.visible = cont.k < 1;
+    kink.setColor(cont.g1 ? color('accent') : color('lagrange'));
+    kink.setPoints2([p[J]!]);
+    jointLabel.el.style.color = cont.g1 ? color('accent') : color('lagrange');
+    // below p4, clear of its handle tag
+    jointLabel.set([p[J]![0]!, p[J]![1]! - 0.3], v.short);
+    verdict.textContent = `At p4: ${v.long}`;
+    verdict.style.color = cont.k >= 1 ? '' : jointLabel.el.style.color;
+    angle.set(`${fmt(deg, 1)}°`);
+    speed.set(fmt(ratio));
+    drawArrows();
+    panel.describe(
+      `Two Bézier segments meet at p4 (${fmt(p[J]![0]!)}, ${fmt(p[J]![1]!)}): ${v.long}. ` +
+        `The tangents on the two sides differ by ${fmt(deg, 1)} degrees; the speed after the joint is ${fmt(ratio)} times the speed before.`,
+    );
+  };
+
+  pointHandles(panel, ctx, 'p', {
+    min: [BOUNDS.x[0], BOUNDS.y[0]],
+    max: [BOUNDS.x[1], BOUNDS.y[1]],
+    color: (i) => (i % 3 === 0 ? color('bezier') : color('key')),
+    rule: (next, moved, before) => enforceJoint(next, moved, ctx.params.joint, before[J]),
+  });
+  ctx.onParams(update);
+  update();
+}

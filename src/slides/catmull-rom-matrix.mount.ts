@@ -1,0 +1,96 @@
+import { HERMITE, catmullRom, catmullRomSpline, catmullRomToHermite, type Point } from '../math';
+import { Arrow } from '../scene/arrow';
+import { CurveLine } from '../scene/curve-line';
+import { Formula, bmatrix, num as fmt } from '../scene/formula';
+import { Polyline } from '../scene/polyline';
+import { color, surface } from '../scene/theme';
+import { slider } from './kit/controls';
+import { el, para, split } from './kit/layout';
+import { pointHandles } from './kit/point-handles';
+import type slide from './catmull-rom-matrix';
+import type { SlideContext, SlideInstance } from './types';
+
+const BOUNDS = { x: [-2, 2], y: [-1.1, 1.1] } as const;
+/** The lecture's typical tension, kept as a faint reference curve. */
+const TYPICAL_S = 0.5;
+/** The one segment from p2 to p3 that p1..p4 determine, with tension s. */
+function crSegment(p: readonly Point[], s: number): ReturnType<typeof catmullRomSpline> {
+  return catmullRomSpline([p[1]!, p[2]!], { tension: s, ends: { before: p[0]!, after: p[3]! } });
+}
+const G = '\\begin{bmatrix} p_1 \\\\ p_2 \\\\ p_3 \\\\ p_4 \\end{bmatrix}';
+
+export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
+  const root = ctx.root;
+  root.style.flexDirection = 'column';
+  root.style.gap = '10px';
+  const product = new Formula(root, '');
+  product.el.style.fontSize = '26px';
+  const { main, side } = split(el('div', 'slide-body', root), 'wide');
+  const panel = ctx.stage.panel(main, {
+    bounds: BOUNDS,
+    caption: 'The segment p2 → p3 for this s (faint: s = 1/2)',
+  });
+  slider(side, ctx, 's', { label: 'Tension s (typically 1/2)' });
+  const lecture = new Formula(
+    side,
+    `P(u) = U^T \\begin{bmatrix} -s & 2-s & s-2 & s \\\\ 2s & s-3 & 3-2s & -s \\\\ -s & 0 & s & 0 \\\\ 0 & 1 & 0 & 0 \\end{bmatrix} ${G}`,
+  );
+  lecture.el.style.fontSize = '26px';
+  para(side, 'Derivation:');
+  new Formula(
+    side,
+    `\\begin{gathered} P(0) = p_2,\\; P'(0) = s(p_3 - p_1) \\\\ P(1) = p_3,\\; P'(1) = s(p_4 - p_2) \\end{gathered}`,
+  );
+
+  const faint = surface().faint;
+  const polygon = new Polyline({ capacity: 4, width: 3, color: faint });
+  const reference = new CurveLine(100, { width: 3, color: color('catmullRom'), opacity: 0.4 });
+  const curve = new CurveLine(100, { width: 5, color: color('catmullRom') });
+  const arrows = [0, 1].map(() => new Arrow({ width: 4, color: color('hermite') }));
+  panel.add(polygon, reference, curve, ...arrows);
+
+  let seg = crSegment(ctx.params.p, ctx.params.s);
+  const drawArrows = (): void => {
+    const p = ctx.params.p;
+    const head = 16 / Math.max(1e-6, panel.pixelsPerUnit());
+    [1, 2].forEach((k, j) =>
+      arrows[j]!.set(
+        p[k]!,
+        p[k]!.map((x, d) => x + seg.tangents[j]![d]!),
+        head,
+      ),
+    );
+    panel.invalidate();
+  };
+  panel.onLayout(drawArrows);
+
+  const update = (): void => {
+    const { s, p } = ctx.params;
+    const t = catmullRomToHermite(s);
+    const m = catmullRom(s);
+    product.set(
+      `\\underbrace{${bmatrix(HERMITE, 0)}}_{\\displaystyle\\text{Hermite}} \\underbrace{${bmatrix(t)}}_{\\displaystyle T(s),\\ s\\,=\\,${fmt(s)}} = ` +
+        `\\underbrace{${bmatrix(m)}}_{\\displaystyle\\text{Catmull-Rom}}`,
+    );
+    seg = crSegment(p, s);
+    curve.setCurve(seg);
+    reference.setCurve(crSegment(p, TYPICAL_S));
+    reference.visible = s !== TYPICAL_S;
+    polygon.setPoints2(p);
+    drawArrows();
+    const [t0, t1] = seg.tangents;
+    panel.describe(
+      `One Catmull-Rom segment from p2 to p3 with tension s = ${fmt(s)}: it leaves p2 with tangent (${fmt(t0![0]!)}, ${fmt(t0![1]!)}) = s(p3 − p1) ` +
+        `and arrives at p3 with tangent (${fmt(t1![0]!)}, ${fmt(t1![1]!)}) = s(p4 − p2). ` +
+        `The top row of the Catmull-Rom matrix is ${m[0].map((v) => fmt(v)).join(', ')}.`,
+    );
+  };
+
+  pointHandles(panel, ctx, 'p', {
+    min: [BOUNDS.x[0], BOUNDS.y[0]],
+    max: [BOUNDS.x[1], BOUNDS.y[1]],
+    color: (i) => (i === 1 || i === 2 ? color('catmullRom') : color('key')),
+  });
+  ctx.onParams(update);
+  update();
+}

@@ -1,0 +1,128 @@
+import { catmullRomSpline, continuityAt, type CatmullRomSpline, type Point } from '../math';
+import { Arrow } from '../scene/arrow';
+import { CurveLine } from '../scene/curve-line';
+import { Dots } from '../scene/dots';
+import { Formula, num as fmt } from '../scene/formula';
+import { Polyline } from '../scene/polyline';
+import { color, surface } from '../scene/theme';
+import { choices, slider } from './kit/controls';
+import { bullets, para, readout, split } from './kit/layout';
+import { pointHandles } from './kit/point-handles';
+import { N } from './catmull-rom';
+import type slide from './catmull-rom';
+import type { SlideContext, SlideInstance } from './types';
+
+const BOUNDS = { x: [-2.2, 2.2], y: [-1.2, 1.2] } as const;
+/** The "cardinal" tension c of tools whose tangent is (1 − c)/2 · (p_{i+1} − p_{i−1}): c = 1 − 2s. */
+export function cardinalTension(s: number): number {
+  return 1 - 2 * s;
+}
+/** The spline of the slide's state: extrapolated ends, or the dragged extra points p0 and p_{n+1}. */
+export function slideSpline(
+  p: readonly Point[],
+  s: number,
+  ends: 'extrapolate' | 'extra points',
+  extra: readonly Point[],
+): CatmullRomSpline {
+  return catmullRomSpline(p, {
+    tension: s,
+    ends: ends === 'extrapolate' ? 'extrapolate' : { before: extra[0]!, after: extra[1]! },
+  });
+}
+
+export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
+  const { main, side } = split(ctx.root);
+  const panel = ctx.stage.panel(main, {
+    bounds: BOUNDS,
+    caption: 'Catmull-Rom spline; rings: the four points of the chosen segment',
+  });
+  bullets(side, [
+    'An interpolating cubic spline with built-in C1 continuity',
+    'Fewer control points than Hermite/Bézier, but less freedom',
+  ]);
+  new Formula(side, `p'_i = s\\,(p_{i+1} - p_{i-1})`);
+  slider(side, ctx, 'seg', { label: 'Segment', format: (i) => `p${i} → p${i + 1}` });
+  const shapers = readout(side, 'shaped by');
+  slider(side, ctx, 's', { label: 'Tension s' });
+  choices(side, ctx, 'ends', 'End tangents', {
+    extrapolate: 'extrapolate',
+    'extra points': 'extra points p0, p7',
+  });
+  para(side, '"Tension" in other tools:');
+  const three = readout(side, 'three.js CatmullRomCurve3 tension = s =');
+  const cardinal = readout(side, 'cardinal c, with s = (1 − c)/2: c =');
+
+  const chords = [0, 1].map(() => new Polyline({ capacity: 2, width: 3, color: surface().faint }));
+  const curve = new CurveLine(400, { width: 4, color: color('catmullRom') });
+  const segLine = new CurveLine(100, { width: 10, color: color('catmullRom'), opacity: 0.45 });
+  const phantoms = new Dots({ capacity: 2, size: 16, ring: 3, color: surface().axis });
+  const rings = new Dots({ capacity: 4, size: 44, ring: 4, color: color('accent') });
+  const arrows = [0, 1].map(() => new Arrow({ width: 4, color: color('hermite') }));
+  panel.add(...chords, segLine, curve, phantoms, rings, ...arrows);
+
+  // handles stay a little inside the panel, so that their 44 px targets stay on it
+  const bounds = {
+    min: [BOUNDS.x[0] + 0.1, BOUNDS.y[0] + 0.1],
+    max: [BOUNDS.x[1] - 0.1, BOUNDS.y[1] - 0.1],
+  };
+  let spline = slideSpline(ctx.params.p, ctx.params.s, ctx.params.ends, ctx.params.extra);
+  const drawArrows = (): void => {
+    const { p, seg } = ctx.params;
+    const head = 18 / Math.max(1e-6, panel.pixelsPerUnit());
+    [seg - 1, seg].forEach((k, j) => {
+      // tangents are in local u of one segment: the Hermite P′ of the lecture, drawn full size
+      arrows[j]!.set(
+        p[k]!,
+        p[k]!.map((x, d) => x + spline.tangents[k]![d]!),
+        head,
+      );
+    });
+    panel.invalidate();
+  };
+  panel.onLayout(drawArrows);
+
+  let lastEnds = ctx.params.ends;
+  const update = (): void => {
+    const { p, s, seg, ends, extra } = ctx.params;
+    if (ends !== lastEnds) {
+      lastEnds = ends;
+      // Start the extra points where the extrapolated ones were, so the curve does not jump.
+      if (ends === 'extra points') {
+        const inside = (q: Point): number[] =>
+          q.map((x, d) => Math.min(bounds.max[d]!, Math.max(bounds.min[d]!, x)));
+        return ctx.set({ extra: [inside(spline.before), inside(spline.after)] }, { commit: true });
+      }
+    }
+    spline = slideSpline(p, s, ends, extra);
+    curve.setCurve(spline);
+    const n = N - 1;
+    segLine.setCurveRange(spline, (seg - 1) / n, seg / n);
+    const ext = [spline.before, ...p, spline.after];
+    rings.setPoints2(ext.slice(seg - 1, seg + 3));
+    phantoms.setPoints2([spline.before, spline.after]);
+    [seg - 1, seg].forEach((k, j) => chords[j]!.setPoints2([ext[k]!, ext[k + 2]!]));
+    drawArrows();
+    const names = [seg - 1, seg, seg + 1, seg + 2].map((i) => `p${i}`);
+    shapers.set(names.join(', '));
+    // three.js multiplies (p2 − p0) by its tension: the same number as our s
+    three.set(fmt(s));
+    cardinal.set(fmt(cardinalTension(s)));
+    const joints = Array.from({ length: n - 1 }, (_, i) => continuityAt(spline, (i + 1) / n));
+    const c1 = joints.every((c) => c.k >= 1);
+    panel.describe(
+      `Catmull-Rom spline through 6 points with tension s = ${fmt(s)}; segment ${seg} from p${seg} to p${seg + 1} is shaped only by ${names.join(', ')}. ` +
+        `Its tangent at p${seg} is parallel to the chord from ${names[0]} to ${names[2]}. ${c1 ? 'Every joint is C1.' : 'With s = 0 the tangents vanish and the curve stops at every point.'} ` +
+        `End tangents: ${ends === 'extrapolate' ? 'extrapolated' : 'from the extra points p0 and p7'}.`,
+    );
+  };
+
+  pointHandles(panel, ctx, 'p', { ...bounds, color: color('catmullRom') });
+  pointHandles(panel, ctx, 'extra', {
+    ...bounds,
+    color: surface().axis,
+    label: (i) => (i === 0 ? 'p0' : `p${N + 1}`),
+    visible: (p) => p.ends === 'extra points',
+  });
+  ctx.onParams(update);
+  update();
+}

@@ -1,0 +1,49 @@
+import { hermiteSpline } from '../math';
+import { CurveLine } from '../scene/curve-line';
+import { Formula, num } from '../scene/formula';
+import { color } from '../scene/theme';
+import { choices } from './kit/controls';
+import { para, split } from './kit/layout';
+import { tangentRig } from './kit/tangent-rig';
+import type slide from './hermite';
+import type { SlideContext, SlideInstance } from './types';
+import './hermite.css';
+
+const B = { x: [-2.4, 2.4] as const, y: [-2, 2] as const };
+
+export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
+  const { main, side } = split(ctx.root, 'wide');
+  const panel = ctx.stage.panel(main, { bounds: B, caption: 'Hermite curve; arrows: P′(0)/3 and P′(1)/3' });
+  const curveLine = new CurveLine(200, { width: 5, color: color('hermite') });
+  panel.add(curveLine);
+  tangentRig(panel, ctx, { points: 'p', tangents: 't', bounds: B, pointLabels: ['p1 = P(0)', 'p2 = P(1)'], tangentLabels: ['P′(0)', 'P′(1)'] });
+
+  choices(side, ctx, 'component', 'Component', { x: 'x', y: 'y' });
+  const given = new Formula(side, '', true, 'hermite-eqs');
+  para(side, 'Solution:', 'hermite-solution-label');
+  const solved = new Formula(side, '', true, 'hermite-eqs');
+
+  const update = (): void => {
+    const { p, t, component } = ctx.params;
+    const curve = hermiteSpline(p, t);
+    curveLine.setCurve(curve);
+    const d = component === 'x' ? 0 : 1;
+    // [P(0), P(1), P′(0), P′(1)] and [a, b, c, d] of the single segment, from the math layer.
+    const [g0, g1, g2, g3] = curve.hermiteGeometry(0).map((v) => v[d]!);
+    const co = curve.coefficients;
+    const [a, b, c, dd] = [0, 1, 2, 3].map((k) => co[k * 2 + d]!);
+    const s = `_${component}`;
+    given.set(
+      `\\begin{aligned}P${s}(0) &= d${s} &&= ${num(g0!)}\\\\ P${s}(1) &= a${s} + b${s} + c${s} + d${s} &&= ${num(g1!)}\\\\ P'${s}(0) &= c${s} &&= ${num(g2!)}\\\\ P'${s}(1) &= 3a${s} + 2b${s} + c${s} &&= ${num(g3!)}\\end{aligned}`,
+    );
+    solved.set(
+      `\\begin{aligned}a${s} &= 2(P${s}(0) - P${s}(1)) + P'${s}(0) + P'${s}(1) = ${num(a!)}\\\\ b${s} &= 3(P${s}(1) - P${s}(0)) - 2P'${s}(0) - P'${s}(1) = ${num(b!)}\\\\ c${s} &= P'${s}(0) = ${num(c!)}\\\\ d${s} &= P${s}(0) = ${num(dd!)}\\end{aligned}`,
+    );
+    const f = (v: readonly number[]): string => `(${v.map((x) => x.toFixed(2)).join(', ')})`;
+    panel.describe(
+      `A cubic Hermite curve from p1 ${f(p[0]!)} to p2 ${f(p[1]!)}, leaving along P′(0) = ${f(t[0]!)} and arriving along P′(1) = ${f(t[1]!)}.`,
+    );
+  };
+  ctx.onParams(update);
+  update();
+}

@@ -1,0 +1,77 @@
+import { peakAcceleration, peakVelocity, sineEase } from '../math';
+import { tex } from '../scene/formula';
+import { Plot } from '../scene/plot';
+import { color } from '../scene/theme';
+import { clockBar } from './kit/clock-bar';
+import { slider } from './kit/controls';
+import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
+import { el, readout, row, split } from './kit/layout';
+import type slide from './sine-ease';
+import type { SlideContext, SlideInstance } from './types';
+import './sine-ease.css';
+
+const HALF_PI = Math.PI / 2;
+/** The angle on the sine piece that time t maps to: α = tπ − π/2. */
+function sineAngle(t: number): number {
+  return Math.min(1, Math.max(0, t)) * Math.PI - HALF_PI;
+}
+
+export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
+  const { main, side } = split(ctx.root);
+  const c = color('sine');
+  const runner = new PathRunner(ctx.stage, main, {
+    caption: 'Spacing chart of the sine ease',
+    runners: [{ color: c }],
+  });
+  const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.3 });
+  clockBar(main, clock);
+  const plots = row(main);
+  const sPlot = quantityPlot(ctx.stage, plots, 's', { caption: 's(t)', legend: false });
+  const vPlot = quantityPlot(ctx.stage, plots, 'v', { y: [0, 1.8], caption: 'v(t)', legend: false });
+  const aPlot = quantityPlot(ctx.stage, plots, 'a', { y: [-5.5, 5.5], caption: 'a(t)', legend: false });
+  sPlot.fn('s', c, quantity(sineEase, 's'));
+  vPlot.fn('v', c, quantity(sineEase, 'v'));
+  aPlot.fn('a', c, quantity(sineEase, 'a'));
+
+  tex(side, 's(t) = \\frac{1}{2} \\sin\\left(t\\pi - \\frac{\\pi}{2}\\right) + \\frac{1}{2}, \\quad 0 \\leq t \\leq 1', true);
+  const sinBox = el('div', 'sine-ease-piece', side);
+  const sinPlot = new Plot(ctx.stage, sinBox, {
+    x: [-HALF_PI, HALF_PI],
+    y: [-1.1, 1.1],
+    xTicks: [-HALF_PI, 0, HALF_PI],
+    yTicks: [-1, 0, 1],
+    xLabel: 'α',
+    yLabel: 'sin',
+    caption: 'sin(α), −π/2 ≤ α ≤ π/2',
+    legend: false,
+    // Alone in the side column: drawn in Canvas 2D so that the WebGL canvas need not span the gap.
+    flat: true,
+  });
+  sinPlot.fn('sin α', c, Math.sin, 120);
+  const mapping = readout(side, 'Now');
+  slider(side, ctx, 'frames', { label: 'Frames (equal time steps)' });
+  const peaks = readout(side, 'Peaks');
+  peaks.set(`v = ${fmt(peakVelocity(sineEase))} (π/2), |a| = ${fmt(peakAcceleration(sineEase))} (π²/2)`);
+
+  const timePlots = [sPlot, vPlot, aPlot];
+  const draw = (t: number): void => {
+    runner.draw(t);
+    for (const p of timePlots) p.cursor(t);
+    const alpha = sineAngle(t);
+    sinPlot.cursor(alpha);
+    mapping.set(`t = ${fmt(t)} → α = ${fmt(alpha)}, sin α = ${fmt(Math.sin(alpha))} → s = ${fmt(sineEase.distance(t), 3)}`);
+  };
+  const update = (): void => {
+    const n = ctx.params.frames;
+    runner.setProfile(0, sineEase, n);
+    runner.panel.describe(
+      `Sine ease-in/ease-out with ${n} frames: marks bunch at both ends of the path. Velocity rises from 0 to π/2 ≈ 1.57 at t = 0.5 and falls back to 0; ` +
+        `acceleration is largest, ±4.93, at the very start and end.`,
+    );
+    sinPlot.panel.describe('The sine between −π/2 and π/2 rises from −1 to 1; the cursor shows α = tπ − π/2 for the current time.');
+    draw(clock.t);
+  };
+  clock.onTick(draw);
+  ctx.onParams(update);
+  update();
+}

@@ -1,0 +1,148 @@
+import { monotoneSpeedCurve, type SpeedProfile } from '../math';
+import { Dots } from '../scene/dots';
+import { Handle } from '../scene/handle';
+import { color } from '../scene/theme';
+import { clockBar } from './kit/clock-bar';
+import { button } from './kit/controls';
+import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
+import { el, para, row, split } from './kit/layout';
+import { MAX_POINTS } from './speed-curve-designer';
+import type slide from './speed-curve-designer';
+import type { SlideContext, SlideInstance } from './types';
+import './speed-curve-designer.css';
+
+/** Smallest gap in t between neighbours, so t increases strictly (the interpolant needs it). */
+const GAP = 0.02;
+/**
+ * Any list of inner (t, s) points → a valid one for monotoneSpeedCurve: sorted by t, t strictly
+ * inside (0, 1) and at least GAP apart, s in [0, 1] and never decreasing. (A URL may hold anything.)
+ */
+function sanitizeSpeedPoints(pts: readonly (readonly number[])[]): number[][] {
+  const sorted = pts
+    .filter((p) => p.length === 2 && p.every(Number.isFinite))
+    .map((p) => [p[0]!, p[1]!])
+    .sort((a, b) => a[0]! - b[0]!)
+    .slice(0, MAX_POINTS);
+  const n = sorted.length;
+  let prevT = 0;
+  let prevS = 0;
+  return sorted.map(([t, s], i) => {
+    const hi = 1 - GAP * (n - i); // leave room for the points still to come
+    const tt = Math.min(hi, Math.max(prevT + GAP, t!));
+    const ss = Math.min(1, Math.max(prevS, s!));
+    prevT = tt;
+    prevS = ss;
+    return [round4(tt), round4(ss)];
+  });
+}
+const round4 = (v: number): number => Math.round(v * 1e4) / 1e4;
+/** The exported file: the interpolant's name and every point, ends included. */
+function speedCurveJson(inner: readonly (readonly number[])[]): string {
+  const all = [[0, 0], ...inner.map((p) => [p[0]!, p[1]!]), [1, 1]];
+  return JSON.stringify({ type: 'monotone-cubic', points: all });
+}
+/** A new point in the widest gap in t, halfway in t and in s. */
+function addSpeedPoint(inner: readonly (readonly number[])[]): number[][] {
+  const all = [[0, 0], ...inner, [1, 1]];
+  let best = 0;
+  for (let i = 1; i < all.length - 1; i++) if (all[i + 1]![0]! - all[i]![0]! > all[best + 1]![0]! - all[best]![0]!) best = i;
+  const a = all[best]!;
+  const b = all[best + 1]!;
+  const next = inner.map((p) => [...p]);
+  next.splice(best, 0, [(a[0]! + b[0]!) / 2, (a[1]! + b[1]!) / 2]);
+  return sanitizeSpeedPoints(next);
+}
+
+export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
+  const { main, side } = split(ctx.root);
+  const c = color('accent');
+  const runner = new PathRunner(ctx.stage, main, { caption: 'Your speed curve on the path', runners: [{ color: c }] });
+  const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.4 });
+  clockBar(main, clock);
+  const plots = row(main);
+  const sPlot = quantityPlot(ctx.stage, plots, 's', { caption: 's(t): drag the points', legend: false });
+  const vPlot = quantityPlot(ctx.stage, plots, 'v', { y: [0, 4], caption: 'v(t) = ds/dt', legend: false });
+  const ends = new Dots({ capacity: 2, size: 16, color: c });
+  ends.setPoints([0, 0, 0, 1, 1, 0]);
+  sPlot.panel.add(ends);
+  let profile: SpeedProfile = monotoneSpeedCurve(sanitizeSpeedPoints(ctx.params.pts));
+  sPlot.fn('s', c, quantity(profile, 's'));
+  vPlot.fn('v', c, quantity(profile, 'v'));
+
+  para(side, 'A monotone cubic through your points: t and s only increase, so the object never goes back.');
+  const buttons = el('div', 'ease-buttons', side);
+  // Handles and buttons work on the cleaned list, whatever order the URL gave.
+  const cur = (): number[][] => sanitizeSpeedPoints(ctx.params.pts);
+  const del = (i: number): void => ctx.set({ pts: cur().filter((_, j) => j !== i) }, { commit: true });
+  const addBtn = button(buttons, 'Add point', () => ctx.set({ pts: addSpeedPoint(cur()) }, { commit: true }));
+  const delBtn = button(buttons, 'Delete last point', () => del(cur().length - 1));
+  button(buttons, 'Download speed-curve.json', () => {
+    const url = URL.createObjectURL(new Blob([json.value], { type: 'application/json' }));
+    const a = el('a', '', document.body);
+    a.href = url;
+    a.download = 'speed-curve.json';
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 1000);
+  });
+  const jsonLabel = el('label', 'ease-json-label', side, 'JSON (select and copy if downloads are blocked)');
+  const json = el('textarea', 'ease-json', side);
+  json.readOnly = true;
+  json.id = `speed-json-${Math.random().toString(36).slice(2, 8)}`;
+  jsonLabel.htmlFor = json.id;
+  const peaks = el('p', 'ease-note', side);
+
+  let handles: Handle[] = [];
+  const makeHandles = (n: number): void => {
+    handles.forEach((h) => h.dispose());
+    handles = Array.from({ length: n }, (_, i) => {
+      return new Handle(sPlot.panel, {
+        label: `point ${i + 1}`,
+        get: () => cur()[i] ?? [0.5, 0.5],
+        min: [0, 0],
+        max: [1, 1],
+        step: 0.01,
+        color: c,
+        tag: false,
+        // Stay between the neighbours: t strictly increasing, s never decreasing.
+        constrain: (p) => {
+          const all = [[0, 0], ...cur(), [1, 1]];
+          const a = all[i]!;
+          const b = all[i + 2]!;
+          return [Math.min(b[0]! - GAP, Math.max(a[0]! + GAP, p[0]!)), Math.min(b[1]!, Math.max(a[1]!, p[1]!))];
+        },
+        describe: (p) => `point ${i + 1} at t = ${fmt(p[0]!)}, s = ${fmt(p[1]!)}`,
+        onMove: (p, phase) => ctx.set({ pts: cur().map((q, j) => (j === i ? p : q)) }, { commit: phase === 'end' }),
+        onDelete: () => del(i),
+      });
+    });
+  };
+
+  const draw = (t: number): void => {
+    runner.draw(t);
+    sPlot.cursor(t);
+    vPlot.cursor(t);
+  };
+  const update = (): void => {
+    const pts = sanitizeSpeedPoints(ctx.params.pts);
+    if (handles.length !== pts.length) makeHandles(pts.length);
+    handles.forEach((h) => h.refresh());
+    profile = monotoneSpeedCurve(pts);
+    sPlot.setFn('s', quantity(profile, 's'));
+    vPlot.setFn('v', quantity(profile, 'v'));
+    runner.setProfile(0, profile, 20);
+    json.value = speedCurveJson(pts);
+    addBtn.disabled = pts.length >= MAX_POINTS;
+    delBtn.disabled = pts.length === 0;
+    peaks.textContent = `Peak velocity ${fmt(profile.peakVelocity)}, peak |a| ${fmt(profile.peakAcceleration, 1)}`;
+    const list = pts.map((p) => `(${fmt(p[0]!)}, ${fmt(p[1]!)})`).join(', ');
+    sPlot.panel.describe(
+      `A monotone speed curve from (0, 0) to (1, 1)${pts.length ? ` through ${list}` : ', a straight line'}. ` +
+        `Peak velocity ${fmt(profile.peakVelocity)}${profile.velocity(0) < 0.05 ? '; it starts at rest' : ''}.`,
+    );
+    draw(clock.t);
+  };
+  clock.onTick(draw);
+  ctx.onParams(update);
+  update();
+}
