@@ -1,5 +1,6 @@
 import { Color } from 'three';
 import { Dots } from './dots';
+import { decades, formatTick, niceTicks, tickLabel } from './ticks';
 import type { Panel } from './panel';
 import { Polyline } from './polyline';
 import type { Stage } from './stage';
@@ -48,37 +49,6 @@ interface Series {
 
 /** Dots the cursor can show: one per series. */
 const CURSOR_DOTS = 16;
-
-/** Numbers for tick labels: short, and without float noise. */
-function formatTick(v: number): string {
-  if (v === 0) return '0';
-  const a = Math.abs(v);
-  if (a >= 1e4 || a < 1e-3) {
-    const e = Math.round(Math.log10(a));
-    if (Math.abs(a - 10 ** e) < 1e-9 * a) return `10${superscript(e)}`;
-    return v.toExponential(1);
-  }
-  return String(Number(v.toPrecision(4)));
-}
-
-function superscript(n: number): string {
-  const digits = '⁰¹²³⁴⁵⁶⁷⁸⁹';
-  return (n < 0 ? '⁻' : '') + String(Math.abs(n)).replace(/\d/g, (d) => digits[Number(d)]!);
-}
-
-/** Evenly spaced "nice" ticks covering [lo, hi]. */
-function niceTicks(lo: number, hi: number, count = 5): number[] {
-  const span = hi - lo;
-  if (!(span > 0) || !Number.isFinite(span)) return [lo];
-  const raw = span / Math.max(1, count);
-  const mag = 10 ** Math.floor(Math.log10(raw));
-  const step = [1, 2, 2.5, 5, 10].map((m) => m * mag).find((s) => s >= raw) ?? raw;
-  const out: number[] = [];
-  for (let v = Math.ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step) {
-    out.push(Number(v.toPrecision(12)));
-  }
-  return out;
-}
 
 /**
  * A function plot on a 2-D panel: axes with ticks and the lecture's symbols, several series with
@@ -132,8 +102,8 @@ export class Plot {
     this.panel.add(grid, axes, this.cursorLine, this.cursorDots);
 
     const o = this.panel.overlay;
-    for (const t of xt) o.append(tick(formatTick(t), 'x', (this.tx(t) - x0) / (x1 - x0)));
-    for (const t of yt) o.append(tick(formatTick(t), 'y', 1 - (this.ty(t) - y0) / (y1 - y0)));
+    for (const t of xt) o.append(tickLabel(formatTick(t), 'x', (this.tx(t) - x0) / (x1 - x0)));
+    for (const t of yt) o.append(tickLabel(formatTick(t), 'y', 1 - (this.ty(t) - y0) / (y1 - y0)));
     const xl = document.createElement('span');
     xl.className = 'axis-label axis-label-x';
     xl.textContent = opts.xLabel;
@@ -318,21 +288,6 @@ export class Plot {
     out[offset + 1] = this.ty(y);
     return out;
   }
-}
-
-function decades(r: readonly [number, number]): number[] {
-  const out: number[] = [];
-  for (let e = Math.ceil(Math.log10(r[0]) - 1e-9); e <= Math.floor(Math.log10(r[1]) + 1e-9); e++) out.push(10 ** e);
-  return out;
-}
-
-function tick(text: string, axis: 'x' | 'y', f: number): HTMLElement {
-  const el = document.createElement('span');
-  el.className = `tick tick-${axis}`;
-  el.textContent = text;
-  if (axis === 'x') el.style.left = `${(f * 100).toFixed(2)}%`;
-  else el.style.top = `${(f * 100).toFixed(2)}%`;
-  return el;
 }
 
 function clampFinite(v: number): number {
