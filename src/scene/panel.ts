@@ -7,12 +7,13 @@ import {
   Vector3,
   type WebGLRenderer,
 } from 'three';
-import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import type { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { FrameRect } from './frame-rect';
+import { orbitCamera } from './orbit';
 import { clientToWorld, fitBounds, worldToBox, worldToBoxInto, type Bounds2 } from './mapping';
 import { surface } from './theme';
 import { setViewportUniforms } from './viewport';
-import { everythingDrawn } from './warm';
+import { drawIntoOnePixel } from './warm';
 import './panel.css';
 
 export type { Bounds2 } from './mapping';
@@ -115,23 +116,12 @@ export class Panel {
     this.background.set(surface().panel);
 
     if (this.kind === '3d') {
-      const cam = opts.camera ?? new PerspectiveCamera(40, 1, 0.01, 100);
-      if (!opts.camera) {
-        const eye = opts.eye ?? [2.2, 1.6, 2.6];
-        cam.position.set(eye[0], eye[1], eye[2]);
-      }
-      this.camera = cam;
-      const controls = new OrbitControls(cam, this.view);
-      const t = opts.target ?? [0, 0, 0];
-      controls.target.set(t[0], t[1], t[2]);
-      controls.enableDamping = false;
-      controls.enablePan = false;
-      controls.addEventListener('change', () => {
+      const orbit = orbitCamera(this.view, opts, () => {
         this.emitLayout();
         invalidate();
       });
-      controls.update();
-      this.controls = controls;
+      this.camera = orbit.camera;
+      this.controls = orbit.controls;
     } else {
       this.camera = new OrthographicCamera(-1, 1, 1, -1, -10, 10);
     }
@@ -171,13 +161,7 @@ export class Panel {
   warm(renderer: WebGLRenderer, force = false): void {
     if (!this.cold && !force) return;
     this.cold = false;
-    everythingDrawn(this.scene, () => {
-      renderer.setViewport(0, 0, 1, 1);
-      renderer.setScissor(0, 0, 1, 1);
-      renderer.setScissorTest(true);
-      setViewportUniforms(1, 1, renderer.getPixelRatio());
-      renderer.render(this.scene, this.camera);
-    });
+    drawIntoOnePixel(renderer, this.scene, this.camera);
   }
 
   /** Dispose `part` with the panel (a handle on its overlay); returns a way to let go of it earlier. */

@@ -1,4 +1,5 @@
-import type { BufferGeometry, InstancedMesh, Object3D, Points } from 'three';
+import type { BufferGeometry, Camera, InstancedMesh, Object3D, Points, WebGLRenderer } from 'three';
+import { setViewportUniforms } from './viewport';
 
 /**
  * Run `draw` with every object of `root` shown and none empty: hidden objects visible, empty draw
@@ -29,4 +30,15 @@ export function everythingDrawn(root: Object3D, draw: () => void): void {
   } finally {
     for (const r of restore) r();
   }
+}
+
+/** Draw every object of `scene` (everythingDrawn) into the canvas's first pixel; the caller clears it. */
+export function drawIntoOnePixel(renderer: WebGLRenderer, scene: Object3D, camera: Camera): void {
+  everythingDrawn(scene, () => {
+    renderer.setViewport(0, 0, 1, 1);
+    renderer.setScissor(0, 0, 1, 1);
+    renderer.setScissorTest(true);
+    setViewportUniforms(1, 1, renderer.getPixelRatio());
+    renderer.render(scene, camera);
+  });
 }
