@@ -22,8 +22,9 @@ export class CurrentSlide {
       reducedMotion: boolean;
       announce: (text: string) => void;
       location: Location;
-      /** The reveal step now shown. */
+      /** The reveal step now shown, and a way to show another. */
       step: () => number;
+      stepTo: (step: number) => void;
       onChange: (slide: Slide<ParamSpec>, values: ParamValues<ParamSpec>, source: Source, committed: boolean) => void;
     },
   ) {}
@@ -66,6 +67,7 @@ export class CurrentSlide {
       embed: this.o.embed,
       reducedMotion: this.o.reducedMotion,
       step: this.o.step(),
+      requestStep: this.o.stepTo,
       href: (id) => formatHash(id, ''),
       announce: this.o.announce,
       onChange: (values, source, committed) => this.o.onChange(slide, values, source, committed),

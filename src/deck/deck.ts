@@ -67,8 +67,9 @@ export function startDeck(): void {
     const f = deck.getIndices().f;
     return typeof f === 'number' ? f + 1 : 0;
   };
+  /** Show reveal step `step` of the slide on screen (step 0: no fragment shown). */
   const deckStepTo = (step: number): void => {
-    if (stepOfDeck() !== step) deck.slide(deck.getIndices().h, 0, step - 1);
+    if (stepOfDeck() !== step) deck.navigateFragment(step - 1);
   };
 
   // Messages from the other window are applied without being echoed back.
@@ -98,6 +99,7 @@ export function startDeck(): void {
     announce,
     location: loc,
     step: stepOfDeck,
+    stepTo: (step) => deckStepTo(step),
     onChange: (slide, values, source, committed) => {
       if (source !== 'remote' && !applyingRemote) sync.params(slide.id, values);
       if (committed) loc.schedule();

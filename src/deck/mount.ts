@@ -11,6 +11,8 @@ export interface MountOptions {
   embed: boolean;
   reducedMotion: boolean;
   step: number;
+  /** Show another reveal step of this slide (the deck moves its fragments; print shows them all). */
+  requestStep: (step: number) => void;
   href: (id: string) => string;
   announce: (text: string) => void;
   /** Every change of state, with where it came from (the deck writes the URL and mirrors it). */
@@ -50,6 +52,7 @@ export class Mounted {
         return currentStep();
       },
       onStep: (cb) => void this.stepListeners.add(cb),
+      requestStep: opts.requestStep,
       print: opts.print,
       embed: opts.embed,
       reducedMotion: opts.reducedMotion,

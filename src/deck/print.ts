@@ -27,6 +27,7 @@ export async function printAll(
       embed: false,
       reducedMotion: true,
       step: slide.steps ?? 0,
+      requestStep: () => undefined,
       href: (id) => formatHash(id, ''),
       announce: () => undefined,
       onChange: () => undefined,

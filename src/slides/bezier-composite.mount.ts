@@ -6,7 +6,8 @@ import { Formula, num as fmt } from '../scene/formula';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { choices } from './kit/controls';
-import { atStep, bullets, el, readout, split } from './kit/layout';
+import { bullets, el, readout, split } from './kit/layout';
+import { predict } from './kit/predict';
 import { pointHandles } from './kit/point-handles';
 import { WorldLabel } from './kit/world-label';
 import type slide from './bezier-composite';
@@ -30,6 +31,18 @@ export function angleBetween(a: readonly number[], b: readonly number[]): number
   return (Math.acos(Math.max(-1, Math.min(1, c))) * 180) / Math.PI;
 }
 
+const GUESSES = {
+  anywhere: 'anywhere: the joint is always smooth',
+  collinear: 'on one line through p4',
+  mirrored: 'on one line through p4, equally far from it',
+};
+const VERDICTS: Record<keyof typeof GUESSES | '', string> = {
+  '': 'The answer:',
+  anywhere: 'Not quite: the curve always meets at p4 (C0), but with p3 and p5 anywhere its slope jumps there.',
+  collinear: 'Right for the slope: on one line the tangents agree in direction (G1). The speed still jumps unless the spacing is equal too.',
+  mirrored: 'Right, and the strongest answer: equal spacing on one line makes the tangents equal (C1); one line alone already removes the kink (G1).',
+};
+
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   const panel = ctx.stage.panel(main, { bounds: BOUNDS, caption: 'Segment 1: p1..p4, segment 2: p4..p7' });
@@ -49,10 +62,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   el('span', '', legend, '→ start tangent of segment 2').style.color = color('accent');
   const angle = readout(side, 'angle between tangents:');
   const speed = readout(side, 'speed right / left:');
-  el('p', 'question', side, 'Where must p3 and p5 be for a smooth joint?');
-  const answer = el('div', 'answer', side);
+  const { answer } = predict(side, ctx, {
+    question: 'Where must p3 and p5 be for a smooth joint?',
+    guess: { key: 'guess', legend: 'Your prediction', labels: GUESSES },
+    verdict: (p) => VERDICTS[p.guess],
+  });
   new Formula(answer, `G^1:\\ p_3,\\,p_4,\\,p_5 \\text{ collinear} \\qquad C^1:\\ p_4 - p_3 = p_5 - p_4`);
-  atStep(ctx, answer, 1);
 
   const polygon = new Polyline({ capacity: 7, width: 3, color: surface().faint });
   const curve = new CurveLine(300, { width: 5, color: color('bezier') });

@@ -8,7 +8,7 @@ export default defineSlide({
 
 Set the joint to "free" and drag p3 or p5: the two arrows at p4 (the end tangent of segment 1 and the start tangent of segment 2) split apart and the curve gets a kink. Switch to "keep collinear": dragging p3 swings p5 round to the other side, the kink is gone (G1), but if the distances differ the speed still jumps. "Equal spacing" mirrors p5 and gives C1.
 
-Ask first (the question is on screen): where must p3 and p5 be for the joint to be smooth? Then reveal the answer with the next key press.`,
+Ask first (the question is on screen, with three answers to pick): where must p3 and p5 be for the joint to be smooth? Then reveal the answer with the next key press (or the Reveal button).`,
   steps: 1,
   params: {
     p: points(
@@ -24,5 +24,6 @@ Ask first (the question is on screen): where must p3 and p5 be for the joint to 
       { min: -2, max: 2, minLength: 7, maxLength: 7, label: 'control points p1..p7' },
     ),
     joint: choice('free', ['free', 'collinear', 'mirrored'] as const, 'joint handles'),
+    guess: choice('', ['', 'anywhere', 'collinear', 'mirrored'] as const, 'your prediction'),
   },
 });

@@ -22,6 +22,8 @@ export interface SlideContext<S extends ParamSpec = ParamSpec> {
   /** The reveal step shown (0 = the question, 1 = the first answer, ...). */
   readonly step: number;
   onStep(cb: (step: number) => void): void;
+  /** Ask the deck to show reveal step `step` (a Reveal button: the same as → in the deck). */
+  requestStep(step: number): void;
   readonly print: boolean;
   readonly embed: boolean;
   readonly reducedMotion: boolean;

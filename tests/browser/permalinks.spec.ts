@@ -15,7 +15,12 @@ test('permalinks saved from an earlier build open the same state', async ({ page
     await open(page, link);
     const got = await page.evaluate(() => (window as unknown as { __deck: { slide(): string } }).__deck.slide());
     expect(got, link).toBe(slide);
-    expect(await params(page), link).toEqual(expected);
+    // Every field saved then is the same now; a field added since is at its default.
+    const now = (await params(page)) as Record<string, unknown>;
+    const spec = (await page.evaluate(() => (window as unknown as { __deck: { spec(): unknown } }).__deck.spec())) as Record<string, { default: unknown }>;
+    const old = expected as Record<string, unknown>;
+    const added = Object.fromEntries(Object.keys(now).filter((k) => !(k in old)).map((k) => [k, spec[k]!.default]));
+    expect(now, link).toEqual({ ...old, ...added });
   }
   expectClean(problems);
 });
