@@ -6,6 +6,7 @@ import type { Slide } from '../slides/types';
 import { parseParams } from './codec';
 import { CurrentSlide } from './current';
 import { bindDeckKeys, DECK_KEYS } from './keyboard';
+import { bindLayoutMode } from './reflow';
 import { Location, type Place } from './location';
 import { modeFromSearch } from './mode';
 import { printAll } from './print';
@@ -59,10 +60,15 @@ export function startDeck(): void {
   }
 
   html.classList.toggle('portrait', isPortrait());
+  // Reflowing (phones, narrow frames) or the scaled projector slide; re-decided on every resize.
+  const layout = bindLayoutMode(mode, () => current.mounted?.stage.invalidate());
   const openSpeaker = (): void => {
     window.open(`${location.pathname}?speaker${location.hash}`, 'keyframing-speaker', 'popup,width=1400,height=820');
   };
-  const deck = new Reveal(reveal, revealOptions(mode, openSpeaker));
+  const deck = new Reveal(reveal, revealOptions(mode, openSpeaker, layout.current() === 'reflow'));
+  layout.attach(deck);
+  // A reflowed slide scrolls: the panels move on the page and the canvas behind them must follow.
+  document.addEventListener('scroll', () => current.mounted?.stage.invalidate(), { capture: true, passive: true });
   const stepOfDeck = (): number => {
     const f = deck.getIndices().f;
     return typeof f === 'number' ? f + 1 : 0;

@@ -11,11 +11,18 @@ export function isPortrait(): boolean {
   return window.innerHeight > window.innerWidth * 1.15;
 }
 
+/** The empty border reveal keeps around the scaled slide, as a fraction of the window. */
+export function marginFor(mode: Mode): number {
+  return mode === 'embed' ? 0.02 : 0.04;
+}
+
 /** reveal.js's configuration for a mode: what it draws, which keys it takes, and what it leaves to us. */
-export function revealOptions(mode: Mode, openSpeaker: () => void): Record<string, unknown> {
+export function revealOptions(mode: Mode, openSpeaker: () => void, reflow = false): Record<string, unknown> {
   return {
     ...slideSize(isPortrait()),
-    margin: mode === 'embed' ? 0.02 : 0.04,
+    // A reflowing layout (layout-mode.ts) is at native CSS size: reveal neither sizes nor scales it.
+    disableLayout: reflow,
+    margin: marginFor(mode),
     minScale: 0.05,
     maxScale: 4,
     // The permalink is ours (location.ts): reveal neither reads nor writes the URL.

@@ -65,3 +65,17 @@ export function clientToWorld(shown: Bounds2, rect: ClientRect, clientX: number,
   const { x, y } = shown;
   return [x[0] + fx * (x[1] - x[0]), y[1] - fy * (y[1] - y[0])];
 }
+
+/**
+ * Width over height a panel keeps when the column gives it only a width: a round 2-D view its
+ * world rectangle's (within 3:4 to 2:1, so a tall or flat range still leaves a usable box), a 3-D
+ * view 4:3, a plot (stretched to its box) 16:10.
+ */
+export function naturalAspect(kind: '2d' | '3d', aspect: 'equal' | 'stretch', b: Bounds2): number {
+  if (kind === '3d') return 4 / 3;
+  if (aspect === 'stretch') return 16 / 10;
+  const w = b.x[1] - b.x[0];
+  const h = b.y[1] - b.y[0];
+  if (!(w > 0) || !(h > 0)) return 16 / 10;
+  return Math.min(2, Math.max(0.75, w / h));
+}

@@ -10,7 +10,7 @@ import {
 import type { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { FrameRect } from './frame-rect';
 import { orbitCamera } from './orbit';
-import { clientToWorld, fitBounds, worldToBox, worldToBoxInto, type Bounds2 } from './mapping';
+import { clientToWorld, fitBounds, naturalAspect, worldToBox, worldToBoxInto, type Bounds2 } from './mapping';
 import { surface } from './theme';
 import { setViewportUniforms } from './viewport';
 import { drawIntoOnePixel } from './warm';
@@ -97,6 +97,8 @@ export class Panel {
     this.view = document.createElement('div');
     this.view.className = 'panel-view';
     this.view.setAttribute('data-prevent-swipe', '');
+    // The box's shape where the layout sizes it from its width (a reflowed slide: `aspect-ratio`).
+    this.view.style.setProperty('--panel-aspect', String(naturalAspect(this.kind, this.aspect, this.bounds)));
     // A named group, not an img: an img's children are hidden, and the handles inside must be reachable.
     this.view.setAttribute('role', 'group');
     this.alt = document.createElement('span');
@@ -298,3 +300,4 @@ export class Panel {
 }
 
 const tmp = new Vector3();
+
