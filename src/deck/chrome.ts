@@ -52,3 +52,36 @@ async function copy(text: string, from: HTMLElement): Promise<void> {
   setTimeout(() => (from.textContent = label), 1500);
 }
 
+
+/**
+ * An embed's Back and Next through the slide's reveal steps (question, then answer): a course page
+ * has no arrows and a reader no reason to know about →.
+ */
+export function stepButtons(steps: number, o: { step(): number; stepTo(step: number): void; onStep(cb: (s: number) => void): void }): HTMLElement {
+  const group = document.createElement('div');
+  group.className = 'step-buttons';
+  group.setAttribute('role', 'group');
+  group.setAttribute('aria-label', 'Steps of this slide');
+  const make = (text: string, label: string, to: () => number): HTMLButtonElement => {
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.textContent = text;
+    b.setAttribute('aria-label', label);
+    b.addEventListener('click', () => o.stepTo(to()));
+    group.append(b);
+    return b;
+  };
+  const back = make('‹ Back', 'Back one step', () => Math.max(0, o.step() - 1));
+  const where = document.createElement('span');
+  where.className = 'step-where';
+  group.insertBefore(where, null);
+  const next = make('Next ›', 'Next step', () => Math.min(steps, o.step() + 1));
+  const show = (s: number): void => {
+    back.disabled = s <= 0;
+    next.disabled = s >= steps;
+    where.textContent = `step ${s + 1} of ${steps + 1}`;
+  };
+  o.onStep(show);
+  show(o.step());
+  return group;
+}

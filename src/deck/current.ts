@@ -1,7 +1,7 @@
 import type { SharedRenderer } from '../scene/host';
 import type { ParamSpec, ParamValues } from '../slides/kit/schema';
 import type { Slide } from '../slides/types';
-import { slideToolbar } from './chrome';
+import { slideToolbar, stepButtons } from './chrome';
 import { embedSnippet, formatHash, serializeParams } from './codec';
 import type { Location } from './location';
 import { Mounted } from './mount';
@@ -74,14 +74,16 @@ export class CurrentSlide {
     });
     this.mounted = m;
     const loc = this.o.location;
-    body.append(
-      slideToolbar(this.o.embed, {
-        reset: () => m.state.reset(),
-        link: () => loc.link(),
-        embedCode: () => embedSnippet(location.href, slide.id, this.query(), slide.title),
-        fullLecture: () => loc.link(),
-      }),
-    );
+    const bar = slideToolbar(this.o.embed, {
+      reset: () => m.state.reset(),
+      link: () => loc.link(),
+      embedCode: () => embedSnippet(location.href, slide.id, this.query(), slide.title),
+      fullLecture: () => loc.link(),
+    });
+    // Embedded, a stepped slide (predict, then reveal) gets Back and Next: there are no arrows.
+    if (this.o.embed && (slide.steps ?? 0) > 0)
+      bar.prepend(stepButtons(slide.steps ?? 0, { step: () => m.currentStep, stepTo: this.o.stepTo, onStep: (cb) => m.onStep(cb) }));
+    body.append(bar);
     document.documentElement.dataset.slide = slide.id;
     return m;
   }

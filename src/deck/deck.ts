@@ -7,10 +7,13 @@ import { parseParams } from './codec';
 import { CurrentSlide } from './current';
 import { bindDeckKeys, DECK_KEYS } from './keyboard';
 import { bindLayoutMode } from './reflow';
+import { reflowNav } from './reflow-nav';
+import { postEmbedHeight } from './embed-height';
+import { parseResizeOrigin } from './resize-origin';
 import { Location, type Place } from './location';
 import { modeFromSearch } from './mode';
 import { printAll } from './print';
-import { isPortrait, revealOptions, slideSize } from './reveal-options';
+import { isPortrait, marginFor, revealOptions, slideSize } from './reveal-options';
 import { announcer, buildSections } from './sections';
 import { buildSpeakerPanel, type SpeakerPanel } from './speaker';
 import { Sync } from './sync';
@@ -50,6 +53,7 @@ export function startDeck(): void {
     wrap.append(stageBox, speaker.el);
     host.append(wrap);
   } else host.append(reveal);
+  const nav = mode === 'deck' ? reflowNav(host, deckSlides.length) : null;
   const announce = announcer(host);
 
   let shared: SharedRenderer | null = null;
@@ -61,12 +65,20 @@ export function startDeck(): void {
 
   html.classList.toggle('portrait', isPortrait());
   // Reflowing (phones, narrow frames) or the scaled projector slide; re-decided on every resize.
-  const layout = bindLayoutMode(mode, () => current.mounted?.stage.invalidate());
+  const layout = bindLayoutMode(mode, () => {
+    current.mounted?.stage.invalidate();
+    height?.update();
+  });
   const openSpeaker = (): void => {
     window.open(`${location.pathname}?speaker${location.hash}`, 'keyframing-speaker', 'popup,width=1400,height=820');
   };
   const deck = new Reveal(reveal, revealOptions(mode, openSpeaker, layout.current() === 'reflow'));
   layout.attach(deck);
+  nav?.bind(deck);
+  const resizeOrigin = mode === 'embed' ? parseResizeOrigin(location.search) : null;
+  const height = resizeOrigin
+    ? postEmbedHeight(resizeOrigin, { reflowing: () => layout.current() === 'reflow', margin: marginFor(mode) })
+    : null;
   // A reflowed slide scrolls: the panels move on the page and the canvas behind them must follow.
   document.addEventListener('scroll', () => current.mounted?.stage.invalidate(), { capture: true, passive: true });
   const stepOfDeck = (): number => {
@@ -137,12 +149,16 @@ export function startDeck(): void {
       // A slide change is a history entry; a link's state is written back as it is shown (canonical).
       loc.write(here.id !== slide.id);
       prefetch(i);
+      height?.update();
     });
     speaker?.show(slide, deckSlides[i + 1] ?? null);
+    nav?.update();
     if (!applyingRemote) sync.slide(slide.id, stepOfDeck());
     announce(`Slide ${i + 1} of ${deckSlides.length}: ${slide.title}`);
   };
   const onStepChanged = (): void => {
+    nav?.update();
+    height?.update();
     if (!current.mounted) return;
     current.mounted.setStep(stepOfDeck());
     if (!applyingRemote) sync.slide(current.mounted.slide.id, stepOfDeck());

@@ -74,6 +74,11 @@ export class Mounted {
     this.stage.invalidate();
   }
 
+  /** Hear each step change of the slide (the deck's own step buttons). */
+  onStep(cb: (s: number) => void): void {
+    this.stepListeners.add(cb);
+  }
+
   get currentStep(): number {
     return this.step;
   }
