@@ -1,4 +1,5 @@
 import { firstDrawAt, takeFrameWork, type SharedRenderer } from '../scene/host';
+import { panelColours } from './ink';
 import type { Mounted } from './mount';
 
 /**
@@ -29,6 +30,8 @@ export function installProbe(src: {
       playing: () => clocks().some((c) => c.playing),
       pause: () => clocks().forEach((c) => c.pause()),
       goTo: (id: string) => src.goTo(id).then(() => undefined),
+      /** Colours each panel of the slide shows, drawn now (1 or 0: blank). */
+      panelColours: () => (src.current() ? panelColours(src.current()!.stage, src.shared) : []),
     }),
   });
 }

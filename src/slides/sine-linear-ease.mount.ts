@@ -10,11 +10,14 @@ import type slide from './sine-linear-ease';
 import type { SlideContext, SlideInstance } from './types';
 import './sine-linear-ease.css';
 
-const FORMULA = String.raw`s(t) = \frac{1}{f}\begin{cases}
-k_1\frac{2}{\pi}\left(\sin\left(\frac{t}{k_1}\frac{\pi}{2} - \frac{\pi}{2}\right) + 1\right) & t \le k_1 \\
-k_1\frac{2}{\pi} + t - k_1 & k_1 \le t \le k_2 \\
-k_1\frac{2}{\pi} + k_2 - k_1 + (1 - k_2)\frac{2}{\pi}\sin\left(\frac{t - k_2}{1 - k_2}\frac{\pi}{2}\right) & k_2 \le t
-\end{cases}`;
+// Display style throughout (aligned, not cases, whose cells are text style): the inner fractions
+// are typeset at the formula's own size, not at 70 % of it, so they read from the back row.
+const FORMULA = String.raw`\begin{aligned}
+t \le k_1:&\;\; s(t) = \frac{1}{f}\,k_1\frac{2}{\pi}\left(\sin\left(\frac{t}{k_1}\frac{\pi}{2} - \frac{\pi}{2}\right) + 1\right) \\
+k_1 \le t \le k_2:&\;\; s(t) = \frac{1}{f}\left(k_1\frac{2}{\pi} + t - k_1\right) \\
+k_2 \le t:&\;\; s(t) = \frac{1}{f}\Big(k_1\frac{2}{\pi} + k_2 - k_1 \\
+&\qquad\quad + (1 - k_2)\frac{2}{\pi}\sin\left(\frac{t - k_2}{1 - k_2}\frac{\pi}{2}\right)\Big)
+\end{aligned}`;
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root, 'wide');
@@ -29,7 +32,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   vPlot.fn('v', c, quantity(ease, 'v'));
   sPlot.fn('s', c, quantity(ease, 's'));
 
-  new Formula(side, FORMULA, true, 'ease-formula-small');
+  new Formula(side, FORMULA, true, 'ease-formula');
   const norm = new Formula(side, '');
   slider(side, ctx, 'k1', { label: 'k1: end of ease-in' });
   slider(side, ctx, 'k2', { label: 'k2: start of ease-out' });
@@ -50,7 +53,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     vPlot.setFn('v', quantity(ease, 'v'));
     sPlot.setFn('s', quantity(ease, 's'));
     norm.set(
-      String.raw`f = k_1\tfrac{2}{\pi} + k_2 - k_1 + (1 - k_2)\tfrac{2}{\pi} = ${texNum(ease.f, 3)}`,
+      String.raw`f = k_1\frac{2}{\pi} + k_2 - k_1 + (1 - k_2)\frac{2}{\pi} = ${texNum(ease.f, 3)}`,
     );
     cruise.set(`v = 1/f = ${fmt(ease.peakVelocity, 3)}, peak |a| = ${fmt(ease.peakAcceleration)}`);
     ends.set(`s(1) = ${fmt(ease.distance(1), 3)}, v(0) = ${fmt(ease.velocity(0), 3)}, v(1) = ${fmt(ease.velocity(1), 3)}`);

@@ -1,0 +1,112 @@
+import { createServer, type Server } from 'node:http';
+import type { AddressInfo } from 'node:net';
+import type { Browser, Frame, Page } from '@playwright/test';
+import { expect, slideIds, test } from './fixtures';
+import { measureSlide, type SlideMeasure } from './lib/screen-measure';
+
+/**
+ * Every slide on every kind of screen (issue 14): phone, tablets, laptop, projector, and embedded
+ * in a narrow course page. One page per screen, `__deck.goTo` from slide to slide, one in-page
+ * measurement per slide (lib/screen-measure.ts); a failure lists every slide, element and size.
+ */
+const ids = slideIds();
+
+const SCREENS = [
+  { size: '390x844', width: 390, height: 844, dpr: 3, touch: true, layout: 'reflow' },
+  { size: '768x1024', width: 768, height: 1024, dpr: 1, touch: false, layout: 'reflow' },
+  { size: '1024x768', width: 1024, height: 768, dpr: 1, touch: false, layout: 'reflow' },
+  { size: '1366x768', width: 1366, height: 768, dpr: 1, touch: false, layout: 'projector' },
+  { size: '1920x1080', width: 1920, height: 1080, dpr: 1, touch: false, layout: 'projector' },
+] as const;
+
+/** A new page of `browser` the size of the screen, its console errors collected. */
+async function screenPage(browser: Browser, s: { width: number; height: number; dpr: number; touch: boolean }): Promise<{ page: Page; errors: string[] }> {
+  const context = await browser.newContext({
+    viewport: { width: s.width, height: s.height },
+    deviceScaleFactor: s.dpr,
+    hasTouch: s.touch,
+    isMobile: s.touch,
+  });
+  const page = await context.newPage();
+  const errors: string[] = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(m.text());
+  });
+  page.on('pageerror', (e) => errors.push(e.message));
+  return { page, errors };
+}
+
+function report(all: SlideMeasure[]): string {
+  const bodies = all.map((m) => m.minBody.px).filter(Number.isFinite);
+  const smalls = all.map((m) => m.minSmall.px).filter(Number.isFinite);
+  return `smallest body ${Math.min(...bodies).toFixed(1)}, smallest other text ${Math.min(...smalls).toFixed(1)}, ${all.reduce((n, m) => n + m.controls, 0)} controls`;
+}
+
+for (const s of SCREENS) {
+  test(`every slide at ${s.size}: readable, nothing covered, every control reachable, demos draw`, async ({ browser, baseURL }) => {
+    test.setTimeout(240_000);
+    const { page, errors } = await screenPage(browser, s);
+    await page.goto(`${baseURL}#/${ids[0]}`);
+    await page.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
+    const all: SlideMeasure[] = [];
+    for (const id of ids) {
+      await page.evaluate((id) => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo(id), id);
+      const m = await page.evaluate(measureSlide, { size: s.size, touch: s.touch });
+      expect(m.id, `${s.size}: slide shown`).toBe(id);
+      expect(m.layout, `${s.size} ${id}: layout`).toBe(s.layout);
+      all.push(m);
+    }
+    test.info().annotations.push({ type: s.size, description: report(all) });
+    console.log(`${s.size}: ${report(all)}`);
+    expect(all.flatMap((m) => m.problems)).toEqual([]);
+    expect(errors, `${s.size}: console errors`).toEqual([]);
+    await page.context().close();
+  });
+}
+
+// ---- embeds in a course page of another origin (localhost here; the deck is on 127.0.0.1)
+
+let server: Server;
+test.beforeAll(async () => {
+  server = createServer((req, res) => {
+    const q = new URL(req.url ?? '/', 'http://localhost').searchParams;
+    res.setHeader('Content-Type', 'text/html');
+    res.end(`<!doctype html><title>Week 3</title><style>body{margin:0}iframe{border:0;display:block}</style>
+<script>window.heights = []; addEventListener('message', (e) => { if (e.data && e.data.type === 'keyframing:height') window.heights.push([e.origin, e.data.height]); });</script>
+<iframe id="f" src="${q.get('src') ?? ''}" width="${Number(q.get('w'))}" height="${Number(q.get('h'))}" title="keyframing" allow="fullscreen"></iframe>`);
+  });
+  await new Promise<void>((r) => server.listen(0, 'localhost', r));
+});
+test.afterAll(() => server.close());
+const hostUrl = (src: string, w: number, h: number): string =>
+  `http://localhost:${(server.address() as AddressInfo).port}/week3.html?w=${w}&h=${h}&src=${encodeURIComponent(src)}`;
+
+async function deckFrame(page: Page): Promise<Frame> {
+  const handle = await page.waitForSelector('#f');
+  const frame = (await handle.contentFrame())!;
+  await frame.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
+  return frame;
+}
+
+for (const e of [
+  { size: 'embed 360x640', width: 360, height: 640 },
+  { size: 'embed 760x428', width: 760, height: 428 },
+] as const) {
+  test(`every slide in a ${e.size} course-page frame reflows and reads`, async ({ browser, baseURL }) => {
+    test.setTimeout(300_000);
+    const { page, errors } = await screenPage(browser, { width: e.width + 40, height: e.height + 40, dpr: 1, touch: false });
+    const all: SlideMeasure[] = [];
+    for (const id of ids) {
+      await page.goto(hostUrl(`${baseURL}?embed#/${id}`, e.width, e.height));
+      const frame = await deckFrame(page);
+      const m = await frame.evaluate(measureSlide, { size: e.size, touch: false });
+      expect(m.id, `${e.size}: slide shown`).toBe(id);
+      expect(m.layout, `${e.size} ${id}: layout`).toBe('reflow');
+      all.push(m);
+    }
+    console.log(`${e.size}: ${report(all)}`);
+    expect(all.flatMap((m) => m.problems)).toEqual([]);
+    expect(errors, `${e.size}: console errors`).toEqual([]);
+    await page.context().close();
+  });
+}
