@@ -32,7 +32,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   let coef = [0, 0, 0];
   plot.fn('x(u)', color('lagrange'), (u) => coef[0]! * u * u + coef[1]! * u + coef[2]!, 200, 5);
 
-  bullets(side, ['Control points to interpolate: (u₁, x₁), (u₂, x₂), (u₃, x₃)', '3 linear equations, 3 unknowns']);
+  bullets(side, [
+    'An n-th degree polynomial fits a curve to n + 1 points: here n = 2, three points',
+    'Control points to interpolate: (u₁,\u00a0x₁), (u₂,\u00a0x₂), (u₃,\u00a0x₃)',
+    '3 linear equations, 3 unknowns',
+    'Called Lagrange interpolation',
+  ]);
   new Formula(side, 'x_i = a u_i^2 + b u_i + c, \\quad i = 1, 2, 3');
   const system = new Formula(side, '');
   const solution = new Formula(side, '');

@@ -1,4 +1,4 @@
-import { catmullRomSpline, heading, moveAlong, sineEase } from '../math';
+import { catmullRomSpline, heading, keyframeSchedule } from '../math';
 import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { CHARACTER, Silhouettes } from '../scene/silhouette';
@@ -10,7 +10,10 @@ import type slide from './title';
 import type { SlideContext, SlideInstance } from './types';
 import './title.css';
 
-const INBETWEENS = 16;
+/** Four in-betweens in each of the four gaps between five keys: 16 in all, evenly counted frames. */
+const PER_GAP = 4;
+const FRAMES = keyframeSchedule(5, PER_GAP);
+const INBETWEENS = FRAMES.filter((f) => !f.key);
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const root = ctx.root;
@@ -24,19 +27,18 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const demo = el('div', 'title-demo', root);
   const panel = ctx.stage.panel(demo, {
     bounds: { x: [-2, 2], y: [-1.1, 1.1] },
-    caption: 'Five keys, sixteen in-betweens',
+    caption: `Keys at frames ${FRAMES.filter((f) => f.key).map((f) => f.frame).join(', ')}; ${INBETWEENS.length} in-betweens, ${PER_GAP} per gap`,
   });
   const clock = ctx.stage.clock({ duration: 4, autoplay: true, loop: true, start: 0.62 });
   clockBar(demo, clock);
 
   const path = new CurveLine(300, { width: 4, color: color('catmullRom'), opacity: 0.55 });
-  const onion = new Silhouettes(CHARACTER, INBETWEENS + 1, color('catmullRom'), 0.22);
+  const onion = new Silhouettes(CHARACTER, INBETWEENS.length, color('catmullRom'), 0.22);
   const keys = new Silhouettes(CHARACTER, 5, color('key'), 0.9);
   const mover = new Silhouettes(CHARACTER, 1, color('object'));
   const keyDots = new Dots({ capacity: 5, size: 10, color: color('key') });
   panel.add(path, onion, keys, mover, keyDots);
 
-  let motion = moveAlong(catmullRomSpline(ctx.params.keys), sineEase, { samples: 200 });
   let curve = catmullRomSpline(ctx.params.keys);
   const poseAt = (u: number): { x: number; y: number; angle: number; scale: number } => {
     const p = curve.at(u);
@@ -44,19 +46,18 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     return { x: p[0]!, y: p[1]!, angle, scale: 0.24 };
   };
   const drawMover = (): void => {
-    mover.setOnCurve(curve, motion.uAt(clock.t), 0.24);
+    mover.setOnCurve(curve, clock.t, 0.24); // one frame is one equal step of time: u runs with the clock
     panel.invalidate();
   };
   const rebuild = (): void => {
     const pts = ctx.params.keys;
     curve = catmullRomSpline(pts);
-    motion = moveAlong(curve, sineEase, { samples: 200 });
     path.setCurve(curve);
-    onion.setPoses(Array.from({ length: INBETWEENS + 1 }, (_, i) => poseAt(motion.uAt(i / INBETWEENS))));
+    onion.setPoses(INBETWEENS.map((f) => poseAt(f.u)));
     keys.setPoses(pts.map((_, i) => poseAt(i / (pts.length - 1))));
     keyDots.setPoints2(pts);
     panel.describe(
-      `A character moves along a smooth path through five keys, with ${INBETWEENS} in-betweens spaced closer near the ends, where it eases in and out.`,
+      `A character moves along a smooth path through five keys, at frames 0, 5, 10, 15 and 20; the ${INBETWEENS.length} faint copies are the in-between frames, four in each gap, closer together where the keys are closer.`,
     );
     drawMover();
   };
