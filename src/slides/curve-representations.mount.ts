@@ -10,6 +10,7 @@ import { el, readout, row } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
 import type slide from './curve-representations';
 import type { SlideContext, SlideInstance } from './types';
+import './curve-representations.css';
 import './kit/world-label.css'; // builds .world-label labels itself
 
 const CIRCLE = 240;
@@ -32,10 +33,18 @@ function explicitBranches(x: number): number[] {
   return [y, -y];
 }
 /** A column: formula on top, then the panel, then its controls. */
-function column(parent: HTMLElement, panel: (p: HTMLElement) => Panel, tex: string): { panel: Panel; below: HTMLElement } {
+function column(parent: HTMLElement, panel: (p: HTMLElement) => Panel, tex: string, pros: readonly [string, string][]): { panel: Panel; below: HTMLElement } {
   const p = panel(parent);
   const f = new Formula(p.el, tex);
   p.el.insertBefore(f.el, p.view);
+  // The lecture's pros and cons of the form, under its formula: + good at, − bad at.
+  const list = el('ul', 'repr-pros');
+  for (const [sign, text] of pros) {
+    const li = el('li', sign === '+' ? 'repr-pro' : 'repr-con', list);
+    el('span', 'repr-sign', li, sign === '+' ? '+' : '−').setAttribute('aria-label', sign === '+' ? 'good:' : 'bad:');
+    li.append(text);
+  }
+  p.el.insertBefore(list, p.view);
   const below = el('div', 'repr-controls', p.el);
   below.style.height = '150px'; // equal boxes under the three panels keep the circles the same size
   return { panel: p, below };
@@ -62,9 +71,18 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const panels = row(root);
   const bounds = { x: [-1.45, 1.45], y: [-1.45, 1.45] } as const;
   const mk = (p: HTMLElement): Panel => ctx.stage.panel(p, { bounds });
-  const ex = column(panels, mk, String.raw`\text{Explicit: } y = \pm\sqrt{1 - x^2}`);
-  const im = column(panels, mk, String.raw`\text{Implicit: } x^2 + y^2 = 1`);
-  const pa = column(panels, mk, String.raw`\text{Parametric: } x = \cos u,\ y = \sin u`);
+  const ex = column(panels, mk, String.raw`\text{Explicit: } y = \pm\sqrt{1 - x^2}`, [
+    ['+', 'Good for generating points'],
+    ['−', 'For each input a unique output: the circle needs two functions'],
+  ]);
+  const im = column(panels, mk, String.raw`\text{Implicit: } x^2 + y^2 = 1`, [
+    ['+', 'Good for testing if a point is on the curve'],
+    ['−', 'Bad for generating a sequence of points'],
+  ]);
+  const pa = column(panels, mk, String.raw`\text{Parametric: } x = \cos u,\ y = \sin u`, [
+    ['+', 'Good for generating a sequence of points'],
+    ['+', 'Can be multi-valued in x: the whole circle in one form'],
+  ]);
 
   const s = surface();
   const circlePts = Array.from({ length: CIRCLE + 1 }, (_, i) => {
