@@ -20,7 +20,7 @@ Ask: the curve loops round in 3-D, yet each of x(u), y(u), z(u) is an ordinary f
         [-0.4, 0.5, 0.6],
         [0.2, -0.2, 0.7],
         [0.6, 0.7, -0.1],
-        [0.1, 0.1, -0.8],
+        [0.1, -0.2, -0.8],
         [0.85, -0.5, -0.3],
       ],
       { min: -R, max: R, minLength: 6, maxLength: 6, label: 'control points (x, y, z)' },
