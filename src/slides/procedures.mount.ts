@@ -4,7 +4,7 @@ import { Polyline } from '../scene/polyline';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
 import { choices, slider } from './kit/controls';
-import { split } from './kit/layout';
+import { para, split } from './kit/layout';
 import { RigFigure, avarSliders, fk, fromUnit, fromUnitInto, keyPicker, toUnit } from './kit/rig';
 import { WorldLabel } from './kit/world-label';
 import { MAX_INB, INTERPS } from './procedures';
@@ -46,11 +46,15 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     hermite: 'Hermite, flat tangents',
     bezier: 'Bézier',
   });
+  // What the chosen interpolation does, on screen (Bézier does not interpolate: it says so here).
+  const note = para(side, '', 'procedures-note');
+  note.setAttribute('aria-live', 'polite');
   choices(side, ctx, 'speed', '3. Speed profile', { constant: 'constant velocity', ease: 'ease-in/out' });
   slider(side, ctx, 'inbetweens', { label: '4. The computer generates in-betweens per interval' });
 
-  const onion = Array.from({ length: MAX_FRAMES }, () => new RigFigure(color('catmullRom'), { width: 3, opacity: 0.25 }));
-  const keyFigs = [0, 1, 2, 3].map(() => new RigFigure(color('key'), { width: 5, opacity: 0.8 }));
+  const onion = Array.from({ length: MAX_FRAMES }, () => new RigFigure(color('catmullRom'), { width: 3, opacity: 0.22 }));
+  // Keys solid and dark whatever the interpolation's colour (linear's is a grey too); in-betweens faint.
+  const keyFigs = [0, 1, 2, 3].map(() => new RigFigure(color('key'), { width: 6, opacity: 1 }));
   const path = new Polyline({ capacity: PATH_SAMPLES + 1, width: 4, color: color('catmullRom') });
   const frameDots = new Dots({ capacity: MAX_FRAMES, size: 12, color: color('catmullRom') });
   const mover = new RigFigure(color('object'));
@@ -75,7 +79,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     motion = moveAlong(curve, p.speed === 'ease' ? sineEase : constantSpeed, { samples: 200 });
     const c = color(p.interp);
     path.setColor(c);
+    const faint = p.interp === 'linear' ? 0.5 : 1; // linear's grey would read as a key at full strength
+    path.setOpacity(faint);
     frameDots.setColor(c);
+    frameDots.setOpacity(faint);
     for (let i = 0; i <= PATH_SAMPLES; i++) {
       curve.atInto(i / PATH_SAMPLES, unit);
       const tip = fk(fromUnit(unit))[3]!;
@@ -98,18 +105,25 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     frameDots.setPoints(dotBuf, frames + 1);
     keyFigs.forEach((f, i) => {
       f.setPose(p.keys[i]!);
-      f.bones.setOpacity(i === p.sel ? 1 : 0.55);
+      f.bones.setOpacity(i === p.sel ? 1 : 0.8);
       labels[i]!.set(fk(p.keys[i]!)[3]!);
     });
     picker.set(p.sel);
     sliders.set(p.keys[p.sel]!);
-    sliders.setLegend(`Key ${p.sel + 1} by forward kinematics: joint angles`);
+    sliders.setLegend(`Key ${p.sel + 1}: root position x, y and joint angles (forward kinematics)`);
     const names: Record<Interp, string> = {
       linear: 'linear interpolation: the hand’s path has corners at the keys',
       catmullRom: 'Catmull-Rom interpolation: a smooth path through every key',
       hermite: 'Hermite interpolation with flat tangents: the arm stops at every key',
       bezier: 'a Bézier curve: it passes through keys 1 and 4, keys 2 and 3 only pull it',
     };
+    const notes: Record<Interp, string> = {
+      linear: 'Linear: straight lines between the keys in pose space; the hand’s path has corners at the keys.',
+      catmullRom: 'Catmull-Rom: a smooth curve through every key.',
+      hermite: 'Hermite with flat tangents: through every key, and the arm stops at each one.',
+      bezier: 'Bézier approximates, it does not interpolate: it passes through keys 1 and 4 only; keys 2 and 3 are control points that pull the curve, so the arm never takes those poses.',
+    };
+    if (note.textContent !== notes[p.interp]) note.textContent = notes[p.interp];
     panel.describe(
       `Four keys of a planar arm, key ${p.sel + 1} being edited; ${names[p.interp]}; ${p.speed === 'ease' ? 'ease-in/out, so the in-betweens crowd together near the start and end' : 'constant velocity, so the in-betweens are evenly spaced in pose space'}; ${frames + 1} frames in all.`,
     );
