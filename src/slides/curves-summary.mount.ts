@@ -8,6 +8,8 @@ import { el, para, split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
 import type slide from './curves-summary';
 import type { SlideContext, SlideInstance } from './types';
+import '../scene/plot.css'; // the measured list is a plot legend
+import './curves-summary.css';
 
 const BOUNDS = { x: [-2, 2], y: [-1.2, 1.2] } as const;
 type Key = 'linear' | 'lagrange' | 'hermite' | 'bezier' | 'catmullRom' | 'natural';
@@ -18,11 +20,14 @@ interface Row {
   interpolating: string;
   local: string;
   perSegment: string;
+  /** The continuity the scheme guarantees at every joint, whatever the points (a property of the scheme). */
+  design: string;
   build: (p: readonly Point[]) => Curve;
 }
 const ROWS: readonly Row[] = [
   {
     key: 'linear',
+    design: 'C0',
     name: 'linear',
     slide: 'linear-spline',
     interpolating: 'yes',
@@ -32,6 +37,7 @@ const ROWS: readonly Row[] = [
   },
   {
     key: 'lagrange',
+    design: 'C∞',
     name: 'Lagrange',
     slide: 'lagrange',
     interpolating: 'yes',
@@ -41,6 +47,7 @@ const ROWS: readonly Row[] = [
   },
   {
     key: 'hermite',
+    design: 'C1',
     name: 'Hermite*',
     slide: 'hermite',
     interpolating: 'yes',
@@ -50,6 +57,7 @@ const ROWS: readonly Row[] = [
   },
   {
     key: 'bezier',
+    design: 'C0†',
     name: 'Bézier',
     slide: 'bezier',
     interpolating: 'p1, p4, p7',
@@ -59,6 +67,7 @@ const ROWS: readonly Row[] = [
   },
   {
     key: 'catmullRom',
+    design: 'C1',
     name: 'Catmull-Rom',
     slide: 'catmull-rom',
     interpolating: 'yes',
@@ -68,6 +77,7 @@ const ROWS: readonly Row[] = [
   },
   {
     key: 'natural',
+    design: 'C2',
     name: 'natural spline',
     slide: 'splines',
     interpolating: 'yes',
@@ -111,20 +121,19 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const { main, side } = split(ctx.root, 'wide');
   const panel = ctx.stage.panel(main, {
     bounds: BOUNDS,
-    caption: 'Six schemes through the same seven points',
+    caption: 'Six schemes, seven points; Bézier meets only p1, p4, p7',
   });
 
   const table = el('table', '', side);
   table.style.borderCollapse = 'collapse';
   table.style.fontSize = '26px';
   const head = el('tr', '', el('thead', '', table));
-  for (const h of ['show scheme', 'through points', 'local', 'joints', 'points / segment']) {
+  for (const h of ['scheme', 'through points', 'local', 'continuity', 'points / segment']) {
     const th = el('th', '', head, h);
     cellStyle(th);
     th.style.color = 'var(--muted)';
   }
   const body = el('tbody', '', table);
-  const contCells = new Map<Key, HTMLElement>();
   for (const r of ROWS) {
     const tr = el('tr', '', body);
     const cells = [0, 1, 2, 3, 4].map(() => {
@@ -143,13 +152,26 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     a.setAttribute('aria-label', `${r.name}: go to its slide`);
     cells[1]!.textContent = r.interpolating;
     cells[2]!.textContent = r.local;
+    cells[3]!.textContent = r.design;
     cells[4]!.textContent = r.perSegment;
-    contCells.set(r.key, cells[3]!);
   }
   para(
     side,
-    '* Hermite with Catmull-Rom tangents: it lies under the Catmull-Rom curve. Joints: the continuity measured there, for these points (Lagrange is one polynomial: no joints, C∞).',
+    '* Hermite with Catmull-Rom tangents: it lies under the Catmull-Rom curve. Continuity: what the scheme guarantees at every joint, for any points (Lagrange: one polynomial, no joints). † C1 where a joint’s handles are mirrored.',
   ).style.fontSize = '26px';
+
+  // What these seven points give, measured at the joints: data, not a property of the scheme, so
+  // apart from the table (Bézier measures C0 here because p3, p4, p5 are not on one line).
+  const measured = el('section', 'summary-measured', side);
+  el('h3', 'summary-measured-title', measured, 'Measured at the joints of these seven points');
+  const mlist = el('ul', 'legend summary-measured-list', measured);
+  const contCells = new Map<Key, HTMLElement>();
+  for (const r of ROWS) {
+    const li = el('li', '', mlist);
+    el('span', 'swatch', li).style.background = color(r.key as Scheme);
+    el('span', '', li, `${r.name.replace('*', '')}:`);
+    contCells.set(r.key, el('span', 'summary-measured-value', li));
+  }
 
   const polygon = new Polyline({ capacity: 7, width: 3, color: surface().faint, opacity: 0.8 });
   const lines = new Map<Key, CurveLine>(
