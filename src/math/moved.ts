@@ -74,3 +74,31 @@ export function movedBetween(before: Curve, after: Curve, samples: number, thres
   afterBuf = sampleAtU(after, samples, afterBuf);
   return movedSamples(beforeBuf, afterBuf, before.dimension, samples, threshold, mask);
 }
+
+/**
+ * How far each segment of a composite curve moved between two states: the largest distance over
+ * `samplesPerSegment` + 1 equally spaced u of segment i (u from i/segments to (i + 1)/segments, ends
+ * included), one number per segment. Local control shows as zeros away from a dragged point.
+ */
+export function segmentsMoved(before: Curve, after: Curve, samplesPerSegment = 40): number[] {
+  const fn = 'segmentsMoved';
+  checkInteger(fn, 'samplesPerSegment', samplesPerSegment, 1);
+  if (before.dimension !== after.dimension || before.segments !== after.segments) {
+    throw new RangeError(`${fn}: before and after need the same dimension and segments, got ${before.dimension}/${before.segments} and ${after.dimension}/${after.segments}`);
+  }
+  const n = after.segments;
+  const a = new Float64Array(after.dimension);
+  const b = new Float64Array(after.dimension);
+  return Array.from({ length: n }, (_, i) => {
+    let max = 0;
+    for (let k = 0; k <= samplesPerSegment; k++) {
+      const u = k === samplesPerSegment ? (i + 1) / n : (i + k / samplesPerSegment) / n;
+      before.atInto(u, a);
+      after.atInto(u, b);
+      let d2 = 0;
+      for (let d = 0; d < a.length; d++) d2 += (b[d]! - a[d]!) ** 2;
+      if (d2 > max * max) max = Math.sqrt(d2);
+    }
+    return max;
+  });
+}

@@ -1,7 +1,8 @@
-import { catmullRomSpline, continuityAt, linearSpline, naturalSpline, type PiecewiseCubic } from '../math';
+import { catmullRomSpline, continuityAt, linearSpline, naturalSpline, segmentsMoved, type PiecewiseCubic } from '../math';
 import { CurveLine } from '../scene/curve-line';
 import type { Panel } from '../scene/panel';
-import { color, type Scheme } from '../scene/theme';
+import { color, surface, type Scheme } from '../scene/theme';
+import { beforeChange } from './kit/before-change';
 import { choices } from './kit/controls';
 import { bullets, el, readout, split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
@@ -54,10 +55,15 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   ]);
   choices(side, ctx, 'scheme', 'Segments joined by', NAMES);
   const keeps = readout(side, 'Every joint keeps');
+  const movedOut = readout(side, 'Last drag moved');
+  const local = el('p', 'composite-local', side);
   const panel = ctx.stage.panel(main, { bounds: { x: [-2.3, 2.3], y: [-1.1, 1.2] }, caption: 'segments' });
 
+  // The curve before the last drag, faint: which segments moved is then visible, not only counted.
+  const last = beforeChange(ctx, 'pts');
+  const ghost = new CurveLine(300, { width: 3, color: surface().faint, opacity: 0.9 });
   const lines = Array.from({ length: SEGS }, () => new CurveLine(100, { width: 6 }));
-  panel.add(...lines);
+  panel.add(ghost, ...lines);
   const segLabels = lines.map(() => label(panel));
   const jointLabels = Array.from({ length: SEGS - 1 }, () => label(panel));
   pointHandles(panel, ctx, 'pts', {
@@ -65,6 +71,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     max: [2.2, 1.1],
     color: color('key'),
     tag: false,
+    onPhase: last.phase,
   });
 
   const update = (): void => {
@@ -84,7 +91,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       const d = curve.derivative(u);
       const len = Math.hypot(d[0]!, d[1]!) || 1;
       const off = i % 2 === 0 ? 0.4 : -0.3; // alternate sides, so neighbouring names never touch
-      segLabels[i]!.set([at[0]! + (d[1]! / len) * off, at[1]! - (d[0]! / len) * off], `segment ${i + 1}`);
+      // kept inside the panel (a label is about 0.8 wide in world units), so "segment 5" is never cut off
+      const lx = Math.max(-1.85, Math.min(1.85, at[0]! + (d[1]! / len) * off));
+      const ly = Math.max(-0.95, Math.min(1.1, at[1]! - (d[0]! / len) * off));
+      segLabels[i]!.set([lx, ly], `segment ${i + 1}`);
       segLabels[i]!.el.style.color = c;
     });
     const orders = jointLabels.map((lab, j) => {
@@ -94,6 +104,15 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       lab.set([at[0]!, at[1]! + 0.12], orderName(k));
       return k;
     });
+    const before = BUILD[p.scheme](last.before);
+    ghost.setCurve(last.before === p.pts ? null : before);
+    const moved = segmentsMoved(before, curve).flatMap((m, i) => (m > 1e-9 ? [i + 1] : []));
+    movedOut.set(moved.length ? `segment${moved.length > 1 ? 's' : ''} ${moved.join(', ')} of ${SEGS} (faint: before)` : 'nothing yet: drag a point');
+    const localText =
+      p.scheme === 'natural'
+        ? 'Global: the natural spline keeps curvature (C2) at every joint, and pays for it: a drag moves every segment.'
+        : `Local: a drag moves only the segments next to the point (at most ${p.scheme === 'linear' ? 2 : 4}).`;
+    if (local.textContent !== localText) local.textContent = localText;
     const least = Math.min(...orders) as -1 | 0 | 1 | 2;
     keeps.set(KEEPS[least + 1]!);
     panel.setCaption(`${NAMES[p.scheme]}: ${SEGS} segments, joints ${orders.map((k) => orderName(k as -1 | 0 | 1 | 2)).join(', ')}`);

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { catmullRomSpline, lagrangeCurve, linearSpline, movedBetween, movedSamples, sampleAtU } from '../../src/math';
+import { catmullRomSpline, lagrangeCurve, linearSpline, movedBetween, movedSamples, naturalSpline, sampleAtU, segmentsMoved } from '../../src/math';
 import type { Curve } from '../../src/math';
 import { IDENTITY } from './tolerances';
 
@@ -70,5 +70,25 @@ describe('sampleAtU and movedSamples', () => {
     expect(() => sampleAtU(linearSpline([[0], [1]]), 1)).toThrow('sampleAtU: samples must be an integer >= 2, got 1');
     expect(() => movedSamples(new Float64Array(4), new Float64Array(4), 2, 3, 0.1)).toThrow('movedSamples: before and after need 6 numbers each, got 4 and 4');
     expect(() => movedSamples([0, 0], [0, 0], 1, 2, NaN)).toThrow('movedSamples: threshold must be finite, got NaN');
+  });
+});
+
+describe('segmentsMoved', () => {
+  const six = [[-2, -0.5], [-1.2, 0.6], [-0.3, -0.1], [0.5, 0.7], [1.3, -0.45], [2, 0.35]];
+  const up = six.map((p, i) => (i === 3 ? [p[0]!, p[1]! + 0.4] : p));
+  const moved = (m: number[]): number[] => m.flatMap((d, i) => (d > 0 ? [i + 1] : []));
+  it('dragging p4 moves 2 linear segments, 4 Catmull-Rom segments (exactly 0 elsewhere) and every natural-spline segment', () => {
+    expect(moved(segmentsMoved(linearSpline(six), linearSpline(up)))).toEqual([3, 4]);
+    const cr = segmentsMoved(catmullRomSpline(six), catmullRomSpline(up));
+    expect(moved(cr)).toEqual([2, 3, 4, 5]);
+    expect(cr[0]).toBe(0);
+    const nat = segmentsMoved(naturalSpline(six), naturalSpline(up));
+    expect(moved(nat)).toEqual([1, 2, 3, 4, 5]);
+  });
+  it('at the dragged point the move is the drag: 0.4 at the end of segment 3', () => {
+    expect(segmentsMoved(linearSpline(six), linearSpline(up))[2]).toBeCloseTo(0.4, 12);
+  });
+  it('rejects curves of different segment counts', () => {
+    expect(() => segmentsMoved(linearSpline(six), linearSpline(six.slice(1)))).toThrow(/segmentsMoved/);
   });
 });
