@@ -30,3 +30,4 @@ export * from './comb';
 export * from './runge';
 export * from './moved';
 export * from './miss-distance';
+export * from './equal-u';

@@ -10,6 +10,8 @@ import { bullets, el, readout, split } from './kit/layout';
 import { predict } from './kit/predict';
 import { pointHandles } from './kit/point-handles';
 import { WorldLabel } from './kit/world-label';
+import { equalUTicks } from './kit/equal-u';
+import { TANGENT_NOTE, TANGENT_SCALE } from './kit/tangent-rig';
 import type slide from './bezier-composite';
 import type { SlideContext, SlideInstance } from './types';
 
@@ -45,7 +47,7 @@ const VERDICTS: Record<keyof typeof GUESSES | '', string> = {
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
-  const panel = ctx.stage.panel(main, { bounds: BOUNDS, caption: 'Segment 1: p1..p4, segment 2: p4..p7' });
+  const panel = ctx.stage.panel(main, { bounds: BOUNDS, caption: `Segment 1: p1..p4, segment 2: p4..p7; ${TANGENT_NOTE}` });
   bullets(side, [
     'Control points at consecutive segments need be collinear to avoid a discontinuity of slope',
   ]);
@@ -76,14 +78,15 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const right = new Arrow({ width: 4, color: color('accent') });
   panel.add(polygon, curve, left, right, kink);
   const jointLabel = new WorldLabel(panel, '', color('lagrange'));
+  const ticks = equalUTicks(panel, ctx, 'ticks', { parent: side, maxSegments: 2 });
 
   let cont: Continuity = continuityAt(bezierSpline(ctx.params.p), 0.5);
   const drawArrows = (): void => {
     const p4 = ctx.params.p[J]!;
     const head = 18 / Math.max(1e-6, panel.pixelsPerUnit());
-    // Global P′ at the joint is 2 × 3(p4 − p3): a sixth of it is the polygon leg, drawn from p4.
-    const tipL = p4.map((x, k) => x + cont.left[1]![k]! / 6);
-    const tipR = p4.map((x, k) => x + cont.right[1]![k]! / 6);
+    // Global P′ at the joint is 2 × the segment's 3(p4 − p3): P′/3 per segment is the polygon leg.
+    const tipL = p4.map((x, k) => x + (TANGENT_SCALE * cont.left[1]![k]!) / 2);
+    const tipR = p4.map((x, k) => x + (TANGENT_SCALE * cont.right[1]![k]!) / 2);
     left.set(p4, tipL, head);
     right.set(p4, tipR, head);
     panel.invalidate();
@@ -100,6 +103,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const spline = bezierSpline(p);
     cont = continuityAt(spline, 0.5);
     curve.setCurve(spline);
+    ticks.set(spline);
     polygon.setPoints2(p);
     const v = jointVerdict(cont);
     const deg = angleBetween(cont.left[1]!, cont.right[1]!);

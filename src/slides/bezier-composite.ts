@@ -1,4 +1,4 @@
-import { choice, points } from './kit/schema';
+import { bool, choice, points } from './kit/schema';
 import { defineSlide } from './types';
 
 export default defineSlide({
@@ -24,6 +24,7 @@ Ask first (the question is on screen, with three answers to pick): where must p3
       { min: -2, max: 2, minLength: 7, maxLength: 7, label: 'control points p1..p7' },
     ),
     joint: choice('free', ['free', 'collinear', 'mirrored'] as const, 'joint handles'),
+    ticks: bool(true, 'equal-u ticks'),
     guess: choice('', ['', 'anywhere', 'collinear', 'mirrored'] as const, 'your prediction'),
   },
 });

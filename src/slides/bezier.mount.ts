@@ -9,11 +9,12 @@ import { slider, toggle } from './kit/controls';
 import { bullets, readout, split } from './kit/layout';
 import { WorldLabel } from './kit/world-label';
 import { pointHandles } from './kit/point-handles';
+import { equalUTicks } from './kit/equal-u';
+// the deck's convention: P′(0)/3 = p2 − p1 runs exactly from p1 to p2
+import { TANGENT_NOTE, TANGENT_SCALE as ARROW_SCALE } from './kit/tangent-rig';
 import type slide from './bezier';
 import type { SlideContext, SlideInstance } from './types';
 
-/** Tangent arrows are drawn at a third of their length: P′(0)/3 = p2 − p1 runs exactly from p1 to p2. */
-const ARROW_SCALE = 1 / 3;
 /** Barb length of the arrows in CSS px. */
 const HEAD_PX = 18;
 /** Slope dy/dx of a 2-D vector in words; "vertical" instead of ±Infinity or NaN. */
@@ -33,7 +34,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const { main, side } = split(ctx.root);
   const panel = ctx.stage.panel(main, {
     bounds: { x: [-2, 2], y: [-1.1, 1.2] },
-    caption: 'Control polygon and curve; arrows: P′(0)/3 and P′(1)/3',
+    caption: `Control polygon and curve; ${TANGENT_NOTE}: P′(0)/3, P′(1)/3`,
   });
   compact(
     new Formula(
@@ -73,6 +74,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const arrow0 = new Arrow({ width: 4, color: color('accent') });
   const arrow1 = new Arrow({ width: 4, color: color('accent') });
   panel.add(polygon, curve, level1, level2, levelDots, arrow0, arrow1, point);
+  const ticks = equalUTicks(panel, ctx, 'ticks', { parent: side, maxSegments: 1 });
   const lab0 = new WorldLabel(panel, 'P′(0)', color('accent'));
   const lab1 = new WorldLabel(panel, 'P′(1)', color('accent'));
   const labU = new WorldLabel(panel, 'P(u)', color('object'));
@@ -99,6 +101,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const { p, u, casteljau } = ctx.params;
     spline = bezierSpline(p);
     curve.setCurve(spline);
+    ticks.set(spline);
     polygon.setPoints2(p);
     const levels = deCasteljau(p, u);
     const [l1, l2, pu] = [levels[1]!, levels[2]!, levels[3]![0]!];

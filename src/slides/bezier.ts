@@ -21,5 +21,6 @@ Ask: why "more uniform control knobs" than Hermite? (All four inputs are points,
     ),
     u: num(0.5, 0, 1, 0.01, 'u'),
     casteljau: bool(true, 'show de Casteljau construction'),
+    ticks: bool(false, 'equal-u ticks'),
   },
 });

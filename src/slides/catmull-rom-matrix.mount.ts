@@ -7,6 +7,8 @@ import { color, surface } from '../scene/theme';
 import { slider } from './kit/controls';
 import { el, para, split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
+import { equalUTicks } from './kit/equal-u';
+import { TANGENT_NOTE, TANGENT_SCALE } from './kit/tangent-rig';
 import type slide from './catmull-rom-matrix';
 import type { SlideContext, SlideInstance } from './types';
 
@@ -28,7 +30,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const { main, side } = split(el('div', 'slide-body', root), 'wide');
   const panel = ctx.stage.panel(main, {
     bounds: BOUNDS,
-    caption: 'The segment p2 → p3 for this s (faint: s = 1/2)',
+    caption: `The segment p2 → p3 for this s (faint: s = 1/2); ${TANGENT_NOTE}`,
   });
   slider(side, ctx, 's', { label: 'Tension s (typically 1/2)' });
   const lecture = new Formula(
@@ -48,6 +50,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const curve = new CurveLine(100, { width: 5, color: color('catmullRom') });
   const arrows = [0, 1].map(() => new Arrow({ width: 4, color: color('hermite') }));
   panel.add(polygon, reference, curve, ...arrows);
+  const ticks = equalUTicks(panel, ctx, 'ticks', { parent: side, maxSegments: 1 });
 
   let seg = crSegment(ctx.params.p, ctx.params.s);
   const drawArrows = (): void => {
@@ -56,7 +59,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     [1, 2].forEach((k, j) =>
       arrows[j]!.set(
         p[k]!,
-        p[k]!.map((x, d) => x + seg.tangents[j]![d]!),
+        p[k]!.map((x, d) => x + TANGENT_SCALE * seg.tangents[j]![d]!),
         head,
       ),
     );
@@ -74,6 +77,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     );
     seg = crSegment(p, s);
     curve.setCurve(seg);
+    ticks.set(seg);
     reference.setCurve(crSegment(p, TYPICAL_S));
     reference.visible = s !== TYPICAL_S;
     polygon.setPoints2(p);

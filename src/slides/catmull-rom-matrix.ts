@@ -1,4 +1,4 @@
-import { num, points } from './kit/schema';
+import { bool, num, points } from './kit/schema';
 import { defineSlide } from './types';
 
 export default defineSlide({
@@ -11,6 +11,7 @@ Drag the s slider and watch the numbers of T(s) and of the product change togeth
 Ask: which row of the Catmull-Rom matrix never changes with s, and why? (The last: at u = 0 only the constant row counts, and P(0) = p2 whatever s is.) And: at s = 0, what is left? (Zero tangents: the segment is a smooth step from p2 to p3 that stops at both ends.)`,
   params: {
     s: num(0.5, 0, 1, 0.05, 'tension s'),
+    ticks: bool(false, 'equal-u ticks'),
     p: points(
       [
         [-1.6, -0.6],

@@ -9,6 +9,8 @@ import { choices, slider } from './kit/controls';
 import { bullets, para, readout, split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
 import { N } from './catmull-rom';
+import { equalUTicks } from './kit/equal-u';
+import { TANGENT_NOTE, TANGENT_SCALE } from './kit/tangent-rig';
 import type slide from './catmull-rom';
 import type { SlideContext, SlideInstance } from './types';
 
@@ -34,7 +36,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const { main, side } = split(ctx.root);
   const panel = ctx.stage.panel(main, {
     bounds: BOUNDS,
-    caption: 'Catmull-Rom spline; rings: the four points of the chosen segment',
+    caption: `Catmull-Rom spline; rings: the four points of the chosen segment; ${TANGENT_NOTE}`,
   });
   bullets(side, [
     'An interpolating cubic spline with built-in C1 continuity',
@@ -59,6 +61,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const rings = new Dots({ capacity: 4, size: 44, ring: 4, color: color('accent') });
   const arrows = [0, 1].map(() => new Arrow({ width: 4, color: color('hermite') }));
   panel.add(...chords, segLine, curve, phantoms, rings, ...arrows);
+  const ticks = equalUTicks(panel, ctx, 'ticks', { parent: side, maxSegments: N - 1 });
 
   // handles stay a little inside the panel, so that their 44 px targets stay on it
   const bounds = {
@@ -70,10 +73,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const { p, seg } = ctx.params;
     const head = 18 / Math.max(1e-6, panel.pixelsPerUnit());
     [seg - 1, seg].forEach((k, j) => {
-      // tangents are in local u of one segment: the Hermite P′ of the lecture, drawn full size
+      // tangents are in local u of one segment: the Hermite P′ of the lecture, at the deck's scale
       arrows[j]!.set(
         p[k]!,
-        p[k]!.map((x, d) => x + spline.tangents[k]![d]!),
+        p[k]!.map((x, d) => x + TANGENT_SCALE * spline.tangents[k]![d]!),
         head,
       );
     });
@@ -95,6 +98,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     }
     spline = slideSpline(p, s, ends, extra);
     curve.setCurve(spline);
+    ticks.set(spline);
     const n = N - 1;
     segLine.setCurveRange(spline, (seg - 1) / n, seg / n);
     const ext = [spline.before, ...p, spline.after];

@@ -1,4 +1,4 @@
-import { choice, int, num, points } from './kit/schema';
+import { bool, choice, int, num, points } from './kit/schema';
 import { defineSlide } from './types';
 
 export const N = 6;
@@ -24,6 +24,7 @@ Ask: the tangent arrow at p3 is parallel to which line? (The chord from p2 to p4
       { min: -2.2, max: 2.2, minLength: N, maxLength: N, label: 'control points p1..p6' },
     ),
     s: num(0.5, 0, 1, 0.05, 'tension s'),
+    ticks: bool(false, 'equal-u ticks'),
     seg: int(3, 1, N - 1, 'segment'),
     ends: choice('extrapolate', ['extrapolate', 'extra points'] as const, 'end tangents'),
     extra: points(

@@ -7,7 +7,8 @@ import { Plot } from '../scene/plot';
 import { color, type Scheme } from '../scene/theme';
 import { slider } from './kit/controls';
 import { split } from './kit/layout';
-import { tangentRig } from './kit/tangent-rig';
+import { equalUTicks } from './kit/equal-u';
+import { TANGENT_NOTE, tangentRig } from './kit/tangent-rig';
 import type slide from './hermite-blending';
 import type { SlideContext, SlideInstance } from './types';
 import './kit/world-label.css'; // builds .world-label labels itself
@@ -22,7 +23,7 @@ const HUES: readonly Scheme[] = ['lagrange', 'hermite', 'catmullRom', 'bezier'];
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   new Formula(main, 'P(u) = \\begin{bmatrix} 2u^3 - 3u^2 + 1 & -2u^3 + 3u^2 & u^3 - 2u^2 + u & u^3 - u^2 \\end{bmatrix} \\begin{bmatrix} p_1 \\\\ p_2 \\\\ p\'_1 \\\\ p\'_2 \\end{bmatrix}', true, 'hermite-eqs');
-  const panel = ctx.stage.panel(main, { bounds: B, caption: 'P(u) as four weighted vectors, tip to tail from O' });
+  const panel = ctx.stage.panel(main, { bounds: B, caption: `P(u) as four weighted vectors, tip to tail from O (full size); tangent ${TANGENT_NOTE}` });
   slider(side, ctx, 'u', { label: 'Parameter u' });
   const plot = new Plot(ctx.stage, side, {
     x: [0, 1],
@@ -50,11 +51,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   tangentRig(panel, ctx, { points: 'p', tangents: 't', bounds: B, pointLabels: ['p1', 'p2'], tangentLabels: ['p′1', 'p′2'] });
 
   const live = new Formula(side, '', true, 'hermite-eqs');
+  const ticks = equalUTicks(panel, ctx, 'ticks', { parent: side, maxSegments: 1 });
 
   const update = (): void => {
     const { u, p, t } = ctx.params;
     const curve = hermiteSpline(p, t);
     curveLine.setCurve(curve);
+    ticks.set(curve);
     const w = blend(HERMITE, u);
     const geo = [p[0]!, p[1]!, t[0]!, t[1]!];
     // Tip to tail from the origin: O + w1 p1 + w2 p2 + w3 p′1 + w4 p′2 = P(u).

@@ -1,4 +1,4 @@
-import { num as numParam, points } from './kit/schema';
+import { bool, num as numParam, points } from './kit/schema';
 import { defineSlide } from './types';
 
 export default defineSlide({
@@ -11,6 +11,7 @@ Move the u slider. On the plot, the cursor reads the four weights; on the curve,
 Ask: the first two weights always add up to 1. Why must they? (A curve must not depend on where the origin is: move every point by the same offset and the curve must move with it; tangents are differences, so their weights may add up to anything.)`,
   params: {
     u: numParam(0.35, 0, 1, 0.01, 'u'),
+    ticks: bool(false, 'equal-u ticks'),
     p: points(
       [
         [-1.6, -0.9],

@@ -5,7 +5,8 @@ import { Formula, bmatrix, num } from '../scene/formula';
 import { color } from '../scene/theme';
 import { slider } from './kit/controls';
 import { split } from './kit/layout';
-import { tangentRig } from './kit/tangent-rig';
+import { equalUTicks } from './kit/equal-u';
+import { TANGENT_NOTE, tangentRig } from './kit/tangent-rig';
 import type slide from './hermite-matrix';
 import type { SlideContext, SlideInstance } from './types';
 import './hermite.css';
@@ -14,7 +15,7 @@ const B = { x: [-2.6, 2.6] as const, y: [-1.8, 1.8] as const };
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root, 'wide');
-  const panel = ctx.stage.panel(main, { bounds: B, caption: 'Composite Hermite curve sharing p′2 at the joint' });
+  const panel = ctx.stage.panel(main, { bounds: B, caption: `Composite Hermite curve sharing p′2 at the joint; ${TANGENT_NOTE}` });
   const whole = new CurveLine(300, { width: 4, color: color('hermite'), opacity: 0.35 });
   const part = new CurveLine(150, { width: 6, color: color('hermite') });
   const dot = new Dots({ capacity: 1, size: 20, color: color('object') });
@@ -27,11 +28,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const uRow = new Formula(side, '', true, 'hermite-eqs');
   const mb = new Formula(side, '', true, 'hermite-eqs');
   const result = new Formula(side, '', true, 'hermite-eqs');
+  const ticks = equalUTicks(panel, ctx, 'ticks', { parent: side, maxSegments: 2 });
 
   const update = (): void => {
     const { p, t, seg, u } = ctx.params;
     const curve = hermiteSpline(p, t);
     whole.setCurve(curve);
+    ticks.set(curve);
     const i = seg - 1;
     const n = curve.segments;
     part.setCurveRange(curve, i / n, (i + 1) / n);

@@ -1,4 +1,4 @@
-import { int, num as numParam, points } from './kit/schema';
+import { bool, int, num as numParam, points } from './kit/schema';
 import { defineSlide } from './types';
 
 export default defineSlide({
@@ -28,5 +28,6 @@ Ask: drag the tangent at the joint p2. Which B changes, the first segment's or t
     ),
     seg: int(1, 1, 2, 'segment i'),
     u: numParam(0.4, 0, 1, 0.01, 'u'),
+    ticks: bool(false, 'equal-u ticks'),
   },
 });

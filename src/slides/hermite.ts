@@ -1,4 +1,4 @@
-import { choice, points } from './kit/schema';
+import { bool, choice, points } from './kit/schema';
 import { defineSlide } from './types';
 
 export default defineSlide({
@@ -25,5 +25,6 @@ Ask: make P′(0) twice as long without turning it. What happens to the curve ne
       { min: -20, max: 20, minLength: 2, maxLength: 2, label: "P′(0), P′(1)" },
     ),
     component: choice('x', ['x', 'y'] as const, 'component'),
+    ticks: bool(false, 'equal-u ticks'),
   },
 });

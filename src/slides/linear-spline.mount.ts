@@ -6,9 +6,9 @@ import { Plot } from '../scene/plot';
 import { Polyline } from '../scene/polyline';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
-import { slider } from './kit/controls';
 import { split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
+import { equalUTicks } from './kit/equal-u';
 import type slide from './linear-spline';
 import type { SlideContext, SlideInstance } from './types';
 import './hermite.css';
@@ -23,15 +23,16 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const seg = new Polyline({ capacity: 2, width: 7, color: color('linear') });
   const dot = new Dots({ capacity: 1, size: 20, color: color('object') });
   panel.add(whole, seg, dot);
+
   const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: false, start: ctx.params.u });
   clockBar(main, clock, 'u');
 
   new Formula(side, 'P(u) = (1 - u)\\,p_1 + u\\,p_2');
-  slider(side, ctx, 'u', { label: 'Parameter u' });
   const live = new Formula(side, '', true, 'hermite-eqs');
   const plot = new Plot(ctx.stage, side, { x: [0, 1], y: [0, 1], xLabel: 'u', yLabel: 'weight', yTicks: [0, 0.5, 1], caption: 'Two basis (blending) functions', className: 'hb-plot' });
   plot.fn('1 − u (p1)', color('lagrange'), (u) => 1 - u, 2, 4);
   plot.fn('u (p2)', color('hermite'), (u) => u, 2, 4);
+  const ticks = equalUTicks(panel, ctx, 'ticks', { parent: side, maxSegments: 3 });
 
   // The first segment is the lecture's "each segment": p1 = pts[0], p2 = pts[1].
   const describe = (): void => {
@@ -50,6 +51,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     if (pts !== drawnPts) {
       drawnPts = pts;
       whole.setCurve(linearSpline(pts));
+      ticks.set(linearSpline(pts));
       seg.setPoints2([pts[0]!, pts[1]!]);
     }
     if (!clock.playing && Math.abs(clock.t - u) > 1e-6) clock.seek(u);

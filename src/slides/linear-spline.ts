@@ -1,4 +1,4 @@
-import { num as numParam, points } from './kit/schema';
+import { bool, num as numParam, points } from './kit/schema';
 import { defineSlide } from './types';
 
 export default defineSlide({
@@ -11,6 +11,7 @@ Move u with the slider, or press Play: the dot slides along the highlighted segm
 Ask: the two blending functions add up to 1 everywhere. What would go wrong if they did not? (Moving all the points together would not move the curve with them.) And: what is wrong with this curve for animation? (Corners: the velocity jumps at every point, only C0.)`,
   params: {
     u: numParam(0.3, 0, 1, 0.01, 'u'),
+    ticks: bool(false, 'equal-u ticks'),
     pts: points(
       [
         [-2, -0.8],

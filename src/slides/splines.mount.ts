@@ -6,7 +6,8 @@ import { Handle } from '../scene/handle';
 import { color, type Scheme } from '../scene/theme';
 import { slider } from './kit/controls';
 import { bullets, el, para, split } from './kit/layout';
-import { tangentOf, tipOf } from './kit/tangent-rig';
+import { equalUTicks } from './kit/equal-u';
+import { TANGENT_NOTE, tangentOf, tipOf } from './kit/tangent-rig';
 import { pointHandles } from './kit/point-handles';
 import type slide from './splines';
 import type { SlideContext, SlideInstance } from './types';
@@ -19,7 +20,7 @@ const EDIT = 2;
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
-  const panel = ctx.stage.panel(main, { bounds: B, caption: 'Same five points, four interpolating curves' });
+  const panel = ctx.stage.panel(main, { bounds: B, caption: `Same five points, four interpolating curves; ${TANGENT_NOTE}` });
   const kinds: { key: string; name: string; scheme: Scheme; width: number }[] = [
     { key: 'lagrange', name: 'Lagrange polynomial (degree 4)', scheme: 'lagrange', width: 4 },
     { key: 'catmullRom', name: 'Catmull-Rom spline', scheme: 'catmullRom', width: 4 },
@@ -30,7 +31,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const arrow = new Arrow({ width: 4, color: color('hermite') });
   panel.add(...lines, arrow);
 
-  bullets(side, ['A spline is a piecewise polynomial', 'A springy wire minimizes its bending energy']);
+  bullets(side, [
+    'A spline is a piecewise polynomial',
+    'A springy wire minimizes its bending energy',
+    'Aim for zero curvature everywhere; if you can’t, spread the bends evenly',
+    'Cubic: the lowest degree through two points with given tangents, so C1 is possible',
+  ]);
   new Formula(side, 'E \\approx \\int_0^1 \\lVert P\'\'(u) \\rVert^2 \\, du');
   para(side, 'Bending energy of each curve (smaller is smoother):');
   const list = el('ul', 'legend energy-list', side);
@@ -46,6 +52,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   });
   slider(side, ctx, 'tension', { label: 'Catmull-Rom tension s' });
   const verdict = para(side, '', 'energy-verdict');
+  // one toggle, ticks on all four curves in their colours
+  const ticks = kinds.map((k, i) =>
+    equalUTicks(panel, ctx, 'ticks', { parent: i === 0 ? side : undefined, maxSegments: 4, color: color(k.scheme) }),
+  );
 
   let naturalTangents: number[][] = [];
   const update = (): void => {
@@ -54,7 +64,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     naturalTangents = nat.tangents.map((t) => [...t]);
     const tangents = naturalTangents.map((t, i) => (i === EDIT ? t.map((v, d) => v + dt[0]![d]!) : t));
     const curves: Curve[] = [lagrangeCurve(pts), catmullRomSpline(pts, { tension }), nat, hermiteSpline(pts, tangents)];
-    curves.forEach((c, i) => lines[i]!.setCurve(c));
+    curves.forEach((c, i) => {
+      lines[i]!.setCurve(c);
+      ticks[i]!.set(c);
+    });
     const E = curves.map((c) => bendingEnergy(c));
     const max = Math.max(...E, 1e-9);
     E.forEach((e, i) => {

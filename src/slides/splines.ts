@@ -1,4 +1,4 @@
-import { num, points } from './kit/schema';
+import { bool, num, points } from './kit/schema';
 import { defineSlide } from './types';
 
 export default defineSlide({
@@ -21,6 +21,7 @@ Ask: why can no tangent beat the natural spline? (It is the minimiser: it makes 
       { min: -3, max: 3, minLength: 5, maxLength: 5, label: 'control points' },
     ),
     tension: num(0.5, 0, 1.5, 0.05, 'Catmull-Rom tension s'),
+    ticks: bool(false, 'equal-u ticks'),
     dt: points([[0, 0]], { min: -20, max: 20, minLength: 1, maxLength: 1, label: 'tangent change at p3' }),
   },
 });

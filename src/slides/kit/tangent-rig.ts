@@ -6,10 +6,14 @@ import type { KeysOfKind, ParamSpec, ParamValues } from './schema';
 import type { SlideContext } from '../types';
 
 /**
- * Tangent arrows are drawn at a third of their length (as on the Bézier slide: P′(0)/3 = p2 − p1),
- * so tangents long enough for a visible curve still fit in the panel.
+ * The deck's one tangent-arrow convention: every tangent arrow is drawn at a third of P′ (P′ per
+ * segment, d/du over one segment). For a Hermite segment that is exactly the Bézier control offset
+ * (P′(0)/3 = p2 − p1), and tangents long enough for a visible curve still fit in the panel. Every
+ * slide that draws a tangent arrow uses this constant and shows TANGENT_NOTE.
  */
-const TANGENT_SCALE = 1 / 3;
+export const TANGENT_SCALE = 1 / 3;
+/** What the arrows show, on screen wherever one is drawn (a caption's tail, usually). */
+export const TANGENT_NOTE = 'arrows drawn at ⅓ of P′';
 /** Barb length of a tangent arrow, CSS px. */
 const HEAD_PX = 14;
 
