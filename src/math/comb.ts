@@ -84,3 +84,25 @@ export function curvatureCombInto(
   }
   return count;
 }
+
+/**
+ * The signed curvature along u for a plot κ(u): `perSegment` + 1 samples per segment, each segment's
+ * ends one-sided, so a joint appears twice (left value, then right value) and a curvature jump is a
+ * vertical step; a C2 joint is continuous, perhaps with a kink. u ascending (equal at a joint).
+ */
+export function signedCurvatureSamples(curve: Curve, perSegment: number): { u: number[]; kappa: number[] } {
+  const fn = 'signedCurvatureSamples';
+  checkPlane(fn, curve);
+  checkInteger(fn, 'perSegment', perSegment, 1);
+  const n = curve.segments;
+  const u: number[] = [];
+  const kappa: number[] = [];
+  for (let i = 0; i < n; i++) {
+    for (let j = 0; j <= perSegment; j++) {
+      const x = (i + j / perSegment) / n;
+      u.push(j === perSegment ? (i + 1) / n : x);
+      kappa.push(signedCurvature(curve, u[u.length - 1]!, j === perSegment ? 'left' : 'right'));
+    }
+  }
+  return { u, kappa };
+}

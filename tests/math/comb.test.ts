@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { bezierSpline, circularArcs, curvatureCombInto, linearSpline, signedCurvature } from '../../src/math';
+import { bezierSpline, circularArcs, curvatureCombInto, linearSpline, signedCurvature, signedCurvatureSamples } from '../../src/math';
 import { circle } from './analytic';
 import { EVALUATION_ROUNDING, IDENTITY } from './tolerances';
 
@@ -89,5 +89,31 @@ describe('curvatureCombInto', () => {
     expect(() => curvatureCombInto(c, 1, 1, new Float64Array(30))).toThrow('curvatureCombInto: teeth must be an integer >= 2, got 1');
     expect(() => curvatureCombInto(c, 5, NaN, new Float64Array(30))).toThrow('curvatureCombInto: scale must be finite, got NaN');
     expect(() => curvatureCombInto(c, 5, 1, new Float64Array(30), { layout: 'dots' as never })).toThrow("curvatureCombInto: options.layout must be 'pairs' or 'path', got dots");
+  });
+});
+
+describe('signedCurvatureSamples', () => {
+  it('is 1/r all along a circle, with perSegment + 1 samples from u = 0 to 1', () => {
+    const { u, kappa } = signedCurvatureSamples(circle([0, 0], 0.5), 8);
+    expect(u.length).toBe(9);
+    expect([u[0], u[8]]).toEqual([0, 1]);
+    for (const k of kappa) expect(Math.abs(k - 2)).toBeLessThan(IDENTITY);
+  });
+  it('is 2/(1 + 4u²)^{3/2} along the parabola (u, u²)', () => {
+    const c = bezierSpline([[0, 0], [1 / 3, 0], [2 / 3, 1 / 3], [1, 1]]);
+    const { u, kappa } = signedCurvatureSamples(c, 10);
+    u.forEach((x, i) => expect(Math.abs(kappa[i]! - 2 / (1 + 4 * x * x) ** 1.5)).toBeLessThan(IDENTITY));
+  });
+  it('shows a joint twice, left value then right: two arcs of curvature 1 and −1 step at u = 1/2', () => {
+    const c = circularArcs([
+      { point: [0, 0], heading: 0, curvature: 1, length: 1, anchor: 'end' },
+      { point: [0, 0], heading: 0, curvature: -1, length: 1 },
+    ]);
+    const { u, kappa } = signedCurvatureSamples(c, 4);
+    expect(u.length).toBe(10);
+    expect([u[4], u[5]]).toEqual([0.5, 0.5]);
+    expect(Math.abs(kappa[4]! - 1)).toBeLessThan(IDENTITY);
+    expect(Math.abs(kappa[5]! + 1)).toBeLessThan(IDENTITY);
+    expect(() => signedCurvatureSamples(c, 0)).toThrow(RangeError);
   });
 });
