@@ -5,14 +5,16 @@ import { Dots } from '../scene/dots';
 import { Formula, num as fmt } from '../scene/formula';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
-import { choices, slider } from './kit/controls';
-import { bullets, para, readout, split } from './kit/layout';
+import { button, choices, slider } from './kit/controls';
+import { bullets, el, readout, split } from './kit/layout';
+import { predict } from './kit/predict';
 import { pointHandles } from './kit/point-handles';
 import { N } from './catmull-rom';
 import { equalUTicks } from './kit/equal-u';
 import { TANGENT_NOTE, TANGENT_SCALE } from './kit/tangent-rig';
 import type slide from './catmull-rom';
 import type { SlideContext, SlideInstance } from './types';
+import './catmull-rom.css';
 
 const BOUNDS = { x: [-2.2, 2.2], y: [-1.2, 1.2] } as const;
 /** The "cardinal" tension c of tools whose tangent is (1 − c)/2 · (p_{i+1} − p_{i−1}): c = 1 − 2s. */
@@ -32,6 +34,18 @@ export function slideSpline(
   });
 }
 
+const GUESSES = {
+  smooth: 'passes smoothly through it',
+  corners: 'a corner, at full speed',
+  stops: 'a corner, and it stops there',
+};
+const VERDICTS: Record<keyof typeof GUESSES | '', string> = {
+  '': 'The tangents s(p_{i+1} − p_{i−1}) are 0: straight pieces, and the curve stops at every point.',
+  smooth: 'Not quite: with s = 0 every tangent is 0, so the pieces are straight and the curve stops at each point.',
+  corners: 'Half right: straight pieces with corners, but not at full speed: the tangents are 0, so it stops at each point.',
+  stops: 'Right: every tangent s(p_{i+1} − p_{i−1}) is 0, so each piece is straight and starts and ends at rest.',
+};
+
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   const panel = ctx.stage.panel(main, {
@@ -43,16 +57,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     'Fewer control points than Hermite/Bézier, but less freedom',
   ]);
   new Formula(side, `p'_i = s\\,(p_{i+1} - p_{i-1})`);
-  slider(side, ctx, 'seg', { label: 'Segment', format: (i) => `p${i} → p${i + 1}` });
-  const shapers = readout(side, 'shaped by');
-  slider(side, ctx, 's', { label: 'Tension s' });
+  slider(side, ctx, 'seg', { label: 'Segment', format: (i) => `p${i} → p${i + 1}, shaped by p${i - 1}…p${i + 2}` });
+  slider(side, ctx, 's', { label: 'Tension s: a larger s is looser' });
   choices(side, ctx, 'ends', 'End tangents', {
     extrapolate: 'extrapolate',
     'extra points': 'extra points p0, p7',
   });
-  para(side, '"Tension" in other tools:');
-  const three = readout(side, 'three.js CatmullRomCurve3 tension = s =');
-  const cardinal = readout(side, 'cardinal c, with s = (1 − c)/2: c =');
+  const others = readout(side, 'Other tools:');
 
   const chords = [0, 1].map(() => new Polyline({ capacity: 2, width: 3, color: surface().faint }));
   const curve = new CurveLine(400, { width: 4, color: color('catmullRom') });
@@ -61,7 +72,16 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const rings = new Dots({ capacity: 4, size: 44, ring: 4, color: color('accent') });
   const arrows = [0, 1].map(() => new Arrow({ width: 4, color: color('hermite') }));
   panel.add(...chords, segLine, curve, phantoms, rings, ...arrows);
-  const ticks = equalUTicks(panel, ctx, 'ticks', { parent: side, maxSegments: N - 1 });
+  const ticks = equalUTicks(panel, ctx, 'ticks', { parent: side, maxSegments: N - 1, also: () => ctx.step >= 1 || ctx.print });
+  // under the panel: the panel is wider than tall, so the room below its curve is free
+  const { answer } = predict(main, ctx, {
+    question: 'At s = 0, what does the curve do at each point?',
+    guess: { key: 'guess', legend: 'Your prediction', labels: GUESSES },
+    verdict: (p) => VERDICTS[p.guess],
+  });
+  const show = el('p', 'cr-answer-line', answer, 'The ticks (equal steps in u) bunch at every point: the speed is 0 there. ');
+  button(show, 'Show s = 0', () => ctx.set({ s: 0 }, { commit: true }));
+  ctx.onStep(() => ticks.refresh());
 
   // handles stay a little inside the panel, so that their 44 px targets stay on it
   const bounds = {
@@ -107,10 +127,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     [seg - 1, seg].forEach((k, j) => chords[j]!.setPoints2([ext[k]!, ext[k + 2]!]));
     drawArrows();
     const names = [seg - 1, seg, seg + 1, seg + 2].map((i) => `p${i}`);
-    shapers.set(names.join(', '));
     // three.js multiplies (p2 − p0) by its tension: the same number as our s
-    three.set(fmt(s));
-    cardinal.set(fmt(cardinalTension(s)));
+    others.set(`three.js tension ${fmt(s)}, cardinal c ${fmt(cardinalTension(s))}`);
     const joints = Array.from({ length: n - 1 }, (_, i) => continuityAt(spline, (i + 1) / n));
     const c1 = joints.every((c) => c.k >= 1);
     panel.describe(
