@@ -14,15 +14,23 @@ import { equalUTicks } from './kit/equal-u';
 import { TANGENT_NOTE, TANGENT_SCALE } from './kit/tangent-rig';
 import type slide from './bezier-composite';
 import type { SlideContext, SlideInstance } from './types';
+import './catmull-rom.css'; // the predict box under the panel
 
 /** Index of the joint p4 and of its neighbours p3, p5 in the 7 controls. */
 const J = 3;
 const BOUNDS = { x: [-2, 2], y: [-1.1, 1.1] } as const;
-/** The verdict at the joint in words, from continuityAt. */
-export function jointVerdict(c: Continuity): { short: string; long: string } {
-  if (c.k >= 1) return { short: 'C1: smooth', long: 'C1: same direction and same speed on both sides' };
-  if (c.g1) return { short: 'G1 only', long: 'G1: same direction, but the speed jumps (not C1)' };
-  return { short: 'kink!', long: 'a kink: the slope is discontinuous (only C0)' };
+/**
+ * The smallest angle between the two tangents flagged as a kink: below it no eye sees a corner in a
+ * curve drawn 5 px wide (1.1° was flagged before), so the joint is called G1 "to the eye".
+ */
+export const KINK_DEGREES = 3;
+/** The verdict at the joint in words, from continuityAt and the angle between the tangents. */
+export function jointVerdict(c: Continuity, degrees = angleBetween(c.left[1]!, c.right[1]!)): { short: string; long: string; kink: boolean } {
+  if (c.k >= 1) return { short: 'C1: smooth', long: 'C1: same direction and same speed on both sides', kink: false };
+  if (c.g1) return { short: 'G1 only', long: 'G1: same direction, but the speed jumps (not C1)', kink: false };
+  if (c.k >= 0 && degrees < KINK_DEGREES)
+    return { short: '', long: `no visible kink: the tangents differ by less than ${KINK_DEGREES}°`, kink: false };
+  return { short: 'kink!', long: 'a kink: the slope is discontinuous (only C0)', kink: true };
 }
 /** Angle in degrees between two vectors (0 when either is zero). */
 export function angleBetween(a: readonly number[], b: readonly number[]): number {
@@ -59,12 +67,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const verdict = el('p', '', side);
   verdict.style.fontWeight = '700';
   const legend = el('p', '', side);
-  el('span', '', legend, '→ end tangent of segment 1').style.color = color('hermite');
-  el('br', '', legend);
-  el('span', '', legend, '→ start tangent of segment 2').style.color = color('accent');
-  const angle = readout(side, 'angle between tangents:');
+  el('span', '', legend, '→ end of segment 1').style.color = color('hermite');
+  el('span', '', legend, ',  ');
+  el('span', '', legend, '→ start of segment 2').style.color = color('accent');
+  const angle = readout(side, `tangents' angle (kink from ${KINK_DEGREES}°):`);
   const speed = readout(side, 'speed right / left:');
-  const { answer } = predict(side, ctx, {
+  // under the panel (wider than tall, so the room under its curve is free): the takeaway fits at 1920×1080
+  const { answer } = predict(main, ctx, {
     question: 'Where must p3 and p5 be for a smooth joint?',
     guess: { key: 'guess', legend: 'Your prediction', labels: GUESSES },
     verdict: (p) => VERDICTS[p.guess],
@@ -105,18 +114,18 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     curve.setCurve(spline);
     ticks.set(spline);
     polygon.setPoints2(p);
-    const v = jointVerdict(cont);
     const deg = angleBetween(cont.left[1]!, cont.right[1]!);
+    const v = jointVerdict(cont, deg);
     const l = Math.hypot(...cont.left[1]!);
     const ratio = l > 1e-9 ? Math.hypot(...cont.right[1]!) / l : 0;
-    kink.visible = cont.k < 1;
+    kink.visible = v.kink || (cont.g1 && cont.k < 1);
     kink.setColor(cont.g1 ? color('accent') : color('lagrange'));
     kink.setPoints2([p[J]!]);
     jointLabel.el.style.color = cont.g1 ? color('accent') : color('lagrange');
     // below p4, clear of its handle tag
     jointLabel.set([p[J]![0]!, p[J]![1]! - 0.3], v.short);
     verdict.textContent = `At p4: ${v.long}`;
-    verdict.style.color = cont.k >= 1 ? '' : jointLabel.el.style.color;
+    verdict.style.color = v.kink || (cont.g1 && cont.k < 1) ? jointLabel.el.style.color : '';
     angle.set(`${fmt(deg, 1)}°`);
     speed.set(fmt(ratio));
     drawArrows();
