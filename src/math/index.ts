@@ -16,6 +16,8 @@ export * from './curve-like';
 export * from './arc-length';
 export * from './arc-length-lookup';
 export * from './easing';
+export * from './ease-jumps';
+export * from './ease-compare';
 export * from './monotone';
 export * from './speed';
 export * from './spatial';

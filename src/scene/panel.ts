@@ -56,7 +56,7 @@ export class Panel {
   readonly kind: '2d' | '3d';
   readonly flat: boolean;
   readonly controls: OrbitControls | null = null;
-  private readonly bounds: Bounds2;
+  private bounds: Bounds2;
   private readonly aspect: 'equal' | 'stretch';
   private readonly layoutListeners = new Set<() => void>();
   /** What lives on this panel's overlay (handles): given back with the panel. */
@@ -178,6 +178,12 @@ export class Panel {
 
   private emitLayout(): void {
     for (const cb of this.layoutListeners) cb();
+  }
+
+  /** New world bounds (2-D): a plot whose axis ranges itself. Refits and tells the layout listeners. */
+  setBounds(b: Bounds2): void {
+    this.bounds = b;
+    this.fit();
   }
 
   /** Recompute the camera from the box's layout size (untransformed, so reveal's scale is moot). */

@@ -16,6 +16,9 @@ export interface PlotOptions {
   yLabel: string;
   xTicks?: readonly number[];
   yTicks?: readonly number[];
+  /** Text of each tick (same order as xTicks / yTicks), e.g. '−π/2' where a number would read 1.571. */
+  xTickLabels?: readonly string[];
+  yTickLabels?: readonly string[];
   /** Logarithmic axes (base 10) for error-against-size plots. */
   logX?: boolean;
   logY?: boolean;
@@ -68,12 +71,15 @@ export class Plot {
   private readonly cursorLineXyz = new Float32Array(6);
   private readonly cursorXyz = new Float32Array(CURSOR_DOTS * 3);
   private readonly cursorColors: number[] = new Array<number>(CURSOR_DOTS).fill(0);
+  private readonly grid: Polyline;
+  private readonly axes: Polyline;
+  private tickEls: HTMLElement[] = [];
 
-  constructor(
-    stage: Stage,
-    parent: HTMLElement,
-    private readonly opts: PlotOptions,
-  ) {
+  /** The options, copied: setRange changes the ranges of this copy only. */
+  private readonly opts: PlotOptions;
+
+  constructor(stage: Stage, parent: HTMLElement, options: PlotOptions) {
+    const opts = (this.opts = { ...options });
     const [x0, x1] = opts.x.map((v) => this.tx(v)) as [number, number];
     const [y0, y1] = opts.y.map((v) => this.ty(v)) as [number, number];
     this.panel = stage.panel(parent, {
@@ -86,24 +92,14 @@ export class Plot {
       flat: opts.flat,
     });
     const colors = surface();
-    const xt = opts.xTicks ?? (opts.logX ? decades(opts.x) : niceTicks(opts.x[0], opts.x[1]));
-    const yt = opts.yTicks ?? (opts.logY ? decades(opts.y) : niceTicks(opts.y[0], opts.y[1]));
-    const grid = new Polyline({ capacity: (xt.length + yt.length) * 3 + 2, width: 1, color: colors.grid });
-    const pts: number[] = [];
-    // One polyline for the whole grid: segments joined through NaN-free "pen up" doubles.
-    for (const t of xt) pts.push(this.tx(t), y0, 0, this.tx(t), y1, 0, this.tx(t), y0, 0);
-    pts.push(x0, y0, 0); // back to the corner along the axis, so no diagonal joins the two sets
-    for (const t of yt) pts.push(x0, this.ty(t), 0, x1, this.ty(t), 0, x0, this.ty(t), 0);
-    grid.setPoints(pts);
-    const axes = new Polyline({ capacity: 3, width: 2, color: colors.axis });
-    axes.setPoints([x0, y1, 0, x0, y0, 0, x1, y0, 0]);
+    this.grid = new Polyline({ capacity: 128, width: 1, color: colors.grid });
+    this.axes = new Polyline({ capacity: 3, width: 2, color: colors.axis });
     this.cursorLine = new Polyline({ capacity: 2, width: 2, color: colors.axis, opacity: 0.7, onTop: true });
     this.cursorDots = new Dots({ capacity: CURSOR_DOTS, size: 14 });
-    this.panel.add(grid, axes, this.cursorLine, this.cursorDots);
+    this.panel.add(this.grid, this.axes, this.cursorLine, this.cursorDots);
+    this.buildAxes();
 
     const o = this.panel.overlay;
-    for (const t of xt) o.append(tickLabel(formatTick(t), 'x', (this.tx(t) - x0) / (x1 - x0)));
-    for (const t of yt) o.append(tickLabel(formatTick(t), 'y', 1 - (this.ty(t) - y0) / (y1 - y0)));
     const xl = document.createElement('span');
     xl.className = 'axis-label axis-label-x';
     xl.textContent = opts.xLabel;
@@ -119,6 +115,63 @@ export class Plot {
       this.legendEl.className = 'legend';
       this.panel.el.insertBefore(this.legendEl, this.panel.view);
     } else this.legendEl = null;
+  }
+
+  /** Grid, axes and tick labels for the current ranges (again after setRange). */
+  private buildAxes(): void {
+    const opts = this.opts;
+    const [x0, x1] = opts.x.map((v) => this.tx(v)) as [number, number];
+    const [y0, y1] = opts.y.map((v) => this.ty(v)) as [number, number];
+    const xt = opts.xTicks ?? (opts.logX ? decades(opts.x) : niceTicks(opts.x[0], opts.x[1]));
+    const yt = opts.yTicks ?? (opts.logY ? decades(opts.y) : niceTicks(opts.y[0], opts.y[1]));
+    const pts: number[] = [];
+    // One polyline for the whole grid: segments joined through NaN-free "pen up" doubles.
+    for (const t of xt) pts.push(this.tx(t), y0, 0, this.tx(t), y1, 0, this.tx(t), y0, 0);
+    pts.push(x0, y0, 0); // back to the corner along the axis, so no diagonal joins the two sets
+    for (const t of yt) pts.push(x0, this.ty(t), 0, x1, this.ty(t), 0, x0, this.ty(t), 0);
+    this.grid.setPoints(pts.slice(0, this.grid.capacity * 3));
+    this.axes.setPoints([x0, y1, 0, x0, y0, 0, x1, y0, 0]);
+    for (const el of this.tickEls) el.remove();
+    const o = this.panel.overlay;
+    const xs = xt.map((t, i) => tickLabel(opts.xTickLabels?.[i] ?? formatTick(t), 'x', (this.tx(t) - x0) / (x1 - x0)));
+    const ys = yt.map((t, i) => tickLabel(opts.yTickLabels?.[i] ?? formatTick(t), 'y', 1 - (this.ty(t) - y0) / (y1 - y0)));
+    this.tickEls = [...xs, ...ys];
+    o.prepend(...this.tickEls);
+  }
+
+  /**
+   * New ranges for the axes (a v axis that ranges itself): the grid, the ticks and every series are
+   * redrawn; ticks given at construction are dropped for the axis that changed.
+   */
+  setRange(r: { x?: readonly [number, number]; y?: readonly [number, number] }): void {
+    const same = (a: readonly number[], b: readonly number[] | undefined): boolean => !b || (a[0] === b[0] && a[1] === b[1]);
+    if (same(this.opts.x, r.x) && same(this.opts.y, r.y)) return;
+    const o = this.opts as { -readonly [K in keyof PlotOptions]: PlotOptions[K] };
+    if (r.x && !same(o.x, r.x)) {
+      o.x = r.x;
+      o.xTicks = o.xTickLabels = undefined;
+    }
+    if (r.y && !same(o.y, r.y)) {
+      o.y = r.y;
+      o.yTicks = o.yTickLabels = undefined;
+    }
+    this.panel.setBounds({ x: [this.tx(o.x[0]), this.tx(o.x[1])], y: [this.ty(o.y[0]), this.ty(o.y[1])] });
+    this.buildAxes();
+    for (const s of this.series) {
+      if (s.xs && s.ys) {
+        for (let i = 0; i < s.n; i++) {
+          s.buf[3 * i] = this.tx(s.xs[i]!);
+          s.buf[3 * i + 1] = this.ty(s.ys[i]!);
+        }
+        s.line.setPoints(s.buf, s.n);
+      } else this.redraw(s, s.line.capacity - 1);
+    }
+    this.updateCursor();
+  }
+
+  /** The plot's current ranges. */
+  get range(): { x: readonly [number, number]; y: readonly [number, number] } {
+    return { x: this.opts.x, y: this.opts.y };
   }
 
   private tx(v: number): number {

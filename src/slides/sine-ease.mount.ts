@@ -4,6 +4,7 @@ import { Plot } from '../scene/plot';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
+import { AccelerationPlot, REST } from './kit/accel-plot';
 import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { el, readout, row, split } from './kit/layout';
 import type slide from './sine-ease';
@@ -22,16 +23,25 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const runner = new PathRunner(ctx.stage, main, {
     caption: 'Spacing chart of the sine ease',
     runners: [{ color: c }],
+    arrows: true,
   });
   const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.3 });
   clockBar(main, clock);
   const plots = row(main);
-  const sPlot = quantityPlot(ctx.stage, plots, 's', { caption: 's(t)', legend: false });
-  const vPlot = quantityPlot(ctx.stage, plots, 'v', { y: [0, 1.8], caption: 'v(t)', legend: false });
-  const aPlot = quantityPlot(ctx.stage, plots, 'a', { y: [-5.5, 5.5], caption: 'a(t)', legend: false });
+  // All three plots show a little rest before 0 and after 1: v is continuous there, a is not.
+  const x: [number, number] = [-REST, 1 + REST];
+  const sPlot = quantityPlot(ctx.stage, plots, 's', { x, caption: 's(t)', legend: false });
+  const vPlot = quantityPlot(ctx.stage, plots, 'v', { x, y: [0, 1.8], caption: 'v(t): no jump', legend: false });
+  // a(t) with the rest either side: the kick 0 → π²/2 at t = 0 is a step on screen.
+  const accel = new AccelerationPlot(ctx.stage, plots, {
+    y: [-6, 6],
+    caption: 'a(t): two jumps',
+    label: () => 'Δa = π²/2',
+  });
+  const aPlot = accel.plot;
   sPlot.fn('s', c, quantity(sineEase, 's'));
   vPlot.fn('v', c, quantity(sineEase, 'v'));
-  aPlot.fn('a', c, quantity(sineEase, 'a'));
+  accel.set('a', c, sineEase);
 
   tex(side, 's(t) = \\frac{1}{2} \\sin\\left(t\\pi - \\frac{\\pi}{2}\\right) + \\frac{1}{2}, \\quad 0 \\leq t \\leq 1', true);
   const sinBox = el('div', 'sine-ease-piece', side);
@@ -39,6 +49,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     x: [-HALF_PI, HALF_PI],
     y: [-1.1, 1.1],
     xTicks: [-HALF_PI, 0, HALF_PI],
+    xTickLabels: ['−π/2', '0', 'π/2'],
     yTicks: [-1, 0, 1],
     xLabel: 'α',
     yLabel: 'sin',

@@ -3,9 +3,11 @@ import { Formula, num as texNum } from '../scene/formula';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
+import { AccelerationPlot, REST } from './kit/accel-plot';
 import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { knotHandles } from './kit/knot-handles';
 import { readout, row, split } from './kit/layout';
+import { WorldLabel } from './kit/world-label';
 import type slide from './sine-linear-ease';
 import type { SlideContext, SlideInstance } from './types';
 import './sine-linear-ease.css';
@@ -19,15 +21,20 @@ k_1\frac{2}{\pi} + k_2 - k_1 + (1 - k_2)\frac{2}{\pi}\sin\left(\frac{t - k_2}{1 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root, 'wide');
   const c = color('sine');
-  const runner = new PathRunner(ctx.stage, main, { caption: 'Spacing chart', runners: [{ color: c }] });
+  const runner = new PathRunner(ctx.stage, main, { caption: 'Spacing chart', runners: [{ color: c }], arrows: true });
   const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.3 });
   clockBar(main, clock);
   const plots = row(main);
-  const vPlot = quantityPlot(ctx.stage, plots, 'v', { y: [0, 1.8], caption: 'v(t): drag k1 and k2', legend: false });
-  const sPlot = quantityPlot(ctx.stage, plots, 's', { caption: 's(t)', legend: false });
+  // A little rest either side of the motion: t = 0 sits inside the plot, clear of the v axis's ticks.
+  const x: [number, number] = [-REST, 1 + REST];
+  const vPlot = quantityPlot(ctx.stage, plots, 'v', { x, y: [0, 1.8], caption: 'v(t): drag k1, k2', legend: false });
+  const accel = new AccelerationPlot(ctx.stage, plots, { y: [-12, 12], caption: 'a(t): smooth at k1, k2' });
+  const sPlot = quantityPlot(ctx.stage, plots, 's', { x, caption: 's(t)', legend: false });
   let ease: SineLinearEase = sineLinearEase(0.25, 0.7);
-  vPlot.fn('v', c, quantity(ease, 'v'));
+  vPlot.fn('v', c, quantity(ease, 'v'), 400);
   sPlot.fn('s', c, quantity(ease, 's'));
+  // Where the pieces meet, a(t) passes through 0 without a step: marked, so the absence is seen.
+  const joins = [new WorldLabel(accel.plot.panel, 'k1'), new WorldLabel(accel.plot.panel, 'k2')];
 
   new Formula(side, FORMULA, true, 'ease-formula-small');
   const norm = new Formula(side, '');
@@ -37,11 +44,17 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const ends = readout(side, 'Normalised');
 
   // time only: the height follows from the normalisation
-  knotHandles(vPlot, ctx, ['k1', 'k2'], { color: c, y: (p) => 1 / sineLinearEase(p.k1, p.k2).f, describe: (key, t) => `${key} at t = ${fmt(t)}` });
+  // When k1 and k2 meet, k2's knot steps down off the plateau so that it cannot hide k1's.
+  knotHandles(vPlot, ctx, ['k1', 'k2'], {
+    color: c,
+    y: (p, key) => 1 / sineLinearEase(p.k1, p.k2).f - (key === 'k2' && p.k2 - p.k1 < 0.08 ? 0.4 : 0),
+    describe: (key, t) => `${key} at t = ${fmt(t)}`,
+  });
 
   const draw = (t: number): void => {
     runner.draw(t);
     vPlot.cursor(t);
+    accel.plot.cursor(t);
     sPlot.cursor(t);
   };
   const update = (): void => {
@@ -49,6 +62,15 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     ease = sineLinearEase(p.k1, p.k2);
     vPlot.setFn('v', quantity(ease, 'v'));
     sPlot.setFn('s', quantity(ease, 's'));
+    const jumps = accel.set('a', c, ease);
+    joins[0]!.set(accel.plot.world(p.k1, 0));
+    joins[1]!.set(accel.plot.world(p.k2, 0));
+    joins[0]!.setVisible(p.k1 > 0 && p.k1 < 1);
+    joins[1]!.setVisible(p.k2 < 1 && p.k2 > 0 && p.k2 - p.k1 > 0.1);
+    accel.plot.panel.describe(
+      `Acceleration of the sine–linear ease: it jumps at t = 0 and t = 1 (${jumps.map((j) => (j.impulse ? 'the velocity itself jumps' : `by ${fmt(Math.abs(j.after - j.before))}`)).join(', ')}), ` +
+        `and passes through 0 without a jump at k1 = ${fmt(p.k1)} and k2 = ${fmt(p.k2)}, where the quarter sines meet the cruise.`,
+    );
     norm.set(
       String.raw`f = k_1\tfrac{2}{\pi} + k_2 - k_1 + (1 - k_2)\tfrac{2}{\pi} = ${texNum(ease.f, 3)}`,
     );

@@ -1,11 +1,13 @@
 import { catmullRomSpline, moveAlong, type Curve, type Motion, type SpeedProfile } from '../../math';
 import { CurveLine } from '../../scene/curve-line';
 import { Dots } from '../../scene/dots';
+import { Arrow } from '../../scene/arrow';
 import type { Panel } from '../../scene/panel';
 import { Plot } from '../../scene/plot';
 import { CHARACTER, Silhouettes, type Pose2 } from '../../scene/silhouette';
 import type { Stage } from '../../scene/stage';
 import { surface } from '../../scene/theme';
+import { WorldLabel } from './world-label';
 import './ease-views.css';
 
 /**
@@ -21,6 +23,10 @@ const EASE_PATH: readonly (readonly number[])[] = [
   [0.85, 0.26],
   [1.7, -0.22],
 ];
+
+/** Arrow scales on the path: world units per unit of the ease's v(t) and a(t) (s in whole paths). */
+const ARROW_V = 0.3;
+const ARROW_A = 0.06;
 
 export interface Runner {
   /** Colour of the marks and the moving object (a scheme colour). */
@@ -43,11 +49,24 @@ export class PathRunner {
   private readonly offsets: (readonly [number, number])[];
   private readonly at = new Float64Array(2);
   private readonly moverPose: Pose2 = { x: 0, y: 0, angle: 0, scale: 0.2 };
+  private readonly profiles: SpeedProfile[] = [];
+  private readonly arrows: { v: Arrow; a: Arrow; vLabel: WorldLabel; aLabel: WorldLabel }[] = [];
+  private readonly tan = new Float64Array(2);
+  private readonly from = [0, 0];
+  private readonly tip = [0, 0];
+  private readonly atip = [0, 0];
 
   constructor(
     stage: Stage,
     parent: HTMLElement,
-    opts: { caption: string; runners: readonly Runner[]; bounds?: { x: [number, number]; y: [number, number] }; maxFrames?: number },
+    opts: {
+      caption: string;
+      runners: readonly Runner[];
+      bounds?: { x: [number, number]; y: [number, number] };
+      maxFrames?: number;
+      /** Velocity and acceleration (along the path) as arrows on each moving object. */
+      arrows?: boolean;
+    },
   ) {
     this.panel = stage.panel(parent, { bounds: opts.bounds ?? { x: [-1.9, 1.9], y: [-0.6, 0.6] }, caption: opts.caption });
     this.curve = catmullRomSpline(EASE_PATH);
@@ -64,7 +83,53 @@ export class PathRunner {
       this.panel.add(path, marks, mover);
       this.marks.push(marks);
       this.movers.push(mover);
+      if (opts.arrows) {
+        const v = new Arrow({ width: 5, color: r.color, onTop: true });
+        const a = new Arrow({ width: 5, color: surface().axis, onTop: true });
+        this.panel.add(v, a);
+        this.arrows.push({ v, a, vLabel: new WorldLabel(this.panel, 'v', r.color), aLabel: new WorldLabel(this.panel, 'a', surface().axis) });
+      }
     }
+  }
+
+  /**
+   * The arrows of runner i at time t: the ease's v(t) along the tangent and its a(t) along the path
+   * (the part the ease controls; the turn's centripetal part is left out), at fixed scales so that two
+   * runners compare: v = 1 ↦ ARROW_V, a = 1 ↦ ARROW_A world units.
+   */
+  private drawArrows(i: number, t: number, u: number): void {
+    const rig = this.arrows[i];
+    const p = this.profiles[i];
+    if (!rig || !p) return;
+    const [dx, dy] = this.offsets[i]!;
+    this.curve.atInto(u, this.at);
+    this.curve.derivativeInto(u, 1, this.tan);
+    const n = Math.hypot(this.tan[0]!, this.tan[1]!) || 1;
+    const tx = this.tan[0]! / n;
+    const ty = this.tan[1]! / n;
+    const inMotion = t >= 0 && t <= 1;
+    const v = inMotion ? p.velocity(t) : 0;
+    const a = inMotion ? p.acceleration(t) : 0;
+    const x = this.at[0]! + dx;
+    const y = this.at[1]! + dy;
+    const o = this.from;
+    o[0] = x;
+    o[1] = y;
+    const tip = this.tip;
+    tip[0] = x + tx * ARROW_V * v;
+    tip[1] = y + ty * ARROW_V * v;
+    rig.v.set(o, tip, 0.08);
+    rig.vLabel.set(tip);
+    rig.vLabel.setVisible(Math.abs(v) > 0.05);
+    // The acceleration arrow starts a little below the velocity one, so the two never overlap.
+    o[0] = x + ty * 0.09;
+    o[1] = y - tx * 0.09;
+    const atip = this.atip;
+    atip[0] = o[0] + tx * ARROW_A * a;
+    atip[1] = o[1] + ty * ARROW_A * a;
+    rig.a.set(o, atip, 0.08);
+    rig.aLabel.set(atip);
+    rig.aLabel.setVisible(Math.abs(a) > 0.2);
   }
 
   /** Total length of the path (world units, read as metres). */
@@ -76,6 +141,7 @@ export class PathRunner {
   setProfile(i: number, profile: SpeedProfile, frames: number): void {
     const m = moveAlong(this.curve, profile, { samples: 200, method: 'precise' });
     this.motions[i] = m;
+    this.profiles[i] = profile;
     const n = Math.min(frames, this.buf.length / 3 - 1);
     const [dx, dy] = this.offsets[i]!;
     for (let k = 0; k <= n; k++) {
@@ -93,7 +159,9 @@ export class PathRunner {
     for (let i = 0; i < this.motions.length; i++) {
       const m = this.motions[i];
       if (!m) continue;
-      this.movers[i]!.setOnCurve(this.curve, m.uAt(t), 0.2, this.offsets[i]);
+      const u = m.uAt(t);
+      this.movers[i]!.setOnCurve(this.curve, u, 0.2, this.offsets[i]);
+      this.drawArrows(i, t, u);
     }
     this.panel.invalidate();
   }

@@ -49,9 +49,18 @@ export function readout(parent: HTMLElement, label: string): { el: HTMLElement; 
   return {
     el: p,
     set(v: string) {
-      if (out.textContent !== v) out.textContent = v;
+      const text = keepTogether(v);
+      if (out.textContent !== text) out.textContent = text;
     },
   };
+}
+
+/**
+ * A readout never breaks inside a value: "s = 0.297", "16 %", "4.8 × 10⁻²" are joined by no-break
+ * spaces, so a line wraps only between values (at "," "→" ";" and words).
+ */
+export function keepTogether(v: string): string {
+  return v.replace(/ ([=≈×]) /g, '\u00a0$1\u00a0').replace(/(\d) (%|m\b|px\b|frames\b)/g, '$1\u00a0$2');
 }
 
 /**
