@@ -30,3 +30,5 @@ export * from './comb';
 export * from './runge';
 export * from './moved';
 export * from './miss-distance';
+export * from './band';
+export * from './peak';

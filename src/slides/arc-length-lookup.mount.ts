@@ -9,6 +9,8 @@ import { button, choices, slider } from './kit/controls';
 import { atStep, bullets, el, para, row, split } from './kit/layout';
 import type slide from './arc-length-lookup';
 import type { SlideContext, SlideInstance } from './types';
+import { lookupHalf } from './exercises/arc-length';
+import { exercise } from './kit/exercise';
 import './arc-length-lookup.css';
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
@@ -108,6 +110,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   };
 
   keyHandles([path], ctx, 'keys');
+  exercise(side, ctx, lookupHalf, { answer: { key: 'ans', label: 'Your u:' } });
   ctx.onParams(update);
   update();
 }

@@ -1,6 +1,7 @@
 import { arcKeysParam } from './kit/arc-path';
 import { choice, int, num as numParam } from './kit/schema';
 import { defineSlide } from './types';
+import { answerParams } from './exercises/params';
 
 /** Most probes a search over ≤ 40 rows can take (⌈log2 40⌉ + 1 = 7); the param allows more and is clamped. */
 const MAX_PROBE = 12;
@@ -14,6 +15,7 @@ Press Step to walk the search: each step halves the bracket, highlighted in the 
 
 Ask before revealing: with N = 10, how far off is the nearest row, and how much better is linear interpolation? (Nearest is off by up to half a row, a few hundredths of u; linear is typically ten times closer. Reveal to see the numbers for this s*.)`,
   params: {
+    ...answerParams(),
     keys: arcKeysParam(),
     target: numParam(0.37, 0, 1, 0.01, 's* as a fraction of the length'),
     mode: choice('linear', ['nearest', 'linear'] as const, 'lookup'),

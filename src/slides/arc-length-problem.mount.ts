@@ -10,6 +10,8 @@ import { choices, slider } from './kit/controls';
 import { bullets, para, split } from './kit/layout';
 import type slide from './arc-length-problem';
 import type { SlideContext, SlideInstance } from './types';
+import { segmentLength } from './exercises/arc-length';
+import { exercise } from './kit/exercise';
 
 const SPEED_MAX = 12;
 /** Vertical strokes of the shaded area under |P′(u)|. */
@@ -123,6 +125,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   };
 
   keyHandles([path], ctx, 'keys');
+  exercise(side, ctx, segmentLength);
   ctx.onParams(update);
   update();
 }

@@ -1,6 +1,7 @@
 import { arcKeysParam } from './kit/arc-path';
 import { choice, num as numParam } from './kit/schema';
 import { defineSlide } from './types';
+import { attemptParams } from './exercises/params';
 
 export default defineSlide({
   id: 'arc-length-problem',
@@ -11,6 +12,7 @@ The arc length is the integral of the speed |P′(u)|: the shaded area under the
 
 Ask: when is the chord a good guess? (When the piece is short or nearly straight; it always underestimates.) And when is (u2 − u1)·L right? (Only where the speed is constant, which it almost never is.)`,
   params: {
+    ...attemptParams(),
     keys: arcKeysParam(),
     problem: choice('length', ['length', 'inverse'] as const, 'problem'),
     u1: numParam(0.2, 0, 1, 0.01, 'u1'),

@@ -8,14 +8,12 @@ import { color, surface } from '../scene/theme';
 import { ARC_BOUNDS, arcCurve, keyHandles } from './kit/arc-keys';
 import { ArcTableView } from './kit/arc-table-view';
 import { bullets, el, para, readout, row, split } from './kit/layout';
-import { MAX_N } from './arc-length-table';
+import { MAX_N, SAMPLE_STOPS } from './arc-length-table';
 import type slide from './arc-length-table';
 import type { SlideContext, SlideInstance } from './types';
+import { tableSamples } from './exercises/arc-length';
+import { exercise } from './kit/exercise';
 
-/** The slider's stops: N from 2 to 1024, roughly evenly spaced on a log scale. */
-const SAMPLE_STOPS = [
-  2, 3, 4, 5, 6, 8, 10, 12, 16, 20, 25, 32, 40, 50, 64, 80, 100, 128, 160, 200, 256, 320, 400, 512, 640, 800, 1024,
-] as const;
 /** Errors below this are drawn on the floor of the log plot (a zero-length curve has error 0). */
 const ERR_FLOOR = 1e-7;
 /** Index of the stop nearest to n on the log scale (a URL may carry any N). */
@@ -115,6 +113,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   };
 
   keyHandles([path], ctx, 'keys');
+  exercise(side, ctx, tableSamples);
   ctx.onParams(update);
   update();
 }

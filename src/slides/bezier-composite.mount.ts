@@ -12,6 +12,8 @@ import { pointHandles } from './kit/point-handles';
 import { WorldLabel } from './kit/world-label';
 import type slide from './bezier-composite';
 import type { SlideContext, SlideInstance } from './types';
+import { bezierG1 } from './exercises/curves';
+import { exercise } from './kit/exercise';
 
 /** Index of the joint p4 and of its neighbours p3, p5 in the 7 controls. */
 const J = 3;
@@ -128,6 +130,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     color: (i) => (i % 3 === 0 ? color('bezier') : color('key')),
     rule: (next, moved, before) => enforceJoint(next, moved, ctx.params.joint, before[J]),
   });
+  exercise(side, ctx, bezierG1);
   ctx.onParams(update);
   update();
 }

@@ -1,5 +1,6 @@
 import { choice, points } from './kit/schema';
 import { defineSlide } from './types';
+import { attemptParams } from './exercises/params';
 
 export default defineSlide({
   id: 'bezier-composite',
@@ -11,6 +12,7 @@ Set the joint to "free" and drag p3 or p5: the two arrows at p4 (the end tangent
 Ask first (the question is on screen, with three answers to pick): where must p3 and p5 be for the joint to be smooth? Then reveal the answer with the next key press (or the Reveal button).`,
   steps: 1,
   params: {
+    ...attemptParams(),
     p: points(
       [
         [-1.8, -0.6],

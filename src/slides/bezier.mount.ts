@@ -11,6 +11,8 @@ import { WorldLabel } from './kit/world-label';
 import { pointHandles } from './kit/point-handles';
 import type slide from './bezier';
 import type { SlideContext, SlideInstance } from './types';
+import { bezierPeak } from './exercises/curves';
+import { exercise } from './kit/exercise';
 
 /** Tangent arrows are drawn at a third of their length: P′(0)/3 = p2 − p1 runs exactly from p1 to p2. */
 const ARROW_SCALE = 1 / 3;
@@ -129,6 +131,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     max: [2, 1.2],
     color: (i) => (i === 0 || i === 3 ? color('bezier') : color('key')),
   });
+  exercise(side, ctx, bezierPeak);
   ctx.onParams(update);
   update();
 }

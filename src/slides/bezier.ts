@@ -1,5 +1,6 @@
 import { bool, num, points } from './kit/schema';
 import { defineSlide } from './types';
+import { attemptParams } from './exercises/params';
 
 export default defineSlide({
   id: 'bezier',
@@ -10,6 +11,7 @@ Drag p2: the arrow at p1 always points at p2 and is three times the leg (drawn a
 
 Ask: why "more uniform control knobs" than Hermite? (All four inputs are points, dragged in the same way, in the same units; no tangent lengths to guess.) And: where is the slope at u = 0? (Along the secant p1p2: dy/dx = (y2 − y1)/(x2 − x1).)`,
   params: {
+    ...attemptParams(),
     p: points(
       [
         [-1.5, -0.7],

@@ -11,6 +11,8 @@ import { pointHandles } from './kit/point-handles';
 import { N } from './catmull-rom';
 import type slide from './catmull-rom';
 import type { SlideContext, SlideInstance } from './types';
+import { catmullRomBand } from './exercises/curves';
+import { exercise } from './kit/exercise';
 
 const BOUNDS = { x: [-2.2, 2.2], y: [-1.2, 1.2] } as const;
 /** The "cardinal" tension c of tools whose tangent is (1 − c)/2 · (p_{i+1} − p_{i−1}): c = 1 − 2s. */
@@ -123,6 +125,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     label: (i) => (i === 0 ? 'p0' : `p${N + 1}`),
     visible: (p) => p.ends === 'extra points',
   });
+  exercise(side, ctx, catmullRomBand);
   ctx.onParams(update);
   update();
 }

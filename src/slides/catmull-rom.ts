@@ -1,5 +1,6 @@
 import { choice, int, num, points } from './kit/schema';
 import { defineSlide } from './types';
+import { attemptParams } from './exercises/params';
 
 export const N = 6;
 
@@ -12,6 +13,7 @@ Pick a segment: the four ringed points are the only ones that shape it (p_{i−1
 
 Ask: the tangent arrow at p3 is parallel to which line? (The chord from p2 to p4.) And: after Catmull-Rom, what do we have at every knot? (A position and a tangent: a Hermite specification.)`,
   params: {
+    ...attemptParams(),
     p: points(
       [
         [-1.9, -0.5],

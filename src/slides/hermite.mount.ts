@@ -7,6 +7,8 @@ import { para, split } from './kit/layout';
 import { tangentRig } from './kit/tangent-rig';
 import type slide from './hermite';
 import type { SlideContext, SlideInstance } from './types';
+import { hermiteThrough } from './exercises/curves';
+import { exercise } from './kit/exercise';
 import './hermite.css';
 
 const B = { x: [-2.4, 2.4] as const, y: [-2, 2] as const };
@@ -44,6 +46,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       `A cubic Hermite curve from p1 ${f(p[0]!)} to p2 ${f(p[1]!)}, leaving along P′(0) = ${f(t[0]!)} and arriving along P′(1) = ${f(t[1]!)}.`,
     );
   };
+  exercise(side, ctx, hermiteThrough, { panel });
   ctx.onParams(update);
   update();
 }

@@ -1,5 +1,6 @@
 import { choice, points } from './kit/schema';
 import { defineSlide } from './types';
+import { attemptParams } from './exercises/params';
 
 export default defineSlide({
   id: 'hermite',
@@ -10,6 +11,7 @@ Drag p1 and p2, and the arrow tips P′(0) and P′(1) (arrows drawn at a third 
 
 Ask: make P′(0) twice as long without turning it. What happens to the curve near p1, and which coefficients change? (The curve leaves p1 more steeply and bulges further; c changes directly, a and b compensate so that the curve still ends at p2.)`,
   params: {
+    ...attemptParams(),
     p: points(
       [
         [-1.6, -0.7],

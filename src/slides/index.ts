@@ -48,6 +48,7 @@ export const ORDER = [
   'sine-vs-parabolic',
   'speed-curve-designer',
   'summary',
+  'exercises',
 ] as const;
 
 const metas = import.meta.glob<SlideMeta<ParamSpec>>(['./*.ts', '!./*.mount.ts', '!./index.ts', '!./types.ts'], {

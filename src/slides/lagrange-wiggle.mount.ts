@@ -8,6 +8,8 @@ import { slider } from './kit/controls';
 import { atStep, el, para, row, split } from './kit/layout';
 import type slide from './lagrange-wiggle';
 import type { SlideContext, SlideInstance } from './types';
+import { lagrangeDegree } from './exercises/curves';
+import { exercise } from './kit/exercise';
 import './lagrange-wiggle.css';
 
 const SAMPLES = 400;
@@ -94,6 +96,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       `The natural cubic spline through the same ${n + 1} knots stays within ${fmt(eN.error)} of the bell.`,
     );
   };
+  exercise(side, ctx, lagrangeDegree);
   ctx.onParams(update);
   ctx.onStep(update);
   update();

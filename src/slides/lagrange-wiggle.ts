@@ -1,5 +1,6 @@
 import { int } from './kit/schema';
 import { defineSlide } from './types';
+import { attemptParams } from './exercises/params';
 
 export default defineSlide({
   id: 'lagrange-wiggle',
@@ -10,6 +11,7 @@ First show only the knots and the spline, and ask the room: "predict where P8 go
 
 Ask: more data made the polynomial worse. Why? (Every knot affects the whole polynomial: nonlocal. High degree means room to wiggle.) This is why we move to splines.`,
   params: {
+    ...attemptParams(),
     degree: int(8, 2, 12, 'polynomial degree n'),
   },
   steps: 1,

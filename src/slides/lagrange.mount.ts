@@ -7,6 +7,8 @@ import { bullets, para, split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
 import type slide from './lagrange';
 import type { SlideContext, SlideInstance } from './types';
+import { lagrangeLine } from './exercises/curves';
+import { exercise } from './kit/exercise';
 
 const U: readonly [number, number] = [0, 4];
 const X: readonly [number, number] = [-2, 3];
@@ -82,6 +84,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       return [Math.min(hi, Math.max(lo, q[0]!)), q[1]!];
     },
   });
+  exercise(side, ctx, lagrangeLine);
   ctx.onParams(update);
   update();
 }

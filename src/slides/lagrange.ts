@@ -1,5 +1,6 @@
 import { points } from './kit/schema';
 import { defineSlide } from './types';
+import { attemptParams } from './exercises/params';
 
 export default defineSlide({
   id: 'lagrange',
@@ -10,6 +11,7 @@ Each point gives one linear equation in a, b, c: three equations, three unknowns
 
 Ask: drag just one point. Which part of the parabola moves? (All of it: global control. Keep that in mind for the next slide.)`,
   params: {
+    ...attemptParams(),
     pts: points(
       [
         [0.6, 0.4],

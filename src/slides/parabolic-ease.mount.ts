@@ -9,6 +9,8 @@ import { knotHandles } from './kit/knot-handles';
 import { el, row, split } from './kit/layout';
 import type slide from './parabolic-ease';
 import type { SlideContext, SlideInstance } from './types';
+import { decelTwice } from './exercises/eases';
+import { exercise } from './kit/exercise';
 import './kit/world-label.css'; // builds .world-label labels itself
 
 /** Hatching under the trapezoid (the kit has no fill): one meander, up, along v, down, along the axis. */
@@ -83,6 +85,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     draw(clock.t);
   };
   clock.onTick(draw);
+  exercise(side, ctx, decelTwice);
   ctx.onParams(update);
   update();
 }

@@ -1,5 +1,6 @@
 import { num } from './kit/schema';
 import { defineSlide } from './types';
+import { attemptParams } from './exercises/params';
 
 export default defineSlide({
   id: 'parabolic-ease',
@@ -10,6 +11,7 @@ Drag t1 and t2 on the velocity plot. The trapezoid's area is the distance travel
 
 Ask: what happens to A as t1 goes to 0? (It grows without bound: an instant start, the constant-speed jolt again.)`,
   params: {
+    ...attemptParams(),
     t1: num(0.3, 0, 1, 0.01, 't1 (end of acceleration)'),
     t2: num(0.7, 0, 1, 0.01, 't2 (start of deceleration)', { atLeast: 't1' }),
   },

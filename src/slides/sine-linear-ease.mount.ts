@@ -8,6 +8,8 @@ import { knotHandles } from './kit/knot-handles';
 import { readout, row, split } from './kit/layout';
 import type slide from './sine-linear-ease';
 import type { SlideContext, SlideInstance } from './types';
+import { peakVelocityLimit } from './exercises/eases';
+import { exercise } from './kit/exercise';
 import './sine-linear-ease.css';
 
 const FORMULA = String.raw`s(t) = \frac{1}{f}\begin{cases}
@@ -63,6 +65,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     draw(clock.t);
   };
   clock.onTick(draw);
+  exercise(side, ctx, peakVelocityLimit);
   ctx.onParams(update);
   update();
 }

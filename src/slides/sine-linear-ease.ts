@@ -1,5 +1,6 @@
 import { num } from './kit/schema';
 import { defineSlide } from './types';
+import { attemptParams } from './exercises/params';
 
 export default defineSlide({
   id: 'sine-linear-ease',
@@ -10,6 +11,7 @@ Drag k1 and k2 on the velocity plot (or use the sliders). The pieces alone would
 
 Ask: if the ease-in and ease-out get shorter, must the cruise velocity go up or down? (Down: towards 1, since less time is spent slow. Longer eases mean a faster cruise.)`,
   params: {
+    ...attemptParams(),
     k1: num(0.25, 0, 1, 0.01, 'k1 (end of ease-in)'),
     k2: num(0.7, 0, 1, 0.01, 'k2 (start of ease-out)', { atLeast: 'k1' }),
   },

@@ -6,6 +6,8 @@ import { fmt, PathRunner, quantity, quantityPlot, type Quantity } from './kit/ea
 import { el, para, readout, row, split } from './kit/layout';
 import type slide from './sine-vs-parabolic';
 import type { SlideContext, SlideInstance } from './types';
+import { easeOrder, ORDER_LABELS } from './exercises/eases';
+import { exercise } from './kit/exercise';
 import './kit/world-label.css'; // builds .world-label labels itself
 import './sine-vs-parabolic.css';
 
@@ -95,6 +97,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     draw(clock.t);
   };
   clock.onTick(draw);
+  exercise(side, ctx, easeOrder, { choose: { key: 'order', legend: 'Gentlest first', labels: ORDER_LABELS } });
   ctx.onParams(update);
   update();
 }

@@ -1,5 +1,6 @@
 import { num } from './kit/schema';
 import { defineSlide } from './types';
+import { orderParams } from './exercises/params';
 
 export default defineSlide({
   id: 'sine-vs-parabolic',
@@ -10,6 +11,7 @@ Play it and watch the two objects: they are never far apart, yet the plots diffe
 
 Ask: for which t1, t2 does the parabolic ease reach exactly the sine's top speed π/2? (v0 = 2/(1 + t2 − t1) = π/2 when t2 − t1 = 4/π − 1 ≈ 0.27.)`,
   params: {
+    ...orderParams(),
     t1: num(0.3, 0, 1, 0.01, 't1 (parabolic: end of acceleration)'),
     t2: num(0.7, 0, 1, 0.01, 't2 (parabolic: start of deceleration)', { atLeast: 't1' }),
   },

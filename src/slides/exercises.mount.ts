@@ -1,0 +1,68 @@
+import { Dots } from '../scene/dots';
+import { Polyline } from '../scene/polyline';
+import { color, surface } from '../scene/theme';
+import { EXERCISES } from './exercises/catalogue';
+import { choices } from './kit/controls';
+import { readProgress, type Progress } from './kit/exercise-progress';
+import { el, para, split } from './kit/layout';
+import type slide from './exercises';
+import type { SlideContext, SlideInstance } from './types';
+import './exercises.css';
+
+/** What one exercise's line says of the session so far. */
+export function standing(p: Progress | undefined): string {
+  if (!p || (p.attempts === 0 && !p.shown)) return 'not tried yet';
+  const tries = `${p.attempts} ${p.attempts === 1 ? 'try' : 'tries'}`;
+  if (p.correct) return `solved (${tries})`;
+  return p.shown ? `solution shown (${tries})` : `not solved yet (${tries})`;
+}
+
+export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
+  const { main, side } = split(ctx.root, 'wide');
+  para(side, 'Each exercise checks itself: set the slide, press Check, read why. A hint comes after a wrong try.');
+  choices(side, ctx, 'show', 'Show', { all: 'all', open: 'not solved yet', solved: 'solved' });
+  const summary = para(side, '', 'exercises-summary');
+  const list = el('ol', 'exercises-list', main);
+
+  const panel = ctx.stage.panel(side, {
+    bounds: { x: [-0.5, EXERCISES.length - 0.5], y: [-1, 1] },
+    aspect: 'stretch',
+    caption: 'The exercises along the lecture',
+  });
+  panel.el.classList.add('exercises-track');
+  const line = new Polyline({ capacity: 2, width: 4, color: surface().faint });
+  line.setPoints([-0.5, 0, 0, EXERCISES.length - 0.5, 0, 0], 2);
+  const open = new Dots({ capacity: EXERCISES.length, size: 22, ring: 4, color: color('key') });
+  const done = new Dots({ capacity: EXERCISES.length, size: 22, color: color('key') });
+  panel.add(line, open, done);
+
+  const progress = readProgress();
+  const update = (): void => {
+    list.replaceChildren();
+    const xyOpen: number[] = [];
+    const xyDone: number[] = [];
+    let solved = 0;
+    EXERCISES.forEach((e, i) => {
+      const p = progress[e.id];
+      const ok = !!p?.correct;
+      if (ok) solved++;
+      (ok ? xyDone : xyOpen).push(i, 0, 0);
+      if ((ctx.params.show === 'open' && ok) || (ctx.params.show === 'solved' && !ok)) return;
+      const li = el('li', 'exercises-item', list);
+      li.dataset.exercise = e.id;
+      const a = el('a', '', li, e.title);
+      a.href = ctx.href(e.slide);
+      el('span', 'exercises-standing', li, ` · ${standing(p)}`);
+      el('p', 'exercises-task', li, e.task);
+    });
+    if (!list.children.length) el('li', 'exercises-empty', list, ctx.params.show === 'solved' ? 'None solved yet.' : 'All solved.');
+    open.setPoints(xyOpen, xyOpen.length / 3);
+    done.setPoints(xyDone, xyDone.length / 3);
+    const text = `${solved} of ${EXERCISES.length} exercises solved in this session.`;
+    summary.textContent = text;
+    panel.describe(`A line of ${EXERCISES.length} dots, one per exercise in lecture order; ${solved} filled (solved).`);
+    panel.invalidate();
+  };
+  ctx.onParams(update);
+  update();
+}
