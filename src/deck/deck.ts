@@ -14,6 +14,7 @@ import { announcer, buildSections } from './sections';
 import { buildSpeakerPanel, type SpeakerPanel } from './speaker';
 import { Sync } from './sync';
 import { installProbe } from './probe';
+import { installReporter } from './report';
 import { initialTheme, applyTheme, toggleTheme } from './theme';
 import { defaults } from './values';
 
@@ -23,6 +24,7 @@ export function startDeck(): void {
   const html = document.documentElement;
   html.dataset.mode = mode;
   applyTheme(initialTheme());
+  installReporter(mode === 'embed', location.search);
   const reducedMotion = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
 
   const loc: Location = new Location({

@@ -4,6 +4,15 @@
  * an answer: a solution is computed from the state too, and must pass the same check.
  */
 
+/** The event a checked attempt raises on the slide's root (the deck forwards it to a course page). */
+export const RESULT_EVENT = 'keyframing:result';
+/** The event's detail: which exercise, whether the check passed, the attempts so far. */
+export interface ResultDetail {
+  readonly exercise: string;
+  readonly correct: boolean;
+  readonly attempts: number;
+}
+
 /** What a check says: right or wrong, and why, in numbers the student can see on the slide. */
 export interface Verdict {
   readonly correct: boolean;

@@ -2,21 +2,13 @@ import { Dots } from '../../scene/dots';
 import type { Panel } from '../../scene/panel';
 import { color } from '../../scene/theme';
 import { exerciseInfo } from '../exercises/catalogue';
-import type { ExerciseLogic, Verdict } from '../exercises/types';
+import { RESULT_EVENT, type ExerciseLogic, type ResultDetail, type Verdict } from '../exercises/types';
 import type { SlideContext } from '../types';
 import { choices } from './controls';
 import { recordProgress } from './exercise-progress';
 import { el } from './layout';
 import type { IntField, KeysOfKind, ParamSpec, ParamValues } from './schema';
 import './exercise.css';
-
-/** The event a checked attempt raises on the slide's root (the deck forwards it to a course page). */
-export const RESULT_EVENT = 'keyframing:result';
-export interface ResultDetail {
-  readonly exercise: string;
-  readonly correct: boolean;
-  readonly attempts: number;
-}
 
 export interface ExerciseOptions<S extends ParamSpec> {
   /** Where the exercise's marks (a target) are drawn. */
