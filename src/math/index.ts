@@ -34,3 +34,5 @@ export * from './moved';
 export * from './miss-distance';
 export * from './frames';
 export * from './equal-u';
+export * from './band';
+export * from './peak';

@@ -1,5 +1,6 @@
 import { bool, choice, int, num, points } from './kit/schema';
 import { defineSlide } from './types';
+import { attemptParams } from './exercises/params';
 
 export const N = 6;
 
@@ -15,6 +16,7 @@ Ask first (on screen, with a Reveal): what does the curve do at s = 0? (The tang
 
 Ask: the tangent arrow at p3 is parallel to which line? (The chord from p2 to p4.) And: after Catmull-Rom, what do we have at every knot? (A position and a tangent: a Hermite specification.)`,
   params: {
+    ...attemptParams(),
     p: points(
       [
         [-1.9, -0.5],

@@ -10,6 +10,8 @@ import { readout, row, split } from './kit/layout';
 import { WorldLabel } from './kit/world-label';
 import type slide from './sine-linear-ease';
 import type { SlideContext, SlideInstance } from './types';
+import { peakVelocityLimit } from './exercises/eases';
+import { exercise } from './kit/exercise';
 import './sine-linear-ease.css';
 
 const FORMULA = String.raw`s(t) = \frac{1}{f}\begin{cases}
@@ -85,6 +87,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     draw(clock.t);
   };
   clock.onTick(draw);
+  exercise(side, ctx, peakVelocityLimit);
   ctx.onParams(update);
   update();
 }
