@@ -1,4 +1,4 @@
-import { Stage, type SharedRenderer } from '../scene/host';
+import { Stage, type SharedRenderer, type StageGroup } from '../scene/host';
 import type { ParamSpec, ParamValues } from '../slides/kit/schema';
 import type { Mount, SlideContext, SlideInstance, SlideMeta } from '../slides/types';
 import { SlideState, type Source } from './state';
@@ -17,6 +17,8 @@ export interface MountOptions {
   announce: (text: string) => void;
   /** Every change of state, with where it came from (the deck writes the URL and mirrors it). */
   onChange?: (values: ParamValues<ParamSpec>, source: Source, committed: boolean) => void;
+  /** Stages sharing one page (the study view mounts several slides at once). */
+  group?: StageGroup;
 }
 
 /** A slide while it is on screen (its demo loaded): its state, its stage and its own teardown. */
@@ -35,7 +37,7 @@ export class Mounted {
   ) {
     const state = new SlideState(slide.params, opts.initial);
     this.state = state;
-    this.stage = new Stage(opts.shared, { reducedMotion: opts.reducedMotion, print: opts.print });
+    this.stage = new Stage(opts.shared, { reducedMotion: opts.reducedMotion, print: opts.print, group: opts.group });
     this.step = opts.step;
     if (opts.onChange) state.listen(opts.onChange);
     const currentStep = (): number => this.step;

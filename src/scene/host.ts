@@ -8,3 +8,4 @@ export { Stage } from './stage';
 export { firstDrawAt, takeFrameWork } from './stats';
 export { katexReady } from './formula';
 export type { ThemeName } from './theme';
+export { StageGroup } from './stage-group';

@@ -2,6 +2,7 @@ import { Clock, type ClockOptions } from './clock';
 import { drawFallback } from './fallback-2d';
 import { Panel, type PanelOptions } from './panel';
 import type { Box, SharedRenderer } from './renderer';
+import type { StageGroup } from './stage-group';
 import { markDrawn, recordFrameWork } from './stats';
 import './stage.css';
 
@@ -43,8 +44,14 @@ export class Stage {
 
   constructor(
     private readonly shared: SharedRenderer | null,
-    private readonly opts: { reducedMotion: boolean; print: boolean },
+    private readonly opts: {
+      reducedMotion: boolean;
+      print: boolean;
+      /** Stages that share the page (the study view): one frame and one draw for all (stage-group.ts). */
+      group?: StageGroup;
+    },
   ) {
+    opts.group?.add(this);
     window.addEventListener('resize', this.onResize);
     this.offRestore =
       shared?.onRestore(() => {
@@ -100,7 +107,8 @@ export class Stage {
 
   private schedule(): void {
     if (this.disposed || this.raf) return;
-    this.raf = requestAnimationFrame(this.onAnimationFrame);
+    const g = this.opts.group;
+    this.raf = g ? g.requestFrame(this.onAnimationFrame) : requestAnimationFrame(this.onAnimationFrame);
   }
 
   private frame(now: number): void {
@@ -174,6 +182,7 @@ export class Stage {
       return;
     }
     for (const p of this.panels) if (p.flat) drawFallback(p);
+    if (this.opts.group) return this.opts.group.markDirty(); // the group draws every stage's panels at once
     if (this.shared?.lost) return;
     const box = coverOf(rects, window.innerWidth, window.innerHeight, this.isFlat, this.box);
     this.shared.cover(box);
@@ -235,8 +244,11 @@ export class Stage {
   /** Give back every GPU resource and listener; `keepDom` leaves the boxes (print keeps pictures). */
   dispose(keepDom = false): void {
     this.disposed = true;
-    if (this.raf) cancelAnimationFrame(this.raf);
+    const g = this.opts.group;
+    if (g) g.cancelFrame(this.onAnimationFrame);
+    else if (this.raf) cancelAnimationFrame(this.raf);
     this.raf = 0;
+    g?.remove(this);
     window.removeEventListener('resize', this.onResize);
     this.offRestore?.();
     for (const c of this.clocks) c.dispose();
@@ -247,7 +259,7 @@ export class Stage {
     this.spare.clear();
     // Leave the shared canvas empty for the next slide.
     const r = this.shared?.renderer;
-    if (r && !this.shared?.lost) {
+    if (r && !this.shared?.lost && !g) {
       r.setScissorTest(false);
       r.setClearColor(0x000000, 0);
       r.clear();
