@@ -5,5 +5,11 @@ import './styles/embed.css';
 import './styles/speaker.css';
 import './styles/print.css';
 import { startDeck } from './deck/deck';
+import { modeFromSearch } from './deck/mode';
+import { startStudy } from './deck/study';
+import { opensStudy } from './deck/study-route';
 
-startDeck();
+// The study view when asked for (?view=study), and on a phone unless the slides are asked for.
+const screen = { width: window.innerWidth, height: window.innerHeight, coarse: window.matchMedia?.('(pointer: coarse)').matches ?? false };
+if (opensStudy(location.search, modeFromSearch(location.search), screen)) startStudy();
+else startDeck();

@@ -5,6 +5,8 @@ export interface ChromeActions {
   link(): string;
   embedCode(): string;
   fullLecture(): string;
+  /** This slide in the study view (the whole lecture as one page), if the toolbar offers it. */
+  study?(): string;
 }
 
 export function slideToolbar(embed: boolean, a: ChromeActions): HTMLElement {
@@ -31,6 +33,19 @@ export function slideToolbar(embed: boolean, a: ChromeActions): HTMLElement {
     open.addEventListener('focus', () => (open.href = a.fullLecture()));
     open.href = a.fullLecture();
     bar.append(open);
+    if (a.study) {
+      const study = document.createElement('a');
+      study.className = 'open-full open-study';
+      study.textContent = 'read as one page';
+      study.title = 'The whole lecture as one page, with every demo and the notes (study view)';
+      study.target = '_blank';
+      study.rel = 'noopener';
+      const follow = (): void => void (study.href = a.study!());
+      study.addEventListener('pointerenter', follow);
+      study.addEventListener('focus', follow);
+      follow();
+      bar.append(study);
+    }
   } else {
     const copyLink = button('Copy link', 'Copy a link to exactly this state', () => void copy(a.link(), copyLink));
     const copyEmbed = button('Copy embed code', 'Copy an <iframe> for a course page', () =>
@@ -52,3 +67,14 @@ async function copy(text: string, from: HTMLElement): Promise<void> {
   setTimeout(() => (from.textContent = label), 1500);
 }
 
+
+/** The line the deck adds to reveal's help (?): the study view, where the whole lecture is one page. */
+export function studyHelpLine(href: string): HTMLElement {
+  const p = document.createElement('p');
+  p.className = 'help-study';
+  const a = document.createElement('a');
+  a.href = href;
+  a.textContent = 'Read the whole lecture as one page (study view)';
+  p.append(a, document.createTextNode(': every slide with its demo and notes, for reading on your own or on a phone.'));
+  return p;
+}

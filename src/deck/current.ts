@@ -3,6 +3,7 @@ import type { ParamSpec, ParamValues } from '../slides/kit/schema';
 import type { Slide } from '../slides/types';
 import { slideToolbar } from './chrome';
 import { embedSnippet, formatHash, serializeParams } from './codec';
+import { viewLink } from './study-route';
 import type { Location } from './location';
 import { Mounted } from './mount';
 import type { Source } from './state';
@@ -80,6 +81,7 @@ export class CurrentSlide {
         link: () => loc.link(),
         embedCode: () => embedSnippet(location.href, slide.id, this.query(), slide.title),
         fullLecture: () => loc.link(),
+        study: () => viewLink(location.href, 'study', slide.id, this.query()),
       }),
     );
     document.documentElement.dataset.slide = slide.id;

@@ -4,6 +4,7 @@ import type { ParamSpec } from '../slides/kit/schema';
 import { slides as allSlides } from '../slides/index';
 import type { Slide } from '../slides/types';
 import { parseParams } from './codec';
+import { studyHelpLine } from './chrome';
 import { CurrentSlide } from './current';
 import { bindDeckKeys, DECK_KEYS } from './keyboard';
 import { Location, type Place } from './location';
@@ -15,6 +16,7 @@ import { buildSpeakerPanel, type SpeakerPanel } from './speaker';
 import { Sync } from './sync';
 import { installProbe } from './probe';
 import { initialTheme, applyTheme, toggleTheme } from './theme';
+import { viewLink } from './study-route';
 import { defaults } from './values';
 
 /** Start the lecture in the mode the URL asks for: wires the deck's controllers together. */
@@ -152,6 +154,10 @@ export function startDeck(): void {
   deck.on('fragmentshown', onStepChanged);
   deck.on('fragmenthidden', onStepChanged);
   deck.on('resize', () => current.mounted?.stage.invalidate());
+  // Reveal's help (?) lists the keys; under them, the way to the study view at this slide.
+  deck.on('showhelp', () =>
+    document.querySelector('.r-overlay-help-content')?.append(studyHelpLine(viewLink(location.href, 'study', current.id ?? allSlides[0]!.id, current.query()))),
+  );
   deck.on('overviewshown', () => html.classList.add('overview'));
   deck.on('overviewhidden', () => {
     html.classList.remove('overview');

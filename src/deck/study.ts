@@ -1,0 +1,152 @@
+import { sharedRenderer, StageGroup, type SharedRenderer } from '../scene/host';
+import type { ParamSpec } from '../slides/kit/schema';
+import { slides } from '../slides/index';
+import type { Slide } from '../slides/types';
+import { parseParams } from './codec';
+import { bindDeckKeys } from './keyboard';
+import { Location, type Place } from './location';
+import { announcer } from './sections';
+import { buildStudyPage } from './study-page';
+import { StudyMounts } from './study-mounts';
+import { viewLink } from './study-route';
+import { applyTheme, initialTheme, toggleTheme } from './theme';
+
+/** The line, as a fraction of the window's height from its top, whose section is "being read". */
+const READING_LINE = 0.35;
+
+/**
+ * The study view (`?view=study`): the whole lecture as one scrolling page, in lecture order. Each
+ * slide is a section with its demo (mounted near the window, given back far from it, all through
+ * the one WebGL context) and its notes. The address follows the reading position (`#/<id>?<state>`,
+ * replaced, never pushed), and `#/<id>` opens the page at that section with that state.
+ */
+export function startStudy(): void {
+  const html = document.documentElement;
+  html.dataset.mode = 'study';
+  // Slides are laid out at native size here, never scaled: the reflowing layout's rules apply.
+  html.classList.add('study', 'layout-reflow');
+  applyTheme(initialTheme());
+  const reducedMotion = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
+  let main = document.getElementById('deck');
+  if (!main) {
+    main = document.createElement('main');
+    document.body.append(main);
+  }
+  const page = buildStudyPage(slides, main);
+  const announce = announcer(main);
+  let shared: SharedRenderer | null;
+  try {
+    shared = sharedRenderer();
+  } catch {
+    shared = null;
+  }
+  const group = new StageGroup(shared);
+  const byId = (id: string | null): Slide<ParamSpec> | undefined => slides.find((s) => s.id === id);
+
+  let reading: string | null = null;
+  const loc: Location = new Location({
+    replaceOnly: true,
+    current: () => (reading ? { id: reading, query: mounts.query(reading) } : null),
+    onNavigate: (p) => go(p, true),
+  });
+  const mounts: StudyMounts = new StudyMounts({
+    slides,
+    bodies: page.bodies,
+    shared,
+    group,
+    reducedMotion,
+    announce,
+    link: (id, query) => viewLink(location.href, 'study', id, query),
+    onChange: (slide, _values, _source, committed) => {
+      if (committed && slide.id === reading) {
+        loc.schedule();
+        followLinks();
+      }
+    },
+  });
+
+  /** The switch back to the slides opens the slide being read, in its state. */
+  const followLinks = (): void => {
+    page.slidesLink.href = reading
+      ? viewLink(location.href, 'slides', reading, mounts.query(reading))
+      : viewLink(location.href, 'slides', slides[0]!.id, '');
+  };
+  const readAt = (id: string): void => {
+    if (id === reading) return;
+    page.tocLinks.get(reading ?? '')?.removeAttribute('aria-current');
+    reading = id;
+    page.tocLinks.get(id)?.setAttribute('aria-current', 'location');
+    html.dataset.slide = id;
+    loc.write(false);
+    followLinks();
+  };
+  const line = new IntersectionObserver(
+    (entries) => {
+      for (const e of entries) if (e.isIntersecting) readAt((e.target as HTMLElement).dataset.slide!);
+    },
+    { rootMargin: `-${READING_LINE * 100}% 0px -${(1 - READING_LINE) * 100 - 0.5}% 0px` },
+  );
+  for (const s of page.sections.values()) line.observe(s);
+
+  /** Go to the section a link names, with the state it names (a link without state keeps the section's). */
+  const go = (p: Place, focus: boolean): boolean => {
+    const slide = byId(p.id);
+    const section = slide && page.sections.get(slide.id);
+    if (!slide || !section) return false;
+    if (p.query !== '') mounts.setValues(slide.id, parseParams(slide.params, p.query), 'url');
+    section.scrollIntoView({ block: 'start' });
+    readAt(slide.id);
+    if (focus) section.querySelector<HTMLElement>('h2')?.focus({ preventScroll: true });
+    return true;
+  };
+
+  bindDeckKeys({
+    undo: () => (reading ? (mounts.get(reading)?.state.undo() ?? false) : false),
+    theme: () => {
+      toggleTheme();
+      mounts.remountAll();
+    },
+    clock: () => (reading ? mounts.get(reading)?.stage.clocks[0] : undefined),
+    active: () => true,
+    announce,
+  });
+  installStudyProbe(mounts, group, shared, () => reading);
+
+  const first = loc.read();
+  const deepLinked = go(first, false);
+  if (!deepLinked && first.asked) announce(`There is no slide called “${first.asked}”; showing the whole lecture from the start.`, true);
+  followLinks();
+  loc.bind();
+  void whenMounted(mounts, deepLinked ? first.id! : null).then(() => {
+    // The sections above may have changed height as their demos mounted: land on the section again.
+    if (deepLinked) page.sections.get(first.id!)?.scrollIntoView({ block: 'start' });
+    html.dataset.ready = '1';
+  });
+}
+
+/** Resolves once demo `id` is mounted (or at once for null), giving up after about ten seconds. */
+async function whenMounted(mounts: StudyMounts, id: string | null): Promise<void> {
+  for (let i = 0; i < 600 && id && !mounts.get(id); i++) await new Promise((r) => requestAnimationFrame(r));
+  await new Promise((r) => requestAnimationFrame(r));
+}
+
+/** `window.__study`, read-only, for the browser tests and `npm run perf`. */
+function installStudyProbe(mounts: StudyMounts, group: StageGroup, shared: SharedRenderer | null, reading: () => string | null): void {
+  const copy = <T>(v: T): T => JSON.parse(JSON.stringify(v)) as T;
+  Object.defineProperty(window, '__study', {
+    value: Object.freeze({
+      sections: () => slides.map((s) => s.id),
+      mounted: () => mounts.ids(),
+      reading: () => reading(),
+      stages: () => group.size,
+      log: () => ({ ...mounts.log }),
+      params: (id: string) => {
+        const m = mounts.get(id);
+        return m ? copy(m.state.values) : null;
+      },
+      step: (id: string) => mounts.get(id)?.currentStep ?? null,
+      memory: () => ({ ...(shared?.renderer?.info.memory ?? { geometries: 0, textures: 0 }) }),
+      hasWebGL: () => !!shared?.renderer,
+    }),
+  });
+}
