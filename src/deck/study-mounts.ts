@@ -136,6 +136,9 @@ export class StudyMounts {
         fullLecture: () => this.o.link(slide.id, this.query(slide.id)),
       }),
     );
+    // A demo's own h1 (the title slide's) is the deck's page title; here the page has its h1 and
+    // the section its h2, so it is shown as it is but is not another heading.
+    for (const h of body.querySelectorAll('h1')) h.setAttribute('role', 'none');
     body.style.minHeight = '';
     body.dataset.mounted = '1';
     this.mounted.set(slide.id, m);

@@ -78,8 +78,9 @@ export function buildStudyPage(slides: readonly Slide<ParamSpec>[], main: HTMLEl
     const h2 = el('h2', 'study-slide-title');
     h2.id = `study-h-${s.id}`;
     h2.tabIndex = -1;
-    const num = el('span', 'study-slide-number', `${i + 1}`);
-    num.setAttribute('aria-hidden', 'true');
+    // The number is part of the name: two slides share a title ("Speed Control"), sections must not.
+    const num = el('span', 'study-slide-number');
+    num.append(el('span', 'sr-only', 'Slide '), document.createTextNode(`${i + 1}`), el('span', 'sr-only', ': '));
     h2.append(num, document.createTextNode(s.title));
     const body = el('div', 'slide-body study-body');
     body.setAttribute('data-prevent-swipe', '');

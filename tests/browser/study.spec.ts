@@ -1,0 +1,173 @@
+import { readFileSync } from 'node:fs';
+import type { Page } from '@playwright/test';
+import { drawsInside, expect, expectClean, glContexts, slideIds, test } from './fixtures';
+
+// The study view (?view=study, deck/study.ts) in two page loads: a phone scrolled from top to
+// bottom and back, and a deep link on a laptop screen.
+
+interface StudyProbe {
+  sections(): string[];
+  mounted(): string[];
+  reading(): string | null;
+  stages(): number;
+  log(): { mounts: number; unmounts: number };
+  params(id: string): Record<string, unknown> | null;
+  memory(): { geometries: number; textures: number };
+}
+const study = <T>(page: Page, f: (s: StudyProbe) => T): Promise<T> =>
+  page.evaluate(`(${f.toString()})(window.__study)`) as Promise<T>;
+
+const AXE = readFileSync('node_modules/axe-core/axe.min.js', 'utf8');
+/** axe-core on the whole page (landmarks, headings, the mounted demos), in the page's current state. */
+async function axePage(page: Page): Promise<string[]> {
+  await page.evaluate(AXE);
+  const r = (await page.evaluate(() =>
+    (window as unknown as { axe: { run(c: unknown, o: unknown): Promise<unknown> } }).axe.run(document, { resultTypes: ['violations'] }),
+  )) as { violations: { id: string; help: string; nodes: { target: string[] }[] }[] };
+  return r.violations.map((v) => `${v.id}: ${v.help} at ${v.nodes.map((n) => n.target.join(' ')).slice(0, 3).join(', ')}`);
+}
+
+/** Every section whose demo area is on screen has its demo mounted (the chunks load asynchronously). */
+async function settled(page: Page): Promise<void> {
+  await page.waitForFunction(
+    () => {
+      const s = (window as unknown as { __study: StudyProbe }).__study;
+      const on = [...document.querySelectorAll<HTMLElement>('.study-slide')].filter((el) => {
+        const b = el.querySelector('.study-body')!.getBoundingClientRect();
+        return b.bottom > 0 && b.top < window.innerHeight;
+      });
+      const mounted = new Set(s.mounted());
+      return on.every((el) => mounted.has(el.dataset.slide!));
+    },
+    undefined,
+    { timeout: 20_000, polling: 100 },
+  );
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+}
+
+async function heapMiB(page: Page, cdp: { send(m: string): Promise<unknown> }): Promise<number> {
+  for (let i = 0; i < 3; i++) await cdp.send('HeapProfiler.collectGarbage');
+  const u = (await cdp.send('Runtime.getHeapUsage')) as { usedSize: number };
+  return u.usedSize / 1048576;
+}
+
+test.describe('on a phone', () => {
+  test.use({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, hasTouch: true, isMobile: true });
+
+  test('opens as the study view; scrolling through mounts and gives back demos, one WebGL context, heap back near baseline', async ({ page, problems }) => {
+    test.setTimeout(240_000);
+    // No view asked for: a phone gets the study view.
+    await page.goto('./');
+    await page.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
+    await expect(page.locator('html')).toHaveClass(/\bstudy\b/);
+    const ids = slideIds();
+    expect(ids).toHaveLength(41);
+    expect(await study(page, (s) => s.sections())).toEqual(ids);
+    await expect(page.locator('section.study-slide')).toHaveCount(41);
+    // One h1, the lecture's; the title slide's own h1 is not a heading here.
+    await expect(page.locator('h1:not([role="none"])')).toHaveCount(1);
+    await expect(page.locator('main section.study-slide > h2')).toHaveCount(41);
+    await expect(page.locator('nav[aria-label="Contents"] a[href^="#/"]')).toHaveCount(41);
+    await expect(page.locator('.study-switch')).toBeVisible();
+
+    const cdp = await page.context().newCDPSession(page);
+    const mem0 = await study(page, (s) => s.memory());
+    const heap0 = await heapMiB(page, cdp);
+
+    // Down the page a window at a time: what is on screen is mounted, what is far away is not.
+    let most = 0;
+    let drewHermite = false;
+    // The page grows and shrinks as demos mount: go on until the window is at its end.
+    for (let y = 0, end = false; !end; y += 1600) {
+      end = await page.evaluate((y) => {
+        window.scrollTo(0, y);
+        return window.scrollY + window.innerHeight >= document.documentElement.scrollHeight - 1;
+      }, y);
+      await settled(page);
+      const mounted = await study(page, (s) => s.mounted());
+      most = Math.max(most, mounted.length);
+      expect(await glContexts(page), `WebGL contexts at y = ${y}`).toBe(1);
+      if (!drewHermite && mounted.includes('hermite')) {
+        const view = page.locator('section[data-slide="hermite"] .panel-view').first();
+        if (await view.isVisible()) {
+          await view.scrollIntoViewIfNeeded();
+          await settled(page);
+          expect(await drawsInside(page, view), 'hermite draws in the study view').toBe(true);
+          drewHermite = true;
+        }
+      }
+    }
+    expect(drewHermite).toBe(true);
+    const down = await study(page, (s) => ({ log: s.log(), mounted: s.mounted(), stages: s.stages() }));
+    expect(down.mounted, 'at the bottom').toContain('summary');
+    expect(down.mounted, 'at the bottom').not.toContain('title');
+    expect(down.stages).toBe(down.mounted.length);
+    expect(down.log.mounts).toBeGreaterThanOrEqual(41);
+    expect(down.log.unmounts, 'demos given back on the way down').toBeGreaterThanOrEqual(30);
+    expect(most, 'demos mounted at once').toBeLessThanOrEqual(8);
+
+    // Back to the top: the far demos are given back, the GPU resources and the heap with them.
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await settled(page);
+    await page.waitForFunction(() => !(window as unknown as { __study: StudyProbe }).__study.mounted().includes('summary'));
+    const mem1 = await study(page, (s) => s.memory());
+    expect(mem1.geometries, 'geometries back at the top').toBeLessThanOrEqual(mem0.geometries);
+    expect(mem1.textures, 'textures back at the top').toBeLessThanOrEqual(mem0.textures);
+    const heap1 = await heapMiB(page, cdp);
+    test.info().annotations.push({ type: 'figures', description: `heap ${heap0.toFixed(2)} → ${heap1.toFixed(2)} MiB; at most ${most} demos mounted; ${down.log.mounts} mounts, ${down.log.unmounts} unmounts on the way down` });
+    console.log(test.info().annotations.at(-1)!.description);
+    // Within 8 MiB of the page before scrolling; the demos' code, fetched on the way, stays.
+    expect(heap1 - heap0, `heap ${heap0.toFixed(1)} → ${heap1.toFixed(1)} MiB`).toBeLessThan(8);
+    expect(await glContexts(page)).toBe(1);
+    expect(await page.locator('canvas.gl-canvas').count()).toBe(1);
+    expectClean(problems);
+  });
+});
+
+test('a deep link lands on its section with its state; the address follows the reading; answers open on a click; axe passes', async ({ page, problems }) => {
+  test.setTimeout(120_000);
+  await page.setViewportSize({ width: 1366, height: 768 });
+  await page.goto('./?view=study#/hermite?component=y');
+  await page.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
+  const hermite = page.locator('section[data-slide="hermite"]');
+  const top = (await hermite.boundingBox())!.y;
+  expect(Math.abs(top), 'the section is at the top of the window').toBeLessThan(40);
+  expect(await study(page, (s) => s.reading())).toBe('hermite');
+  // The link's state reached the demo: its state and its control.
+  expect((await study(page, (s) => s.params('hermite')))?.component).toBe('y');
+  await expect(hermite.locator('input[type="radio"][value="y"]')).toBeChecked();
+  expect(await page.evaluate(() => location.hash)).toBe('#/hermite?component=y');
+  await expect(page.locator('.study-switch')).toHaveAttribute('href', /\?view=slides#\/hermite\?component=y$/);
+
+  // The question for the class: its answer hidden until the button is pressed (mouse, then keyboard).
+  const q = hermite.locator('.study-question').first();
+  const button = q.locator('button.study-reveal');
+  const answer = q.locator('.study-answer');
+  await expect(answer).toBeHidden();
+  await button.click();
+  await expect(answer).toBeVisible();
+  await expect(button).toHaveAttribute('aria-expanded', 'true');
+  await button.focus();
+  await page.keyboard.press('Enter');
+  await expect(answer).toBeHidden();
+  await page.keyboard.press('Space');
+  await expect(answer).toBeVisible();
+
+  // Reading on: the address follows by replacing, never pushing.
+  const entries = await page.evaluate(() => history.length);
+  await page.locator('section[data-slide="bezier"]').evaluate((el) => el.scrollIntoView({ block: 'start' }));
+  await page.waitForFunction(() => location.hash === '#/bezier');
+  expect(await page.evaluate(() => history.length)).toBe(entries);
+  expect(await study(page, (s) => s.reading())).toBe('bezier');
+
+  // A link inside the page (the contents) to a section with a state: it goes there with that state.
+  await page.evaluate(() => (location.hash = '#/hermite?component=x'));
+  await page.waitForFunction(() => (window as unknown as { __study: StudyProbe }).__study.params('hermite')?.component === 'x');
+  expect(Math.abs((await hermite.boundingBox())!.y)).toBeLessThan(40);
+  await expect(hermite.locator('h2')).toBeFocused();
+
+  await settled(page);
+  expect(await axePage(page), 'axe on the study page').toEqual([]);
+  expect(await glContexts(page)).toBe(1);
+  expectClean(problems);
+});
