@@ -7,6 +7,9 @@ export default defineConfig({
     target: 'es2022',
     sourcemap: false,
     chunkSizeWarningLimit: 1200,
+    // The licence notices of what the build bundles (three.js, reveal.js, KaTeX), published with
+    // the site: MIT asks that the notice travel with every copy (see CONTENT.md).
+    license: { fileName: 'THIRD-PARTY-NOTICES.md' },
   },
   // The preview server answers as a course author's host should: a sandboxed frame has an opaque
   // origin, and its module scripts load as CORS requests (see SECURITY.md).

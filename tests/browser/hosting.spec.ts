@@ -58,3 +58,22 @@ test('initial JS + CSS stays under 300 KiB gzip (deterministic: bytes of the bui
   const bytes = files.reduce((n, f) => n + gzipSync(readFileSync(join('dist', f)), { level: 9 }).length, 0);
   expect(bytes).toBeLessThan(300 * 1024);
 });
+
+test('the build ships the licence notices of three.js, reveal.js and KaTeX, served beside the deck', async ({ request }) => {
+  const text = readFileSync('dist/THIRD-PARTY-NOTICES.md', 'utf8');
+  for (const pkg of ['three', 'reveal.js', 'katex']) {
+    const { version } = JSON.parse(readFileSync(`node_modules/${pkg}/package.json`, 'utf8')) as { version: string };
+    const head = `## ${pkg} - ${version} (MIT)`;
+    const start = text.indexOf(head);
+    expect(start, head).toBeGreaterThanOrEqual(0);
+    const next = text.indexOf('\n## ', start + head.length);
+    const section = text.slice(start, next < 0 ? undefined : next);
+    // The package's own copyright line and the MIT permission notice, as its LICENSE file has them.
+    const copyright = readFileSync(`node_modules/${pkg}/LICENSE`, 'utf8').split('\n').find((l) => /Copyright/.test(l))!;
+    expect(section).toContain(copyright.trim());
+    expect(section).toContain('Permission is hereby granted, free of charge');
+  }
+  const served = await request.get(`${base}THIRD-PARTY-NOTICES.md`);
+  expect(served.status()).toBe(200);
+  expect(await served.text()).toBe(text);
+});
