@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // npm run perf: frame intervals, script work, bundle size, first frame and memory of every slide,
 // in headless Chromium with software WebGL at 1280x720, devicePixelRatio 1, against a blank
-// three.js page measured in the same run. Budgets: shared/DESIGN.md. Prints a Markdown table.
+// three.js page measured in the same run. Budgets: docs/budgets.md. Prints a Markdown table.
 import { chromium } from '@playwright/test';
 import { execSync } from 'node:child_process';
 import { readFileSync, writeFileSync } from 'node:fs';

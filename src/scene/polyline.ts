@@ -5,7 +5,7 @@ import { viewportUniforms } from './viewport';
 /**
  * A thick line drawn as a triangle ribbon, widened in screen space by the vertex shader and
  * smoothed at its edges in the fragment shader. WebGL lines are 1 px; Line2 costs 6x the frame
- * time in software GL (DESIGN.md); MSAA doubles it. Capacity is fixed at construction and the
+ * time in software GL (docs/budgets.md); MSAA doubles it. Capacity is fixed at construction and the
  * buffers are rewritten in place, so a drag allocates nothing.
  */
 const vertexShader = /* glsl */ `
