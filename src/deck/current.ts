@@ -3,6 +3,7 @@ import type { ParamSpec, ParamValues } from '../slides/kit/schema';
 import type { Slide } from '../slides/types';
 import { slideToolbar, stepButtons } from './chrome';
 import { embedSnippet, formatHash, serializeParams } from './codec';
+import { viewLink } from './study-route';
 import type { Location } from './location';
 import { Mounted } from './mount';
 import type { Source } from './state';
@@ -79,6 +80,7 @@ export class CurrentSlide {
       link: () => loc.link(),
       embedCode: () => embedSnippet(location.href, slide.id, this.query(), slide.title),
       fullLecture: () => loc.link(),
+      study: () => viewLink(location.href, 'study', slide.id, this.query()),
     });
     // Embedded, a stepped slide (predict, then reveal) gets Back and Next: there are no arrows.
     if (this.o.embed && (slide.steps ?? 0) > 0)
