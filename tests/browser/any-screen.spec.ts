@@ -51,7 +51,9 @@ for (const s of SCREENS) {
     const all: SlideMeasure[] = [];
     for (const id of ids) {
       await page.evaluate((id) => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo(id), id);
+      const t0 = Date.now();
       const m = await page.evaluate(measureSlide, { size: s.size, touch: s.touch });
+      if (process.env.SWEEP_TIMES) console.log(`${s.size} ${id}: ${Date.now() - t0} ms ${m.times?.join(' ')}`);
       expect(m.id, `${s.size}: slide shown`).toBe(id);
       expect(m.layout, `${s.size} ${id}: layout`).toBe(s.layout);
       all.push(m);
@@ -88,25 +90,66 @@ async function deckFrame(page: Page): Promise<Frame> {
   return frame;
 }
 
-for (const e of [
-  { size: 'embed 360x640', width: 360, height: 640 },
-  { size: 'embed 760x428', width: 760, height: 428 },
-] as const) {
-  test(`every slide in a ${e.size} course-page frame reflows and reads`, async ({ browser, baseURL }) => {
-    test.setTimeout(300_000);
-    const { page, errors } = await screenPage(browser, { width: e.width + 40, height: e.height + 40, dpr: 1, touch: false });
-    const all: SlideMeasure[] = [];
-    for (const id of ids) {
-      await page.goto(hostUrl(`${baseURL}?embed#/${id}`, e.width, e.height));
-      const frame = await deckFrame(page);
+/**
+ * Each slide is loaded once (an embed holds one slide) in a 760x428 frame, the course column, and
+ * measured; then the course page narrows the frame to 360x640, a phone, and it is measured again:
+ * the layout is decided afresh on a resize.
+ */
+test('every slide embedded in a course page of another origin, 760x428 then 360x640: reflows and reads', async ({ browser, baseURL }) => {
+  test.setTimeout(600_000);
+  const { page, errors } = await screenPage(browser, { width: 800, height: 680, dpr: 1, touch: false });
+  const all: SlideMeasure[] = [];
+  for (const id of ids) {
+    const t0 = Date.now();
+    await page.goto(hostUrl(`${baseURL}?embed#/${id}`, 760, 428));
+    const frame = await deckFrame(page);
+    const t1 = Date.now();
+    for (const e of [
+      { size: 'embed 760x428', width: 760, height: 428 },
+      { size: 'embed 360x640', width: 360, height: 640 },
+    ]) {
+      await page.evaluate(([w, h]) => {
+        const f = document.getElementById('f') as HTMLIFrameElement;
+        f.width = String(w);
+        f.height = String(h);
+      }, [e.width, e.height] as const);
+      await frame.waitForFunction(([w, h]) => innerWidth === w && innerHeight === h, [e.width, e.height] as const);
       const m = await frame.evaluate(measureSlide, { size: e.size, touch: false });
       expect(m.id, `${e.size}: slide shown`).toBe(id);
       expect(m.layout, `${e.size} ${id}: layout`).toBe('reflow');
       all.push(m);
     }
-    console.log(`${e.size}: ${report(all)}`);
-    expect(all.flatMap((m) => m.problems)).toEqual([]);
-    expect(errors, `${e.size}: console errors`).toEqual([]);
-    await page.context().close();
-  });
-}
+    if (process.env.SWEEP_TIMES) console.log(`embed ${id}: load ${t1 - t0} ms, measure ${Date.now() - t1} ms`);
+  }
+  console.log(`embeds: ${report(all)}`);
+  expect(all.flatMap((m) => m.problems)).toEqual([]);
+  expect(errors, 'embeds: console errors').toEqual([]);
+  await page.context().close();
+});
+
+test('?embed&resize=<origin> posts the column height to exactly that origin, and to no other', async ({ page, baseURL, problems }) => {
+  const host = `http://localhost:${(server.address() as AddressInfo).port}`;
+  const deckOrigin = new URL(baseURL!).origin;
+  // A stepped slide: revealing its answer makes the column taller, and the page hears it.
+  await page.goto(hostUrl(`${baseURL}?embed&resize=${encodeURIComponent(host)}#/interpolation-problem`, 760, 428));
+  const frame = await deckFrame(page);
+  const heights = (): Promise<[string, number][]> => page.evaluate(() => (window as unknown as { heights: [string, number][] }).heights);
+  await expect.poll(async () => (await heights()).length).toBeGreaterThan(0);
+  const column = (): Promise<number> => frame.evaluate(() => Math.ceil(document.querySelector('.reveal .slides > section.present')!.getBoundingClientRect().height));
+  await expect.poll(async () => (await heights()).at(-1)?.[1]).toBe(await column());
+  expect((await heights()).every(([o]) => o === deckOrigin)).toBe(true);
+  expect(await column()).toBeGreaterThan(428); // the reflowed column is taller than the 16:9 frame
+  const before = await column();
+  await frame.getByRole('button', { name: 'Next step' }).click();
+  await expect.poll(column).toBeGreaterThan(before);
+  await expect.poll(async () => (await heights()).at(-1)?.[1]).toBe(await column());
+  await frame.getByRole('button', { name: 'Back one step' }).click();
+  await expect.poll(async () => (await heights()).at(-1)?.[1]).toBe(before);
+
+  // The same frame told to report to another origin: the course page hears nothing.
+  await page.goto(hostUrl(`${baseURL}?embed&resize=${encodeURIComponent('https://elsewhere.example')}#/interpolation-problem`, 760, 428));
+  await deckFrame(page);
+  await page.waitForTimeout(500);
+  expect(await heights()).toEqual([]);
+  expect(problems.console).toEqual([]);
+});

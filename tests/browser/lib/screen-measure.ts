@@ -23,6 +23,8 @@ export interface SlideMeasure {
   problems: string[];
   colours: number[];
   controls: number;
+  /** ms since the start at the end of each phase (text, overlaps, controls, pixels). */
+  times?: number[];
 }
 
 export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
@@ -36,9 +38,15 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
 
   // The formulas are typeset when KaTeX has arrived; the fonts must be in for sizes to be final.
   await document.fonts.ready;
-  for (let i = 0; i < 60 && section.querySelector('.formula:empty'); i++) await new Promise((r) => setTimeout(r, 50));
+  // KaTeX arrives once and typesets every waiting formula together (one may stay empty on purpose).
+  for (let i = 0; i < 60 && section.querySelector('.formula:empty') && !section.querySelector('.katex'); i++)
+    await new Promise((r) => setTimeout(r, 50));
+
   await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
 
+  const tStart = performance.now();
+  const times: number[] = [];
+  const lap = (): void => void times.push(Math.round(performance.now() - tStart));
   const slides = document.querySelector<HTMLElement>('.reveal .slides')!;
   const t = getComputedStyle(slides).transform;
   const scale = reflow || t === 'none' ? 1 : new DOMMatrix(t).a;
@@ -48,12 +56,16 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
     return `<${el.tagName.toLowerCase()}${cls}> "${label}"`;
   };
   /** Clipped to nothing (the title slide's heading, kept for screen readers). */
-  const clipped = (el: Element): boolean => {
-    for (let p: Element | null = el; p && p !== section.parentElement; p = p.parentElement) {
-      const cs = getComputedStyle(p);
-      if (cs.clip !== 'auto' && cs.clip !== '' && cs.position === 'absolute') return true;
+  const clips = new Map<Element, boolean>();
+  const clipped = (el: Element | null): boolean => {
+    if (!el || el === section.parentElement) return false;
+    let c = clips.get(el);
+    if (c === undefined) {
+      const cs = getComputedStyle(el);
+      c = (cs.clip !== 'auto' && cs.clip !== '' && cs.position === 'absolute') || clipped(el.parentElement);
+      clips.set(el, c);
     }
-    return false;
+    return c;
   };
   const visible = (el: Element): boolean =>
     el.checkVisibility({ visibilityProperty: true, opacityProperty: true } as CheckVisibilityOptions) &&
@@ -98,6 +110,7 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
   if (minBody.px < bodyMin - 0.05) problems.push(`${at}: body text ${minBody.where} at ${minBody.px.toFixed(1)} ${unit} < ${bodyMin}`);
   if (minSmall.px < smallMin - 0.05) problems.push(`${at}: text ${minSmall.where} at ${minSmall.px.toFixed(1)} ${unit} < ${smallMin}`);
 
+  lap();
   // ---- interactive boxes
   const interactive = [
     ...section.querySelectorAll<HTMLElement>(
@@ -167,6 +180,7 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
     }
   }
 
+  lap();
   // Then each control in turn, scrolled to: reachable, on top at its centre, big enough to touch.
   for (const a of interactive) {
     bringIntoView(a);
@@ -201,19 +215,28 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
     }
   }
 
+  lap();
   // ---- the demo draws
   const deck = (window as unknown as { __deck: { panelColours(): number[]; hasWebGL(): boolean } }).__deck;
   // Only panels on screen are drawn: each is scrolled to before its pixels are read.
   let colours: number[] = [];
+  let readInView = false;
   for (const v of section.querySelectorAll<HTMLElement>('.panel-view')) {
-    bringIntoView(v);
-    // The stage reads the boxes once a frame: the scroll is seen from the next one.
-    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    const r = v.getBoundingClientRect();
+    const inView = r.top >= 0 && r.bottom <= vh && r.left >= 0 && r.right <= vw;
+    if (inView && readInView) continue; // drawn with the others, read already
+    if (!inView) {
+      bringIntoView(v);
+      // The stage reads the boxes once a frame: the scroll is seen from the next one.
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    }
+    readInView ||= inView;
     const now = deck.panelColours();
     colours = now.map((c, i) => Math.max(c, colours[i] ?? 0));
   }
+  lap();
   colours.forEach((c, i) => {
     if (c < 2) problems.push(`${at}: panel ${i + 1} is blank (${c} colour)`);
   });
-  return { id, layout: reflow ? 'reflow' : 'projector', minBody, minSmall, problems, colours, controls: interactive.length };
+  return { id, layout: reflow ? 'reflow' : 'projector', minBody, minSmall, problems, colours, controls: interactive.length, times };
 }
