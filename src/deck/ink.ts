@@ -7,16 +7,20 @@ import type { SharedRenderer, Stage } from '../scene/host';
  */
 export function panelColours(stage: Stage, shared: SharedRenderer | null): number[] {
   stage.draw();
+  shared?.renderer?.setRenderTarget(null); // read the canvas, not a target a part drew into
   const gl = shared?.renderer?.getContext() ?? null;
   const canvas = shared?.canvas;
   const ratio = shared?.pixelRatio ?? 1;
   const left = canvas ? parseFloat(canvas.style.left) || 0 : 0;
   const top = canvas ? parseFloat(canvas.style.top) || 0 : 0;
-  return stage.panels.map((p) => {
+  return stage.panels.map(inkOf);
+
+  function inkOf(p: Stage['panels'][number]): number {
     const r = p.screenRect();
-    const colours = new Set<string>();
+    const colours = new Set<number | string>();
     const flat = p.view.querySelector<HTMLCanvasElement>('canvas.fallback-2d');
     const N = 24;
+    const ROWS = 48;
     if (p.flat || !gl || !canvas) {
       const c = flat?.getContext('2d');
       if (!flat || !c) return 0;
@@ -30,20 +34,17 @@ export function panelColours(stage: Stage, shared: SharedRenderer | null): numbe
         }
       return colours.size;
     }
-    // One row of pixels per sampled line: 24 reads, not 576.
     const x0 = Math.max(0, Math.floor((r.left - left) * ratio));
     const x1 = Math.min(canvas.width, Math.floor((r.left - left + r.width) * ratio));
     if (x1 - x0 < 1) return 0;
     const row = new Uint8Array(4 * (x1 - x0));
-    for (let j = 0; j < N; j++) {
-      const y = Math.floor(canvas.height - (r.top - top + ((j + 0.5) / N) * r.height) * ratio);
+    for (let j = 0; j < ROWS && colours.size < 64; j++) {
+      const y = Math.floor(canvas.height - (r.top - top + ((j + 0.5) / ROWS) * r.height) * ratio);
       if (y < 0 || y >= canvas.height) continue;
       gl.readPixels(x0, y, x1 - x0, 1, gl.RGBA, gl.UNSIGNED_BYTE, row);
-      for (let i = 0; i < N; i++) {
-        const k = 4 * Math.floor(((i + 0.5) / N) * (x1 - x0));
-        colours.add(`${row[k]},${row[k + 1]},${row[k + 2]},${row[k + 3]}`);
-      }
+      // Every pixel of the row: a thin curve or a small dot crosses a row, not a grid of points.
+      for (let k = 0; k < row.length; k += 4) colours.add(row[k]! | (row[k + 1]! << 8) | (row[k + 2]! << 16) | (row[k + 3]! * 0x1000000));
     }
     return colours.size;
-  });
+  }
 }

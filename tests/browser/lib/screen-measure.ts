@@ -96,7 +96,7 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
       // KaTeX's sub- and superscripts are 0.7 of their formula by typographic rule; on the projector
       // they are left out (the named inner fractions are not: they must be full size).
       if (!reflow && el.closest('.msupsub')) continue;
-      const body = !!el.closest('p, li') && !el.closest('.katex, .readout-line, .control, .legend, .slide-toolbar, .panel-view, figcaption');
+      const body = !!el.closest('p, li') && !el.closest('.katex, .readout-line, .readout-value, .readout, .control, .legend, .slide-toolbar, .panel-view, figcaption');
       const m = body ? minBody : minSmall;
       if (px < m.px) {
         m.px = px;
