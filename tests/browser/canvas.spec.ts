@@ -38,7 +38,7 @@ test('nothing animates in CSS once a slide has been shown: after load and after 
   await page.waitForTimeout(500);
   expect(await page.evaluate(running)).toEqual([]);
   await page.keyboard.press('ArrowRight');
-  await page.waitForTimeout(500);
-  expect(await page.evaluate(running)).toEqual([]);
+  // reveal's arrows fade in once (0.2 s) on leaving slide 1; what must not be is one that keeps running.
+  await expect.poll(() => page.evaluate(running), { timeout: 10_000 }).toEqual([]);
   expectClean(problems);
 });
