@@ -1,4 +1,4 @@
-import { bendingEnergy, bezierSpline, catmullRomSpline, continuityAt, lagrangeCurve, linearSpline, missDistance, movedBetween, naturalSpline, type Curve } from '../math';
+import { bezierSpline, catmullRomSpline, continuityAt, lagrangeCurve, linearSpline, missDistance, movedBetween, naturalSpline, type Curve } from '../math';
 import { CurveLine } from '../scene/curve-line';
 import { Polyline } from '../scene/polyline';
 import { color, surface, type Scheme } from '../scene/theme';
@@ -6,6 +6,7 @@ import { choices } from './kit/controls';
 import { bullets, el, split } from './kit/layout';
 import { beforeChange } from './kit/before-change';
 import { pointHandles } from './kit/point-handles';
+import { predict } from './kit/predict';
 import { ASPECTS } from './choosing-a-curve';
 import type slide from './choosing-a-curve';
 import type { SlideContext, SlideInstance } from './types';
@@ -14,7 +15,7 @@ import '../scene/plot.css'; // its legend is a plot legend
 type Pts = readonly (readonly number[])[];
 const LABELS = {
   interpolation: 'Interpolation vs. approximation',
-  complexity: 'Complexity',
+  complexity: 'Complexity: efficiency vs. flexibility',
   continuity: 'Continuity',
   local: 'Global vs. local control',
 };
@@ -35,8 +36,8 @@ const SHOWN: Record<(typeof ASPECTS)[number], Shown[]> = {
     { name: 'Bézier: pulled towards them (design)', scheme: 'bezier', curve: (p) => bezierSpline(p) },
   ],
   complexity: [
-    { name: 'Lagrange, degree 6', scheme: 'lagrange', curve: (p) => lagrangeCurve(p) },
-    { name: 'Catmull-Rom, cubic segments', scheme: 'catmullRom', curve: (p) => catmullRomSpline(p) },
+    { name: 'Lagrange', scheme: 'lagrange', curve: (p) => lagrangeCurve(p) },
+    { name: 'Catmull-Rom', scheme: 'catmullRom', curve: (p) => catmullRomSpline(p) },
   ],
   continuity: [
     { name: 'Linear segments', scheme: 'linear', curve: (p) => linearSpline(p) },
@@ -44,10 +45,24 @@ const SHOWN: Record<(typeof ASPECTS)[number], Shown[]> = {
     { name: 'Natural cubic spline', scheme: 'natural', curve: (p) => naturalSpline(p) },
   ],
   local: [
-    { name: 'Lagrange (faint: before the drag)', scheme: 'lagrange', curve: (p) => lagrangeCurve(p) },
-    { name: 'Catmull-Rom (faint: before the drag)', scheme: 'catmullRom', curve: (p) => catmullRomSpline(p) },
+    { name: 'Lagrange', scheme: 'lagrange', curve: (p) => lagrangeCurve(p) },
+    { name: 'Catmull-Rom', scheme: 'catmullRom', curve: (p) => catmullRomSpline(p) },
   ],
 };
+
+const VERDICTS = {
+  '': 'The answer:',
+  both: 'Not quite: only Lagrange changes everywhere.',
+  lagrange: 'Right: Lagrange changes everywhere, Catmull-Rom only near p4.',
+  neither: 'Not quite: Catmull-Rom changes only near p4, Lagrange everywhere.',
+} as const;
+
+/** Efficiency vs. flexibility, as numbers of the curve: the degree is the work per point (Horner). */
+function cost(c: Curve): string {
+  const pieces = c.segments === 1 ? 'one piece' : `${c.segments} pieces`;
+  const more = c.segments === 1 ? 'one more point raises the degree' : 'one more point adds a piece';
+  return `${pieces} of degree ${c.degree}: ${c.degree} multiply-adds per coordinate per point; ${more}`;
+}
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
@@ -59,12 +74,25 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     'Global vs. local control',
   ]);
   choices(side, ctx, 'aspect', 'Compare', LABELS);
-  const legend = el('ul', 'legend choosing-legend', side);
-  legend.style.fontSize = '26px'; // the facts are the point of the slide: body size, not legend size
+  const { answer } = predict(side, ctx, {
+    question: 'Drag p4: which curve changes from end to end?',
+    guess: {
+      key: 'guess',
+      legend: 'Your prediction',
+      labels: { both: 'both', lagrange: 'only the Lagrange polynomial', neither: 'neither: only near p4' },
+    },
+    verdict: (p) => VERDICTS[p.guess],
+  });
+  const answerText = el('p', '', answer);
   const panel = ctx.stage.panel(main, { bounds: { x: [-2.3, 2.3], y: [-1.3, 1.4] }, caption: 'compare' });
+  // Under the panel it describes (the side holds the questions): the facts of each curve shown.
+  const legend = el('ul', 'legend choosing-legend', main);
+  legend.style.fontSize = '26px'; // the facts are the point of the slide: body size, not legend size
+  legend.style.flexDirection = 'column';
   const s = surface();
   const polygon = new Polyline({ capacity: 7, width: 2, color: s.axis, opacity: 0.6 });
-  const ghosts = [0, 1].map(() => new CurveLine(300, { width: 3, color: s.faint, opacity: 0.9 }));
+  // Each "before" ghost in its own scheme's colour, faint, and named in the legend.
+  const ghosts = [0, 1].map(() => new CurveLine(300, { width: 3, opacity: 0.4 }));
   const lines = [0, 1, 2].map(() => new CurveLine(300, { width: 5 }));
   panel.add(polygon, ...ghosts, ...lines);
 
@@ -88,7 +116,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
         const miss = missDistance(curves[i]!, p.pts);
         fact = miss < 1e-3 ? 'passes through all 7' : `misses a point by up to ${miss.toFixed(2)}`;
       } else if (p.aspect === 'complexity') {
-        fact = `bending energy ${bendingEnergy(curves[i]!).toFixed(0)}`;
+        fact = cost(curves[i]!);
       } else if (p.aspect === 'continuity') {
         fact = `joints C${lowestOrder(curves[i]!)}`;
       } else {
@@ -98,7 +126,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       facts.push(`${c.name}: ${fact}`);
     });
     // The legend is rebuilt only when what it says changes (not on every move of a drag).
-    const said = facts.join('\n');
+    const ghostNames = p.aspect === 'local' ? list.map((c) => `${c.name} before your drag (faint)`) : [];
+    const said = [...facts, ...ghostNames].join('\n');
     if (said !== legendSays) {
       legendSays = said;
       legend.replaceChildren();
@@ -107,8 +136,23 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
         el('span', 'swatch', li).style.background = color(list[i]!.scheme);
         el('span', '', li, f);
       });
+      ghostNames.forEach((f, i) => {
+        const li = el('li', '', legend);
+        const sw = el('span', 'swatch', li);
+        sw.style.background = color(list[i]!.scheme);
+        sw.style.opacity = '0.4';
+        el('span', '', li, f);
+      });
     }
-    ghosts.forEach((g, i) => g.setCurve(p.aspect === 'local' ? list[i]!.curve(before) : null));
+    ghosts.forEach((g, i) => {
+      if (p.aspect === 'local') g.setColor(color(list[i]!.scheme));
+      g.setCurve(p.aspect === 'local' ? list[i]!.curve(before) : null);
+    });
+    // The answer, measured: how much of each curve a 0.3 lift of p4 moves (movedBetween, from math).
+    const lifted = p.pts.map((q, i) => (i === 3 ? [q[0]!, q[1]! + 0.3] : q));
+    const share = (make: (q: Pts) => Curve): number => Math.round(100 * movedBetween(make(p.pts), make(lifted), 601, 1e-6).fraction);
+    const text = `Lifting p4 by 0.3 moves ${share(lagrangeCurve)}% of Lagrange, all but its knots (global), and ${share(catmullRomSpline)}% of Catmull-Rom, p2 to p6 (local).`;
+    if (answerText.textContent !== text) answerText.textContent = text;
     polygon.setPoints2(p.aspect === 'interpolation' ? p.pts : []);
     panel.setCaption(LABELS[p.aspect]);
     panel.describe(`${LABELS[p.aspect]} on the same 7 points. ${facts.join('. ')}.`);
