@@ -31,3 +31,4 @@ export * from './runge';
 export * from './moved';
 export * from './miss-distance';
 export * from './frames';
+export * from './point-weights';

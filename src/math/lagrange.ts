@@ -57,12 +57,14 @@ export function barycentricEvalInto<T extends NumericArray>(
   let den = 0;
   for (let j = 0; j < knots.length; j++) {
     const diff = x - knots[j]!;
-    if (diff === 0) {
+    const c = w[j]! / diff;
+    // At a knot, or so close that w/diff overflows (x within ~1e-308 of it: Infinity/Infinity would
+    // be NaN), the interpolant is the knot's value to full precision.
+    if (diff === 0 || !Number.isFinite(c)) {
       const v = values[j]!;
       for (let d = 0; d < dim; d++) out[offset + d] = v[d]!;
       return out;
     }
-    const c = w[j]! / diff;
     den += c;
     const v = values[j]!;
     for (let d = 0; d < dim; d++) sums[d] = sums[d]! + c * v[d]!;

@@ -75,6 +75,13 @@ describe('lagrange', () => {
     }
     expect(() => c.derivativeInto(u, -1, out)).toThrow('derivative: order must be an integer >= 0, got -1');
   });
+  it('a hair from a knot (5e-324: w/diff overflows) gives the knot value, never NaN', () => {
+    const c = lagrangeCurve([[0], [1], [0], [2], [0], [1], [0]]);
+    expect(c.at(5e-324)).toEqual([0]);
+    expect(c.at(1e-310)[0]).toBe(0);
+    expect(Number.isFinite(c.at(1 / 6 + 2 ** -55)[0]!)).toBe(true);
+  });
+
   it('rejects bad input', () => {
     expect(() => lagrange([0, 1, NaN], [[0], [1], [2]])).toThrow('lagrange: knots[2] is not finite');
     expect(() => lagrange([0, 1, 0], [[0], [1], [2]])).toThrow('lagrange: knots[0] and knots[2] are equal');
