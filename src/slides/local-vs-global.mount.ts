@@ -1,10 +1,12 @@
-import { catmullRomSpline, lagrangeCurve, movedSamples, sampleAtU, type Curve } from '../math';
+import { catmullRomSpline, lagrangeCurve, movedSamples, pointWeights, sampleAtU, type Curve } from '../math';
 import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import type { Panel } from '../scene/panel';
+import { Plot } from '../scene/plot';
 import { color, surface, type Scheme } from '../scene/theme';
 import { slider } from './kit/controls';
-import { bullets, el, readout, row } from './kit/layout';
+import { bullets, el, readout, row, split } from './kit/layout';
+import { predict } from './kit/predict';
 import { beforeChange } from './kit/before-change';
 import { pointHandles } from './kit/point-handles';
 import type slide from './local-vs-global';
@@ -12,8 +14,37 @@ import type { SlideContext, SlideInstance } from './types';
 
 /** Dense enough that the highlight dots join up even where the Lagrange curve runs fast. */
 const SAMPLES = 1200;
-const BOX = { x: [-2.3, 2.3], y: [-1.1, 1.8] } as const;
- // room above for the Lagrange wiggle
+const BOX = { x: [-2.3, 2.3], y: [-1.1, 1.8] } as const; // room above for the Lagrange wiggle
+const COUNT = 7;
+/** Each point's weight over u (P(u) = Σ wᵢ(u) pᵢ): the same for any positions of the points. */
+const WEIGHTS = {
+  lagrange: pointWeights(lagrangeCurve, COUNT),
+  catmullRom: pointWeights((p) => catmullRomSpline(p), COUNT),
+};
+/** Where a weight is non-zero, from its samples: [first u, last u] (the support, as the plot shows it). */
+function support(w: Curve, samples = 600): [number, number] {
+  let lo = NaN;
+  let hi = NaN;
+  for (let i = 0; i <= samples; i++) {
+    const u = i / samples;
+    if (w.at(u)[0] !== 0) {
+      if (Number.isNaN(lo)) lo = u;
+      hi = u;
+    }
+  }
+  return [lo, hi];
+}
+const GUESSES = {
+  all: 'all of both curves',
+  near: 'only the part near p3, in both',
+  split: 'all of Lagrange, only near p3 for Catmull-Rom',
+};
+const VERDICTS: Record<keyof typeof GUESSES | '', string> = {
+  '': 'The answer:',
+  all: 'Not quite: Catmull-Rom moves only near p3.',
+  near: 'Not quite: the Lagrange polynomial moves everywhere.',
+  split: 'Right: global on the left, local on the right.',
+};
 
 interface Side {
   name: string;
@@ -26,15 +57,42 @@ interface Side {
 }
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
-  const root = ctx.root;
-  root.style.flexDirection = 'column';
-  root.style.gap = '8px';
-  root.style.paddingBottom = '56px'; // clear of the deck's toolbar
-  const panels = row(root);
+  const { main, side } = split(ctx.root);
+  main.style.paddingBottom = '56px'; // clear of the deck's toolbar
+  const panels = row(main);
+  panels.style.flex = '1.3'; // the curves first; the weights under them
+  const plots = row(main);
   const s = surface();
 
   // Transient drag feedback: the points at the start of the last change (not a param).
   const last = beforeChange(ctx, 'pts');
+
+  const { answer } = predict(side, ctx, {
+    question: 'Drag p3: which part of each curve moves?',
+    guess: { key: 'guess', legend: 'Your prediction', labels: GUESSES },
+    verdict: (p) => VERDICTS[p.guess],
+  });
+  const answerText = el('p', '', answer);
+  const [, crEnd] = support(WEIGHTS.catmullRom[2]!);
+  answerText.textContent = `The weights under the panels say why (P(u) = Σ wᵢ(u) pᵢ): p3's Lagrange weight is non-zero from u = 0 to 1, zero only at the other knots; its Catmull-Rom weight is exactly 0 beyond u = ${crEnd.toFixed(2)}, the four segments around p3.`;
+
+  const weightPlot = (scheme: 'lagrange' | 'catmullRom', name: string): Plot => {
+    const plot = new Plot(ctx.stage, plots, {
+      x: [0, 1],
+      y: [-1.3, 1.5],
+      xLabel: 'u',
+      yLabel: 'w',
+      yTicks: [-1, 0, 1],
+      xTicks: [0, 0.5, 1],
+      legend: false,
+      caption: name,
+    });
+    // every point's weight faint, the chosen point's on top in the scheme's colour
+    WEIGHTS[scheme].forEach((w, i) => plot.fn(`w${i + 1}`, s.faint, (u) => w.at(u)[0]!, 240, 2));
+    plot.fn('focus', color(scheme), () => NaN, 240, 5);
+    return plot;
+  };
+  const weightPlots = [weightPlot('lagrange', 'Lagrange weights over u'), weightPlot('catmullRom', 'Catmull-Rom weights over u')];
 
   const build = (name: string, scheme: Scheme, make: Side['make']): Side => {
     const panel = ctx.stage.panel(panels, { bounds: BOX, caption: name });
@@ -57,14 +115,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     { min: [-2.2, -1], max: [2.2, 1.7], color: color('key'), onPhase: last.phase },
   );
 
-  const ctl = el('div', 'lvg-controls', root);
-  ctl.style.display = 'flex';
-  ctl.style.gap = '40px';
-  ctl.style.alignItems = 'center';
-  const th = el('div', '', ctl);
-  th.style.flex = '1';
-  slider(th, ctx, 'threshold', { label: 'Highlight where the curve moved more than' });
-  bullets(ctl, ['Faint: the curve before the drag', 'Thick: the part that moved']).style.flex = '1';
+  slider(side, ctx, 'focus', { label: 'Weight drawn: point', format: (v) => `p${v}` });
+  slider(side, ctx, 'threshold', { label: 'Highlight where the curve moved more than' });
+  bullets(side, ['Faint: the curve before the drag', 'Thick: the part that moved']);
 
   // A drag resamples only the moving state: the state before it is sampled once per drag.
   const flat = new Float32Array(SAMPLES * 3);
@@ -98,13 +151,33 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       const pct = Math.round(100 * m.fraction);
       const text =
         m.max <= p.threshold
-          ? `nothing moved more than ${p.threshold.toFixed(3)}: drag a point`
-          : `${pct}% of the curve (by u), at most ${m.max.toFixed(2)}`;
+          ? 'nothing yet: drag a point'
+          : `${pct}% of the curve (equal steps of u), by up to ${m.max.toFixed(2)}`;
       side.out.set(text);
       side.panel.describe(`${side.name} through 7 points. Since the last drag ${text}.`);
       side.panel.invalidate();
     });
   };
+  // The weights: drawn from the reveal on (before it they would give the answer away).
+  const drawWeights = (): void => {
+    const shown = ctx.print || ctx.step >= 1;
+    const k = ctx.params.focus - 1;
+    weightPlots.forEach((plot, i) => {
+      const ws = i === 0 ? WEIGHTS.lagrange : WEIGHTS.catmullRom;
+      ws.forEach((w, j) => plot.setFn(`w${j + 1}`, shown ? (u) => w.at(u)[0]! : () => NaN));
+      plot.setFn('focus', shown ? (u) => ws[k]!.at(u)[0]! : () => NaN);
+      const [a, b] = support(ws[k]!);
+      plot.panel.setCaption(shown ? `${i === 0 ? 'Lagrange' : 'Catmull-Rom'}: weight of p${k + 1} (thick)` : 'Weights over u: reveal first');
+      plot.panel.describe(
+        shown
+          ? `The weight of each of the 7 points over u; p${k + 1}'s is highlighted and is non-zero for u from ${a.toFixed(2)} to ${b.toFixed(2)}${i === 0 ? ', zero only at the other knots' : ', exactly zero elsewhere'}.`
+          : 'The weights are drawn when the answer is revealed.',
+      );
+    });
+  };
   ctx.onParams(update);
+  ctx.onParams(drawWeights);
+  ctx.onStep(drawWeights);
   update();
+  drawWeights();
 }
