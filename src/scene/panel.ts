@@ -10,7 +10,7 @@ import {
 import type { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { FrameRect } from './frame-rect';
 import { orbitCamera } from './orbit';
-import { clientToWorld, fitBounds, worldToBox, worldToBoxInto, type Bounds2 } from './mapping';
+import { clientToWorld, fitBounds, naturalAspect, worldToBox, worldToBoxInto, type Bounds2 } from './mapping';
 import { surface } from './theme';
 import { setViewportUniforms } from './viewport';
 import { drawIntoOnePixel } from './warm';
@@ -56,7 +56,7 @@ export class Panel {
   readonly kind: '2d' | '3d';
   readonly flat: boolean;
   readonly controls: OrbitControls | null = null;
-  private readonly bounds: Bounds2;
+  private bounds: Bounds2;
   private readonly aspect: 'equal' | 'stretch';
   private readonly layoutListeners = new Set<() => void>();
   /** What lives on this panel's overlay (handles): given back with the panel. */
@@ -97,6 +97,8 @@ export class Panel {
     this.view = document.createElement('div');
     this.view.className = 'panel-view';
     this.view.setAttribute('data-prevent-swipe', '');
+    // The box's shape where the layout sizes it from its width (a reflowed slide: `aspect-ratio`).
+    this.view.style.setProperty('--panel-aspect', String(naturalAspect(this.kind, this.aspect, this.bounds)));
     // A named group, not an img: an img's children are hidden, and the handles inside must be reachable.
     this.view.setAttribute('role', 'group');
     this.alt = document.createElement('span');
@@ -178,6 +180,12 @@ export class Panel {
 
   private emitLayout(): void {
     for (const cb of this.layoutListeners) cb();
+  }
+
+  /** New world bounds (2-D): a plot whose axis ranges itself. Refits and tells the layout listeners. */
+  setBounds(b: Bounds2): void {
+    this.bounds = b;
+    this.fit();
   }
 
   /** Recompute the camera from the box's layout size (untransformed, so reveal's scale is moot). */
@@ -298,3 +306,4 @@ export class Panel {
 }
 
 const tmp = new Vector3();
+
