@@ -3,6 +3,7 @@ import { CurveLine } from '../scene/curve-line';
 import type { Panel } from '../scene/panel';
 import { color, surface, type Scheme } from '../scene/theme';
 import { beforeChange } from './kit/before-change';
+import { equalUTicks } from './kit/equal-u';
 import { choices } from './kit/controls';
 import { bullets, el, readout, split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
@@ -73,6 +74,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     tag: false,
     onPhase: last.phase,
   });
+  // each segment runs over an equal share of u: the ticks show how fast each one is traversed
+  const ticks = equalUTicks(panel, ctx, 'ticks', { parent: side, maxSegments: SEGS });
 
   const update = (): void => {
     const p = ctx.params;
@@ -104,6 +107,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       lab.set([at[0]!, at[1]! + 0.12], orderName(k));
       return k;
     });
+    ticks.set(curve);
     const before = BUILD[p.scheme](last.before);
     ghost.setCurve(last.before === p.pts ? null : before);
     const moved = segmentsMoved(before, curve).flatMap((m, i) => (m > 1e-9 ? [i + 1] : []));

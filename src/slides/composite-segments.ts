@@ -1,4 +1,4 @@
-import { choice, points } from './kit/schema';
+import { bool, choice, points } from './kit/schema';
 import { defineSlide } from './types';
 
 export const N = 6;
@@ -14,6 +14,7 @@ The colours alternate per segment; each joint says what it keeps, computed from 
 Ask: the natural spline is C2 everywhere, Catmull-Rom only C1. What does the natural spline pay for it? (Drag one point: every segment moves; its control is no longer local.)`,
   params: {
     scheme: choice('catmullRom', SCHEMES, 'scheme'),
+    ticks: bool(false, 'equal-u ticks'),
     pts: points(
       [
         [-2, -0.5],
