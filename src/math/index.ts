@@ -37,3 +37,4 @@ export * from './point-weights';
 export * from './equal-u';
 export * from './band';
 export * from './peak';
+export * from './grid-range';

@@ -1,11 +1,11 @@
-import { linearSpline, spatialKeyframes, type Curve } from '../math';
+import { gridRange, linearSpline, spatialKeyframes, type Curve } from '../math';
 import { Dots } from '../scene/dots';
 import { Handle } from '../scene/handle';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
 import { button } from './kit/controls';
-import { bullets, el, readout, row, split } from './kit/layout';
+import { bullets, el, para, readout, row, split } from './kit/layout';
 import { RigFigure, formatAvar } from './kit/rig';
 import { WorldLabel } from './kit/world-label';
 import { MAX_PATH } from './spatial-keyframing';
@@ -27,12 +27,15 @@ const POSES: readonly (readonly number[])[] = [
   [0, -0.5, -70, -20, -20],
   [0, -0.5, 130, -140, -110],
 ];
+/** Where the key-pose thumbnails' roots sit in the pose panel (corners, clear of the blended arm). */
 const THUMBS: readonly [number, number][] = [
-  [-1.6, 1.5],
-  [0.9, 1.5],
-  [-1.6, -1.9],
-  [0.9, -1.9],
+  [-1.75, 1.25],
+  [0.75, 1.25],
+  [-1.6, -0.85], // C droops downwards: its root higher up
+  [0.75, -1.75],
 ];
+const CURSOR_BOX = { min: [-1.2, -0.6, -1.2], max: [1.2, 1.2, 1.2] } as const;
+const ANGLES = ['θ1', 'θ2', 'θ3'];
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
@@ -53,7 +56,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   });
   button(buttons, 'Clear', () => ctx.set({ path: [] }, { commit: true }));
   const depthWrap = el('div', 'control control-slider', side);
-  const depthLab = el('label', '', depthWrap, 'Cursor depth z (keyboard: arrows move x, y on the handle)');
+  const depthLab = el('label', '', depthWrap, 'Cursor depth z (dragging or the arrow keys move x, y only)');
   const depth = el('input', '', depthWrap);
   depth.type = 'range';
   depth.id = depthLab.htmlFor = `sk-depth-${Math.random().toString(36).slice(2, 7)}`;
@@ -68,8 +71,21 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   depth.addEventListener('change', () => setDepth(true));
   const recOut = readout(side, 'Recorded');
   const poseOut = readout(side, 'Pose');
+  const beyond = el('p', 'spatial-beyond', side);
+  beyond.setAttribute('aria-live', 'polite');
 
   const blend = spatialKeyframes(MARKERS, POSES);
+  // The keys' range of each joint angle, and how far the blend goes over the cursor's box (grid scan, math).
+  const keyLo = [2, 3, 4].map((i) => Math.min(...POSES.map((q) => q[i]!)));
+  const keyHi = [2, 3, 4].map((i) => Math.max(...POSES.map((q) => q[i]!)));
+  // between the markers: their bounding box (further out the blend extrapolates, and the rig clamps)
+  const spanLo = [0, 1, 2].map((d) => Math.min(...MARKERS.map((m) => m[d]!)));
+  const spanHi = [0, 1, 2].map((d) => Math.max(...MARKERS.map((m) => m[d]!)));
+  const over = gridRange((x) => blend(x).slice(2), spanLo, spanHi, 12);
+  para(
+    side,
+    `The blend is exact at A–D but overshoots the keys between and beyond them: in the box the markers span, θ1 reaches ${Math.round(over.max[0]!)}° though no key exceeds ${keyHi[0]}°. A radial-basis blend is one smooth function through all four keys, and a smooth fit swings past its data, as Lagrange's polynomial did.`,
+  );
   const s = surface();
   const markerDots = new Dots({ capacity: 4, size: 20, color: color('key') });
   markerDots.setPoints(MARKERS.flat(), 4);
@@ -80,10 +96,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   space.add(floor, markerDots, pathLine, drop);
   MARKERS.forEach((m, i) => new WorldLabel(space, `${String.fromCharCode(65 + i)}: ${NAMES[i]}`, color('key')).set([m[0]!, m[1]! + 0.18, m[2]!]));
 
-  const thumbs = POSES.map((_, i) => new RigFigure(color('key'), { width: 3, scale: 0.35, offset: THUMBS[i], opacity: 0.7 }));
+  // Key-pose thumbnails big and solid enough to read from the back of the room (not hairlines).
+  const thumbs = POSES.map((_, i) => new RigFigure(color('key'), { width: 5, scale: 0.55, offset: THUMBS[i], opacity: 0.85 }));
   thumbs.forEach((t, i) => {
     t.setPose(POSES[i]!);
-    new WorldLabel(posePanel, `${String.fromCharCode(65 + i)}`, color('key')).set([THUMBS[i]![0] - 0.15, THUMBS[i]![1] - 0.05]);
+    new WorldLabel(posePanel, `${String.fromCharCode(65 + i)}`, color('key')).set([THUMBS[i]![0] - 0.12, THUMBS[i]![1] + 0.3]);
   });
   const figure = new RigFigure(color('object'));
   posePanel.add(...thumbs.flatMap((t) => t.objects), ...figure.objects);
@@ -102,6 +119,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     let angles = '';
     for (let i = 2; i < pose.length; i++) angles += (i > 2 ? ', ' : '') + formatAvar(i, pose[i]!);
     poseOut.set(`θ = (${angles})`);
+    const out = [2, 3, 4].flatMap((i, k) =>
+      pose[i]! > keyHi[k]! + 0.5 || pose[i]! < keyLo[k]! - 0.5 ? [`${ANGLES[k]} = ${formatAvar(i, pose[i]!)} is beyond every key (${keyLo[k]}° to ${keyHi[k]}°)`] : [],
+    );
+    const text = out.length ? `Overshoot here: ${out.join('; ')}.` : '';
+    if (beyond.textContent !== text) beyond.textContent = text;
     // played back, the cursor moves every tick: describe where it rests, not each step
     if (!clock.playing) {
       posePanel.describe(`The arm blends the four key poses for the cursor at (${pos.map((v) => v.toFixed(2)).join(', ')}): joint angles ${angles}.`);
@@ -114,9 +136,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const cursor = new Handle(space, {
     label: 'cursor',
     get: () => shown,
-    min: [-1.2, -0.6, -1.2],
-    max: [1.2, 1.2, 1.2],
+    min: CURSOR_BOX.min,
+    max: CURSOR_BOX.max,
     color: color('object'),
+    // A plain drag moves the cursor in x and y only; depth is the slider's (a drag on the screen
+    // plane would change z too, unasked).
+    constrain: (q) => [q[0]!, q[1]!, ctx.params.cursor[0]![2]!],
     onMove: (q, phase) => {
       clock.pause();
       const patch: { cursor: number[][]; path?: number[][] } = { cursor: [q] };
