@@ -54,12 +54,17 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     return s;
   });
   const poseOut = readout(side, 'Pose');
+  // Two of the five avars are not on the cube's axes: say so, or editing them seems to do nothing.
+  const hidden = el('p', 'keys-hidden-avars', side);
+  hidden.setAttribute('aria-live', 'polite');
 
-  // rig panel: faint keys, the tip's path, the current pose on top
-  const ghosts = [0, 1, 2, 3].map(() => new RigFigure(color('key'), { width: 4, opacity: 0.25 }));
+  // rig panel: the key being edited as a faint arm, every key's hand as a labelled dot, the hand's
+  // path, the current pose on top (four faint arms at once were a tangle)
+  const ghosts = [0, 1, 2, 3].map(() => new RigFigure(color('key'), { width: 4, opacity: 0.35 }));
+  const tipDots = new Dots({ capacity: 4, size: 16, color: color('key') });
   const tipPath = new Polyline({ capacity: SAMPLES + 1, width: 3, color: color('catmullRom'), opacity: 0.7 });
   const figure = new RigFigure(color('object'));
-  rig.add(tipPath, ...ghosts.flatMap((g) => g.objects), ...figure.objects);
+  rig.add(tipPath, ...ghosts.flatMap((g) => g.objects), tipDots, ...figure.objects);
   const ghostLabels = [0, 1, 2, 3].map((i) => new WorldLabel(rig, `K${i + 1}`, color('key')));
 
   // parameter-space panel
@@ -71,8 +76,18 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const selRing = new Dots({ capacity: 1, size: 34, ring: 4, color: color('key') });
   const now = new Dots({ capacity: 1, size: 22, color: color('object') });
   space.add(cube, path, keyDots, selRing, now);
-  const axisEnds = [0, 1, 2].map((n) => [0, 1, 2].map((d) => (d === n ? 1.1 : -1)));
+  // Axis names at the middle of three front edges of the cube (seen from the default eye), inside
+  // the panel, and each avar's range near the edge's ends (the cube is [−1, 1]³ in unit avars).
+  const EDGE: readonly (readonly number[])[] = [
+    [0, -1, 1], // x along the front bottom edge
+    [-1, 0, 1], // y up the front left edge
+    [1, -1, 0], // z along the right bottom edge
+  ];
+  const axisMid = EDGE.map((e) => e.slice());
   const axisLabels = [0, 1, 2].map(() => new WorldLabel(space, '', s.axis));
+  const rangeAt = (n: number, v: number): number[] => EDGE[n]!.map((c, d) => (d === n ? 0.6 * v : c));
+  const rangeLabels = [0, 1, 2].map(() => [new WorldLabel(space, '', s.axis), new WorldLabel(space, '', s.axis)] as const);
+  rangeLabels.flat().forEach((l) => l.el.classList.add('keys-range-label'));
   const keyLabels = [0, 1, 2, 3].map((i) => new WorldLabel(space, `K${i + 1}`, color('key')));
 
   let curve: Curve = catmullRomSpline(ctx.params.keys.map(toUnit));
@@ -128,18 +143,29 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const us = u[p.sel]!;
     selRing.setPoints([us[a!]!, us[b!]!, us[c!]!], 1);
     keyLabels.forEach((l, i) => l.set([u[i]![a!]!, u[i]![b!]! + 0.12, u[i]![c!]!]));
-    [a, b, c].forEach((i, n) => axisLabels[n]!.set(axisEnds[n]!, AVARS[i!]!.name));
+    [a, b, c].forEach((i, n) => {
+      const av = AVARS[i!]!;
+      axisLabels[n]!.set(axisMid[n]!, i! < 2 ? av.name : av.short); // "root x", not a bare "x" beside the cube's own x
+      rangeLabels[n]![0].set(rangeAt(n, -1), `${formatAvar(i!, av.min)}`);
+      rangeLabels[n]![1].set(rangeAt(n, 1), `${formatAvar(i!, av.max)}`);
+    });
+    const off = [0, 1].filter((i) => ![a, b, c].includes(i)).map((i) => AVARS[i]!.name);
+    const hint = off.length
+      ? `${off.join(' and ')} ${off.length > 1 ? 'move' : 'moves'} the arm on the left, not this view: ${off.length > 1 ? 'they are' : 'it is'} not on the cube's axes (pick ${off.length > 1 ? 'them' : 'it'} under Axes).`
+      : '';
+    if (hidden.textContent !== hint) hidden.textContent = hint;
+    tipDots.setPoints(p.keys.flatMap((k) => [...fk(k)[3]!, 0]), 4);
     ghosts.forEach((g, i) => {
       g.setPose(p.keys[i]!);
       ghostLabels[i]!.set(fk(p.keys[i]!)[3]!);
-      g.bones.setOpacity(i === p.sel ? 0.6 : 0.22);
+      g.setVisible(i === p.sel);
     });
     selects.forEach((sel, n) => (sel.value = [p.ax, p.ay, p.az][n]!));
     picker.set(p.sel);
     sliders.set(p.keys[p.sel]!);
     sliders.setLegend(`Avars of key ${p.sel + 1}`);
     rig.describe(
-      `A planar arm with a root and three joints, drawn at the current in-between; the four keys are faint copies, key ${p.sel + 1} darker. The green line is the path of the hand.`,
+      `A planar arm with a root and three joints, drawn at the current in-between; key ${p.sel + 1}, being edited, is a faint copy, and every key's hand is a labelled dot. The green line is the path of the hand.`,
     );
     drawNow();
     describe();
