@@ -38,3 +38,4 @@ export * from './equal-u';
 export * from './band';
 export * from './peak';
 export * from './grid-range';
+export * from './runge-fit';
