@@ -1,3 +1,4 @@
+import { typesetDone } from './typeset';
 import './formula.css';
 
 type Katex = typeof import('katex').default;
@@ -15,6 +16,7 @@ export function katexReady(): Promise<void> {
     katex = m.default;
     for (const f of waiting) f.render();
     waiting.clear();
+    typesetDone();
   });
   return loading;
 }

@@ -3,6 +3,7 @@ import { drawFallback } from './fallback-2d';
 import { Panel, type PanelOptions } from './panel';
 import type { Box, SharedRenderer } from './renderer';
 import { markDrawn, recordFrameWork } from './stats';
+import { onTypeset } from './typeset';
 import './stage.css';
 
 /**
@@ -39,6 +40,8 @@ export class Stage {
   private spare = new Map<object, () => void>();
   private disposed = false;
   private readonly offRestore: (() => void) | null;
+  /** A late-typeset formula may have moved the panels: redraw them where they are now. */
+  private readonly offTypeset = onTypeset(() => this.invalidate());
   private readonly onResize = (): void => this.invalidate();
 
   constructor(
@@ -239,6 +242,7 @@ export class Stage {
     this.raf = 0;
     window.removeEventListener('resize', this.onResize);
     this.offRestore?.();
+    this.offTypeset();
     for (const c of this.clocks) c.dispose();
     for (const p of this.panels) p.dispose(keepDom);
     this.panels.length = 0;

@@ -1,4 +1,4 @@
-import { BEZIER, BEZIER_TO_HERMITE, HERMITE, bezierSpline, deCasteljau } from '../math';
+import { BEZIER, BEZIER_TO_HERMITE, HERMITE, bezierHodograph, bezierSpline, deCasteljau } from '../math';
 import { Arrow } from '../scene/arrow';
 import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
@@ -14,6 +14,7 @@ import { equalUTicks } from './kit/equal-u';
 import { TANGENT_NOTE, TANGENT_SCALE as ARROW_SCALE } from './kit/tangent-rig';
 import type slide from './bezier';
 import type { SlideContext, SlideInstance } from './types';
+import './bezier.css';
 
 /** Barb length of the arrows in CSS px. */
 const HEAD_PX = 18;
@@ -29,6 +30,9 @@ function compact(f: Formula): Formula {
   return f;
 }
 const M = (m: readonly (readonly number[])[]): string => bmatrix(m, 0);
+/** The hodograph panel's half-width, and the part of it the hodograph's largest control reaches. */
+const HODO_BOX = 1.2;
+const HODO_VIEW = 1;
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
@@ -36,10 +40,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     bounds: { x: [-2, 2], y: [-1.1, 1.2] },
     caption: `Control polygon and curve; ${TANGENT_NOTE}: P′(0)/3, P′(1)/3`,
   });
+  // the lecture's Hermite × conversion, and its product, the Bézier matrix, on one line
   compact(
     new Formula(
       main,
-      `P(u) = \\begin{bmatrix} u^3 & u^2 & u & 1 \\end{bmatrix} ${M(HERMITE)} ${M(BEZIER_TO_HERMITE)} \\begin{bmatrix} p_1 \\\\ p_2 \\\\ p_3 \\\\ p_4 \\end{bmatrix}`,
+      `\\underbrace{${M(HERMITE)}}_{\\displaystyle\\text{Hermite } H} \\underbrace{${M(BEZIER_TO_HERMITE)}}_{\\displaystyle\\text{conversion } C} = \\underbrace{${M(BEZIER)}}_{\\displaystyle\\text{Bézier } M_B}`,
     ),
   );
 
@@ -53,16 +58,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       `\\begin{gathered} P(0) = p_1,\\; P(1) = p_4 \\\\ P'(0) = 3(p_2 - p_1),\\; P'(1) = 3(p_4 - p_3) \\end{gathered}`,
     ),
   );
-  compact(
-    new Formula(
-      side,
-      `P(u) = U^T ${M(BEZIER)} \\begin{bmatrix} p_1 \\\\ p_2 \\\\ p_3 \\\\ p_4 \\end{bmatrix}`,
-    ),
-  );
+  compact(new Formula(side, 'P(u) = U^T H\\,C\\,[p_1 \\cdots p_4]^T = U^T M_B\\,[p_1 \\cdots p_4]^T'));
   const t0 = readout(side, 'P′(0) =');
-  const slope = readout(side, 'slope at u = 0: dy/dx =');
   slider(side, ctx, 'u', { label: 'u' });
-  toggle(side, ctx, 'casteljau', 'de Casteljau construction at u');
+  toggle(side, ctx, 'casteljau', 'de Casteljau at u: q = lerps of p, r = of q');
 
   const faint = surface().faint;
   const polygon = new Polyline({ capacity: 4, width: 3, color: faint });
@@ -78,6 +77,27 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const lab0 = new WorldLabel(panel, 'P′(0)', color('accent'));
   const lab1 = new WorldLabel(panel, 'P′(1)', color('accent'));
   const labU = new WorldLabel(panel, 'P(u)', color('object'));
+  // de Casteljau's levels by name: q1..q3 interpolate the controls, r1, r2 the q's, P(u) the r's
+  const levelLabels = [
+    ...['q1', 'q2', 'q3'].map((t) => new WorldLabel(panel, t, color('hermite'))),
+    ...['r1', 'r2'].map((t) => new WorldLabel(panel, t, color('catmullRom'))),
+  ];
+  for (const l of levelLabels) l.el.classList.add('bezier-level-label');
+
+  // The hodograph: P′(u) as a curve of its own, a quadratic Bézier with controls 3(p2 − p1), 3(p3 − p2), 3(p4 − p3)
+  const hodo = ctx.stage.panel(side, {
+    bounds: { x: [-HODO_BOX, HODO_BOX], y: [-HODO_BOX, HODO_BOX] },
+    caption: 'Hodograph: the curve of P′(u), from O',
+    className: 'bezier-hodograph',
+  });
+  const hodoAxes = new Polyline({ capacity: 5, width: 2, color: faint });
+  const hodoPolygon = new Polyline({ capacity: 3, width: 3, color: faint });
+  const hodoCurve = new CurveLine(100, { width: 5, color: color('accent') });
+  const hodoArrow = new Arrow({ width: 4, color: color('object') });
+  const hodoEnds = new Dots({ capacity: 3, size: 12, color: surface().axis });
+  hodo.add(hodoAxes, hodoPolygon, hodoCurve, hodoArrow, hodoEnds);
+  const hodoLabel = new WorldLabel(hodo, 'P′(u)', color('object'));
+  const hodoZero = new WorldLabel(hodo, 'O', surface().text);
 
   let spline = bezierSpline(ctx.params.p);
   const drawArrows = (): void => {
@@ -97,6 +117,29 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   };
   panel.onLayout(drawArrows);
 
+  const drawHodograph = (): void => {
+    const { p, u } = ctx.params;
+    const ctl = bezierHodograph(p).controls;
+    // drawn scaled by 1/r into the panel's fixed view: r fits its controls (their hull holds the
+    // curve) and the origin; the hodograph of scaled controls is the scaled hodograph (it is linear)
+    const r = Math.max(1e-9, ...ctl.map((q) => Math.max(Math.abs(q[0]!), Math.abs(q[1]!)))) / HODO_VIEW;
+    const h = bezierHodograph(p.map((q) => q.map((x) => x / r)));
+    hodoAxes.setPoints([-HODO_BOX, 0, 0, HODO_BOX, 0, 0, 0, 0, 0, 0, -HODO_BOX, 0, 0, HODO_BOX, 0]);
+    hodoPolygon.setPoints2(h.controls);
+    hodoCurve.setCurve(h);
+    hodoEnds.setPoints2(h.controls);
+    const d = bezierHodograph(p).at(u);
+    const shown = h.at(u);
+    hodoArrow.set([0, 0], shown, 14 / Math.max(1e-6, hodo.pixelsPerUnit()));
+    hodoLabel.set(shown, `P′(${fmt(u)})`);
+    hodoZero.set([0, 0]);
+    hodo.describe(
+      `The hodograph of the Bézier curve: P′(u) drawn from the origin, a parabola-like quadratic curve from 3(p2 − p1) = (${fmt(ctl[0]![0]!)}, ${fmt(ctl[0]![1]!)}) to 3(p4 − p3) = (${fmt(ctl[2]![0]!)}, ${fmt(ctl[2]![1]!)}). At u = ${fmt(u)}, P′ = (${fmt(d[0]!)}, ${fmt(d[1]!)}), speed ${fmt(Math.hypot(d[0]!, d[1]!))}.`,
+    );
+    hodo.invalidate();
+  };
+  hodo.onLayout(drawHodograph);
+
   const update = (): void => {
     const { p, u, casteljau } = ctx.params;
     spline = bezierSpline(p);
@@ -112,10 +155,15 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     levelDots.setPoints2([...l1, ...l2]);
     point.setPoints2([onCurve]);
     labU.set(onCurve, `P(${fmt(u)})`);
+    [...l1, ...l2].forEach((q, k) => {
+      levelLabels[k]!.setVisible(casteljau);
+      // below the point (the level's line runs through it sideways): clear of P(u) above the curve
+      levelLabels[k]!.set([q[0]!, q[1]! - 0.12]);
+    });
+    drawHodograph();
     drawArrows();
     const d0 = spline.derivative(0);
-    t0.set(`(${fmt(d0[0]!)}, ${fmt(d0[1]!)})`);
-    slope.set(slopeText(d0));
+    t0.set(`(${fmt(d0[0]!)}, ${fmt(d0[1]!)}), slope dy/dx = ${slopeText(d0)}`);
     const gap = Math.hypot(pu[0]! - onCurve[0]!, pu[1]! - onCurve[1]!);
     panel.describe(
       `Bézier curve from p1 (${fmt(p[0]![0]!)}, ${fmt(p[0]![1]!)}) to p4 (${fmt(p[3]![0]!)}, ${fmt(p[3]![1]!)}); ` +

@@ -9,7 +9,7 @@ import type { SlideContext } from '../types';
 /** Ticks per segment: u = 0, 1/10, 2/10, … on one segment. */
 export const EQUAL_U_PER_SEGMENT = 10;
 /** The toggle's words, the same on every slide. */
-export const EQUAL_U_LABEL = 'Equal-u ticks (u = 0, 1/10, 2/10, …): close ticks = slow';
+export const EQUAL_U_LABEL = 'Ticks at u = 0, 0.1, …, 1 (close = slow)';
 
 export interface EqualUOptions {
   /** Where the toggle goes (the side column); omit to bind no toggle (another panel's toggle drives it). */
