@@ -15,6 +15,8 @@ import { TANGENT_NOTE, TANGENT_SCALE as ARROW_SCALE } from './kit/tangent-rig';
 import type slide from './bezier';
 import type { SlideContext, SlideInstance } from './types';
 import './bezier.css';
+import { bezierPeak } from './exercises/curves';
+import { exercise } from './kit/exercise';
 
 /** Barb length of the arrows in CSS px. */
 const HEAD_PX = 18;
@@ -180,6 +182,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     max: [2, 1.2],
     color: (i) => (i === 0 || i === 3 ? color('bezier') : color('key')),
   });
+  exercise(side, ctx, bezierPeak);
   ctx.onParams(update);
   update();
 }
