@@ -25,6 +25,15 @@ export function multiply4(a: Matrix4, b: Matrix4): Matrix4 {
   return matrix4(rows);
 }
 
+/**
+ * The four products a_{r,k} b_{k,c} (k = 1..4) whose sum, in this order, is entry (r, c) of A × B
+ * exactly as multiply4 computes it: the terms a step-through of the product shows, one entry at a time.
+ */
+export function productTerms(a: Matrix4, b: Matrix4, r: number, c: number): [number, number, number, number] {
+  if (![r, c].every((i) => Number.isInteger(i) && i >= 0 && i < 4)) throw new RangeError(`productTerms: r and c must be 0..3, got ${r}, ${c}`);
+  return [0, 1, 2, 3].map((k) => a[r]![k]! * b[k]![c]!) as [number, number, number, number];
+}
+
 /** Row vector times matrix: vᵀ M (four numbers). */
 export function rowTimesMatrix4(v: readonly number[], m: Matrix4): [number, number, number, number] {
   const out: [number, number, number, number] = [0, 0, 0, 0];

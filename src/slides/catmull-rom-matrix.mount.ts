@@ -1,16 +1,22 @@
 import { HERMITE, catmullRom, catmullRomSpline, catmullRomToHermite, type Point } from '../math';
 import { Arrow } from '../scene/arrow';
 import { CurveLine } from '../scene/curve-line';
-import { Formula, bmatrix, num as fmt } from '../scene/formula';
+import { Formula, num as fmt } from '../scene/formula';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { slider } from './kit/controls';
 import { el, para, split } from './kit/layout';
+import { entriesOf, entryFocus, light, taggedMatrix } from './kit/matrix-entries';
+import { partialMatrix, productSteps, stepEntry, sumTex } from './kit/product-steps';
+import { WorldLabel } from './kit/world-label';
+import { Dots } from '../scene/dots';
+import { katexReady } from '../scene/formula';
 import { pointHandles } from './kit/point-handles';
 import { equalUTicks } from './kit/equal-u';
 import { TANGENT_NOTE, TANGENT_SCALE } from './kit/tangent-rig';
 import type slide from './catmull-rom-matrix';
 import type { SlideContext, SlideInstance } from './types';
+import './catmull-rom-matrix.css';
 
 const BOUNDS = { x: [-2, 2], y: [-1.1, 1.1] } as const;
 /** The lecture's typical tension, kept as a faint reference curve. */
@@ -19,7 +25,9 @@ const TYPICAL_S = 0.5;
 function crSegment(p: readonly Point[], s: number): ReturnType<typeof catmullRomSpline> {
   return catmullRomSpline([p[1]!, p[2]!], { tension: s, ends: { before: p[0]!, after: p[3]! } });
 }
-const G = '\\begin{bmatrix} p_1 \\\\ p_2 \\\\ p_3 \\\\ p_4 \\end{bmatrix}';
+const G = taggedMatrix([['p_1'], ['p_2'], ['p_3'], ['p_4']], 'g');
+/** The lecture's Catmull-Rom matrix in s, entries tagged so that pointing at one lights its p_j. */
+const CR_S = [['-s', '2-s', 's-2', 's'], ['2s', 's-3', '3-2s', '-s'], ['-s', '0', 's', '0'], ['0', '1', '0', '0']];
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const root = ctx.root;
@@ -27,6 +35,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   root.style.gap = '10px';
   const product = new Formula(root, '');
   product.el.style.fontSize = '26px';
+  // the step-through of H × T(s): buttons, and the entry just built as its four products
+  const steps = el('div', 'cr-steps', root);
+  productSteps(steps, ctx, 'k', 'H × T(s)');
+  const sum = new Formula(steps, '', false);
+  sum.el.style.fontSize = '26px';
   const { main, side } = split(el('div', 'slide-body', root), 'wide');
   const panel = ctx.stage.panel(main, {
     bounds: BOUNDS,
@@ -35,7 +48,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   slider(side, ctx, 's', { label: 'Tension s (typically 1/2)' });
   const lecture = new Formula(
     side,
-    `P(u) = U^T \\begin{bmatrix} -s & 2-s & s-2 & s \\\\ 2s & s-3 & 3-2s & -s \\\\ -s & 0 & s & 0 \\\\ 0 & 1 & 0 & 0 \\end{bmatrix} ${G}`,
+    `P(u) = U^T ${taggedMatrix(CR_S, 'l')} ${G}`,
   );
   lecture.el.style.fontSize = '26px';
   para(side, 'Derivation:');
@@ -67,14 +80,56 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   };
   panel.onLayout(drawArrows);
 
+  // Pointing at entry (r, c) of the Catmull-Rom matrix (numbers or the lecture's) lights p_{c+1}, which it multiplies.
+  const ring = new Dots({ capacity: 1, size: 46, ring: 5, color: color('object') });
+  panel.add(ring);
+  const ringLabel = new WorldLabel(panel, '', color('object'));
+  let pointed: readonly [number, number] | null = null;
+  const lightStep = (): void => {
+    const k = ctx.params.k;
+    const at = k < 16 ? stepEntry(k) : null;
+    const lit: HTMLElement[] = [];
+    if (at) {
+      lit.push(...entriesOf(product.el, 'h', at[0], 'row'), ...entriesOf(product.el, 't', at[1], 'column'));
+      lit.push(...entriesOf(product.el, 'cr', at[0], 'row').filter((e) => e.dataset.entry === `cr-${at[0]}-${at[1]}`));
+    }
+    if (pointed) {
+      const [r, c] = pointed;
+      for (const root of [product.el, lecture.el])
+        for (const tag of ['cr', 'l']) lit.push(...entriesOf(root, tag, r, 'row').filter((e) => e.dataset.entry === `${tag}-${r}-${c}`));
+      lit.push(...entriesOf(lecture.el, 'g', c, 'row'));
+    }
+    light(product.el, lit.filter((e) => product.el.contains(e)));
+    light(lecture.el, lit.filter((e) => lecture.el.contains(e)));
+    ring.visible = pointed !== null;
+    ringLabel.setVisible(pointed !== null);
+    if (pointed) {
+      const q = ctx.params.p[pointed[1]]!;
+      ring.setPoints2([q]);
+      ringLabel.set([q[0]!, q[1]! - 0.3], `p${pointed[1] + 1} × (${CR_S[pointed[0]]![pointed[1]]!.replace('-', '−')})`);
+    }
+    panel.invalidate();
+  };
+  const pointAt = (e: readonly [number, number] | null): void => {
+    pointed = e;
+    lightStep();
+  };
+  const off = [
+    entryFocus(product.el, 'cr', (r, c) => `Catmull-Rom row ${r + 1}, column ${c + 1}: multiplies p${c + 1}`, pointAt),
+    entryFocus(lecture.el, 'l', (r, c) => `Catmull-Rom row ${r + 1}, column ${c + 1}: ${CR_S[r]![c]}, multiplies p${c + 1}`, pointAt),
+  ];
+
   const update = (): void => {
-    const { s, p } = ctx.params;
+    const { s, p, k } = ctx.params;
     const t = catmullRomToHermite(s);
     const m = catmullRom(s);
     product.set(
-      `\\underbrace{${bmatrix(HERMITE, 0)}}_{\\displaystyle\\text{Hermite}} \\underbrace{${bmatrix(t)}}_{\\displaystyle T(s),\\ s\\,=\\,${fmt(s)}} = ` +
-        `\\underbrace{${bmatrix(m)}}_{\\displaystyle\\text{Catmull-Rom}}`,
+      `\\underbrace{${taggedMatrix(HERMITE, 'h')}}_{\\displaystyle\\text{Hermite } H} \\underbrace{${taggedMatrix(t, 't', 2)}}_{\\displaystyle T(s),\\ s\\,=\\,${fmt(s)}} = ` +
+        `\\underbrace{${partialMatrix(m, k, 'cr', 2)}}_{\\displaystyle\\text{Catmull-Rom}}`,
     );
+    sum.set(k < 16 ? sumTex(HERMITE, t, m, k, 'M', 2) : sumTex(HERMITE, t, m, 0, 'M', 2));
+    lightStep();
+    void katexReady().then(lightStep); // a first typesetting replaces the entries: light them again
     seg = crSegment(p, s);
     curve.setCurve(seg);
     ticks.set(seg);
@@ -97,4 +152,5 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   });
   ctx.onParams(update);
   update();
+  return { dispose: () => off.forEach((f) => f()) };
 }
