@@ -4,6 +4,7 @@ import { Panel, type PanelOptions } from './panel';
 import type { Box, SharedRenderer } from './renderer';
 import type { StageGroup } from './stage-group';
 import { markDrawn, recordFrameWork } from './stats';
+import { onTypeset } from './typeset';
 import './stage.css';
 
 /**
@@ -40,6 +41,8 @@ export class Stage {
   private spare = new Map<object, () => void>();
   private disposed = false;
   private readonly offRestore: (() => void) | null;
+  /** A late-typeset formula may have moved the panels: redraw them where they are now. */
+  private readonly offTypeset = onTypeset(() => this.invalidate());
   private readonly onResize = (): void => this.invalidate();
 
   constructor(
@@ -251,6 +254,7 @@ export class Stage {
     g?.remove(this);
     window.removeEventListener('resize', this.onResize);
     this.offRestore?.();
+    this.offTypeset();
     for (const c of this.clocks) c.dispose();
     for (const p of this.panels) p.dispose(keepDom);
     this.panels.length = 0;
