@@ -4,12 +4,21 @@ import { Polyline } from '../scene/polyline';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
+import { AccelerationPlot } from './kit/accel-plot';
 import { fmt, quantity, quantityPlot } from './kit/ease-views';
 import { knotHandles } from './kit/knot-handles';
 import { el, row, split } from './kit/layout';
 import type slide from './parabolic-ease';
 import type { SlideContext, SlideInstance } from './types';
 import './kit/world-label.css'; // builds .world-label labels itself
+import './parabolic-ease.css';
+
+/** Twice integrated: parabolic, linear, parabolic (v0·t1/2 is the distance covered while accelerating). */
+const S_FORMULA = String.raw`s(t) = \begin{cases}
+\dfrac{v_0\, t^2}{2 t_1} & t \le t_1 \\[6pt]
+\dfrac{v_0\, t_1}{2} + v_0 (t - t_1) & t_1 \le t \le t_2 \\[6pt]
+1 - \dfrac{v_0 (1 - t)^2}{2 (1 - t_2)} & t_2 \le t
+\end{cases}`;
 
 /** Hatching under the trapezoid (the kit has no fill): one meander, up, along v, down, along the axis. */
 const HATCH = 48;
@@ -24,13 +33,16 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const areaLabel = el('span', 'world-label', vPlot.panel.overlay);
   clockBar(main, clock);
   const plots = row(main);
-  const aPlot = quantityPlot(ctx.stage, plots, 'a', { y: [-10, 10], caption: 'a(t): A, 0, deceleration', legend: false });
+  // The a axis ranges itself: A = v0/t1 grows without bound as t1 → 0.
+  const accel = new AccelerationPlot(ctx.stage, plots, { y: [-10, 10], auto: true, caption: 'a(t): A, 0, −D: four jumps' });
+  const aPlot = accel.plot;
   const sPlot = quantityPlot(ctx.stage, plots, 's', { caption: 's(t)', legend: false });
   let ease: ParabolicEase = parabolicEase(ctx.params.t1, ctx.params.t2);
   vPlot.fn('v', c, quantity(ease, 'v'), 400);
-  aPlot.fn('a', c, quantity(ease, 'a'), 400);
+  accel.set('a', c, ease);
   sPlot.fn('s', c, quantity(ease, 's'));
 
+  new Formula(side, S_FORMULA, true, 'parabolic-s-formula');
   tex(side, String.raw`V_1 = V_2 \rightarrow A * t_1 = -D * (1 - t_2)`, true);
   const live = new Formula(side, '');
   tex(side, String.raw`v_0 = \frac{2}{1 + t_2 - t_1}`, true);
@@ -53,7 +65,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const { t1, t2 } = ctx.params;
     ease = parabolicEase(t1, t2);
     vPlot.setFn('v', quantity(ease, 'v'));
-    aPlot.setFn('a', quantity(ease, 'a'));
+    const jumps = accel.set('a', c, ease);
+    aPlot.panel.setCaption(`a(t): A, 0, −D: ${jumps.length} jumps`);
+    aPlot.panel.describe(
+      `Acceleration: ${jumps.length} jumps, ` +
+        jumps.map((j) => (j.impulse ? `the velocity jumps at t = ${fmt(j.t)}` : `at t = ${fmt(j.t)} from ${fmt(j.before)} to ${fmt(j.after)}`)).join('; ') +
+        '.',
+    );
     sPlot.setFn('s', quantity(ease, 's'));
     const pts: number[] = [];
     for (let i = 0; i <= HATCH; i++) {

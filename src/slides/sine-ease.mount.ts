@@ -36,7 +36,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const accel = new AccelerationPlot(ctx.stage, plots, {
     y: [-6, 6],
     caption: 'a(t): two jumps',
-    label: () => 'Δa = π²/2',
+    label: () => '+π²/2', // both steps go up: 0 → π²/2 at the start, −π²/2 → 0 at the end
   });
   const aPlot = accel.plot;
   sPlot.fn('s', c, quantity(sineEase, 's'));

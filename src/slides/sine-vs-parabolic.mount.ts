@@ -1,8 +1,10 @@
-import { parabolicEase, peakAcceleration, peakVelocity, sineEase, type SpeedProfile } from '../math';
+import { distanceGap, easeMeasures, largestGap, parabolicEase, sineEase, type EaseMeasures } from '../math';
+import { Plot } from '../scene/plot';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
-import { fmt, PathRunner, quantity, quantityPlot, type Quantity } from './kit/ease-views';
+import { AccelerationPlot, niceCeil, REST } from './kit/accel-plot';
+import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { el, para, readout, row, split } from './kit/layout';
 import type slide from './sine-vs-parabolic';
 import type { SlideContext, SlideInstance } from './types';
@@ -11,14 +13,25 @@ import './sine-vs-parabolic.css';
 
 /** The two copies of the path, one above the other: sine on top, parabolic below. */
 const OFFSET = 0.42;
-const QUANTITIES: readonly Quantity[] = ['s', 'v', 'a'];
-/** Which ease is gentler on each measure (smaller peak), in words for the readout and the description. */
-function compareProfiles(sine: SpeedProfile, para: SpeedProfile): { velocity: string; acceleration: string } {
-  const word = (a: number, b: number): string => (Math.abs(a - b) < 5e-3 ? 'equal' : a < b ? 'sine lower' : 'parabolic lower');
-  return {
-    velocity: word(peakVelocity(sine), peakVelocity(para)),
-    acceleration: word(peakAcceleration(sine), peakAcceleration(para)),
-  };
+/** "parabolic lower (1.43 vs 1.57)": which ease has the smaller value of one measure, with both numbers. */
+function lower(sine: number, para: number, digits = 2): string {
+  const both = `${fmt(para, digits)} vs ${fmt(sine, digits)}`;
+  if (Math.abs(sine - para) < 5e-3) return `equal (${both})`;
+  return `${para < sine ? 'parabolic' : 'sine'} lower (${both})`;
+}
+
+/**
+ * The honest verdict: every measure, not peak |a| alone. The parabolic ease may have the lower peaks,
+ * but its acceleration jumps four times (twice as often as the sine's), and a jump is what is felt.
+ */
+function verdict(s: EaseMeasures, p: EaseMeasures): string[] {
+  const jumps = (m: EaseMeasures): string =>
+    m.largestJump === Infinity ? `${m.jumps.length} (the velocity jumps)` : `${m.jumps.length}, largest ${fmt(m.largestJump)}`;
+  return [
+    `top speed: ${lower(s.peakVelocity, p.peakVelocity, 3)}`,
+    `peak |a|: ${lower(s.peakAcceleration, p.peakAcceleration)}`,
+    `jumps of a: sine ${jumps(s)}; parabolic ${jumps(p)}`,
+  ];
 }
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
@@ -32,6 +45,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       { color: cp, offset: [0, -OFFSET] },
     ],
     bounds: { x: [-1.9, 1.9], y: [-0.75, 0.78] },
+    arrows: true,
   });
   for (const [text, y, c] of [['sine', OFFSET, cs], ['parabolic', -OFFSET, cp]] as const) {
     const tag = el('span', 'world-label ease-path-tag', runner.panel.overlay, text);
@@ -43,30 +57,35 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.25 });
   clockBar(main, clock);
   const plots = row(main);
-  const ranges: Record<Quantity, [number, number]> = { s: [0, 1], v: [0, 2.2], a: [-10, 10] };
-  const charts = QUANTITIES.map((q) => quantityPlot(ctx.stage, plots, q, { y: ranges[q], caption: `${q}(t)` }));
+  const x: [number, number] = [-REST, 1 + REST];
+  const vPlot = quantityPlot(ctx.stage, plots, 'v', { x, y: [0, 2.2], caption: 'v(t)' });
+  const accel = new AccelerationPlot(ctx.stage, plots, { y: [-7, 7], auto: true, caption: 'a(t): the jumps', legend: true });
+  // The objects look alike: their gap, in units of the whole path, is what the eye cannot see.
+  const gapPlot = new Plot(ctx.stage, plots, { x, y: [-0.05, 0.05], xLabel: 't', yLabel: 'Δs', caption: 'gap s_sine − s_parabolic', legend: false });
   let parabolic = parabolicEase(ctx.params.t1, ctx.params.t2);
-  charts.forEach((p, i) => {
-    p.fn('sine', cs, quantity(sineEase, QUANTITIES[i]!), 300);
-    p.fn('parabolic', cp, quantity(parabolic, QUANTITIES[i]!), 400);
-  });
+  vPlot.fn('sine', cs, quantity(sineEase, 'v'), 300);
+  vPlot.fn('parabolic', cp, quantity(parabolic, 'v'), 400);
+  gapPlot.fn('gap', cs, distanceGap(sineEase, parabolic), 400);
+  const charts = [vPlot, accel.plot, gapPlot];
 
   const table = el('table', 'ease-peaks', side);
   el('caption', '', table, 'Peaks of each ease');
   const head = el('tr', '', el('thead', '', table));
-  for (const h of ['ease', 'peak v', 'peak |a|']) el('th', '', head, h);
+  for (const h of ['ease', 'peak v', 'peak |a|', 'a jumps']) el('th', '', head, h);
   const body = el('tbody', '', table);
   const cells = (['sine', 'parabolic'] as const).map((name) => {
     const tr = el('tr', '', body);
     const th = el('th', '', tr, name);
     th.style.color = name === 'sine' ? cs : cp;
-    return [el('td', '', tr), el('td', '', tr)] as const;
+    return [el('td', '', tr), el('td', '', tr), el('td', '', tr)] as const;
   });
-  const verdict = readout(side, 'Gentler');
+  const judged = el('ul', 'ease-verdict', side);
+  const lines = [0, 1, 2].map(() => el('li', '', judged));
+  const lead = readout(side, 'Largest gap');
   slider(side, ctx, 't1', { label: 't1 (parabolic)' });
   slider(side, ctx, 't2', { label: 't2 (parabolic)' });
   const gap = readout(side, 'Now');
-  para(side, 'Both reach s = 1 at t = 1: the same distance in the same time.', 'ease-note');
+  para(side, 'Both reach s = 1 at t = 1. Fewer, smoother peaks or fewer jumps: “gentler” depends on the measure.', 'ease-note');
 
   const draw = (t: number): void => {
     runner.draw(t);
@@ -77,21 +96,26 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const update = (): void => {
     const { t1, t2 } = ctx.params;
     parabolic = parabolicEase(t1, t2);
-    charts.forEach((c, i) => c.setFn('parabolic', quantity(parabolic, QUANTITIES[i]!)));
+    vPlot.setFn('parabolic', quantity(parabolic, 'v'));
+    accel.set('sine', cs, sineEase, 'above');
+    accel.set('parabolic', cp, parabolic, 'below');
+    const g = largestGap(sineEase, parabolic);
+    const r = niceCeil(Math.max(0.01, 1.2 * Math.abs(g.gap)));
+    gapPlot.setRange({ y: [-r, r] });
+    gapPlot.setFn('gap', distanceGap(sineEase, parabolic));
     runner.setProfile(0, sineEase, 16);
     runner.setProfile(1, parabolic, 16);
-    const peaks = [sineEase, parabolic].map((e) => [peakVelocity(e), peakAcceleration(e)]);
-    peaks.forEach(([v, a], i) => {
-      cells[i]![0].textContent = fmt(v!, 3);
-      cells[i]![1].textContent = fmt(a!, 2);
+    const m = [easeMeasures(sineEase), easeMeasures(parabolic)] as const;
+    m.forEach((e, i) => {
+      cells[i]![0].textContent = fmt(e.peakVelocity, 3);
+      cells[i]![1].textContent = fmt(e.peakAcceleration, 2);
+      cells[i]![2].textContent = `${e.jumps.length}`;
     });
-    const cmp = compareProfiles(sineEase, parabolic);
-    verdict.set(`top speed: ${cmp.velocity}; acceleration: ${cmp.acceleration}`);
-    runner.panel.describe(
-      `Sine ease: peak velocity ${fmt(peaks[0]![0]!, 3)}, peak acceleration ${fmt(peaks[0]![1]!)}. ` +
-        `Parabolic ease with t1 = ${fmt(t1)}, t2 = ${fmt(t2)}: peak velocity ${fmt(peaks[1]![0]!, 3)}, peak acceleration ${fmt(peaks[1]![1]!)}. ` +
-        `Top speed: ${cmp.velocity}; acceleration: ${cmp.acceleration}.`,
-    );
+    const words = verdict(m[0], m[1]);
+    words.forEach((w, i) => lines[i]!.textContent = w);
+    lead.set(`${g.gap > 0 ? 'sine' : 'parabolic'} ahead by ${fmt(Math.abs(g.gap), 3)} of the path (${fmt(Math.abs(g.gap) * runner.length)} m) at t = ${fmt(g.t)}`);
+    runner.panel.describe(`Sine and parabolic ease with t1 = ${fmt(t1)}, t2 = ${fmt(t2)}. ${words.join('. ')}.`);
+    gapPlot.panel.describe(`The sine ease's distance minus the parabolic ease's: at most ${fmt(Math.abs(g.gap), 3)} of the path, at t = ${fmt(g.t)}.`);
     draw(clock.t);
   };
   clock.onTick(draw);

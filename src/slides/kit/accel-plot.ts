@@ -18,14 +18,18 @@ interface Track {
   name: string;
   color: string;
   labels: WorldLabel[];
-  /** Where its labels sit, left or right of the step: two eases on one plot label on opposite sides. */
-  side: 1 | -1;
+  jumps: readonly AccelerationJump[];
+  profile: SpeedProfile;
+  /** Two eases on one plot: one labels all its steps above, the other below. */
+  place: 'above' | 'below' | undefined;
 }
 
 export interface AccelerationPlotOptions {
   y: [number, number];
   caption?: string;
   legend?: boolean;
+  /** Let the a axis range itself to the eases drawn (±, at least y, at most ±MAX_RANGE). */
+  auto?: boolean;
   /** Text of a jump's label; default "Δa = 4.93". Return '' for no label. */
   label?: (j: AccelerationJump, name: string) => string;
 }
@@ -45,31 +49,60 @@ export class AccelerationPlot {
     });
   }
 
-  /** Draw (or redraw) ease `name`; `side` puts its jump labels right (1) or left (−1) of each step. */
-  set(name: string, color: string, p: SpeedProfile, side: 1 | -1 = 1): readonly AccelerationJump[] {
+  /**
+   * Draw (or redraw) ease `name`; `place` forces its labels above or below their steps (two eases
+   * on one plot label on opposite sides).
+   */
+  set(name: string, color: string, p: SpeedProfile, place?: 'above' | 'below'): readonly AccelerationJump[] {
     const jumps = accelerationJumps(p);
-    const { xs, ys } = stepSamples(accelerationAtRest(p), jumps, -REST, 1 + REST, 480);
-    // Off the scale, a value is drawn at the edge and its label says the real number.
-    const [lo, hi] = this.plot.range.y;
-    const clipped = ys.map((y) => Math.max(lo, Math.min(hi, Number.isFinite(y) ? y : 0)));
-    this.plot.data(name, color, xs, clipped);
     let track = this.tracks.get(name);
     if (!track) {
-      track = { name, color, labels: [], side };
+      track = { name, color, labels: [], jumps, profile: p, place };
       this.tracks.set(name, track);
     }
-    track.side = side;
-    this.label(track, jumps);
+    Object.assign(track, { jumps, profile: p, place });
+    if (this.opts.auto) {
+      const peaks = [...this.tracks.values()].map((t) => t.profile.peakAcceleration).filter(Number.isFinite);
+      const r = Math.min(MAX_RANGE, niceCeil(Math.max(this.opts.y[1], ...peaks.map((a) => 1.15 * a))));
+      if (r !== this.plot.range.y[1]) {
+        this.plot.setRange({ y: [-r, r] });
+        for (const t of this.tracks.values()) if (t !== track) this.draw(t);
+      }
+    }
+    this.draw(track);
     return jumps;
+  }
+
+  private draw(track: Track): void {
+    const { xs, ys } = stepSamples(accelerationAtRest(track.profile), track.jumps, -REST, 1 + REST, 480);
+    // Off the scale, a value is drawn at the edge and its label says the real number.
+    const [lo, hi] = this.plot.range.y;
+    // An instant start or stop (the velocity jumps) is an impulse: a spike to the edge of the plot.
+    for (const j of track.jumps) {
+      if (j.impulse === 0) continue;
+      const i = xs.findIndex((x, k) => x === j.t && xs[k + 1] === j.t);
+      if (i >= 0) {
+        xs.splice(i + 1, 0, j.t);
+        ys.splice(i + 1, 0, j.impulse > 0 ? Infinity : -Infinity);
+      }
+    }
+    const clipped = ys.map((y) => Math.max(lo, Math.min(hi, Number.isNaN(y) ? 0 : y)));
+    this.plot.data(track.name, track.color, xs, clipped);
+    this.label(track, track.jumps);
   }
 
   private label(track: Track, jumps: readonly AccelerationJump[]): void {
     const [lo, hi] = this.plot.range.y;
+    const pad = 0.06 * (hi - lo);
     while (track.labels.length < jumps.length) {
       const l = new WorldLabel(this.plot.panel, '', track.color);
       l.el.classList.add('jump-label');
       track.labels.push(l);
     }
+    // A step up is labelled above its top, a step down below its bottom: two steps close in t
+    // (t1 small) go opposite ways, so their labels never meet. Near the plot's ends the label is
+    // pinned to its step's side rather than centred on it.
+    let prev: { j: AccelerationJump; l: WorldLabel } | null = null;
     track.labels.forEach((l, i) => {
       const j = jumps[i];
       const text = j ? (this.opts.label ? this.opts.label(j, track.name) : defaultLabel(j)) : '';
@@ -77,18 +110,48 @@ export class AccelerationPlot {
         l.setVisible(false);
         return;
       }
+      // Two steps of one size close together (up at 0, down at t1) share one label "±4.76".
+      if (prev && j.impulse === 0 && prev.j.impulse === 0 && j.t - prev.j.t < MERGE && Math.abs(jumpSize(j) - jumpSize(prev.j)) < 1e-9 * (1 + jumpSize(j))) {
+        if (!this.opts.label) {
+          const [x0, y0] = prev.l.at as [number, number];
+          prev.l.el.classList.remove('jump-label-start', 'jump-label-end');
+          prev.l.set([(x0 + this.plot.world(j.t, 0)[0]) / 2, y0], `±${fmt(jumpSize(j))}`);
+        }
+        l.setVisible(false);
+        prev = null;
+        return;
+      }
+      prev = { j, l };
       l.setVisible(true);
-      const mid = Math.max(lo, Math.min(hi, (j.before + j.after) / 2));
-      // Right of a step that starts the motion, left of one that ends it: the label stays inside the plot.
-      const right = j.t < 0.5 ? track.side === 1 : track.side === -1;
-      l.el.classList.toggle('jump-label-left', !right);
-      l.set(this.plot.world(j.t, mid), text);
+      const up = j.impulse !== 0 ? j.impulse > 0 : j.after > j.before;
+      let above = track.place ? track.place === 'above' : up;
+      const top = Math.max(j.before, j.after);
+      const bottom = Math.min(j.before, j.after);
+      if (above && top + 3 * pad > hi) above = false;
+      else if (!above && bottom - 3 * pad < lo) above = true;
+      const y = above ? Math.min(hi, top) + pad : Math.max(lo, bottom) - pad;
+      l.el.classList.toggle('jump-label-below', !above);
+      l.el.classList.toggle('jump-label-start', j.t <= 0.15);
+      l.el.classList.toggle('jump-label-end', j.t >= 0.85);
+      l.set(this.plot.world(j.t, Math.max(lo, Math.min(hi, y))), text);
     });
   }
 }
 
-/** "Δa = 4.93", or "v jumps" for an instant start or stop (an infinite acceleration). */
+/** Steps of one size closer than this in t share a label (a label is about a third of a plot wide). */
+const MERGE = 0.4;
+
+/** The largest a axis: beyond it (t1 → 0: A → ∞) the step is drawn at the edge and labelled. */
+const MAX_RANGE = 100;
+
+/** The smallest 1, 2, 2.5 or 5 × 10ᵏ at or above v. */
+export function niceCeil(v: number): number {
+  const mag = 10 ** Math.floor(Math.log10(v));
+  return ([1, 2, 2.5, 5, 10].map((m) => m * mag).find((x) => x >= v - 1e-9 * mag) ?? 10 * mag);
+}
+
+/** The step's signed size, "+4.93" / "−4.76", or "v jumps" for an instant start or stop (a = ∞). */
 export function defaultLabel(j: AccelerationJump): string {
-  if (j.impulse !== 0) return `v jumps ${fmt(Math.abs(j.impulse))}`;
-  return `Δa = ${fmt(jumpSize(j))}`;
+  if (j.impulse !== 0) return 'v jumps';
+  return `${j.after > j.before ? '+' : '−'}${fmt(jumpSize(j))}`;
 }

@@ -24,6 +24,11 @@ export class WorldLabel {
     panel.onLayout(() => this.place());
   }
 
+  /** Where the label is now (world). */
+  get at(): readonly number[] {
+    return this.pos;
+  }
+
   /** Move the label (and optionally change its text); non-finite positions hide it. */
   set(p: readonly number[], text?: string): void {
     this.pos = p;
