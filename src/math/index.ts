@@ -32,3 +32,7 @@ export * from './comb';
 export * from './runge';
 export * from './moved';
 export * from './miss-distance';
+export * from './frames';
+export * from './equal-u';
+export * from './band';
+export * from './peak';
