@@ -70,12 +70,15 @@ export function accelerationJumps(p: SpeedProfile): AccelerationJump[] {
     else push(jump(1, -Math.PI / (2 * (1 - k2) * f), 0));
     return out;
   }
-  // Any other profile: its own values at the ends, against rest.
+  // Any other profile: its own values at the ends, against rest, and its kinks inside if it has any
+  // (the designer's monotone cubic).
   // sin(π) is 1.2e-16, not 0: a velocity below rounding at an end is a start or stop at rest.
   const atRest = (v: number): number => (Math.abs(v) < 1e-12 ? 0 : v);
   const v0 = atRest(p.velocity(0));
   const v1 = atRest(p.velocity(1));
   push(jump(0, 0, p.acceleration(0), v0));
+  const kinks = (p as { kinks?: readonly AccelerationJump[] }).kinks;
+  if (kinks) for (const k of kinks) push(k);
   push(jump(1, p.acceleration(1), 0, -v1));
   return out;
 }

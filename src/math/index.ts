@@ -18,6 +18,7 @@ export * from './arc-length-lookup';
 export * from './easing';
 export * from './ease-jumps';
 export * from './ease-compare';
+export * from './ease-presets';
 export * from './monotone';
 export * from './speed';
 export * from './spatial';

@@ -1,14 +1,38 @@
 import { checkPoints } from './checks';
+import type { AccelerationJump } from './ease-jumps';
 import type { SpeedProfile } from './easing';
 import type { Point } from './types';
+
+/** The designer's curve: a speed profile that knows its knots and the kinks of v there. */
+export interface MonotoneSpeedCurve extends SpeedProfile {
+  /** The interior knots' t (the points placed, without the ends). */
+  readonly knots: readonly number[];
+  /**
+   * The jumps of a(t) at the knots: the cubic pieces meet with equal value and slope (C¹) but not
+   * equal curvature, so v has a corner at every knot. Closed form from the two pieces either side.
+   */
+  readonly kinks: readonly AccelerationJump[];
+}
+
+/** Options of monotoneSpeedCurve: pin the velocity at the ends (0 for a true ease-in / ease-out). */
+export interface MonotoneOptions {
+  /** v(0); left free (the Fritsch–Carlson end slope) when undefined. Must be ≥ 0. */
+  readonly startVelocity?: number;
+  /** v(1); left free when undefined. Must be ≥ 0. */
+  readonly endVelocity?: number;
+}
 
 /**
  * The speed-curve designer: a Fritsch–Carlson monotone cubic through (t, s) points, so distance never
  * runs backwards. (0, 0) and (1, 1) are added when missing; t must increase strictly, s must not decrease,
  * both within [0, 1]. peakVelocity / peakAcceleration are sampled at 1001 times (not closed form).
  */
-export function monotoneSpeedCurve(points: readonly Point[]): SpeedProfile {
+export function monotoneSpeedCurve(points: readonly Point[], options: MonotoneOptions = {}): MonotoneSpeedCurve {
   const fn = 'monotoneSpeedCurve';
+  for (const key of ['startVelocity', 'endVelocity'] as const) {
+    const v = options[key];
+    if (v !== undefined && !(Number.isFinite(v) && v >= 0)) throw new RangeError(`${fn}: options.${key} must be a finite number >= 0, got ${v}`);
+  }
   checkPoints(fn, 'points', points, 0 as number);
   points.forEach((p, i) => {
     if (p.length !== 2) throw new RangeError(`${fn}: points[${i}] must be a (t, s) pair, got dimension ${p.length}`);
@@ -47,6 +71,20 @@ export function monotoneSpeedCurve(points: readonly Point[]): SpeedProfile {
       m[i + 1] = tau * b * d;
     }
   }
+  // A pinned end slope: 0 keeps the piece monotone (Fritsch–Carlson's region contains a = 0); a positive
+  // one is limited like any other slope so the first and last pieces stay monotone too.
+  // (a, b) = (m_i, m_i+1)/Δ must stay in the circle a² + b² ≤ 9, the other end slope held.
+  const pin = (i: number, other: number, v: number | undefined, d: number): void => {
+    if (v === undefined) return;
+    if (d === 0) {
+      m[i] = 0;
+      return;
+    }
+    const b = m[other]! / d;
+    m[i] = Math.min(v, d * Math.sqrt(Math.max(0, 9 - b * b)));
+  };
+  pin(0, 1, options.startVelocity, delta[0]!);
+  pin(n, n - 1, options.endVelocity, delta[n - 1]!);
   function locate(x: number): [number, number] {
     let i = 0;
     while (i < n - 1 && x > t[i + 1]!) i++;
@@ -82,5 +120,16 @@ export function monotoneSpeedCurve(points: readonly Point[]): SpeedProfile {
     pv = Math.max(pv, profile.velocity(k / 1000));
     pa = Math.max(pa, Math.abs(profile.acceleration(k / 1000)));
   }
-  return { ...profile, peakVelocity: pv, peakAcceleration: pa };
+  // a at the two ends of piece i: (12u − 6)(s_i − s_i+1)/h² + ((6u − 4) m_i + (6u − 2) m_i+1)/h at u = 0, 1.
+  const aStart = (i: number): number => (-6 * (s[i]! - s[i + 1]!)) / (h[i]! * h[i]!) + (-4 * m[i]! - 2 * m[i + 1]!) / h[i]!;
+  const aEnd = (i: number): number => (6 * (s[i]! - s[i + 1]!)) / (h[i]! * h[i]!) + (2 * m[i]! + 4 * m[i + 1]!) / h[i]!;
+  const kinks: AccelerationJump[] = [];
+  for (let i = 1; i < n; i++) {
+    const before = aEnd(i - 1);
+    const after = aStart(i);
+    pa = Math.max(pa, Math.abs(before), Math.abs(after));
+    if (Math.abs(after - before) > 1e-9 * (1 + Math.abs(before))) kinks.push({ t: t[i]!, before, after, impulse: 0 });
+  }
+  pa = Math.max(pa, Math.abs(aStart(0)), Math.abs(aEnd(n - 1)));
+  return { ...profile, peakVelocity: pv, peakAcceleration: pa, knots: t.slice(1, n), kinks };
 }

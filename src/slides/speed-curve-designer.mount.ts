@@ -1,11 +1,12 @@
-import { monotoneSpeedCurve, type SpeedProfile } from '../math';
+import { monotoneSpeedCurve, parabolicEase, presetPoints, PRESETS, sineEase, type MonotoneSpeedCurve } from '../math';
 import { Dots } from '../scene/dots';
 import { Handle } from '../scene/handle';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
-import { button } from './kit/controls';
+import { AccelerationPlot, niceCeil } from './kit/accel-plot';
+import { button, toggle } from './kit/controls';
 import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
-import { el, para, row, split } from './kit/layout';
+import { el, para, readout, row, split } from './kit/layout';
 import { MAX_POINTS } from './speed-curve-designer';
 import type slide from './speed-curve-designer';
 import type { SlideContext, SlideInstance } from './types';
@@ -53,23 +54,64 @@ function addSpeedPoint(inner: readonly (readonly number[])[]): number[][] {
   return sanitizeSpeedPoints(next);
 }
 
+/** The race's opponents: the lecture's two eases at their slide defaults. */
+const PARABOLIC = parabolicEase(0.3, 0.7);
+
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
-  const c = color('accent');
-  const runner = new PathRunner(ctx.stage, main, { caption: 'Your speed curve on the path', runners: [{ color: c }] });
+  // Blue for your curve: the accent is the parabolic ease's orange, and the race needs three hues.
+  const c = color('hermite');
+  const cs = color('sine');
+  const cp = color('parabolic');
+  // One path, three objects on one clock: yours, the sine ease and the parabolic ease.
+  const runner = new PathRunner(ctx.stage, main, {
+    caption: 'Your speed curve on the path (race: sine, parabolic)',
+    runners: [{ color: cs }, { color: cp }, { color: c }],
+  });
+  runner.setProfile(0, sineEase, 1);
+  runner.setProfile(1, PARABOLIC, 1);
   const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.4 });
   clockBar(main, clock);
   const plots = row(main);
   const sPlot = quantityPlot(ctx.stage, plots, 's', { caption: 's(t): drag the points', legend: false });
-  const vPlot = quantityPlot(ctx.stage, plots, 'v', { y: [0, 4], caption: 'v(t) = ds/dt', legend: false });
+  // The v axis ranges itself to the curve's peak (a steep stretch can reach 10 and more).
+  const vPlot = quantityPlot(ctx.stage, plots, 'v', { y: [0, 2], caption: 'v(t) = ds/dt', legend: false });
+  // Every knot is a step; only the largest is labelled (the side column lists how many).
+  let largest = -1;
+  const accel = new AccelerationPlot(ctx.stage, plots, {
+    y: [-10, 10],
+    auto: true,
+    caption: 'a(t): a jump at every point',
+    label: (j) => (j.t === largest ? `${j.after > j.before ? '+' : '−'}${fmt(Math.abs(j.after - j.before))}` : ''),
+  });
   const ends = new Dots({ capacity: 2, size: 16, color: c });
   ends.setPoints([0, 0, 0, 1, 1, 0]);
   sPlot.panel.add(ends);
-  let profile: SpeedProfile = monotoneSpeedCurve(sanitizeSpeedPoints(ctx.params.pts));
+  const pins = (): { startVelocity?: number; endVelocity?: number } => ({
+    startVelocity: ctx.params.pin0 ? 0 : undefined,
+    endVelocity: ctx.params.pin1 ? 0 : undefined,
+  });
+  let profile: MonotoneSpeedCurve = monotoneSpeedCurve(sanitizeSpeedPoints(ctx.params.pts), pins());
   sPlot.fn('s', c, quantity(profile, 's'));
-  vPlot.fn('v', c, quantity(profile, 'v'));
+  vPlot.fn('v', c, quantity(profile, 'v'), 400);
 
-  para(side, 'A monotone cubic through your points: t and s only increase, so the object never goes back.');
+  para(side, 'A monotone cubic through your points: t and s only increase, so the object never goes back.', 'ease-note');
+  const presetRow = el('label', 'control designer-preset', side);
+  el('span', '', presetRow, 'Preset');
+  const presetBox = el('select', '', presetRow);
+  el('option', '', presetBox, 'choose…').value = '';
+  for (const p of PRESETS) el('option', '', presetBox, `${p.name}: ${p.note}`).value = p.name;
+  presetBox.addEventListener('change', () => {
+    const p = PRESETS.find((q) => q.name === presetBox.value);
+    if (!p) return;
+    // Seven points follow a preset closely; its ends tell whether v is pinned to 0 there.
+    ctx.set({ pts: sanitizeSpeedPoints(presetPoints(p.profile, 7)), pin0: p.startsAtRest, pin1: p.endsAtRest }, { commit: true });
+    presetBox.value = '';
+  });
+  const pinRow = el('div', 'ease-buttons', side);
+  toggle(pinRow, ctx, 'pin0', 'starts at rest');
+  toggle(pinRow, ctx, 'pin1', 'stops at rest');
+  toggle(pinRow, ctx, 'race', 'race');
   const buttons = el('div', 'ease-buttons', side);
   // Handles and buttons work on the cleaned list, whatever order the URL gave.
   const cur = (): number[][] => sanitizeSpeedPoints(ctx.params.pts);
@@ -90,7 +132,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   json.readOnly = true;
   json.id = `speed-json-${Math.random().toString(36).slice(2, 8)}`;
   jsonLabel.htmlFor = json.id;
-  const peaks = el('p', 'ease-note', side);
+  const peaks = readout(side, 'Peaks');
+  const kinks = el('p', 'ease-note', side);
+  const race = readout(side, 'Race');
 
   let handles: Handle[] = [];
   const makeHandles = (n: number): void => {
@@ -122,19 +166,37 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     runner.draw(t);
     sPlot.cursor(t);
     vPlot.cursor(t);
+    accel.plot.cursor(t);
+    if (ctx.params.race) {
+      const mine = profile.distance(t);
+      race.set(`at t = ${fmt(t)}: yours s = ${fmt(mine)}, sine ${fmt(sineEase.distance(t))}, parabolic ${fmt(PARABOLIC.distance(t))}`);
+    }
   };
   const update = (): void => {
     const pts = sanitizeSpeedPoints(ctx.params.pts);
     if (handles.length !== pts.length) makeHandles(pts.length);
     handles.forEach((h) => h.refresh());
-    profile = monotoneSpeedCurve(pts);
+    profile = monotoneSpeedCurve(pts, pins());
     sPlot.setFn('s', quantity(profile, 's'));
+    vPlot.setRange({ y: [0, niceCeil(Math.max(1.2, 1.15 * profile.peakVelocity))] });
     vPlot.setFn('v', quantity(profile, 'v'));
-    runner.setProfile(0, profile, 20);
+    largest = profile.kinks.reduce((best, k) => (Math.abs(k.after - k.before) > best.size ? { t: k.t, size: Math.abs(k.after - k.before) } : best), { t: -1, size: 0 }).t;
+    const jumps = accel.set('a', c, profile);
+    runner.setProfile(2, profile, 20);
+    runner.setVisible(0, ctx.params.race);
+    runner.setVisible(1, ctx.params.race);
+    race.el.hidden = !ctx.params.race;
+    const n = profile.kinks.length;
+    kinks.textContent = n
+      ? `The cubic pieces meet with equal slope but not equal curvature: v has a corner at each of your ${pts.length} points, so a jumps there ${n} time${n > 1 ? 's' : ''} (largest ${fmt(Math.max(...profile.kinks.map((k) => Math.abs(k.after - k.before))))}).`
+      : 'No inner points: one cubic piece, no corner in v.';
+    accel.plot.panel.describe(
+      `Acceleration of your curve: ${jumps.length} jumps, ${n} of them at your points where the cubic pieces meet. Peak |a| ${fmt(profile.peakAcceleration, 1)}.`,
+    );
     json.value = speedCurveJson(pts);
     addBtn.disabled = pts.length >= MAX_POINTS;
     delBtn.disabled = pts.length === 0;
-    peaks.textContent = `Peak velocity ${fmt(profile.peakVelocity)}, peak |a| ${fmt(profile.peakAcceleration, 1)}`;
+    peaks.set(`v = ${fmt(profile.peakVelocity)}, |a| = ${fmt(profile.peakAcceleration, 1)}; v(0) = ${fmt(profile.velocity(0))}, v(1) = ${fmt(profile.velocity(1))}`);
     const list = pts.map((p) => `(${fmt(p[0]!)}, ${fmt(p[1]!)})`).join(', ');
     sPlot.panel.describe(
       `A monotone speed curve from (0, 0) to (1, 1)${pts.length ? ` through ${list}` : ', a straight line'}. ` +

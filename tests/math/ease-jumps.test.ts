@@ -7,6 +7,7 @@ import {
   easeMeasures,
   jumpSize,
   largestGap,
+  monotoneSpeedCurve,
   parabolicEase,
   sineEase,
   sineLinearEase,
@@ -123,5 +124,51 @@ describe('comparing two eases', () => {
     expect(Math.abs(gap) - scan).toBeLessThan(1e-9);
     expect(Math.abs(gap - (sineEase.distance(t) - e.distance(t)))).toBe(0);
     expect(Math.abs(gap)).toBeLessThan(0.05);
+  });
+});
+
+describe('the designer: a monotone cubic with pinned ends and its kinks', () => {
+  const pts = [
+    [0.3, 0.08],
+    [0.55, 0.55],
+    [0.8, 0.85],
+  ];
+  it('pinned end velocities are exact; free ones are not 0 here', () => {
+    const free = monotoneSpeedCurve(pts);
+    expect(free.velocity(0)).toBeGreaterThan(0.1);
+    const ease = monotoneSpeedCurve(pts, { startVelocity: 0, endVelocity: 0 });
+    expect(ease.velocity(0)).toBe(0);
+    expect(Math.abs(ease.velocity(1))).toBeLessThan(IDENTITY);
+    expect(ease.distance(0)).toBe(0);
+    expect(ease.distance(1)).toBe(1);
+    expect(() => monotoneSpeedCurve(pts, { startVelocity: -1 })).toThrow(RangeError);
+  });
+  it('kinks: one jump of a per knot, matching the pieces either side', () => {
+    const e = monotoneSpeedCurve(pts, { startVelocity: 0, endVelocity: 0 });
+    expect(e.knots).toEqual([0.3, 0.55, 0.8]);
+    expect(e.kinks.map((k) => k.t)).toEqual([0.3, 0.55, 0.8]);
+    for (const k of e.kinks) {
+      expect(Math.abs(e.acceleration(k.t - 1e-9) - k.before)).toBeLessThan(1e-5 * (1 + Math.abs(k.before)));
+      expect(Math.abs(e.acceleration(k.t + 1e-9) - k.after)).toBeLessThan(1e-5 * (1 + Math.abs(k.after)));
+      // v itself is continuous at a knot (C¹): only its slope jumps.
+      expect(Math.abs(e.velocity(k.t - 1e-9) - e.velocity(k.t + 1e-9))).toBeLessThan(CONTINUITY * 100);
+    }
+    expect(e.peakAcceleration).toBeGreaterThanOrEqual(Math.max(...e.kinks.map((k) => Math.max(Math.abs(k.before), Math.abs(k.after)))));
+    // accelerationJumps lists the kinks between the ends.
+    expect(accelerationJumps(e).map((j) => j.t)).toEqual([0, 0.3, 0.55, 0.8, 1]);
+  });
+  it('monotone for any pinned end velocity (seeded)', () => {
+    fc.assert(
+      fc.property(fc.double({ min: 0, max: 5, noNaN: true }), fc.double({ min: 0, max: 5, noNaN: true }), (v0, v1) => {
+        const e = monotoneSpeedCurve(pts, { startVelocity: v0, endVelocity: v1 });
+        let prev = 0;
+        for (let i = 0; i <= 400; i++) {
+          const d = e.distance(i / 400);
+          expect(d).toBeGreaterThanOrEqual(prev - 1e-12);
+          prev = d;
+        }
+      }),
+      { seed: 4187, numRuns: 40 },
+    );
   });
 });

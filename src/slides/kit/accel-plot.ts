@@ -144,10 +144,10 @@ const MERGE = 0.4;
 /** The largest a axis: beyond it (t1 → 0: A → ∞) the step is drawn at the edge and labelled. */
 const MAX_RANGE = 100;
 
-/** The smallest 1, 2, 2.5 or 5 × 10ᵏ at or above v. */
+/** The smallest 1, 1.5, 2, 2.5, 3, 4, 5, 6 or 8 × 10ᵏ at or above v: an axis end that reads well. */
 export function niceCeil(v: number): number {
   const mag = 10 ** Math.floor(Math.log10(v));
-  return ([1, 2, 2.5, 5, 10].map((m) => m * mag).find((x) => x >= v - 1e-9 * mag) ?? 10 * mag);
+  return [1, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10].map((m) => m * mag).find((x) => x >= v - 1e-9 * mag) ?? 10 * mag;
 }
 
 /** The step's signed size, "+4.93" / "−4.76", or "v jumps" for an instant start or stop (a = ∞). */

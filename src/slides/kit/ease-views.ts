@@ -154,6 +154,15 @@ export class PathRunner {
     this.panel.invalidate();
   }
 
+  /** Show or hide runner i (its marks and its object; the path stays). */
+  setVisible(i: number, v: boolean): void {
+    const marks = this.marks[i];
+    const mover = this.movers[i];
+    if (marks) marks.visible = v;
+    if (mover) mover.visible = v;
+    this.panel.invalidate();
+  }
+
   /** Put every runner's object at time t (every tick: through the scratch point and pose, no allocation). */
   draw(t: number): void {
     for (let i = 0; i < this.motions.length; i++) {
