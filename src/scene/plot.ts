@@ -209,6 +209,18 @@ export class Plot {
     return s;
   }
 
+  /** Recolour a named series: its line, its cursor dot and its legend swatch. */
+  setColor(name: string, color: string): void {
+    const s = this.series.find((q) => q.name === name);
+    if (!s || s.color === color) return;
+    s.color = color;
+    s.hex = new Color(color).getHex();
+    s.line.setColor(color);
+    const sw = s.readout?.parentElement?.querySelector<HTMLElement>('.swatch');
+    if (sw) sw.style.background = color;
+    this.updateCursor();
+  }
+
   /** Replace the function of a named series (the slide's state changed). */
   setFn(name: string, f: (x: number) => number): void {
     const s = this.series.find((q) => q.name === name);

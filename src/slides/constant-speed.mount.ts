@@ -1,6 +1,6 @@
 import { constantSpeed } from '../math';
 import { tex } from '../scene/formula';
-import { color } from '../scene/theme';
+import { color, surface } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
 import { fmt, PathRunner, quantityPlot } from './kit/ease-views';
 import { slider } from './kit/controls';
@@ -20,6 +20,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const runner = new PathRunner(ctx.stage, main, {
     caption: 'Marks at equal time steps are equally spaced',
     runners: [{ color: color('constant') }],
+    // Grey marks on the usual grey path vanish: the path is drawn in the grid's lighter grey here.
+    pathColor: surface().grid,
+    arrows: true,
   });
   const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.35 });
   clockBar(main, clock);
@@ -27,12 +30,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const sPlot = quantityPlot(ctx.stage, plots, 's', { x: T_RANGE, y: [-0.1, 1.1] });
   const vPlot = quantityPlot(ctx.stage, plots, 'v', { x: T_RANGE, y: [-0.1, 1.5] });
   // Many samples so the jump at t = 0 and t = 1 is drawn as a (nearly) vertical step.
-  sPlot.fn('s = t', color('constant'), (t) => constantSpeed.distance(t), 700);
-  vPlot.fn('v = 1', color('constant'), constantVelocityOnLine, 700);
+  sPlot.fn('s', color('constant'), (t) => constantSpeed.distance(t), 700);
+  vPlot.fn('v', color('constant'), constantVelocityOnLine, 700);
 
   bullets(side, ['Moving at 1 m/s if meters and seconds are the units', 'Too simple to be what we want']);
   tex(side, 's(t) = t, \\quad v(t) = \\frac{ds}{dt} = 1', true);
   slider(side, ctx, 'frames', { label: 'Frames (equal time steps)' });
+  const speed = readout(side, 'Units');
   const step = readout(side, 'Step per frame');
   const jump = readout(side, 'Velocity jump at t = 0');
 
@@ -45,7 +49,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const n = ctx.params.frames;
     runner.setProfile(0, constantSpeed, n);
     const ds = constantSpeed.distance(1 / n);
-    step.set(`Δs = ${fmt(ds, 3)} of the path (${fmt(ds * runner.length, 2)} m) every frame`);
+    // s is measured in whole paths: v = 1 is one path per unit of t. In the bullet's units (s in m, t in s)
+    // s = t is 1 m/s, and this path of L metres then takes L seconds.
+    const L = runner.length;
+    speed.set(`v = 1 path per unit t; with s in m and t in s, 1 m/s: this ${fmt(L, 2)} m path takes ${fmt(L, 2)} s`);
+    step.set(`Δs = 1/${n} = ${fmt(ds, 3)} of the path (${fmt(ds * L, 2)} m) every frame`);
     jump.set(`0 → ${fmt(constantSpeed.velocity(0), 0)} instantly: an abrupt start and stop`);
     runner.panel.describe(
       `Constant speed along a ${fmt(runner.length, 1)} m path: ${n} frames, each moving the same ${fmt(ds * runner.length, 2)} m. ` +

@@ -28,7 +28,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
 
   const panels = row(main);
   const path = ctx.stage.panel(panels, { bounds: ARC_BOUNDS, caption: 'The path: arc length s' });
-  path.el.style.flex = '1.5'; // the path is wide, the plot square-ish
+  // Equal widths: the distance–time plot is about as wide as tall, so slope 1 reads as 45°.
+  path.el.style.flex = '1';
   const plot = new Plot(ctx.stage, panels, {
     x: [0, 1],
     y: [0, 1],
@@ -36,6 +37,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     yLabel: 's / L',
     caption: 'Distance–time plot s(t)',
   });
+  plot.panel.el.style.flex = '1';
   const clock = ctx.stage.clock({ duration: 4, loop: true, autoplay: true, start: 0.35 });
   clockBar(main, clock);
 
@@ -76,6 +78,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const c = scheme();
     for (const o of [done, marks, mover]) o.setColor(c);
     plotMarks.setColor(c);
+    plot.setColor('s(t) / L', c); // the curve and its legend follow the chosen speed curve's colour
     faint.setCurve(curve);
     plot.setFn('s(t) / L', (t) => PROFILES[p.profile].distance(t));
     const flat: number[] = [];

@@ -66,6 +66,8 @@ export class PathRunner {
       maxFrames?: number;
       /** Velocity and acceleration (along the path) as arrows on each moving object. */
       arrows?: boolean;
+      /** The path's colour (default the faint grey); a grey runner needs a lighter path to stand out. */
+      pathColor?: string;
     },
   ) {
     this.panel = stage.panel(parent, { bounds: opts.bounds ?? { x: [-1.9, 1.9], y: [-0.6, 0.6] }, caption: opts.caption });
@@ -74,7 +76,7 @@ export class PathRunner {
     this.buf = new Float32Array(cap * 3);
     this.offsets = opts.runners.map((r) => r.offset ?? [0, 0]);
     for (const [i, r] of opts.runners.entries()) {
-      const path = new CurveLine(240, { width: 4, color: surface().faint, opacity: 0.8 });
+      const path = new CurveLine(240, { width: 4, color: opts.pathColor ?? surface().faint, opacity: 0.8 });
       const [dx, dy] = this.offsets[i]!;
       path.position.set(dx, dy, 0); // a copy of the same curve, moved: no second curve to keep in sync
       path.setCurve(this.curve);
