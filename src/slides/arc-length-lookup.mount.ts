@@ -11,13 +11,15 @@ import type slide from './arc-length-lookup';
 import type { SlideContext, SlideInstance } from './types';
 import { lookupHalf } from './exercises/arc-length';
 import { exercise } from './kit/exercise';
+import { WorldLabel } from './kit/world-label';
 import './arc-length-lookup.css';
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   bullets(side, [
     'Given an arc length, find the parametric value',
-    'Find the entry in the table closest to this u',
+    // The lecture's slide says "closest to this u": it is the arc length that is looked up.
+    'Find the entry in the table closest to this arc length',
     'Or take the u before and after it and interpolate linearly',
   ]);
   slider(side, ctx, 'target', { label: 's* (fraction of the length)' });
@@ -46,8 +48,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const rows = new Dots({ capacity: 41, size: 11, color: color('linear') });
   const ends = new Dots({ capacity: 2, size: 18, color: color('accent') });
   const truth = new Dots({ capacity: 1, size: 30, ring: 5, color: color('uniformS') });
-  const found = new Dots({ capacity: 1, size: 18, color: color('uniformU') });
+  // Bigger than a key's handle (22 px), and labelled: in Nearest mode the answer is a table row's
+  // point, which can sit exactly under a key.
+  const found = new Dots({ capacity: 1, size: 34, color: color('uniformU') });
   path.add(faint, bracket, rows, ends, truth, found);
+  const foundLabel = new WorldLabel(path, '', color('uniformU'));
 
   let curve: Curve = arcCurve(ctx.params.keys);
   // s* in the table's own units (its total is a little short of the precise length)
@@ -80,6 +85,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const u = p.mode === 'nearest' ? uN : uL;
     const pf = curve.at(u);
     found.setPoints([pf[0]!, pf[1]!, 0], done ? 1 : 0);
+    foundLabel.setVisible(done);
+    foundLabel.set([pf[0]!, pf[1]! + 0.08], `u = ${num(u, 3)}`);
     const [sl, sh] = [table.s[lo]!, table.s[hi]!];
     if (k === 0) stepText.textContent = `Search for s* = ${num(s)}: it lies between row 0 (s = 0) and row ${p.n} (s = ${num(sh)}).`;
     else {

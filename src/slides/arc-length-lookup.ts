@@ -9,7 +9,7 @@ const MAX_PROBE = 12;
 export default defineSlide({
   id: 'arc-length-lookup',
   title: 'Arc Length Reparameterization Using Lookup Table',
-  notes: `Now the inverse: given an arc length, find the parametric value. The table is sorted by arc length, so a binary search finds the two rows whose arc lengths bracket s*. Then either take the entry closest to it, or take the u before and after and interpolate linearly.
+  notes: `Now the inverse: given an arc length, find the parametric value. The table is sorted by arc length, so a binary search finds the two rows whose arc lengths bracket s*. Then either take the entry closest to it, or take the u before and after and interpolate linearly. (The lecture's slide says "the entry closest to this u": it is the arc length s* that is compared with the table's arc lengths.)
 
 Press Step to walk the search: each step halves the bracket, highlighted in the table and on the curve. When it closes on two neighbouring rows, the point appears. Switch between nearest and linear; slide s* and N; drag a key.
 

@@ -7,7 +7,7 @@ import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { ARC_BOUNDS, arcCurve, keyHandles } from './kit/arc-keys';
 import { ArcTableView } from './kit/arc-table-view';
-import { bullets, el, para, readout, row, split } from './kit/layout';
+import { bullets, el, para, readout, row, scientific, split } from './kit/layout';
 import { MAX_N, SAMPLE_STOPS } from './arc-length-table';
 import type slide from './arc-length-table';
 import type { SlideContext, SlideInstance } from './types';
@@ -105,9 +105,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     input.setAttribute('aria-valuetext', `N = ${n} samples`);
     totals.set(`N = ${n}: length ${num(table.length, 4)}`);
     precise.set(`arcLength = ${num(L, 4)}`);
-    errOut.textContent = `Error ${err.toExponential(1)} (${num(L > 0 ? (100 * err) / L : 0, 3)} % short)`;
+    errOut.textContent = `Error ${scientific(err)} (${num(L > 0 ? (100 * err) / L : 0, 3)} % short)`;
     path.describe(
-      `${n} chords between ${n + 1} samples at equal steps of u; their total ${num(table.length, 4)} falls short of the precise length ${num(L, 4)} by ${err.toExponential(1)}.`,
+      `${n} chords between ${n + 1} samples at equal steps of u; their total ${num(table.length, 4)} falls short of the precise length ${num(L, 4)} by ${scientific(err)}.`,
     );
     path.invalidate();
   };

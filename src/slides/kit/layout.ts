@@ -78,3 +78,14 @@ export function atStep(
   apply(ctx.step);
   ctx.onStep(apply);
 }
+
+/** A small number as people write it: 4.8 × 10⁻², not the programmer's 4.8e-2 (1 digit after the point). */
+export function scientific(v: number, digits = 1): string {
+  if (!Number.isFinite(v)) return '—';
+  if (v === 0) return '0';
+  const [mant, exp] = v.toExponential(digits).split('e') as [string, string];
+  const e = Number(exp);
+  if (e === 0) return mant;
+  const sup = String(Math.abs(e)).replace(/\d/g, (d) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[Number(d)]!);
+  return `${mant.replace('-', '−')} × 10${e < 0 ? '⁻' : ''}${sup}`;
+}
