@@ -40,20 +40,31 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     y: [0, SPEED_MAX],
     xLabel: 'u',
     yLabel: '|P′(u)|',
-    caption: 'Arc length = the area under the speed |P′(u)|',
+    caption: 'Arc length = the area under |P′(u)|; red box: the guess (u₂ − u₁)·L',
     legend: false,
   });
   const faint = new CurveLine(300, { width: 4, color: surface().faint });
   const arc = new CurveLine(200, { width: 8, color: color('uniformS') });
   const chord = new Polyline({ capacity: 2, width: 4, color: color('uniformU') });
   const ends = new Dots({ capacity: 3, size: 18 });
-  path.add(faint, arc, chord, ends);
+  // Under the precise arc and wider: where the guess runs past u₂ (or falls short), the red shows.
+  const guessArc = new CurveLine(200, { width: 16, color: color('uniformU'), opacity: 0.45 });
+  path.add(faint, guessArc, arc, chord, ends);
   const hatch = new Polyline({ capacity: 4 * HATCH + 4, width: 3, color: color('uniformS'), opacity: 0.35 });
-  plot.panel.add(hatch);
+  // The naive guess drawn: on the plot a box of height L (the average speed) over [u₁, u₂], whose
+  // area is (u₂ − u₁)·L; on the curve, the stretch from u₁ that long, in the guess's red.
+  const guessBox = new Polyline({ capacity: 5, width: 4, color: color('uniformU') });
+  plot.panel.add(hatch, guessBox);
+
 
   let curve: Curve = arcCurve(ctx.params.keys);
   const speed = (u: number): number => Math.hypot(...curve.derivative(u));
   let plotReady = false;
+  const drawBox = (u0: number, u1: number, height: number): void => {
+    const [x0, y0] = plot.world(u0, 0);
+    const [x1, y1] = plot.world(u1, Math.min(SPEED_MAX, height));
+    guessBox.setPoints([x0, y0, 0, x0, y1, 0, x1, y1, 0, x1, y0, 0, x0, y0, 0], 5);
+  };
 
   const update = (): void => {
     const p = ctx.params;
@@ -79,6 +90,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       lines[0]!.textContent = `Precise arclength(${a.toFixed(2)}, ${b.toFixed(2)}) = ${num(exact, 3)}`;
       lines[1]!.textContent = `Chord |P(u₂) − P(u₁)| = ${num(chordLen, 3)} (off by ${num(exact - chordLen, 3)})`;
       lines[2]!.textContent = `(u₂ − u₁)·L = ${num(guess, 3)} (off by ${num(guess - exact, 3)}), L = ${num(L, 3)}`;
+      lines[2]!.style.color = color('uniformU');
+      const table = preciseArcLengthTable(curve, 400);
+      const from = arcLength(curve, 0, a);
+      guessArc.setCurveRange(curve, a, uAtArcLength(table, Math.min(L, from + guess), 'cubic'));
+      drawBox(a, b, L);
       path.describe(
         `Between u1 = ${a.toFixed(2)} and u2 = ${b.toFixed(2)} the curve is ${num(exact, 3)} long; the straight chord is ${num(chordLen, 3)}, the uniform guess (u2 − u1)·L is ${num(guess, 3)}.`,
       );
@@ -101,7 +117,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       const past = s1 + p.s > L ? ' (the curve ends first: clamped to u = 1)' : '';
       lines[0]!.textContent = `Precise u₂ = ${num(exactU, 3)}: arclength(u₁, u₂) = ${num(target - s1, 3)}${past}`;
       lines[1]!.textContent = `Naive u₁ + s/L = ${num(naiveU, 3)}: its arc length is ${num(naiveLen, 3)}, off by ${num(naiveLen - (target - s1), 3)}`;
-      lines[2]!.textContent = `L = ${num(L, 3)}`;
+      lines[2]!.textContent = `L = ${num(L, 3)}: the naive guess is the box of height L over [u₁, u₁ + s/L]`;
+      lines[2]!.style.color = '';
+      guessArc.setCurveRange(curve, u1, naiveU);
+      drawBox(u1, naiveU, L);
       path.describe(
         `From u1 = ${u1.toFixed(2)}, an arc length of ${num(p.s)} ends at u2 = ${num(exactU, 3)}; the naive u1 + s/L = ${num(naiveU, 3)} covers ${num(naiveLen, 3)} instead.`,
       );
@@ -117,7 +136,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     hatch.setPoints(h, 2 * HATCH + 2);
     if (plotReady) plot.setFn('|P′(u)|', speed);
     else {
-      plot.fn('|P′(u)|', color('catmullRom'), speed, 300);
+      // |P′(u)| in the uniform-u red here and on non-uniform-parameterization: one colour, one meaning.
+      plot.fn('|P′(u)|', color('uniformU'), speed, 300);
       plotReady = true;
     }
     path.invalidate();

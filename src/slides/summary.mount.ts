@@ -16,6 +16,8 @@ import './summary.css';
 const TABLE_ROWS = 100;
 type Ease = 'sine' | 'parabolic' | 'constant';
 const PROFILES: Record<Ease, SpeedProfile> = { sine: sineEase, parabolic: parabolicEase(0.3, 0.7), constant: constantSpeed };
+/** Where each speed curve is taught: the link of the "Speed curve" stage follows the choice. */
+const SPEED_SLIDE: Record<Ease, string> = { sine: 'sine-ease', parabolic: 'parabolic-ease', constant: 'constant-speed' };
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root, 'wide');
@@ -30,7 +32,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     keys: stage('keyframing', 'Keys'),
     curve: stage('catmull-rom', 'Space curve (Catmull-Rom)'),
     table: stage('arc-length-table', 'Arc-length table'),
-    speed: stage(ctx.params.ease === 'parabolic' ? 'parabolic-ease' : 'sine-ease', 'Speed curve'),
+    speed: stage(SPEED_SLIDE[ctx.params.ease as Ease], 'Speed curve'),
     frames: stage('speed-pipeline', 'In-betweens'),
   };
   const speedLink = stages.children[3]!.querySelector('a')!;
@@ -69,12 +71,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     for (let k = 0; k <= n; k++) buf[3 * k + 2] = 0;
     frames.setColor(color(ease));
     frames.setPoints(buf, n + 1);
-    speedLink.href = ctx.href(ease === 'parabolic' ? 'parabolic-ease' : 'sine-ease');
+    speedLink.href = ctx.href(SPEED_SLIDE[ease]);
     live.keys.textContent = `${KEYS} keys set by the animator`;
     live.curve.textContent = `through every key, length ${fmt(motion.length)}`;
     live.table.textContent = `${TABLE_ROWS} rows: s ↔ u`;
     live.speed.textContent = `${ease}: s(t), peak v ${fmt(PROFILES[ease].peakVelocity)}`;
-    live.frames.textContent = `${n} frames at equal t`;
+    // n equal steps of t give n + 1 dots, the first and last keys' frames included.
+    live.frames.textContent = `${n} steps of t: ${n + 1} frames, both ends included`;
     panel.describe(
       `A character runs along a Catmull-Rom curve of length ${fmt(motion.length)} through ${KEYS} keys with the ${ease} speed curve; ` +
         `${n} in-betweens at equal time steps ${ease === 'constant' ? 'are evenly spaced' : 'bunch near the ends'}.`,
