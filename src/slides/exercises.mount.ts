@@ -2,7 +2,7 @@ import { Dots } from '../scene/dots';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { EXERCISES } from './exercises/catalogue';
-import { choices } from './kit/controls';
+import { choices, slider } from './kit/controls';
 import { readProgress, type Progress } from './kit/exercise-progress';
 import { el, para, split } from './kit/layout';
 import type slide from './exercises';
@@ -22,6 +22,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   para(side, 'Each exercise checks itself: set the slide, press Check, read why. A hint comes after a wrong try.');
   choices(side, ctx, 'show', 'Show', { all: 'all', open: 'not solved yet', solved: 'solved' });
   const summary = para(side, '', 'exercises-summary');
+  slider(side, ctx, 'at', { label: 'Exercise', format: (i) => `${i}. ${EXERCISES[i - 1]?.title ?? ''}` });
+  const pointed = para(side, '', 'exercises-pointed');
   const list = el('ol', 'exercises-list', main);
 
   const panel = ctx.stage.panel(side, {
@@ -34,7 +36,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   line.setPoints([-0.5, 0, 0, EXERCISES.length - 0.5, 0, 0], 2);
   const open = new Dots({ capacity: EXERCISES.length, size: 22, ring: 4, color: color('key') });
   const done = new Dots({ capacity: EXERCISES.length, size: 22, color: color('key') });
-  panel.add(line, open, done);
+  const ring = new Dots({ capacity: 1, size: 40, ring: 5, color: color('accent') });
+  panel.add(line, open, done, ring);
 
   const progress = readProgress();
   const update = (): void => {
@@ -50,17 +53,22 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       if ((ctx.params.show === 'open' && ok) || (ctx.params.show === 'solved' && !ok)) return;
       const li = el('li', 'exercises-item', list);
       li.dataset.exercise = e.id;
+      li.value = i + 1;
+      if (i === ctx.params.at - 1) li.setAttribute('aria-current', 'true');
       const a = el('a', '', li, e.title);
       a.href = ctx.href(e.slide);
       el('span', 'exercises-standing', li, ` · ${standing(p)}`);
       el('p', 'exercises-task', li, e.task);
     });
     if (!list.children.length) el('li', 'exercises-empty', list, ctx.params.show === 'solved' ? 'None solved yet.' : 'All solved.');
+    const at = EXERCISES[ctx.params.at - 1]!;
+    ring.setPoints([ctx.params.at - 1, 0, 0], 1);
+    pointed.textContent = `Hint for “${at.title}”: ${at.hint}`;
     open.setPoints(xyOpen, xyOpen.length / 3);
     done.setPoints(xyDone, xyDone.length / 3);
     const text = `${solved} of ${EXERCISES.length} exercises solved in this session.`;
     summary.textContent = text;
-    panel.describe(`A line of ${EXERCISES.length} dots, one per exercise in lecture order; ${solved} filled (solved).`);
+    panel.describe(`A line of ${EXERCISES.length} dots, one per exercise in lecture order; ${solved} filled (solved); exercise ${ctx.params.at} ringed.`);
     panel.invalidate();
   };
   ctx.onParams(update);
