@@ -6,7 +6,7 @@ import tseslint from 'typescript-eslint';
 const DOM_GLOBALS = ['window', 'document', 'navigator', 'location', 'localStorage', 'requestAnimationFrame', 'HTMLElement'];
 
 export default tseslint.config(
-  { ignores: ['dist/**', 'dist-perf/**', 'node_modules/**', 'test-results/**', 'playwright-report/**'] },
+  { ignores: ['dist/**', 'packages/math/dist/**', 'dist-perf/**', 'node_modules/**', 'test-results/**', 'playwright-report/**'] },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {
