@@ -7,6 +7,8 @@ export default defineConfig({
     target: 'es2022',
     sourcemap: false,
     chunkSizeWarningLimit: 1200,
+    // dist/.vite/manifest.json: which chunks and styles each slide's demo needs (the download budget test reads it)
+    manifest: true,
     // The licence notices of what the build bundles (three.js, reveal.js, KaTeX), published with
     // the site: MIT asks that the notice travel with every copy (see CONTENT.md).
     license: { fileName: 'THIRD-PARTY-NOTICES.md' },

@@ -1,0 +1,87 @@
+// The download budget, read off a build: what an embed of one slide and the full deck's first view
+// fetch, JS + CSS, gzipped (zlib level 6, what web servers commonly send), from dist/.vite/manifest.json.
+// KaTeX's JS and CSS count where a slide needs them; fonts and images are not counted (the browser
+// fetches a KaTeX font only for glyphs on screen). Run: npx vite build && node scripts/budget.mjs
+import { existsSync, readFileSync } from 'node:fs';
+import { dirname, join, resolve } from 'node:path';
+import { gzipSync } from 'node:zlib';
+
+export const EMBED_BUDGET = 280 * 1024;
+export const DECK_BUDGET = 264 * 1024;
+
+/** The slide ids in lecture order, from the registry's ORDER. */
+export function slideOrder(root = '.') {
+  const src = readFileSync(join(root, 'src/slides/index.ts'), 'utf8');
+  const order = src.slice(src.indexOf('ORDER = ['), src.indexOf('] as const'));
+  return [...order.matchAll(/'([a-z0-9-]+)'/g)].map((m) => m[1]);
+}
+
+/**
+ * Whether a slide's demo typesets formulas: its source imports reach src/scene/formula.ts, which
+ * fetches KaTeX (JS and CSS, one dynamic chunk each) when the first formula is built.
+ */
+export function usesKatex(id, root = '.') {
+  const seen = new Set();
+  const todo = [resolve(root, `src/slides/${id}.mount.ts`)];
+  while (todo.length) {
+    const file = todo.pop();
+    if (seen.has(file)) continue;
+    seen.add(file);
+    if (file.endsWith('/src/scene/formula.ts')) return true;
+    for (const m of readFileSync(file, 'utf8').matchAll(/^import\s+(?!type\b)[^'"]*?['"](\.{1,2}\/[^'"]+)['"]/gm)) {
+      const base = resolve(dirname(file), m[1]);
+      const next = [`${base}.ts`, base].find((f) => f.endsWith('.ts') && existsSync(f));
+      if (next) todo.push(next);
+    }
+  }
+  return false;
+}
+
+/** Sizes of what each slide's embed and the deck's first view download. */
+export function measure(dist = 'dist', root = '.') {
+  const manifest = JSON.parse(readFileSync(join(dist, '.vite/manifest.json'), 'utf8'));
+  const gz = new Map();
+  const size = (file) => {
+    if (!gz.has(file)) gz.set(file, gzipSync(readFileSync(join(dist, file))).length);
+    return gz.get(file);
+  };
+  /** Every file a manifest entry loads with it: its chunk, its styles, its static imports' (not dynamic ones). */
+  const closure = (key, files = new Set()) => {
+    const e = manifest[key];
+    if (!e) throw new Error(`budget: no manifest entry ${key}`);
+    if (files.has(e.file)) return files;
+    files.add(e.file);
+    for (const c of e.css ?? []) files.add(c);
+    for (const i of e.imports ?? []) closure(i, files);
+    return files;
+  };
+  const total = (files) => [...files].reduce((s, f) => s + size(f), 0);
+  const entry = closure('index.html');
+  const katexKey = Object.keys(manifest).find((k) => /node_modules\/katex\/dist\/katex\.m?js$/.test(k));
+  const katexCss = Object.keys(manifest).find((k) => /node_modules\/katex\/dist\/katex(\.min)?\.css$/.test(k));
+  const withKatex = (files) => {
+    if (katexKey) closure(katexKey, files);
+    if (katexCss) files.add(manifest[katexCss].file);
+    return files;
+  };
+  const demo = (id, files) => {
+    closure(`src/slides/${id}.mount.ts`, files);
+    return usesKatex(id, root) ? withKatex(files) : files;
+  };
+  const slides = slideOrder(root).map((id) => ({ id, bytes: total(demo(id, new Set(entry))), katex: usesKatex(id, root) }));
+  // the deck opens on the title and fetches its neighbour ahead (a fetched demo builds no formula yet)
+  const [first, second] = slideOrder(root);
+  const deckFiles = closure(`src/slides/${second}.mount.ts`, demo(first, new Set(entry)));
+  const katex = katexKey ? total(withKatex(new Set())) : 0;
+  return { entry: total(entry), deck: total(deckFiles), katex, slides };
+}
+
+if (import.meta.url === `file://${process.argv[1]}`) {
+  const r = measure();
+  const kib = (b) => `${(b / 1024).toFixed(1)} KiB`;
+  console.log(`entry (index.html and its imports): ${kib(r.entry)}; KaTeX JS + CSS: ${kib(r.katex)}`);
+  console.log(`deck, first view (title + keyframing prefetched): ${kib(r.deck)} of ${kib(DECK_BUDGET)}`);
+  const sorted = [...r.slides].sort((a, b) => b.bytes - a.bytes);
+  console.log(`embeds: largest ${sorted[0].id} ${kib(sorted[0].bytes)}, smallest ${sorted.at(-1).id} ${kib(sorted.at(-1).bytes)}, budget ${kib(EMBED_BUDGET)}`);
+  for (const s of r.slides) console.log(`  ${s.id.padEnd(30)} ${kib(s.bytes).padStart(10)}${s.katex ? '  (KaTeX)' : ''}`);
+}
