@@ -5,6 +5,8 @@ export interface ChromeActions {
   link(): string;
   embedCode(): string;
   fullLecture(): string;
+  /** This slide's state as JSON: the permalink's fields and values (what clampParams accepts back). */
+  json?(): string;
   /** This slide in the study view (the whole lecture as one page), if the toolbar offers it. */
   study?(): string;
 }
@@ -51,6 +53,11 @@ export function slideToolbar(embed: boolean, a: ChromeActions): HTMLElement {
     const copyEmbed = button('Copy embed code', 'Copy an <iframe> for a course page', () =>
       void copy(a.embedCode(), copyEmbed),
     );
+    if (a.json) {
+      const copyJson = button('Copy state', "Copy this slide's state as JSON (the same fields and values as the link)", () =>
+        void copy(a.json!(), copyJson),
+      );
+    }
   }
   return bar;
 }

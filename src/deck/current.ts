@@ -79,6 +79,7 @@ export class CurrentSlide {
       reset: () => m.state.reset(),
       link: () => loc.link(),
       embedCode: () => embedSnippet(location.href, slide.id, this.query(), slide.title),
+      json: () => JSON.stringify(m.state.values, null, 2),
       fullLecture: () => loc.link(),
       study: () => viewLink(location.href, 'study', slide.id, this.query()),
     });

@@ -36,3 +36,5 @@ export * from './frames';
 export * from './equal-u';
 export * from './band';
 export * from './peak';
+export * from './export-css';
+export * from './export-path';

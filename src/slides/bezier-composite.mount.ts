@@ -17,6 +17,7 @@ import type { SlideContext, SlideInstance } from './types';
 import './catmull-rom.css'; // the predict box under the panel
 import { bezierG1 } from './exercises/curves';
 import { exercise } from './kit/exercise';
+import { copyAs, curveItems } from './kit/copy-as';
 
 /** Index of the joint p4 and of its neighbours p3, p5 in the 7 controls. */
 const J = 3;
@@ -144,6 +145,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     rule: (next, moved, before) => enforceJoint(next, moved, ctx.params.joint, before[J]),
   });
   exercise(side, ctx, bezierG1);
+  copyAs(side, () => curveItems(bezierSpline(ctx.params.p)));
   ctx.onParams(update);
   update();
 }

@@ -16,6 +16,7 @@ import type slide from './bezier';
 import type { SlideContext, SlideInstance } from './types';
 import { bezierPeak } from './exercises/curves';
 import { exercise } from './kit/exercise';
+import { copyAs, curveItems } from './kit/copy-as';
 
 /** Barb length of the arrows in CSS px. */
 const HEAD_PX = 18;
@@ -135,6 +136,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     color: (i) => (i === 0 || i === 3 ? color('bezier') : color('key')),
   });
   exercise(side, ctx, bezierPeak);
+  copyAs(side, () => curveItems(bezierSpline(ctx.params.p)));
   ctx.onParams(update);
   update();
 }

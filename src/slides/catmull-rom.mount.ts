@@ -17,6 +17,7 @@ import type { SlideContext, SlideInstance } from './types';
 import './catmull-rom.css';
 import { catmullRomBand } from './exercises/curves';
 import { exercise } from './kit/exercise';
+import { copyAs, curveItems } from './kit/copy-as';
 
 const BOUNDS = { x: [-2.2, 2.2], y: [-1.2, 1.2] } as const;
 /** The "cardinal" tension c of tools whose tangent is (1 − c)/2 · (p_{i+1} − p_{i−1}): c = 1 − 2s. */
@@ -148,6 +149,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     visible: (p) => p.ends === 'extra points',
   });
   exercise(side, ctx, catmullRomBand);
+  copyAs(side, () => { const { p, s, ends, extra } = ctx.params; return curveItems(slideSpline(p, s, ends, extra), ends === 'extrapolate' ? { points: p, tension: s } : undefined); });
   ctx.onParams(update);
   update();
 }

@@ -7,6 +7,7 @@ import { slider } from './kit/controls';
 import { bullets, readout, row, split } from './kit/layout';
 import type slide from './constant-speed';
 import type { SlideContext, SlideInstance } from './types';
+import { copyAs, easingItems } from './kit/copy-as';
 
 /** The plots run a little before 0 and after 1, where the object stands still, so the jumps show. */
 const T_RANGE: [number, number] = [-0.2, 1.2];
@@ -54,6 +55,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     draw(clock.t);
   };
   clock.onTick(draw);
+  copyAs(side, () => easingItems(constantSpeed));
   ctx.onParams(update);
   update();
 }

@@ -10,6 +10,7 @@ import type slide from './hermite';
 import type { SlideContext, SlideInstance } from './types';
 import { hermiteThrough } from './exercises/curves';
 import { exercise } from './kit/exercise';
+import { copyAs, curveItems } from './kit/copy-as';
 import './hermite.css';
 
 const B = { x: [-2.4, 2.4] as const, y: [-2, 2] as const };
@@ -52,6 +53,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     );
   };
   exercise(side, ctx, hermiteThrough, { panel });
+  copyAs(side, () => curveItems(hermiteSpline(ctx.params.p, ctx.params.t)));
   ctx.onParams(update);
   update();
 }

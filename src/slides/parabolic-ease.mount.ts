@@ -11,6 +11,7 @@ import type slide from './parabolic-ease';
 import type { SlideContext, SlideInstance } from './types';
 import { decelTwice } from './exercises/eases';
 import { exercise } from './kit/exercise';
+import { copyAs, easingItems } from './kit/copy-as';
 import './kit/world-label.css'; // builds .world-label labels itself
 
 /** Hatching under the trapezoid (the kit has no fill): one meander, up, along v, down, along the axis. */
@@ -86,6 +87,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   };
   clock.onTick(draw);
   exercise(side, ctx, decelTwice);
+  copyAs(side, () => easingItems(parabolicEase(ctx.params.t1, ctx.params.t2)));
   ctx.onParams(update);
   update();
 }

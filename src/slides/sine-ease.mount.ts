@@ -9,6 +9,7 @@ import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { el, readout, row, split } from './kit/layout';
 import type slide from './sine-ease';
 import type { SlideContext, SlideInstance } from './types';
+import { copyAs, easingItems } from './kit/copy-as';
 import './sine-ease.css';
 
 const HALF_PI = Math.PI / 2;
@@ -83,6 +84,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     draw(clock.t);
   };
   clock.onTick(draw);
+  copyAs(side, () => easingItems(sineEase));
   ctx.onParams(update);
   update();
 }

@@ -12,6 +12,7 @@ import type slide from './sine-linear-ease';
 import type { SlideContext, SlideInstance } from './types';
 import { peakVelocityLimit } from './exercises/eases';
 import { exercise } from './kit/exercise';
+import { copyAs, easingItems } from './kit/copy-as';
 import './sine-linear-ease.css';
 
 const FORMULA = String.raw`s(t) = \frac{1}{f}\begin{cases}
@@ -88,6 +89,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   };
   clock.onTick(draw);
   exercise(side, ctx, peakVelocityLimit);
+  copyAs(side, () => easingItems(sineLinearEase(ctx.params.k1, ctx.params.k2)));
   ctx.onParams(update);
   update();
 }

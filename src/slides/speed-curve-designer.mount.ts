@@ -9,6 +9,7 @@ import { el, para, row, split } from './kit/layout';
 import { MAX_POINTS } from './speed-curve-designer';
 import type slide from './speed-curve-designer';
 import type { SlideContext, SlideInstance } from './types';
+import { copyAs, easingItems } from './kit/copy-as';
 import './speed-curve-designer.css';
 
 /** Smallest gap in t between neighbours, so t increases strictly (the interpolant needs it). */
@@ -143,6 +144,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     draw(clock.t);
   };
   clock.onTick(draw);
+  copyAs(side, () => easingItems(profile));
   ctx.onParams(update);
   update();
 }

@@ -1,0 +1,89 @@
+import {
+  cssLinear,
+  cubicBezierFit,
+  svgPathData,
+  threeBezierCode,
+  threeCatmullRomCode,
+  type PiecewiseCubic,
+  type Point,
+  type SpeedProfile,
+} from '../../math';
+import { el } from './layout';
+import './copy-as.css';
+
+/** One entry of a Copy as … menu: its label (may state an error) and the text it copies. */
+export interface CopyItem {
+  readonly label: string;
+  readonly text: string;
+}
+
+/** A cubic-bezier() counts as a good fit below this largest distance error (it is offered above too, with its error). */
+export const GOOD_BEZIER_FIT = 0.01;
+
+/** A speed profile: CSS linear() (error ≤ 1e-3) and the best cubic-bezier() with its largest error. */
+export function easingItems(profile: SpeedProfile): CopyItem[] {
+  const lin = cssLinear(profile, 1e-3);
+  const fit = cubicBezierFit(profile);
+  const fits = fit.maxError <= GOOD_BEZIER_FIT ? 'a good fit' : 'a rough fit';
+  return [
+    { label: `CSS linear() easing: ${lin.stops} stops, distance error ≤ ${lin.maxError.toExponential(1)}`, text: lin.css },
+    { label: `CSS cubic-bezier(): ${fits}, largest distance error ${fit.maxError.toFixed(3)}`, text: fit.css },
+  ];
+}
+
+/** A 2-D curve: SVG path data (y up → down), three.js Bézier segments, and for Catmull-Rom its three.js curve. */
+export function curveItems(curve: PiecewiseCubic, catmullRom?: { points: readonly Point[]; tension: number }): CopyItem[] {
+  const items: CopyItem[] = [
+    { label: 'SVG path d (cubic Béziers, y flipped for SVG)', text: svgPathData(curve) },
+    { label: 'three.js: CurvePath of CubicBezierCurve3', text: threeBezierCode(curve) },
+  ];
+  if (catmullRom)
+    items.push({ label: `three.js: CatmullRomCurve3, tension ${catmullRom.tension}`, text: threeCatmullRomCode(catmullRom.points, catmullRom.tension) });
+  return items;
+}
+
+/**
+ * "Copy as …": a closed one-line menu; opening it computes the items from the slide's current state
+ * (`items()`), each a button that copies its text. Where the clipboard is refused (a sandboxed frame,
+ * plain http) the text is shown selected in a read-only box instead, to copy by hand.
+ */
+export function copyAs(parent: HTMLElement, items: () => CopyItem[]): HTMLDetailsElement {
+  const box = el('details', 'copy-as', parent);
+  el('summary', 'copy-as-title', box, 'Copy as …');
+  const list = el('div', 'copy-as-list', box);
+  const status = el('p', 'copy-as-status', box);
+  status.setAttribute('role', 'status');
+  const shown = el('textarea', 'copy-as-text', box);
+  shown.readOnly = true;
+  shown.hidden = true;
+  shown.setAttribute('aria-label', 'Text to copy');
+  const fill = (): void => {
+    list.replaceChildren();
+    status.textContent = '';
+    shown.hidden = true;
+    for (const item of items()) {
+      const b = el('button', 'control-button copy-as-item', list, item.label);
+      b.type = 'button';
+      b.addEventListener('click', () => {
+        shown.value = item.text;
+        const fallback = (): void => {
+          shown.hidden = false;
+          shown.select();
+          status.textContent = 'The clipboard is not available here: the text is selected below, copy it with Ctrl+C.';
+        };
+        try {
+          void navigator.clipboard.writeText(item.text).then(() => {
+            shown.hidden = true;
+            status.textContent = `Copied: ${item.label.split(':')[0]}.`;
+          }, fallback);
+        } catch {
+          fallback();
+        }
+      });
+    }
+  };
+  box.addEventListener('toggle', () => {
+    if (box.open) fill();
+  });
+  return box;
+}
