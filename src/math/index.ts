@@ -40,3 +40,5 @@ export * from './band';
 export * from './peak';
 export * from './grid-range';
 export * from './runge-fit';
+export * from './export-css';
+export * from './export-path';

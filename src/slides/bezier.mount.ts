@@ -17,6 +17,7 @@ import type { SlideContext, SlideInstance } from './types';
 import './bezier.css';
 import { bezierPeak } from './exercises/curves';
 import { exercise } from './kit/exercise';
+import { copyAs, curveItems } from './kit/copy-as';
 
 /** Barb length of the arrows in CSS px. */
 const HEAD_PX = 18;
@@ -183,6 +184,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     color: (i) => (i === 0 || i === 3 ? color('bezier') : color('key')),
   });
   exercise(side, ctx, bezierPeak);
+  copyAs(side, () => curveItems(bezierSpline(ctx.params.p)));
   ctx.onParams(update);
   update();
 }

@@ -12,6 +12,7 @@ import type slide from './parabolic-ease';
 import type { SlideContext, SlideInstance } from './types';
 import { decelTwice } from './exercises/eases';
 import { exercise } from './kit/exercise';
+import { copyAs, easingItems } from './kit/copy-as';
 import './kit/world-label.css'; // builds .world-label labels itself
 import './parabolic-ease.css';
 
@@ -104,6 +105,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   };
   clock.onTick(draw);
   exercise(side, ctx, decelTwice);
+  copyAs(side, () => easingItems(parabolicEase(ctx.params.t1, ctx.params.t2)));
   ctx.onParams(update);
   update();
 }
