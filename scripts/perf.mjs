@@ -7,14 +7,18 @@ import { execSync } from 'node:child_process';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { findChromium } from './ensure-chromium.mjs';
+import { measurePhone } from './perf-phone.mjs';
 import { serve } from './serve.mjs';
 
 const W = 1280;
 const H = 720;
 const PLAY_MS = Number(process.env.PERF_PLAY_MS ?? 3000);
 const DRAG_MS = Number(process.env.PERF_DRAG_MS ?? 2000);
-const CHANGES = Number(process.env.PERF_CHANGES ?? 500);
-const only = process.env.PERF_SLIDES?.split(',');
+const CHANGES = process.env.PERF_PHONE === 'only' ? 0 : Number(process.env.PERF_CHANGES ?? 500);
+const PHONE_ONLY = process.env.PERF_PHONE === 'only';
+const only = PHONE_ONLY ? [] : process.env.PERF_SLIDES?.split(',');
+// PERF_PORT: where the site is served (the blank page on the next port), for runs side by side.
+const PORT = Number(process.env.PERF_PORT ?? 4280);
 // How Chromium runs on a laptop without a GPU: SwiftShader renders WebGL only, the compositor works
 // in software ("WebGL fallback" in Chromium's docs/gpu/swiftshader.md). PERF_COMPOSITING=swiftshader
 // instead runs the compositor on SwiftShader too, as GPU-less test bots do to exercise GPU code
@@ -24,7 +28,7 @@ const COMPOSITING = process.env.PERF_COMPOSITING === 'swiftshader' ? 'swiftshade
 
 execSync('npx vite build perf --outDir ../dist-perf --emptyOutDir --base ./ --logLevel error', { stdio: 'inherit' });
 
-const servers = [await serve('dist', 4280), await serve('dist-perf', 4281)];
+const servers = [await serve('dist', PORT), await serve('dist-perf', PORT + 1)];
 
 const browser = await chromium.launch({
   executablePath: findChromium(),
@@ -48,7 +52,7 @@ deck.on('pageerror', (e) => errors.push(e.message));
 deck.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
 
 const t0 = Date.now();
-await deck.goto('http://127.0.0.1:4280/#/title');
+await deck.goto(`http://127.0.0.1:${PORT}/#/title`);
 await deck.waitForSelector('html[data-ready="1"]');
 await deck.waitForFunction(() => window.__deck.firstDrawAt() > 0);
 const firstFrameMs = await deck.evaluate(() => window.__deck.firstDrawAt());
@@ -160,7 +164,7 @@ for (const id of ids.filter((i) => !only || only.includes(i))) {
   const work = await deck.evaluate(() => window.__deck.frameWork());
   // The blank page runs only while it is measured: left running, it would compete with the deck.
   await blank.bringToFront();
-  await blank.goto('http://127.0.0.1:4281/');
+  await blank.goto(`http://127.0.0.1:${PORT + 1}/`);
   await blank.waitForTimeout(300);
   const base = await intervals(blank, 1500);
   await blank.goto('about:blank');
@@ -211,6 +215,12 @@ const initialBytes = (dir) => {
 const deckBytes = initialBytes('dist');
 const blankBytes = initialBytes('dist-perf');
 
+// The study view and a reflowed embed on a phone (PERF_PHONE=0 skips them; PERF_PHONE=only runs nothing else).
+const phoneLines =
+  process.env.PERF_PHONE === '0'
+    ? []
+    : await measurePhone(browser, { deckUrl: `http://127.0.0.1:${PORT}/`, blankUrl: `http://127.0.0.1:${PORT + 1}/`, intervals, pct, dragMs: DRAG_MS });
+
 await browser.close();
 for (const s of servers) s.stop();
 
@@ -230,6 +240,7 @@ lines.push('');
 lines.push(`- Initial JS + CSS, gzip: deck ${(deckBytes / 1024).toFixed(1)} KiB (budget 300 KiB: ${ok(deckBytes < 300 * 1024)}); bare three.js scene built the same way ${(blankBytes / 1024).toFixed(1)} KiB.`);
 lines.push(`- First drawn frame of \`title\`: ${f(firstFrameMs, 0)} ms after navigation start.`);
 lines.push(`- After ${CHANGES} slide changes: JS heap ${f((heap1 - heap0) / 1048576, 2)} MiB from baseline (budget 2 MiB: ${ok(heap1 - heap0 < 2 * 1048576)}); renderer geometries ${mem1.geometries} vs ${mem0.geometries}, textures ${mem1.textures} vs ${mem0.textures} (${ok(mem1.geometries <= mem0.geometries && mem1.textures <= mem0.textures)}); canvases in the window: ${contexts}.`);
+lines.push(...phoneLines);
 if (errors.length) lines.push(`- Page errors: ${errors.length}: ${errors.slice(0, 3).join(' | ')}`);
 const out = lines.join('\n');
 console.log(out);
