@@ -24,6 +24,10 @@ export class StudyMounts {
   private readonly tickets = new Map<string, number>();
   private readonly near: IntersectionObserver;
   private readonly far: IntersectionObserver;
+  /** Which demos are on screen: a demo scrolled out of the window holds its playing clocks till it is back. */
+  private readonly shown: IntersectionObserver;
+  private readonly onScreen = new Set<string>();
+  private readonly held = new Map<string, Mounted['stage']['clocks']>();
   private readonly byBody = new Map<Element, Slide<ParamSpec>>();
   /** Every mount and unmount since the page opened (the browser test reads it). */
   readonly log: { mounts: number; unmounts: number } = { mounts: 0, unmounts: 0 };
@@ -44,9 +48,19 @@ export class StudyMounts {
     for (const s of o.slides) this.byBody.set(o.bodies.get(s.id)!, s);
     this.near = new IntersectionObserver((es) => this.seen(es, true), { rootMargin: NEAR });
     this.far = new IntersectionObserver((es) => this.seen(es, false), { rootMargin: FAR });
+    this.shown = new IntersectionObserver((es) => {
+      for (const e of es) {
+        const id = this.byBody.get(e.target)?.id;
+        if (!id) continue;
+        if (e.isIntersecting) this.onScreen.add(id);
+        else this.onScreen.delete(id);
+        this.hold(id);
+      }
+    });
     for (const body of this.byBody.keys()) {
       this.near.observe(body);
       this.far.observe(body);
+      this.shown.observe(body);
     }
   }
 
@@ -81,6 +95,23 @@ export class StudyMounts {
       const slide = this.o.slides.find((s) => s.id === id)!;
       this.unmount(slide);
       void this.mount(slide);
+    }
+  }
+
+  /**
+   * Off screen, a demo's playing clocks pause (nobody sees them, and each would redraw every frame);
+   * back on screen, the ones that were playing play on.
+   */
+  private hold(id: string): void {
+    const m = this.mounted.get(id);
+    if (!m) return;
+    if (this.onScreen.has(id)) {
+      for (const c of this.held.get(id) ?? []) c.play();
+      this.held.delete(id);
+    } else if (!this.held.has(id)) {
+      const playing = m.stage.clocks.filter((c) => c.playing);
+      for (const c of playing) c.pause();
+      this.held.set(id, playing);
     }
   }
 
@@ -143,6 +174,7 @@ export class StudyMounts {
     body.dataset.mounted = '1';
     this.mounted.set(slide.id, m);
     this.log.mounts++;
+    this.hold(slide.id);
   }
 
   /** Give the demo back, keeping its state and step, and the section's height (the page must not jump). */
@@ -151,6 +183,7 @@ export class StudyMounts {
     const m = this.mounted.get(slide.id);
     if (!m) return;
     this.saved.set(slide.id, { values: m.state.values, step: m.currentStep });
+    this.held.delete(slide.id);
     const body = this.o.bodies.get(slide.id)!;
     body.style.minHeight = `${body.offsetHeight}px`;
     m.dispose();
@@ -162,6 +195,7 @@ export class StudyMounts {
   dispose(): void {
     this.near.disconnect();
     this.far.disconnect();
+    this.shown.disconnect();
     for (const m of this.mounted.values()) m.dispose();
     this.mounted.clear();
   }

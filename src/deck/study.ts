@@ -145,6 +145,7 @@ function installStudyProbe(mounts: StudyMounts, group: StageGroup, shared: Share
         return m ? copy(m.state.values) : null;
       },
       step: (id: string) => mounts.get(id)?.currentStep ?? null,
+      playing: (id: string) => mounts.get(id)?.stage.clocks.some((c) => c.playing) ?? false,
       memory: () => ({ ...(shared?.renderer?.info.memory ?? { geometries: 0, textures: 0 }) }),
       hasWebGL: () => !!shared?.renderer,
     }),

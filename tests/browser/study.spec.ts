@@ -13,6 +13,7 @@ interface StudyProbe {
   log(): { mounts: number; unmounts: number };
   params(id: string): Record<string, unknown> | null;
   memory(): { geometries: number; textures: number };
+  playing(id: string): boolean;
 }
 const study = <T>(page: Page, f: (s: StudyProbe) => T): Promise<T> =>
   page.evaluate(`(${f.toString()})(window.__study)`) as Promise<T>;
@@ -77,6 +78,7 @@ test.describe('on a phone', () => {
     // Down the page a window at a time: what is on screen is mounted, what is far away is not.
     let most = 0;
     let drewHermite = false;
+    let playedOnScreen = 0;
     // The page grows and shrinks as demos mount: go on until the window is at its end.
     for (let y = 0, end = false; !end; y += 1600) {
       end = await page.evaluate((y) => {
@@ -87,6 +89,18 @@ test.describe('on a phone', () => {
       const mounted = await study(page, (s) => s.mounted());
       most = Math.max(most, mounted.length);
       expect(await glContexts(page), `WebGL contexts at y = ${y}`).toBe(1);
+      // A demo out of the window holds its clock; one in it plays (20 slides autoplay).
+      const clocks = await page.evaluate(() => {
+        const s = (window as unknown as { __study: StudyProbe }).__study;
+        const off = (id: string): boolean => {
+          const b = document.querySelector(`section[data-slide="${id}"] .study-body`)!.getBoundingClientRect();
+          return b.bottom <= 0 || b.top >= window.innerHeight;
+        };
+        const m = s.mounted();
+        return { offPlaying: m.filter((id) => off(id) && s.playing(id)), onPlaying: m.filter((id) => !off(id) && s.playing(id)) };
+      });
+      expect(clocks.offPlaying, `demos playing out of the window at y = ${y}`).toEqual([]);
+      playedOnScreen += clocks.onPlaying.length;
       if (!drewHermite && mounted.includes('hermite')) {
         const view = page.locator('section[data-slide="hermite"] .panel-view').first();
         if (await view.isVisible()) {
@@ -98,6 +112,7 @@ test.describe('on a phone', () => {
       }
     }
     expect(drewHermite).toBe(true);
+    expect(playedOnScreen, 'autoplaying demos play while on screen').toBeGreaterThan(5);
     const down = await study(page, (s) => ({ log: s.log(), mounted: s.mounted(), stages: s.stages() }));
     expect(down.mounted, 'at the bottom').toContain('summary');
     expect(down.mounted, 'at the bottom').not.toContain('title');
