@@ -62,13 +62,14 @@ test.describe('on a phone', () => {
     await page.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
     await expect(page.locator('html')).toHaveClass(/\bstudy\b/);
     const ids = slideIds();
-    expect(ids).toHaveLength(41);
+    // The lecture's 41 slides, and whatever the registry lists after them (the exercises).
+    expect(ids.length).toBeGreaterThanOrEqual(41);
     expect(await study(page, (s) => s.sections())).toEqual(ids);
-    await expect(page.locator('section.study-slide')).toHaveCount(41);
+    await expect(page.locator('section.study-slide')).toHaveCount(ids.length);
     // One h1, the lecture's; the title slide's own h1 is not a heading here.
     await expect(page.locator('h1:not([role="none"])')).toHaveCount(1);
-    await expect(page.locator('main section.study-slide > h2')).toHaveCount(41);
-    await expect(page.locator('nav[aria-label="Contents"] a[href^="#/"]')).toHaveCount(41);
+    await expect(page.locator('main section.study-slide > h2')).toHaveCount(ids.length);
+    await expect(page.locator('nav[aria-label="Contents"] a[href^="#/"]')).toHaveCount(ids.length);
     await expect(page.locator('.study-switch')).toBeVisible();
 
     const cdp = await page.context().newCDPSession(page);
@@ -114,17 +115,17 @@ test.describe('on a phone', () => {
     expect(drewHermite).toBe(true);
     expect(playedOnScreen, 'autoplaying demos play while on screen').toBeGreaterThan(5);
     const down = await study(page, (s) => ({ log: s.log(), mounted: s.mounted(), stages: s.stages() }));
-    expect(down.mounted, 'at the bottom').toContain('summary');
+    expect(down.mounted, 'at the bottom').toContain(ids.at(-1));
     expect(down.mounted, 'at the bottom').not.toContain('title');
     expect(down.stages).toBe(down.mounted.length);
-    expect(down.log.mounts).toBeGreaterThanOrEqual(41);
+    expect(down.log.mounts).toBeGreaterThanOrEqual(ids.length);
     expect(down.log.unmounts, 'demos given back on the way down').toBeGreaterThanOrEqual(30);
     expect(most, 'demos mounted at once').toBeLessThanOrEqual(8);
 
     // Back to the top: the far demos are given back, the GPU resources and the heap with them.
     await page.evaluate(() => window.scrollTo(0, 0));
     await settled(page);
-    await page.waitForFunction(() => !(window as unknown as { __study: StudyProbe }).__study.mounted().includes('summary'));
+    await page.waitForFunction((last) => !(window as unknown as { __study: StudyProbe }).__study.mounted().includes(last), ids.at(-1)!);
     const mem1 = await study(page, (s) => s.memory());
     expect(mem1.geometries, 'geometries back at the top').toBeLessThanOrEqual(mem0.geometries);
     expect(mem1.textures, 'textures back at the top').toBeLessThanOrEqual(mem0.textures);
