@@ -35,7 +35,7 @@ export function slideToolbar(embed: boolean, a: ChromeActions): HTMLElement {
     bar.append(open);
     if (a.study) {
       const study = document.createElement('a');
-      study.className = 'open-full open-study';
+      study.className = 'open-study';
       study.textContent = 'read as one page';
       study.title = 'The whole lecture as one page, with every demo and the notes (study view)';
       study.target = '_blank';

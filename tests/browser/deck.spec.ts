@@ -70,7 +70,20 @@ test('embed mode shows one slide, without deck chrome, with a link to the full l
   await expect(link).toHaveText('open in the full lecture');
   expect(await link.getAttribute('href')).toMatch(/#\/keyframing$/);
   expect(await link.getAttribute('href')).not.toContain('embed');
+  // Beside it, the same slide in the study view (the whole lecture as one page).
+  const study = page.locator('a.open-study');
+  await expect(study).toHaveText('read as one page');
+  expect(await study.getAttribute('href')).toMatch(/\?view=study#\/keyframing$/);
   expect(await drawsInside(page, page.locator('.panel-view').first())).toBe(true);
+  expectClean(problems);
+});
+
+test("reveal's help (?) links to the study view at the slide on screen", async ({ page, problems }) => {
+  await open(page, '#/bezier');
+  await page.keyboard.press('Shift+Slash');
+  const link = page.locator('.r-overlay-help-content .help-study a');
+  await expect(link).toBeVisible();
+  expect(await link.getAttribute('href')).toMatch(/\?view=study#\/bezier$/);
   expectClean(problems);
 });
 
