@@ -13,6 +13,7 @@ interface StudyProbe {
   log(): { mounts: number; unmounts: number };
   params(id: string): Record<string, unknown> | null;
   memory(): { geometries: number; textures: number };
+  playing(id: string): boolean;
 }
 const study = <T>(page: Page, f: (s: StudyProbe) => T): Promise<T> =>
   page.evaluate(`(${f.toString()})(window.__study)`) as Promise<T>;
@@ -61,13 +62,14 @@ test.describe('on a phone', () => {
     await page.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
     await expect(page.locator('html')).toHaveClass(/\bstudy\b/);
     const ids = slideIds();
-    expect(ids).toHaveLength(41);
+    // The lecture's 41 slides, and whatever the registry lists after them (the exercises).
+    expect(ids.length).toBeGreaterThanOrEqual(41);
     expect(await study(page, (s) => s.sections())).toEqual(ids);
-    await expect(page.locator('section.study-slide')).toHaveCount(41);
+    await expect(page.locator('section.study-slide')).toHaveCount(ids.length);
     // One h1, the lecture's; the title slide's own h1 is not a heading here.
     await expect(page.locator('h1:not([role="none"])')).toHaveCount(1);
-    await expect(page.locator('main section.study-slide > h2')).toHaveCount(41);
-    await expect(page.locator('nav[aria-label="Contents"] a[href^="#/"]')).toHaveCount(41);
+    await expect(page.locator('main section.study-slide > h2')).toHaveCount(ids.length);
+    await expect(page.locator('nav[aria-label="Contents"] a[href^="#/"]')).toHaveCount(ids.length);
     await expect(page.locator('.study-switch')).toBeVisible();
 
     const cdp = await page.context().newCDPSession(page);
@@ -77,6 +79,7 @@ test.describe('on a phone', () => {
     // Down the page a window at a time: what is on screen is mounted, what is far away is not.
     let most = 0;
     let drewHermite = false;
+    let playedOnScreen = 0;
     // The page grows and shrinks as demos mount: go on until the window is at its end.
     for (let y = 0, end = false; !end; y += 1600) {
       end = await page.evaluate((y) => {
@@ -87,6 +90,18 @@ test.describe('on a phone', () => {
       const mounted = await study(page, (s) => s.mounted());
       most = Math.max(most, mounted.length);
       expect(await glContexts(page), `WebGL contexts at y = ${y}`).toBe(1);
+      // A demo out of the window holds its clock; one in it plays (20 slides autoplay).
+      const clocks = await page.evaluate(() => {
+        const s = (window as unknown as { __study: StudyProbe }).__study;
+        const off = (id: string): boolean => {
+          const b = document.querySelector(`section[data-slide="${id}"] .study-body`)!.getBoundingClientRect();
+          return b.bottom <= 0 || b.top >= window.innerHeight;
+        };
+        const m = s.mounted();
+        return { offPlaying: m.filter((id) => off(id) && s.playing(id)), onPlaying: m.filter((id) => !off(id) && s.playing(id)) };
+      });
+      expect(clocks.offPlaying, `demos playing out of the window at y = ${y}`).toEqual([]);
+      playedOnScreen += clocks.onPlaying.length;
       if (!drewHermite && mounted.includes('hermite')) {
         const view = page.locator('section[data-slide="hermite"] .panel-view').first();
         if (await view.isVisible()) {
@@ -98,18 +113,19 @@ test.describe('on a phone', () => {
       }
     }
     expect(drewHermite).toBe(true);
+    expect(playedOnScreen, 'autoplaying demos play while on screen').toBeGreaterThan(5);
     const down = await study(page, (s) => ({ log: s.log(), mounted: s.mounted(), stages: s.stages() }));
-    expect(down.mounted, 'at the bottom').toContain('summary');
+    expect(down.mounted, 'at the bottom').toContain(ids.at(-1));
     expect(down.mounted, 'at the bottom').not.toContain('title');
     expect(down.stages).toBe(down.mounted.length);
-    expect(down.log.mounts).toBeGreaterThanOrEqual(41);
+    expect(down.log.mounts).toBeGreaterThanOrEqual(ids.length);
     expect(down.log.unmounts, 'demos given back on the way down').toBeGreaterThanOrEqual(30);
     expect(most, 'demos mounted at once').toBeLessThanOrEqual(8);
 
     // Back to the top: the far demos are given back, the GPU resources and the heap with them.
     await page.evaluate(() => window.scrollTo(0, 0));
     await settled(page);
-    await page.waitForFunction(() => !(window as unknown as { __study: StudyProbe }).__study.mounted().includes('summary'));
+    await page.waitForFunction((last) => !(window as unknown as { __study: StudyProbe }).__study.mounted().includes(last), ids.at(-1)!);
     const mem1 = await study(page, (s) => s.memory());
     expect(mem1.geometries, 'geometries back at the top').toBeLessThanOrEqual(mem0.geometries);
     expect(mem1.textures, 'textures back at the top').toBeLessThanOrEqual(mem0.textures);
