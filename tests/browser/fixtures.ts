@@ -96,3 +96,13 @@ export function expectClean(problems: Problems): void {
   expect(problems.console, 'console errors').toEqual([]);
   expect(problems.csp, 'CSP violations').toEqual([]);
 }
+
+/**
+ * Open the speaker view the way a lecturer does, by pressing S in the lecture window: the pair's
+ * key travels in the popup's URL (src/deck/sync.ts). Resolves with the speaker view, ready.
+ */
+export async function openSpeaker(audience: Page): Promise<Page> {
+  const [speaker] = await Promise.all([audience.waitForEvent('popup'), audience.keyboard.press('s')]);
+  await speaker.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
+  return speaker;
+}

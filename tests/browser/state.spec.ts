@@ -1,4 +1,4 @@
-import { currentSlide, expect, expectClean, memory, open, params, section, test } from './fixtures';
+import { currentSlide, expect, expectClean, memory, open, openSpeaker, params, section, test } from './fixtures';
 
 test('a mouse drag moves a key and redraws its curve; the permalink follows', async ({ page, problems }) => {
   await open(page, '#/keyframing');
@@ -73,9 +73,8 @@ test('hostile permalinks fall back to defaults field by field', async ({ page, p
 
 test('two windows mirror a drag through BroadcastChannel (speaker view and projector)', async ({ context, problems }) => {
   const audience = await context.newPage();
-  const speaker = await context.newPage();
   await open(audience, '#/keyframing');
-  await open(speaker, '#/keyframing', '?speaker');
+  const speaker = await openSpeaker(audience);
   await expect(speaker.locator('.notes-body')).toContainText('in-betweens');
   await expect(speaker.locator('.speaker-next')).not.toBeEmpty();
   const handle = section(speaker, 'keyframing').locator('.handle').first();

@@ -1,44 +1,233 @@
 import { afterEach, describe, expect, it } from 'vitest';
-import { parseSyncMessage, Sync, type SyncMessage } from '../../src/deck/sync';
+import { newPairKey, pairKeyFromSearch, parseSyncMessage, Sync, type SyncMessage } from '../../src/deck/sync';
 
-// Node has BroadcastChannel: two Syncs in one process talk as two windows of one origin do.
+// Node has BroadcastChannel: Syncs in one process talk as windows of one origin do. Each window's
+// animation frames are a queue the test runs by hand (`frame()`), so nothing here is timed.
 const open: Sync[] = [];
-const pair = (): { a: Sync; heard: SyncMessage[] } => {
+interface Win {
+  sync: Sync;
+  heard: SyncMessage[];
+  frame(): void;
+  frames: number;
+}
+function win(key: string | null, onMessage?: (m: SyncMessage) => boolean | void): Win {
+  const queue: (() => void)[] = [];
   const heard: SyncMessage[] = [];
-  const a = new Sync(() => undefined);
-  const b = new Sync((m) => heard.push(m));
-  open.push(a, b);
-  return { a, heard };
-};
-const settle = (): Promise<void> => new Promise((r) => setTimeout(r, 30));
+  const w: Win = {
+    sync: new Sync(
+      (m) => {
+        heard.push(m);
+        return onMessage?.(m);
+      },
+      { key, schedule: (run) => void queue.push(run) },
+    ),
+    heard,
+    frames: 0,
+    frame() {
+      w.frames++;
+      for (const run of queue.splice(0)) run();
+    },
+  };
+  open.push(w.sync);
+  return w;
+}
+/** Let the channel's messages arrive (they are delivered as tasks). */
+const settle = (): Promise<void> => new Promise((r) => setTimeout(r, 20));
 afterEach(() => {
   for (const s of open.splice(0)) s.close();
 });
 
-describe('Sync', () => {
-  it('posts the values of a drag once per task, the last ones', async () => {
-    const { a, heard } = pair();
-    for (let i = 0; i < 5; i++) a.params('hermite', { x: i });
+describe('Sync: who pairs', () => {
+  it('windows with the same key hear each other; others, and windows without a key, hear nothing', async () => {
+    const key = newPairKey();
+    const a = win(key);
+    const b = win(key);
+    const stranger = win(newPairKey());
+    const embed = win(null);
+    expect(embed.sync.paired).toBe(false);
+    a.sync.slide('hermite', 1);
+    embed.sync.slide('bezier', 0);
+    stranger.sync.slide('title', 0);
     await settle();
-    expect(heard).toEqual([{ type: 'params', id: 'hermite', values: { x: 4 }, sender: a.sender }]);
+    for (const w of [a, b, stranger, embed]) w.frame();
+    expect(b.heard).toMatchObject([{ type: 'slide', id: 'hermite', step: 1, key }]);
+    expect(a.heard).toEqual([]);
+    expect(stranger.heard).toEqual([]);
+    expect(embed.heard).toEqual([]);
+  });
+
+  it('a message on the pair\'s channel without the key, or with another one, is ignored', async () => {
+    const key = newPairKey();
+    const b = win(key);
+    const forger = new BroadcastChannel(`keyframing-deck/${key}`);
+    forger.postMessage({ type: 'slide', id: 'title', step: 0, sender: 'x', seq: 99 });
+    forger.postMessage({ type: 'slide', id: 'title', step: 0, sender: 'x', seq: 99, key: newPairKey() });
+    forger.postMessage({ type: 'slide', id: 'title', step: 0, sender: 'x', key }); // no seq
+    await settle();
+    b.frame();
+    forger.close();
+    expect(b.heard).toEqual([]);
+  });
+
+  it('an old, unkeyed message on the old channel name reaches nobody', async () => {
+    const b = win(newPairKey());
+    const old = new BroadcastChannel('keyframing-deck');
+    old.postMessage({ type: 'slide', id: 'title', step: 0, sender: 'x' });
+    await settle();
+    b.frame();
+    old.close();
+    expect(b.heard).toEqual([]);
+  });
+
+  it('pair keys: 128 random bits, read back from the speaker view\'s query only when well formed', () => {
+    const k = newPairKey();
+    expect(k).toMatch(/^[A-Za-z0-9_-]{22}$/);
+    expect(newPairKey()).not.toBe(k);
+    expect(pairKeyFromSearch(`?speaker&pair=${k}`)).toBe(k);
+    expect(pairKeyFromSearch(`?pair=${k}&speaker&lang=en`)).toBe(k);
+    expect(pairKeyFromSearch('?speaker')).toBeNull();
+    expect(pairKeyFromSearch('?speaker&pair=short')).toBeNull();
+    expect(pairKeyFromSearch(`?speaker&pair=${k}<script>`)).toBeNull();
+    expect(pairKeyFromSearch(`?xpair=${k}`)).toBeNull();
+  });
+});
+
+describe('Sync: floods and frames', () => {
+  it('2000 slide messages in one frame are handed on once, the latest', async () => {
+    const key = newPairKey();
+    const a = win(key);
+    const b = win(key);
+    for (let i = 0; i < 2000; i++) a.sync.slide(i % 2 ? 'hermite' : 'bezier', i % 3);
+    await settle();
+    b.frame();
+    expect(b.heard).toHaveLength(1);
+    expect(b.heard[0]).toMatchObject({ type: 'slide', id: 'hermite', step: 1999 % 3 });
+    b.frame();
+    expect(b.heard).toHaveLength(1);
+  });
+
+  it('a frame hands on at most one message per kind: slide and values both, the slide first', async () => {
+    const key = newPairKey();
+    const a = win(key);
+    const b = win(key);
+    a.sync.slide('hermite', 0);
+    for (let i = 0; i < 50; i++) a.sync.params('hermite', { x: i });
+    await settle();
+    b.frame();
+    expect(b.heard.map((m) => m.type)).toEqual(['slide', 'params']);
+    expect(b.heard[1]).toMatchObject({ id: 'hermite', values: { x: 49 } });
+  });
+
+  it('posts the values of a drag once per task, the last ones', async () => {
+    const key = newPairKey();
+    const a = win(key);
+    const b = win(key);
+    for (let i = 0; i < 5; i++) a.sync.params('hermite', { x: i });
+    await settle();
+    b.frame();
+    expect(b.heard).toEqual([{ type: 'params', id: 'hermite', values: { x: 4 }, sender: a.sync.sender, key, seq: expect.any(Number) }]);
   });
 
   it('sends the values due for a slide before saying the slide changed', async () => {
-    const { a, heard } = pair();
-    a.params('hermite', { x: 1 });
-    a.slide('bezier', 0);
+    const key = newPairKey();
+    const a = win(key);
+    const heardRaw: unknown[] = [];
+    const tap = new BroadcastChannel(`keyframing-deck/${key}`);
+    tap.onmessage = (e) => heardRaw.push(e.data);
+    a.sync.params('hermite', { x: 1 });
+    a.sync.slide('bezier', 0);
     await settle();
-    expect(heard.map((m) => m.type)).toEqual(['params', 'slide']);
-    expect(heard[0]).toMatchObject({ id: 'hermite', values: { x: 1 } });
+    tap.close();
+    expect(heardRaw.map((m) => (m as SyncMessage).type)).toEqual(['params', 'slide']);
+  });
+
+  it('a message kept for later (its slide still mounting) is offered again next frame, unless a newer one came', async () => {
+    const key = newPairKey();
+    const a = win(key);
+    let ready = false;
+    const b = win(key, (m) => (m.type === 'params' ? ready : true));
+    a.sync.params('hermite', { x: 1 });
+    await settle();
+    b.frame();
+    b.frame();
+    ready = true;
+    b.frame();
+    expect(b.heard.map((m) => (m as { values: unknown }).values)).toEqual([{ x: 1 }, { x: 1 }, { x: 1 }]);
+    b.frame();
+    expect(b.heard).toHaveLength(3);
   });
 
   it('does not hear itself', async () => {
-    const heard: SyncMessage[] = [];
-    const s = new Sync((m) => heard.push(m));
-    open.push(s);
-    s.hello();
+    const key = newPairKey();
+    const s = win(key);
+    s.sync.hello();
+    s.sync.slide('title', 0);
     await settle();
-    expect(heard).toEqual([]);
+    s.frame();
+    expect(s.heard).toEqual([]);
+  });
+});
+
+describe('Sync: order', () => {
+  /** Two windows that apply what they hear, as the deck does, without echoing it. */
+  function deckPair(): { a: Win & { slide: string }; b: Win & { slide: string } } {
+    const key = newPairKey();
+    const a = Object.assign(win(key, (m) => void (m.type === 'slide' && (a.slide = m.id))), { slide: 'hermite' });
+    const b = Object.assign(win(key, (m) => void (m.type === 'slide' && (b.slide = m.id))), { slide: 'hermite' });
+    return { a, b };
+  }
+
+  it('→ in one window and ← in the other at the same moment: both end on the same slide', async () => {
+    for (let run = 0; run < 20; run++) {
+      const { a, b } = deckPair();
+      a.slide = 'bezier';
+      a.sync.slide('bezier', 0); // →
+      b.slide = 'lagrange';
+      b.sync.slide('lagrange', 0); // ←
+      await settle();
+      a.frame();
+      b.frame();
+      expect(a.slide).toBe(b.slide);
+      a.sync.close();
+      b.sync.close();
+    }
+  });
+
+  it('a change made here after a message arrived, before its frame, wins over it', async () => {
+    const { a, b } = deckPair();
+    a.sync.slide('bezier', 0);
+    await settle();
+    b.slide = 'catmull-rom';
+    b.sync.slide('catmull-rom', 0);
+    b.frame();
+    expect(b.slide).toBe('catmull-rom');
+    await settle();
+    a.frame();
+    expect(a.slide).toBe('catmull-rom');
+  });
+
+  it('seeded interleavings of presses in both windows always converge', async () => {
+    const ids = ['title', 'hermite', 'bezier', 'catmull-rom'];
+    let seed = 15;
+    const rand = (n: number): number => ((seed = (seed * 1103515245 + 12345) % 2 ** 31), seed % n);
+    for (let run = 0; run < 30; run++) {
+      const { a, b } = deckPair();
+      for (let k = 0; k < 12; k++) {
+        const w = rand(2) ? a : b;
+        const id = ids[rand(ids.length)]!;
+        w.slide = id;
+        w.sync.slide(id, 0);
+        if (rand(3) === 0) await settle();
+        if (rand(2)) a.frame();
+        if (rand(2)) b.frame();
+      }
+      await settle();
+      a.frame();
+      b.frame();
+      expect(a.slide).toBe(b.slide);
+      a.sync.close();
+      b.sync.close();
+    }
   });
 });
 
@@ -50,5 +239,30 @@ describe('parseSyncMessage', () => {
     expect(parseSyncMessage({ type: 'params', id: 'title', values: null, sender: 'a' })).toBeNull();
     expect(parseSyncMessage({ type: 'hello', sender: 'x'.repeat(65) })).toBeNull();
     expect(parseSyncMessage('hello')).toBeNull();
+  });
+
+  it('keeps a well-formed key and sequence number, and drops malformed ones', () => {
+    const key = newPairKey();
+    expect(parseSyncMessage({ type: 'hello', sender: 'a', key, seq: 3 })).toEqual({ type: 'hello', sender: 'a', key, seq: 3 });
+    expect(parseSyncMessage({ type: 'hello', sender: 'a', key: 'x', seq: -1 })).toEqual({ type: 'hello', sender: 'a' });
+    expect(parseSyncMessage({ type: 'hello', sender: 'a', key: 7, seq: 1.5 })).toEqual({ type: 'hello', sender: 'a' });
+    expect(parseSyncMessage({ type: 'hello', sender: 'a', seq: 2 ** 60 })).toEqual({ type: 'hello', sender: 'a' });
+  });
+});
+
+describe('Sync: slides this deck does not have', () => {
+  it('a message naming an unknown slide is dropped as it arrives and does not displace the valid one before it', async () => {
+    const key = newPairKey();
+    const a = win(key);
+    const queue: (() => void)[] = [];
+    const heard: SyncMessage[] = [];
+    const b = new Sync((m) => void heard.push(m), { key, schedule: (run) => void queue.push(run), knows: (id) => id !== 'no-such-slide' });
+    open.push(b);
+    a.sync.slide('hermite', 0);
+    a.sync.slide('no-such-slide', 0);
+    a.sync.params('no-such-slide', { x: 1 });
+    await settle();
+    for (const run of queue.splice(0)) run();
+    expect(heard).toMatchObject([{ type: 'slide', id: 'hermite' }]);
   });
 });
