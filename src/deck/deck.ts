@@ -3,7 +3,7 @@ import { sharedRenderer, type SharedRenderer } from '../scene/host';
 import type { ParamSpec } from '../slides/kit/schema';
 import { slides as allSlides } from '../slides/index';
 import type { Slide } from '../slides/types';
-import { parseParams } from './codec';
+import { formatHash, parseParams } from './codec';
 import { CurrentSlide } from './current';
 import { bindDeckKeys, DECK_KEYS } from './keyboard';
 import { Location, type Place } from './location';
@@ -12,7 +12,8 @@ import { printAll } from './print';
 import { isPortrait, revealOptions, slideSize } from './reveal-options';
 import { announcer, buildSections } from './sections';
 import { buildSpeakerPanel, type SpeakerPanel } from './speaker';
-import { Sync } from './sync';
+import { newPairKey, pairKeyFromSearch, storedPairKey, storePairKey, Sync } from './sync';
+import { showUnknownSlide, type UnknownSlideNotice } from './unknown-slide';
 import { installProbe } from './probe';
 import { initialTheme, applyTheme, toggleTheme } from './theme';
 import { defaults } from './values';
@@ -46,6 +47,12 @@ export function startDeck(): void {
     stageBox.className = 'speaker-current';
     stageBox.append(reveal);
     speaker = buildSpeakerPanel();
+    if (!pairKeyFromSearch(location.search)) {
+      const lone = document.createElement('p');
+      lone.className = 'speaker-unpaired';
+      lone.textContent = 'Not paired with a lecture window: press S in the lecture to open its speaker view.';
+      speaker.el.prepend(lone);
+    }
     wrap.append(stageBox, speaker.el);
     host.append(wrap);
   } else host.append(reveal);
@@ -59,8 +66,15 @@ export function startDeck(): void {
   }
 
   html.classList.toggle('portrait', isPortrait());
+  // Only the speaker view and the window that opened it mirror each other: this window makes the
+  // pair's key when S opens the speaker view and hands it over in its URL (sync.ts). An embed, a
+  // print and a second tab have no key and join no channel.
+  const pairKey = mode === 'speaker' ? pairKeyFromSearch(location.search) : mode === 'deck' ? storedPairKey() : null;
   const openSpeaker = (): void => {
-    window.open(`${location.pathname}?speaker${location.hash}`, 'keyframing-speaker', 'popup,width=1400,height=820');
+    const key = storedPairKey() ?? newPairKey();
+    storePairKey(key);
+    sync.pair(key);
+    window.open(`${location.pathname}?speaker&pair=${key}${location.hash}`, 'keyframing-speaker', 'popup,width=1400,height=820');
   };
   const deck = new Reveal(reveal, revealOptions(mode, openSpeaker));
   const stepOfDeck = (): number => {
@@ -74,22 +88,30 @@ export function startDeck(): void {
 
   // Messages from the other window are applied without being echoed back.
   let applyingRemote = false;
-  const sync = new Sync((m) => {
-    applyingRemote = true;
-    try {
-      if (m.type === 'slide' && indexOf(m.id) >= 0) {
-        if (m.id !== current.id) deck.slide(indexOf(m.id));
-        deckStepTo(m.step);
-      } else if (m.type === 'params' && m.id === current.id) {
-        current.mounted?.state.replace(m.values, 'remote', true);
-      } else if (m.type === 'hello' && current.mounted) {
-        sync.slide(current.mounted.slide.id, stepOfDeck());
-        sync.params(current.mounted.slide.id, current.mounted.state.values);
+  // At most one message of each kind per frame, the latest (sync.ts); `false`: again next frame.
+  const sync = new Sync(
+    (m) => {
+      applyingRemote = true;
+      try {
+        if (m.type === 'slide') {
+          if (indexOf(m.id) < 0) return true; // not ours (Sync drops these already): never slide 1
+          if (m.id !== current.id) deck.slide(indexOf(m.id));
+          deckStepTo(m.step);
+        } else if (m.type === 'params') {
+          if (m.id === current.id) current.mounted?.state.replace(m.values, 'remote', true);
+          else if (m.id === deckSlides[deck.getIndices().h]?.id) return false; // still mounting
+        } else if (m.type === 'hello') {
+          if (!current.mounted) return false;
+          sync.slide(current.mounted.slide.id, stepOfDeck());
+          sync.params(current.mounted.slide.id, current.mounted.state.values);
+        }
+        return true;
+      } finally {
+        applyingRemote = false;
       }
-    } finally {
-      applyingRemote = false;
-    }
-  });
+    },
+    { key: pairKey, knows: (id) => indexOf(id) >= 0 },
+  );
 
   const current: CurrentSlide = new CurrentSlide({
     bodies,
@@ -119,22 +141,55 @@ export function startDeck(): void {
     for (const j of [i + 1, i - 1]) void deckSlides[j]?.load().catch(() => undefined);
   };
 
+  /**
+   * The address names no slide of the deck: say so on screen, with the nearest id as a link, and
+   * in the live region (never a silent fallback). An embed holds one slide: following the link
+   * replaces its address and loads that slide (the host page's history is left alone).
+   */
+  let notice: UnknownSlideNotice | null = null;
+  const noSuchSlide = (asked: string, fallback: boolean): UnknownSlideNotice => {
+    notice?.remove();
+    notice = showUnknownSlide(host, {
+      asked,
+      ids: allSlides.map((s) => s.id),
+      fallback,
+      follow: mode === 'embed' ? (id) => location.replace(formatHash(id, '')) : undefined,
+    });
+    return notice;
+  };
+  /** The first slide has been shown: later slide changes are history entries. */
+  let started = false;
+  /** The notice waiting for the first slide's announcement, so that one message says both. */
+  let noticeDue: string | null = null;
+
   /** Mount the slide reveal now shows, with the URL's state when the URL names it. */
   const onSlideChanged = (): void => {
     const i = deck.getIndices().h;
     const slide = deckSlides[i];
     if (!slide || current.id === slide.id) return;
+    if (noticeDue === null) {
+      notice?.remove();
+      notice = null;
+    }
     const here = loc.read();
     const initial = here.id === slide.id ? parseParams(slide.params, here.query) : defaults(slide.params);
+    const push = started && here.id !== slide.id;
     shown = current.show(slide, initial).then((m) => {
       if (!m) return;
-      // A slide change is a history entry; a link's state is written back as it is shown (canonical).
-      loc.write(here.id !== slide.id);
+      // A slide change is a history entry; a link's state is written back as it is shown
+      // (canonical), and so is the first slide, whatever the address named: no entry of its own.
+      loc.write(push);
       prefetch(i);
     });
     speaker?.show(slide, deckSlides[i + 1] ?? null);
-    if (!applyingRemote) sync.slide(slide.id, stepOfDeck());
-    announce(`Slide ${i + 1} of ${deckSlides.length}: ${slide.title}`);
+    // The first slide is not posted: a window joining the pair asks for the other's (hello).
+    if (!applyingRemote && started) sync.slide(slide.id, stepOfDeck());
+    const where = `Slide ${i + 1} of ${deckSlides.length}: ${slide.title}`;
+    // One message, urgent: a later "Slide 1 of 41" in the same frame must not replace the notice.
+    if (noticeDue !== null) announce(`${noticeDue} ${where}`, true);
+    else announce(where);
+    noticeDue = null;
+    started = true;
   };
   const onStepChanged = (): void => {
     if (!current.mounted) return;
@@ -143,6 +198,16 @@ export function startDeck(): void {
   };
   /** Back, Forward or an edited hash: another slide, or the same slide in another state. */
   const navigate = (p: Place): void => {
+    if (indexOf(p.id) < 0 && allSlides.some((s) => s.id === p.id)) {
+      location.reload(); // an embed holds one slide: another one is a page of its own
+      return;
+    }
+    if (indexOf(p.id) < 0 && p.asked !== '') {
+      announce(noSuchSlide(p.asked, false).text, true);
+      return;
+    }
+    notice?.remove(); // the address names a slide again
+    notice = null;
     if (p.id && p.id !== current.id) goTo(p.id);
     else if (current.mounted && p.id === current.id)
       current.mounted.state.replace(parseParams(current.mounted.slide.params, p.query), 'url');
@@ -191,13 +256,14 @@ export function startDeck(): void {
     }
     const start = Math.max(0, indexOf(first.id));
     if (deck.getIndices().h !== start) deck.slide(start);
+    // An address that names no slide: the deck shows its first slide, and says so. (An embed
+    // without any id too: a course page's frame must name its slide.)
+    if (indexOf(first.id) < 0 && (first.asked !== '' || mode === 'embed'))
+      noticeDue = noSuchSlide(first.asked, true).text;
     onSlideChanged();
     await shown;
-    if (first.asked && indexOf(first.id) < 0 && mode !== 'embed') {
-      announce(`There is no slide called “${first.asked}”; showing the first slide.`, true);
-    }
     loc.bind();
-    if (mode === 'speaker') sync.hello();
+    if (sync.paired) sync.hello();
     html.dataset.ready = '1';
   });
 }

@@ -41,11 +41,42 @@ test('the keyboard turns slides and updates the hash; back and forward work', as
   expectClean(problems);
 });
 
-test('an unknown or malformed hash falls back to the first slide without an error', async ({ page, problems }) => {
-  for (const hash of ['#/no-such-slide', '#/%E0%A4%A', '#/../../etc', '#/title?keys=%%%&__proto__=1']) {
-    await open(page, hash);
+test('an unknown or malformed hash shows the first slide and says so, never silently', async ({ page, problems }) => {
+  for (const [hash, asked] of [
+    ['#/no-such-slide', 'no-such-slide'],
+    ['#/%E0%A4%A', '%E0%A4%A'],
+    ['#/../../etc', '../../etc'],
+  ]) {
+    await open(page, hash!);
     expect(await currentSlide(page)).toBe('title');
+    // The first is a page load (the deck shows its first slide instead); the others change only
+    // the hash of the open page (the slide on screen stays).
+    await expect(page.locator('.unknown-slide')).toContainText(`No slide named '${asked}'.`);
   }
+  await open(page, '#/title?keys=%%%&__proto__=1');
+  expect(await currentSlide(page)).toBe('title');
+  await expect(page.locator('.unknown-slide')).toHaveCount(0);
+  expectClean(problems);
+});
+
+test('a mistyped id: a notice with the nearest id as a link, spoken once and not overwritten by "Slide 1 of 41"', async ({ page, problems }) => {
+  await open(page, '#/lagrange-wigle');
+  const notice = page.locator('.unknown-slide');
+  await expect(notice).toContainText("No slide named 'lagrange-wigle'. Did you mean 'lagrange-wiggle'? Showing the first slide instead.");
+  await expect(notice).toBeInViewport();
+  // The live region holds the notice (with where the deck is), after the frame it was written in.
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await expect(page.locator('#announcer')).toHaveText(/^No slide named 'lagrange-wigle'\. Did you mean 'lagrange-wiggle'\?.*Slide 1 of \d+/);
+  await notice.getByRole('link', { name: "'lagrange-wiggle'" }).click();
+  await expect.poll(() => currentSlide(page)).toBe('lagrange-wiggle');
+  await expect(page).toHaveURL(/#\/lagrange-wiggle$/);
+  await expect(notice).toHaveCount(0);
+  // An id typed into the address bar later: the notice again, the slide stays.
+  await page.evaluate(() => (location.hash = '#/hermit'));
+  await expect(notice).toContainText("No slide named 'hermit'. Did you mean 'hermite'?");
+  expect(await currentSlide(page)).toBe('lagrange-wiggle');
+  await notice.getByRole('button', { name: 'Dismiss this notice' }).click();
+  await expect(notice).toHaveCount(0);
   expectClean(problems);
 });
 
@@ -70,6 +101,9 @@ test('embed mode shows one slide, without deck chrome, with a link to the full l
   await expect(link).toHaveText('open in the full lecture');
   expect(await link.getAttribute('href')).toMatch(/#\/keyframing$/);
   expect(await link.getAttribute('href')).not.toContain('embed');
+  // Another query word after the mode word stays, and the link still names the page.
+  await open(page, '#/hermite', '?embed&lang=en');
+  expect(await page.locator('a.open-full').getAttribute('href')).toBe(new URL('./?lang=en#/hermite', page.url()).href);
   expect(await drawsInside(page, page.locator('.panel-view').first())).toBe(true);
   expectClean(problems);
 });

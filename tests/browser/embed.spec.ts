@@ -62,3 +62,26 @@ test('messages from the parent page are ignored, and the deck posts nothing out'
   expect(await page.evaluate(() => (window as unknown as { received: string[] }).received)).toEqual([]);
   expect(problems.console).toEqual([]);
 });
+
+test('an embed with a mistyped or missing id says so, and never adds to the course page\'s history', async ({ page, baseURL, problems }) => {
+  await coursePage(page, `${baseURL}?embed#/lagrange-wigle`);
+  const frame = page.frameLocator('#f');
+  await expect(frame.locator('html')).toHaveAttribute('data-ready', '1', { timeout: 30_000 });
+  const before = await page.evaluate(() => history.length);
+  const notice = frame.locator('.unknown-slide');
+  await expect(notice).toContainText("No slide named 'lagrange-wigle'. Did you mean 'lagrange-wiggle'?");
+  await expect(notice).toBeVisible();
+  await notice.getByRole('link', { name: "'lagrange-wiggle'" }).click();
+  await expect(frame.locator('section[data-slide="lagrange-wiggle"]')).toBeVisible({ timeout: 30_000 });
+  await expect(frame.locator('html')).toHaveAttribute('data-ready', '1');
+  await expect(frame.locator('.unknown-slide')).toHaveCount(0);
+  expect(await page.evaluate(() => history.length)).toBe(before);
+  // No id at all.
+  await coursePage(page, `${baseURL}?embed`);
+  await expect(frame.locator('html')).toHaveAttribute('data-ready', '1', { timeout: 30_000 });
+  await expect(frame.locator('.unknown-slide')).toContainText('This address names no slide (add #/ and a slide id).');
+  const now = await page.evaluate(() => history.length);
+  await page.waitForTimeout(300);
+  expect(await page.evaluate(() => history.length)).toBe(now);
+  expect(problems.console).toEqual([]);
+});
