@@ -27,6 +27,8 @@ export interface SharedRenderer {
   /** Place the canvas over `box` (CSS px of the window) with a backing store to match; null hides it. Returns true when it changed. */
   cover(box: Box | null, force?: boolean): boolean;
   onRestore(cb: () => void): () => void;
+  /** The context was lost (the GPU process crashed or reset); it may or may not come back. */
+  onLost(cb: () => void): () => void;
   readonly lost: boolean;
 }
 
@@ -59,10 +61,12 @@ export function sharedRenderer(): SharedRenderer {
   }
   if (!renderer) document.documentElement.classList.add('no-webgl');
   const restoreListeners = new Set<() => void>();
+  const lostListeners = new Set<() => void>();
   let lost = false;
   canvas.addEventListener('webglcontextlost', (e) => {
     e.preventDefault(); // tells the browser we want the context back
     lost = true;
+    for (const cb of lostListeners) cb();
   });
   canvas.addEventListener('webglcontextrestored', () => {
     lost = false;
@@ -104,6 +108,10 @@ export function sharedRenderer(): SharedRenderer {
     onRestore(cb) {
       restoreListeners.add(cb);
       return () => restoreListeners.delete(cb);
+    },
+    onLost(cb) {
+      lostListeners.add(cb);
+      return () => lostListeners.delete(cb);
     },
   };
   api.cover(null, true);

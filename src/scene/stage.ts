@@ -3,6 +3,7 @@ import { drawFallback } from './fallback-2d';
 import { Panel, type PanelOptions } from './panel';
 import type { Box, SharedRenderer } from './renderer';
 import { markDrawn, recordFrameWork } from './stats';
+import { note, stillPicture } from './still-note';
 import './stage.css';
 
 /**
@@ -39,6 +40,7 @@ export class Stage {
   private spare = new Map<object, () => void>();
   private disposed = false;
   private readonly offRestore: (() => void) | null;
+  private readonly offLost: (() => void) | null;
   private readonly onResize = (): void => this.invalidate();
 
   constructor(
@@ -49,8 +51,12 @@ export class Stage {
     this.offRestore =
       shared?.onRestore(() => {
         this.rewarm = true; // a restored context has built no pipeline yet
+        for (const p of this.panels) if (!p.flat) stillPicture(p, false);
         this.invalidate();
       }) ?? null;
+    // While the context is lost (and if it never comes back) the panels show Canvas 2D pictures
+    // of the same buffers, and say why: never a blank panel.
+    this.offLost = shared?.onLost(() => this.invalidate()) ?? null;
   }
 
   /** True when there is a WebGL context to draw with. */
@@ -68,12 +74,7 @@ export class Stage {
         this.invalidate();
       },
     );
-    if (!this.available) {
-      const msg = document.createElement('p');
-      msg.className = 'no-webgl-message';
-      msg.textContent = 'WebGL is off in this browser: a still picture. The controls and formulas still work.';
-      p.view.append(msg);
-    }
+    if (!this.available) note(p, 'no-webgl-message', 'WebGL is off in this browser: a still picture. The controls and formulas still work.');
     this.panels.push(p);
     return p;
   }
@@ -173,8 +174,14 @@ export class Stage {
       for (const p of this.panels) drawFallback(p);
       return;
     }
+    if (this.shared?.lost) {
+      for (const p of this.panels) {
+        if (!p.flat) stillPicture(p, true);
+        drawFallback(p);
+      }
+      return;
+    }
     for (const p of this.panels) if (p.flat) drawFallback(p);
-    if (this.shared?.lost) return;
     const box = coverOf(rects, window.innerWidth, window.innerHeight, this.isFlat, this.box);
     this.shared.cover(box);
     if (!box) return;
@@ -239,6 +246,7 @@ export class Stage {
     this.raf = 0;
     window.removeEventListener('resize', this.onResize);
     this.offRestore?.();
+    this.offLost?.();
     for (const c of this.clocks) c.dispose();
     for (const p of this.panels) p.dispose(keepDom);
     this.panels.length = 0;

@@ -88,7 +88,7 @@ test('two windows mirror a drag through BroadcastChannel (speaker view and proje
   expectClean(problems);
 });
 
-test('a WebGL context loss and restore brings the drawing back without reload', async ({ page, problems }) => {
+test('a WebGL context lost: still pictures and a note meanwhile; restored: the drawing comes back without reload', async ({ page, problems }) => {
   await open(page, '#/keyframing');
   const view = section(page, 'keyframing').locator('.panel-view');
   await page.evaluate(() => {
@@ -96,8 +96,22 @@ test('a WebGL context loss and restore brings the drawing back without reload', 
     (window as unknown as { __lose: WEBGL_lose_context }).__lose = gl.getExtension('WEBGL_lose_context')!;
     (window as unknown as { __lose: WEBGL_lose_context }).__lose.loseContext();
   });
-  await page.waitForTimeout(300);
+  // Lost (for good, as far as anyone knows yet): a Canvas 2D picture of the same slide, and why.
+  const s = section(page, 'keyframing');
+  await expect(s.locator('.webgl-lost-message')).toContainText('The graphics context was lost');
+  const colours = await s.locator('canvas.fallback-2d').first().evaluate((c: HTMLCanvasElement) => {
+    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    const seen = new Set<number>();
+    for (let i = 0; i < d.length; i += 4 * 97) seen.add((d[i]! << 16) | (d[i + 1]! << 8) | d[i + 2]!);
+    return seen.size;
+  });
+  expect(colours).toBeGreaterThan(3);
+  // The note sits under the picture, not over it.
+  const [note, pic] = [await s.locator('.webgl-lost-message').first().boundingBox(), await view.first().boundingBox()];
+  expect(note!.y).toBeGreaterThanOrEqual(pic!.y + pic!.height - 1);
   await page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
+  await expect(s.locator('.webgl-lost-message')).toHaveCount(0);
+  await expect(s.locator('.panel-view > canvas.fallback-2d')).toHaveCount(0);
   await page.waitForTimeout(800);
   await page.keyboard.press('l'); // step the clock: a redraw
   await page.waitForTimeout(300);
