@@ -97,13 +97,21 @@ test('embed mode shows one slide, without deck chrome, with a link to the full l
   await open(page, '#/keyframing', '?embed');
   await expect(page.locator('section[data-slide]')).toHaveCount(1);
   await expect(page.locator('.reveal .controls')).toBeHidden();
-  const link = page.locator('a.open-full');
+  const link = page.locator('a.open-full:not(.open-study)');
   await expect(link).toHaveText('open in the full lecture');
   expect(await link.getAttribute('href')).toMatch(/#\/keyframing$/);
   expect(await link.getAttribute('href')).not.toContain('embed');
   // Another query word after the mode word stays, and the link still names the page.
   await open(page, '#/hermite', '?embed&lang=en');
-  expect(await page.locator('a.open-full').getAttribute('href')).toBe(new URL('./?lang=en#/hermite', page.url()).href);
+  expect(await link.getAttribute('href')).toBe(new URL('./?lang=en#/hermite', page.url()).href);
+  // The deck's Copy link and Copy embed code keep the course's query word and put `embed` right.
+  await page.context().grantPermissions(['clipboard-read', 'clipboard-write']);
+  await open(page, '#/hermite', '?lang=en');
+  const clip = (): Promise<string> => page.evaluate(() => navigator.clipboard.readText());
+  await section(page, 'hermite').getByRole('button', { name: 'Copy link' }).click();
+  await expect.poll(clip).toBe(new URL('./?lang=en#/hermite', page.url()).href);
+  await section(page, 'hermite').getByRole('button', { name: 'Copy embed code' }).click();
+  await expect.poll(clip).toContain(`src="${new URL('./?lang=en&amp;embed#/hermite', page.url()).href}"`);
   expect(await drawsInside(page, page.locator('.panel-view').first())).toBe(true);
   expectClean(problems);
 });
