@@ -6,6 +6,7 @@ import type { Slide } from '../slides/types';
 import { formatHash, parseParams } from './codec';
 import { studyHelpLine } from './chrome';
 import { CurrentSlide } from './current';
+import { fillHelp } from './help';
 import { bindDeckKeys, DECK_KEYS } from './keyboard';
 import { bindLayoutMode } from './reflow';
 import { reflowNav } from './reflow-nav';
@@ -244,9 +245,12 @@ export function startDeck(): void {
   deck.on('fragmenthidden', onStepChanged);
   deck.on('resize', () => current.mounted?.stage.invalidate());
   // Reveal's help (?) lists the keys; under them, the way to the study view at this slide.
-  deck.on('showhelp', () =>
-    document.querySelector('.r-overlay-help-content')?.append(studyHelpLine(viewLink(location.href, 'study', current.id ?? allSlides[0]!.id, current.query()))),
-  );
+  deck.on('showhelp', () => {
+    const help = document.querySelector('.r-overlay-help-content');
+    if (!help) return;
+    fillHelp(help, mode); // exactly the deck's keys, one meaning each
+    help.append(studyHelpLine(viewLink(location.href, 'study', current.id ?? allSlides[0]!.id, current.query())));
+  });
   deck.on('overviewshown', () => html.classList.add('overview'));
   deck.on('overviewhidden', () => {
     html.classList.remove('overview');
@@ -270,6 +274,7 @@ export function startDeck(): void {
     clock: () => current.mounted?.stage.clocks[0],
     active: () => mode !== 'embed' || document.hasFocus(),
     announce,
+    turn: (by) => (by > 0 ? deck.next() : deck.prev()),
   });
 
   void deck.initialize().then(async () => {

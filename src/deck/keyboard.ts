@@ -37,14 +37,27 @@ export interface DeckKeyActions {
   /** Keys count only while the page has focus (an embedded frame scrolled past must not react). */
   active(): boolean;
   announce(text: string): void;
+  /**
+   * Turn the slide (or step) by ±1: what a clicker's PageDown / PageUp always do, even with the
+   * focus in a slider that would otherwise take them.
+   */
+  turn?(by: 1 | -1): void;
 }
 
 /**
  * The deck's keys (K play, J/L step, D theme, Ctrl+Z undo), heard before reveal's: a key used by a
- * focused control stays with the control (a slider's arrows), and one of ours stops there.
+ * focused control stays with the control (a slider's arrows), and one of ours stops there. The
+ * clicker keys (PageDown, PageUp) are never a control's: they always turn the slide.
  */
 export function bindDeckKeys(a: DeckKeyActions): () => void {
   const onKey = (e: KeyboardEvent): void => {
+    if ((e.key === 'PageDown' || e.key === 'PageUp') && a.turn && !e.ctrlKey && !e.metaKey && !e.altKey && !e.shiftKey) {
+      if (!a.active()) return;
+      e.preventDefault();
+      e.stopPropagation();
+      a.turn(e.key === 'PageDown' ? 1 : -1);
+      return;
+    }
     const undo = (e.ctrlKey || e.metaKey) && !e.shiftKey && e.key.toLowerCase() === 'z';
     if (keyBelongsToControl(e) && !undo) return;
     if (undo) {

@@ -1,4 +1,5 @@
 import type { Mode } from './mode';
+import { REVEAL_KEYS_OFF } from './help';
 import { keyBelongsToControl } from './keyboard';
 
 /** The slide size: 16:9 on a projector, 9:16 on a portrait screen (stacked panels). */
@@ -55,7 +56,8 @@ export function revealOptions(mode: Mode, openSpeaker: () => void, reflow = fals
       // Embedded: keys only while the frame has focus (a page scrolled past must not turn it).
       return mode !== 'embed' || document.hasFocus();
     },
-    keyboard: mode === 'deck' ? { 83: openSpeaker } : { 83: () => undefined }, // S: our speaker view
+    // S: our speaker view; reveal's aliases that clash with the demo keys, off (help.ts).
+    keyboard: { ...REVEAL_KEYS_OFF, 83: mode === 'deck' ? openSpeaker : () => undefined },
     plugins: [],
   };
 }

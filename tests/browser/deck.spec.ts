@@ -93,6 +93,49 @@ test('a key a focused control uses does not also turn the slide', async ({ page,
   expectClean(problems);
 });
 
+test('clicker keys always turn the slide; a pointer drag leaves no focus on a handle; help lists exactly the deck\'s keys', async ({ page, problems }) => {
+  await open(page, '#/keyframing');
+  // PageDown / PageUp from a focused slider and a focused handle (which use arrows) turn the slide.
+  const slider = section(page, 'keyframing').locator('.demo-side input[type=range]').first();
+  const value = await slider.inputValue();
+  await slider.focus();
+  await page.keyboard.press('PageDown');
+  await expect.poll(() => currentSlide(page)).toBe('keys-as-points');
+  await page.keyboard.press('PageUp');
+  await expect.poll(() => currentSlide(page)).toBe('keyframing');
+  expect(await section(page, 'keyframing').locator('.demo-side input[type=range]').first().inputValue()).toBe(value);
+  await section(page, 'keyframing').locator('.handle').first().focus();
+  await page.keyboard.press('PageDown');
+  await expect.poll(() => currentSlide(page)).toBe('keys-as-points');
+  await page.keyboard.press('PageUp');
+  await expect.poll(() => currentSlide(page)).toBe('keyframing');
+  // A mouse drag of a handle: afterwards no handle has focus, and → turns the slide.
+  const handle = section(page, 'keyframing').locator('.handle').first();
+  const box = (await handle.boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 30, box.y + box.height / 2 - 20, { steps: 4 });
+  await page.mouse.up();
+  expect(await page.evaluate(() => document.activeElement?.classList.contains('handle') ?? false)).toBe(false);
+  await page.keyboard.press('ArrowRight');
+  await expect.poll(() => currentSlide(page)).toBe('keys-as-points');
+  await page.keyboard.press('ArrowLeft');
+  await expect.poll(() => currentSlide(page)).toBe('keyframing');
+  // H is not reveal's "navigate left" here; the help lists every key once, S among them, no H.
+  await page.keyboard.press('h');
+  await page.waitForTimeout(200);
+  expect(await currentSlide(page)).toBe('keyframing');
+  await page.keyboard.press('Shift+Slash'); // ? on a US keyboard
+  const rows = page.locator('.r-overlay-help-content table.deck-help tbody tr');
+  await expect(rows.first()).toBeVisible();
+  const keys = (await rows.locator('td:first-child').allTextContents()).flatMap((k) => k.split(/\s+,\s+/));
+  expect(new Set(keys).size).toBe(keys.length);
+  expect(keys).toEqual(expect.arrayContaining(['S', 'K', 'J', 'L', 'D', 'Ctrl+Z', 'PageDown', 'PageUp', '?']));
+  expect(keys).not.toContain('H');
+  await expect(page.locator('.r-overlay-help-content table')).toHaveCount(1);
+  expectClean(problems);
+});
+
 test('embed mode shows one slide, without deck chrome, with a link to the full lecture', async ({ page, problems }) => {
   await open(page, '#/keyframing', '?embed');
   await expect(page.locator('section[data-slide]')).toHaveCount(1);
