@@ -5,6 +5,7 @@ import type { Box, SharedRenderer } from './renderer';
 import type { StageGroup } from './stage-group';
 import { markDrawn, recordFrameWork } from './stats';
 import { onTypeset } from './typeset';
+import { note, stillPicture } from './still-note';
 import './stage.css';
 
 /**
@@ -43,6 +44,7 @@ export class Stage {
   private readonly offRestore: (() => void) | null;
   /** A late-typeset formula may have moved the panels: redraw them where they are now. */
   private readonly offTypeset = onTypeset(() => this.invalidate());
+  private readonly offLost: (() => void) | null;
   private readonly onResize = (): void => this.invalidate();
 
   constructor(
@@ -59,8 +61,12 @@ export class Stage {
     this.offRestore =
       shared?.onRestore(() => {
         this.rewarm = true; // a restored context has built no pipeline yet
+        for (const p of this.panels) if (!p.flat) stillPicture(p, false);
         this.invalidate();
       }) ?? null;
+    // While the context is lost (and if it never comes back) the panels show Canvas 2D pictures
+    // of the same buffers, and say why: never a blank panel.
+    this.offLost = shared?.onLost(() => this.invalidate()) ?? null;
   }
 
   /** True when there is a WebGL context to draw with. */
@@ -78,12 +84,7 @@ export class Stage {
         this.invalidate();
       },
     );
-    if (!this.available) {
-      const msg = document.createElement('p');
-      msg.className = 'no-webgl-message';
-      msg.textContent = 'WebGL is off in this browser: a still picture. The controls and formulas still work.';
-      p.view.append(msg);
-    }
+    if (!this.available) note(p, 'no-webgl-message', 'WebGL is off in this browser: a still picture. The controls and formulas still work.');
     this.panels.push(p);
     return p;
   }
@@ -184,9 +185,15 @@ export class Stage {
       for (const p of this.panels) drawFallback(p);
       return;
     }
+    if (this.shared?.lost) {
+      for (const p of this.panels) {
+        if (!p.flat) stillPicture(p, true);
+        drawFallback(p);
+      }
+      return;
+    }
     for (const p of this.panels) if (p.flat) drawFallback(p);
     if (this.opts.group) return this.opts.group.markDirty(); // the group draws every stage's panels at once
-    if (this.shared?.lost) return;
     const box = coverOf(rects, window.innerWidth, window.innerHeight, this.isFlat, this.box);
     this.shared.cover(box);
     if (!box) return;
@@ -255,6 +262,7 @@ export class Stage {
     window.removeEventListener('resize', this.onResize);
     this.offRestore?.();
     this.offTypeset();
+    this.offLost?.();
     for (const c of this.clocks) c.dispose();
     for (const p of this.panels) p.dispose(keepDom);
     this.panels.length = 0;
