@@ -8,7 +8,7 @@ import { CurrentSlide } from './current';
 import { bindDeckKeys, DECK_KEYS } from './keyboard';
 import { Location, type Place } from './location';
 import { modeFromSearch } from './mode';
-import { printAll } from './print';
+import { printAll, printWithNotes } from './print';
 import { isPortrait, revealOptions, slideSize } from './reveal-options';
 import { announcer, buildSections } from './sections';
 import { buildSpeakerPanel, type SpeakerPanel } from './speaker';
@@ -58,7 +58,7 @@ export function startDeck(): void {
     shared = null;
   }
 
-  html.classList.toggle('portrait', isPortrait());
+  html.classList.toggle('portrait', mode !== 'print' && isPortrait());
   const openSpeaker = (): void => {
     window.open(`${location.pathname}?speaker${location.hash}`, 'keyframing-speaker', 'popup,width=1400,height=820');
   };
@@ -158,7 +158,7 @@ export function startDeck(): void {
     current.mounted?.stage.invalidate();
   });
   window.addEventListener('resize', () => {
-    const p = isPortrait();
+    const p = mode !== 'print' && isPortrait();
     if (p === html.classList.contains('portrait')) return;
     html.classList.toggle('portrait', p);
     deck.configure(slideSize(p));
@@ -186,7 +186,7 @@ export function startDeck(): void {
     // reveal's vi-style navigation: here they drive the clock.
     for (const k of DECK_KEYS) deck.addKeyBinding(k, () => undefined);
     if (mode === 'print') {
-      void printAll(deckSlides, bodies, shared).then(() => (html.dataset.printReady = '1'));
+      void printAll(deckSlides, bodies, shared, printWithNotes(location.search)).then(() => (html.dataset.printReady = '1'));
       return;
     }
     const start = Math.max(0, indexOf(first.id));

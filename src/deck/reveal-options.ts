@@ -14,7 +14,8 @@ export function isPortrait(): boolean {
 /** reveal.js's configuration for a mode: what it draws, which keys it takes, and what it leaves to us. */
 export function revealOptions(mode: Mode, openSpeaker: () => void): Record<string, unknown> {
   return {
-    ...slideSize(isPortrait()),
+    // A printed page is always the 16:9 slide, whatever the shape of the window it was printed from.
+    ...slideSize(mode !== 'print' && isPortrait()),
     margin: mode === 'embed' ? 0.02 : 0.04,
     minScale: 0.05,
     maxScale: 4,
@@ -43,6 +44,8 @@ export function revealOptions(mode: Mode, openSpeaker: () => void): Record<strin
     // Not reveal's scroll view on phones: a portrait phone gets a 1080x1920 slide with stacked panels.
     scrollActivationWidth: 0,
     pdfSeparateFragments: false,
+    // One page per slide: a slide that overflows is clipped, never continued on a second page.
+    pdfMaxPagesPerSlide: 1,
     keyboardCondition: (e: KeyboardEvent) => {
       if (keyBelongsToControl(e)) return false;
       // Embedded: keys only while the frame has focus (a page scrolled past must not turn it).

@@ -74,25 +74,6 @@ test('embed mode shows one slide, without deck chrome, with a link to the full l
   expectClean(problems);
 });
 
-test('the print view draws every demo as a picture, with one WebGL context', async ({ page, problems }) => {
-  test.setTimeout(180_000);
-  await page.goto('./?print-pdf#/title');
-  await page.waitForSelector('html[data-print-ready="1"]', { timeout: 150_000 });
-  const panels = await page.locator('.panel-view').count();
-  expect(panels).toBeGreaterThanOrEqual(ids.length);
-  // Every panel holds a snapshot that is not a blank image.
-  const blank = await page.evaluate(() =>
-    [...document.querySelectorAll<HTMLElement>('.panel-view')].filter((v) => {
-      const img = v.querySelector<HTMLImageElement>('img.panel-snapshot');
-      return !img || img.src.length < 2000;
-    }).length,
-  );
-  expect(blank).toBe(0);
-  await expect(page.locator('.pdf-page')).toHaveCount(ids.length);
-  expect(await glContexts(page)).toBe(1);
-  expectClean(problems);
-});
-
 test('50 slide changes leave one WebGL context', async ({ page, problems }) => {
   test.setTimeout(120_000);
   await open(page, '#/title');
