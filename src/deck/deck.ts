@@ -8,6 +8,7 @@ import { CurrentSlide } from './current';
 import { bindDeckKeys, DECK_KEYS } from './keyboard';
 import { Location, type Place } from './location';
 import { modeFromSearch } from './mode';
+import { OverviewPictures } from './overview';
 import { printAll, printWithNotes } from './print';
 import { isPortrait, revealOptions, slideSize } from './reveal-options';
 import { announcer, buildSections } from './sections';
@@ -105,6 +106,7 @@ export function startDeck(): void {
       if (committed) loc.schedule();
     },
   });
+  const thumbnails = new OverviewPictures({ slides: deckSlides, bodies, shared, current: () => current.mounted });
   installProbe({ shared, current: () => current.mounted, ids: () => deckSlides.map((s) => s.id), goTo: (id) => goTo(id) });
 
   /** The slide last asked for, mounted (what `goTo` waits for). */
@@ -131,6 +133,7 @@ export function startDeck(): void {
       // A slide change is a history entry; a link's state is written back as it is shown (canonical).
       loc.write(here.id !== slide.id);
       prefetch(i);
+      if (deck.isOverview()) void thumbnails.show(); // the selection moved: the slide left becomes a thumbnail
     });
     speaker?.show(slide, deckSlides[i + 1] ?? null);
     if (!applyingRemote) sync.slide(slide.id, stepOfDeck());
@@ -152,9 +155,13 @@ export function startDeck(): void {
   deck.on('fragmentshown', onStepChanged);
   deck.on('fragmenthidden', onStepChanged);
   deck.on('resize', () => current.mounted?.stage.invalidate());
-  deck.on('overviewshown', () => html.classList.add('overview'));
+  deck.on('overviewshown', () => {
+    html.classList.add('overview');
+    void thumbnails.show();
+  });
   deck.on('overviewhidden', () => {
     html.classList.remove('overview');
+    thumbnails.hide();
     current.mounted?.stage.invalidate();
   });
   window.addEventListener('resize', () => {
@@ -168,7 +175,8 @@ export function startDeck(): void {
     theme: () => {
       toggleTheme();
       const m = current.mounted;
-      // Colours are read at mount: remount the slide in its current state.
+      // Colours are read at mount: remount the slide in its current state, and draw thumbnails anew.
+      thumbnails.clear();
       const slide = deckSlides[indexOf(m?.slide.id ?? null)];
       if (m && slide) shown = current.show(slide, m.state.values);
     },

@@ -196,10 +196,11 @@ export class Stage {
   }
 
   /**
-   * For print: draw each panel and leave a picture of it in its box, since a printed page has
-   * no live canvas behind it.
+   * For print (and the overview's thumbnails): draw each panel and leave a picture of it in its
+   * box, since a printed page has no live canvas behind it. `pixelRatio`: pixels per CSS pixel
+   * (print is read up close: 2; a thumbnail needs less).
    */
-  snapshot(): void {
+  snapshot(pixelRatio = 2): void {
     const shared = this.shared;
     const r = shared?.renderer;
     if (!shared || !r) return;
@@ -212,7 +213,7 @@ export class Stage {
       } else {
         const w = Math.max(1, Math.round(p.view.clientWidth));
         const h = Math.max(1, Math.round(p.view.clientHeight));
-        r.setPixelRatio(2); // print is read up close: draw at twice the CSS size
+        r.setPixelRatio(pixelRatio);
         r.setSize(w, h, false);
         p.drawAt(r, 0, 0, w, h);
         src = shared.canvas.toDataURL('image/png');
