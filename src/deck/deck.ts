@@ -14,7 +14,8 @@ import { postEmbedHeight } from './embed-height';
 import { parseResizeOrigin } from './resize-origin';
 import { Location, type Place } from './location';
 import { modeFromSearch } from './mode';
-import { printAll } from './print';
+import { OverviewPictures } from './overview';
+import { printAll, printWithNotes } from './print';
 import { isPortrait, marginFor, revealOptions, slideSize } from './reveal-options';
 import { announcer, buildSections } from './sections';
 import { buildSpeakerPanel, type SpeakerPanel } from './speaker';
@@ -75,7 +76,7 @@ export function startDeck(): void {
     shared = null;
   }
 
-  html.classList.toggle('portrait', isPortrait());
+  html.classList.toggle('portrait', mode !== 'print' && isPortrait());
   // Only the speaker view and the window that opened it mirror each other: this window makes the
   // pair's key when S opens the speaker view and hands it over in its URL (sync.ts). An embed, a
   // print and a second tab have no key and join no channel.
@@ -150,6 +151,7 @@ export function startDeck(): void {
       if (committed) loc.schedule();
     },
   });
+  const thumbnails = new OverviewPictures({ slides: deckSlides, bodies, shared, current: () => current.mounted });
   installProbe({ shared, current: () => current.mounted, ids: () => deckSlides.map((s) => s.id), goTo: (id) => goTo(id) });
 
   /** The slide last asked for, mounted (what `goTo` waits for). */
@@ -203,6 +205,7 @@ export function startDeck(): void {
       // (canonical), and so is the first slide, whatever the address named: no entry of its own.
       loc.write(push);
       prefetch(i);
+      if (deck.isOverview()) void thumbnails.show(); // the selection moved: the slide left becomes a thumbnail
       height?.update();
     });
     speaker?.show(slide, deckSlides[i + 1] ?? null);
@@ -251,13 +254,17 @@ export function startDeck(): void {
     fillHelp(help, mode); // exactly the deck's keys, one meaning each
     help.append(studyHelpLine(viewLink(location.href, 'study', current.id ?? allSlides[0]!.id, current.query())));
   });
-  deck.on('overviewshown', () => html.classList.add('overview'));
+  deck.on('overviewshown', () => {
+    html.classList.add('overview');
+    void thumbnails.show();
+  });
   deck.on('overviewhidden', () => {
     html.classList.remove('overview');
+    thumbnails.hide();
     current.mounted?.stage.invalidate();
   });
   window.addEventListener('resize', () => {
-    const p = isPortrait();
+    const p = mode !== 'print' && isPortrait();
     if (p === html.classList.contains('portrait')) return;
     html.classList.toggle('portrait', p);
     deck.configure(slideSize(p));
@@ -267,7 +274,8 @@ export function startDeck(): void {
     theme: () => {
       toggleTheme();
       const m = current.mounted;
-      // Colours are read at mount: remount the slide in its current state.
+      // Colours are read at mount: remount the slide in its current state, and draw thumbnails anew.
+      thumbnails.clear();
       const slide = deckSlides[indexOf(m?.slide.id ?? null)];
       if (m && slide) shown = current.show(slide, m.state.values);
     },
@@ -286,7 +294,7 @@ export function startDeck(): void {
     // reveal's vi-style navigation: here they drive the clock.
     for (const k of DECK_KEYS) deck.addKeyBinding(k, () => undefined);
     if (mode === 'print') {
-      void printAll(deckSlides, bodies, shared).then(() => (html.dataset.printReady = '1'));
+      void printAll(deckSlides, bodies, shared, printWithNotes(location.search)).then(() => (html.dataset.printReady = '1'));
       return;
     }
     const start = Math.max(0, indexOf(first.id));

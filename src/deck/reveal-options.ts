@@ -20,7 +20,8 @@ export function marginFor(mode: Mode): number {
 /** reveal.js's configuration for a mode: what it draws, which keys it takes, and what it leaves to us. */
 export function revealOptions(mode: Mode, openSpeaker: () => void, reflow = false): Record<string, unknown> {
   return {
-    ...slideSize(isPortrait()),
+    // A printed page is always the 16:9 slide, whatever the shape of the window it was printed from.
+    ...slideSize(mode !== 'print' && isPortrait()),
     // A reflowing layout (layout-mode.ts) is at native CSS size: reveal neither sizes nor scales it.
     disableLayout: reflow,
     margin: marginFor(mode),
@@ -51,6 +52,8 @@ export function revealOptions(mode: Mode, openSpeaker: () => void, reflow = fals
     // Not reveal's scroll view on phones: a portrait phone gets a 1080x1920 slide with stacked panels.
     scrollActivationWidth: 0,
     pdfSeparateFragments: false,
+    // One page per slide: a slide that overflows is clipped, never continued on a second page.
+    pdfMaxPagesPerSlide: 1,
     keyboardCondition: (e: KeyboardEvent) => {
       if (keyBelongsToControl(e)) return false;
       // Embedded: keys only while the frame has focus (a page scrolled past must not turn it).
