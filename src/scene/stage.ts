@@ -4,6 +4,8 @@ import { Panel, type PanelOptions } from './panel';
 import type { Box, SharedRenderer } from './renderer';
 import type { StageGroup } from './stage-group';
 import { markDrawn, recordFrameWork } from './stats';
+import { onTypeset } from './typeset';
+import { note, stillPicture } from './still-note';
 import './stage.css';
 
 /**
@@ -40,6 +42,9 @@ export class Stage {
   private spare = new Map<object, () => void>();
   private disposed = false;
   private readonly offRestore: (() => void) | null;
+  /** A late-typeset formula may have moved the panels: redraw them where they are now. */
+  private readonly offTypeset = onTypeset(() => this.invalidate());
+  private readonly offLost: (() => void) | null;
   private readonly onResize = (): void => this.invalidate();
 
   constructor(
@@ -56,8 +61,12 @@ export class Stage {
     this.offRestore =
       shared?.onRestore(() => {
         this.rewarm = true; // a restored context has built no pipeline yet
+        for (const p of this.panels) if (!p.flat) stillPicture(p, false);
         this.invalidate();
       }) ?? null;
+    // While the context is lost (and if it never comes back) the panels show Canvas 2D pictures
+    // of the same buffers, and say why: never a blank panel.
+    this.offLost = shared?.onLost(() => this.invalidate()) ?? null;
   }
 
   /** True when there is a WebGL context to draw with. */
@@ -75,12 +84,7 @@ export class Stage {
         this.invalidate();
       },
     );
-    if (!this.available) {
-      const msg = document.createElement('p');
-      msg.className = 'no-webgl-message';
-      msg.textContent = 'WebGL is off in this browser: a still picture. The controls and formulas still work.';
-      p.view.append(msg);
-    }
+    if (!this.available) note(p, 'no-webgl-message', 'WebGL is off in this browser: a still picture. The controls and formulas still work.');
     this.panels.push(p);
     return p;
   }
@@ -181,9 +185,15 @@ export class Stage {
       for (const p of this.panels) drawFallback(p);
       return;
     }
+    if (this.shared?.lost) {
+      for (const p of this.panels) {
+        if (!p.flat) stillPicture(p, true);
+        drawFallback(p);
+      }
+      return;
+    }
     for (const p of this.panels) if (p.flat) drawFallback(p);
     if (this.opts.group) return this.opts.group.markDirty(); // the group draws every stage's panels at once
-    if (this.shared?.lost) return;
     const box = coverOf(rects, window.innerWidth, window.innerHeight, this.isFlat, this.box);
     this.shared.cover(box);
     if (!box) return;
@@ -205,10 +215,11 @@ export class Stage {
   }
 
   /**
-   * For print: draw each panel and leave a picture of it in its box, since a printed page has
-   * no live canvas behind it.
+   * For print (and the overview's thumbnails): draw each panel and leave a picture of it in its
+   * box, since a printed page has no live canvas behind it. `pixelRatio`: pixels per CSS pixel
+   * (print is read up close: 2; a thumbnail needs less).
    */
-  snapshot(): void {
+  snapshot(pixelRatio = 2): void {
     const shared = this.shared;
     const r = shared?.renderer;
     if (!shared || !r) return;
@@ -221,7 +232,7 @@ export class Stage {
       } else {
         const w = Math.max(1, Math.round(p.view.clientWidth));
         const h = Math.max(1, Math.round(p.view.clientHeight));
-        r.setPixelRatio(2); // print is read up close: draw at twice the CSS size
+        r.setPixelRatio(pixelRatio);
         r.setSize(w, h, false);
         p.drawAt(r, 0, 0, w, h);
         src = shared.canvas.toDataURL('image/png');
@@ -251,6 +262,8 @@ export class Stage {
     g?.remove(this);
     window.removeEventListener('resize', this.onResize);
     this.offRestore?.();
+    this.offTypeset();
+    this.offLost?.();
     for (const c of this.clocks) c.dispose();
     for (const p of this.panels) p.dispose(keepDom);
     this.panels.length = 0;

@@ -9,6 +9,7 @@ import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { el, readout, row, split } from './kit/layout';
 import type slide from './sine-ease';
 import type { SlideContext, SlideInstance } from './types';
+import { copyAs, easingItems } from './kit/copy-as';
 import './sine-ease.css';
 
 const HALF_PI = Math.PI / 2;
@@ -36,7 +37,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const accel = new AccelerationPlot(ctx.stage, plots, {
     y: [-6, 6],
     caption: 'a(t): two jumps',
-    label: () => 'Δa = π²/2',
+    label: () => '+π²/2', // both steps go up: 0 → π²/2 at the start, −π²/2 → 0 at the end
   });
   const aPlot = accel.plot;
   sPlot.fn('s', c, quantity(sineEase, 's'));
@@ -83,6 +84,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     draw(clock.t);
   };
   clock.onTick(draw);
+  copyAs(side, () => easingItems(sineEase));
   ctx.onParams(update);
   update();
 }
