@@ -32,7 +32,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const clock = ctx.stage.clock({ duration: 5, loop: true, autoplay: true, start: 0.3 });
   clockBar(bar, clock);
   choices(bar, ctx, 'bad', 'Undesired result', { linear: 'linear (kinks)', lagrange: 'Lagrange, degree 5 (overshoots)' });
-  const out = readout(root, 'Leaves the keys’ height band by');
+  // plain words: how far the path goes above the highest key or below the lowest one
+  const out = readout(root, 'Overshoot: how far above the highest key or below the lowest the path goes:');
   para(root, 'Which one would an animator want, and what goes wrong in the other?', 'interp-question');
   const answer = bullets(root, ['Need a smooth interpolation with user control']);
   atStep(ctx, answer, 1);
@@ -65,11 +66,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     bad.setCaption(kind === 'linear' ? 'undesired result: linear (kinks at every key)' : 'undesired result: Lagrange polynomial (overshoots)');
     const [og, ob] = curves.map((c) => overshoot(c, keys));
     out.set(`Catmull-Rom ${og!.toFixed(2)}, ${kind === 'linear' ? 'linear' : 'Lagrange'} ${ob!.toFixed(2)}`);
-    good.describe(`A smooth Catmull-Rom path through the six keys; it leaves their height band by only ${og!.toFixed(2)}.`);
+    good.describe(`A smooth Catmull-Rom path through the six keys; it goes at most ${og!.toFixed(2)} above the highest key or below the lowest.`);
     bad.describe(
       kind === 'linear'
         ? 'Straight lines between the six keys: the path kinks at every key, so the object turns abruptly there.'
-        : `One degree-5 polynomial through the six keys: it overshoots the keys' height band by ${ob!.toFixed(2)} between them.`,
+        : `One degree-5 polynomial through the six keys: between them it goes ${ob!.toFixed(2)} beyond the highest or lowest key.`,
     );
     drawNow();
   };
