@@ -1,0 +1,70 @@
+import type { Page } from '@playwright/test';
+import { rungeFit } from '../../src/math';
+import { drawsInside, expect, expectClean, open, params, section, test } from './fixtures';
+
+/** A mouse drag of a named handle by (dx, dy) CSS pixels, in ten steps. */
+async function drag(page: Page, id: string, label: string, dx: number, dy: number): Promise<void> {
+  const b = (await section(page, id).locator(`[aria-label^="${label}"]`).first().boundingBox())!;
+  const [x, y] = [b.x + b.width / 2, b.y + b.height / 2];
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let i = 1; i <= 10; i++) await page.mouse.move(x + (dx * i) / 10, y + (dy * i) / 10);
+  await page.mouse.up();
+}
+const goTo = (page: Page, id: string): Promise<void> =>
+  page.evaluate((id) => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo(id), id);
+
+/**
+ * Issue 16 (keyframes and curves, one page load): the title's frames, composite-segments' moved
+ * segments, spatial keyframing's depth under a plain drag, local-vs-global's weight plots and
+ * lagrange-wiggle's small multiples draw, react, and say the numbers of src/math.
+ */
+test('teaching pictures: frames, moved segments, fixed depth, weights, small multiples', async ({ page, problems }) => {
+  test.setTimeout(120_000);
+  await open(page, '#/title');
+  await expect(section(page, 'title').locator('figcaption')).toHaveText('Keys at frames 0, 5, 10, 15, 20; 16 in-betweens, 4 per gap');
+
+  await goTo(page, 'composite-segments');
+  const cs = section(page, 'composite-segments');
+  await expect(cs.locator('.readout-line', { hasText: 'Last drag moved' })).toContainText('nothing yet');
+  await drag(page, 'composite-segments', 'p4', 0, -80);
+  // Catmull-Rom: p4 moves the four segments around it, never segment 1
+  await expect(cs.locator('.readout-line', { hasText: 'Last drag moved' })).toContainText('segments 2, 3, 4, 5 of 5');
+  await cs.getByLabel('Natural cubic').check();
+  await drag(page, 'composite-segments', 'p4', 0, 60);
+  await expect(cs.locator('.readout-line', { hasText: 'Last drag moved' })).toContainText('segments 1, 2, 3, 4, 5 of 5');
+
+  await goTo(page, 'spatial-keyframing');
+  const z0 = ((await params(page)) as { cursor: number[][] }).cursor[0]![2];
+  await drag(page, 'spatial-keyframing', 'cursor', -50, -60);
+  const after = ((await params(page)) as { cursor: number[][] }).cursor[0]!;
+  expect(after[2], 'a plain drag keeps the depth').toBe(z0);
+  expect(after[0]).not.toBe(0);
+  await expect(section(page, 'spatial-keyframing')).toContainText('overshoots the keys');
+
+  await goTo(page, 'local-vs-global');
+  const lg = section(page, 'local-vs-global');
+  const weights = lg.locator('.plot');
+  await expect(weights).toHaveCount(2);
+  await expect(weights.first().locator('figcaption')).toHaveText('Weights over u: reveal first');
+  await lg.getByLabel('all of Lagrange, only near p3 for Catmull-Rom').check();
+  await lg.getByRole('button', { name: 'Reveal the answer' }).click();
+  await expect(weights.first().locator('figcaption')).toHaveText('Lagrange: weight of p3 (thick)');
+  await expect(lg.locator('.predict-verdict')).toContainText('Right');
+  await expect(lg.locator('.predict-answer')).toContainText('exactly 0 beyond u = 0.67');
+  expect(await drawsInside(page, weights.nth(1).locator('.panel-view')), 'the Catmull-Rom weights draw').toBe(true);
+
+  await goTo(page, 'lagrange-wiggle');
+  const lw = section(page, 'lagrange-wiggle');
+  const multiples = lw.locator('.wiggle-multiples figcaption');
+  await expect(multiples).toHaveText(['P2: ?', 'P4: ?', 'P6: ?', 'P8: ?']);
+  await lw.getByRole('button', { name: 'Reveal the answer' }).click();
+  await expect(multiples).toHaveText([2, 4, 6, 8].map((n) => `P${n}: error ${rungeFit(n).lagrange.error.toFixed(2)}`));
+  // the answer follows the degree: at n = 2 the worst error is on the flanks, about the spline's
+  await lw.getByRole('slider', { name: /Degree n/ }).focus();
+  await page.keyboard.press('Home');
+  const f2 = rungeFit(2);
+  await expect(lw.locator('.predict-answer')).toContainText(`P2 goes wrong on the bell's sides, between the knots (x = ±${Math.abs(f2.lagrange.x).toFixed(2)})`);
+  await expect(lw.locator('.predict-answer')).toContainText("about the spline's error");
+  expectClean(problems);
+});
