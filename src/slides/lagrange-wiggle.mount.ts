@@ -28,7 +28,7 @@ const WHERE = { ends: 'near the ends, in the flat region', peak: 'at the peak', 
 
 /** The answer at degree n, in words, from rungeFit: where P_n's worst error is, and how it compares. */
 export function wiggleAnswer(f: RungeFit): string {
-  const at = `x = ±${Math.abs(f.lagrange.x).toFixed(2)}`;
+  const at = f.region === 'peak' ? 'x = 0' : `x = ±${Math.abs(f.lagrange.x).toFixed(2)}`;
   const head = `P${f.n} goes wrong ${WHERE[f.region]} (${at}): error ${fmt(f.lagrange.error)}.`;
   return f.ratio < 1.3
     ? `${head} That is about the spline's error (${fmt(f.spline.error)}): with ${f.n + 1} knots neither follows the bell; no wiggle yet.`
