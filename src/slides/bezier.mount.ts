@@ -2,11 +2,13 @@ import { BEZIER, BEZIER_TO_HERMITE, HERMITE, bezierHodograph, bezierSpline, deCa
 import { Arrow } from '../scene/arrow';
 import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
-import { Formula, bmatrix, num as fmt } from '../scene/formula';
+import { Formula, katexReady, num as fmt } from '../scene/formula';
 import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { slider, toggle } from './kit/controls';
-import { bullets, readout, split } from './kit/layout';
+import { bullets, el, readout, split } from './kit/layout';
+import { entriesOf, light, taggedMatrix } from './kit/matrix-entries';
+import { partialMatrix, productSteps, stepEntry, sumTex } from './kit/product-steps';
 import { WorldLabel } from './kit/world-label';
 import { pointHandles } from './kit/point-handles';
 import { equalUTicks } from './kit/equal-u';
@@ -31,7 +33,6 @@ function compact(f: Formula): Formula {
   f.el.style.fontSize = '26px';
   return f;
 }
-const M = (m: readonly (readonly number[])[]): string => bmatrix(m, 0);
 /** The hodograph panel's half-width, and the part of it the hodograph's largest control reaches. */
 const HODO_BOX = 1.2;
 const HODO_VIEW = 1;
@@ -43,12 +44,30 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     caption: `Control polygon and curve; ${TANGENT_NOTE}: P′(0)/3, P′(1)/3`,
   });
   // the lecture's Hermite × conversion, and its product, the Bézier matrix, on one line
-  compact(
-    new Formula(
-      main,
-      `\\underbrace{${M(HERMITE)}}_{\\displaystyle\\text{Hermite } H} \\underbrace{${M(BEZIER_TO_HERMITE)}}_{\\displaystyle\\text{conversion } C} = \\underbrace{${M(BEZIER)}}_{\\displaystyle\\text{Bézier } M_B}`,
-    ),
-  );
+  const product = compact(new Formula(main, ''));
+  // the step-through of H × C: buttons, and the entry just built as its four products
+  const steps = el('div', 'bezier-steps', main);
+  productSteps(steps, ctx, 'k', 'H × C');
+  const sum = compact(new Formula(steps, '', false));
+  const showProduct = (): void => {
+    const k = ctx.params.k;
+    product.set(
+      `\\underbrace{${taggedMatrix(HERMITE, 'h')}}_{\\displaystyle\\text{Hermite } H} \\underbrace{${taggedMatrix(BEZIER_TO_HERMITE, 'c')}}_{\\displaystyle\\text{conversion } C} = \\underbrace{${partialMatrix(BEZIER, k, 'mb', 0)}}_{\\displaystyle\\text{Bézier } M_B}`,
+    );
+    sum.set(sumTex(HERMITE, BEZIER_TO_HERMITE, BEZIER, k < 16 ? k : 0, '(M_B)', 0));
+    const at = k < 16 ? stepEntry(k) : null;
+    const lit = at
+      ? [
+          ...entriesOf(product.el, 'h', at[0], 'row'),
+          ...entriesOf(product.el, 'c', at[1], 'column'),
+          ...entriesOf(product.el, 'mb', at[0], 'row').filter((e) => e.dataset.entry === `mb-${at[0]}-${at[1]}`),
+        ]
+      : [];
+    light(product.el, lit);
+  };
+  ctx.onParams(showProduct);
+  showProduct();
+  void katexReady().then(showProduct); // a first typesetting replaces the entries: light them again
 
   bullets(side, [
     'Four control points instead of end points and tangents',

@@ -1,4 +1,4 @@
-import { bool, num, points } from './kit/schema';
+import { bool, int, num, points } from './kit/schema';
 import { defineSlide } from './types';
 import { attemptParams } from './exercises/params';
 
@@ -24,5 +24,6 @@ Ask: why "more uniform control knobs" than Hermite? (All four inputs are points,
     u: num(0.5, 0, 1, 0.01, 'u'),
     casteljau: bool(true, 'show de Casteljau construction'),
     ticks: bool(false, 'equal-u ticks'),
+    k: int(16, 0, 16, 'entries of H × C built'),
   },
 });
