@@ -53,6 +53,14 @@ export function entryFocus(
     if (!at(to)) on(null);
   };
   const prepare = (): void => {
+    // KaTeX hides its visual HTML from assistive technology (aria-hidden): entries inside it could
+    // not be focused by name. Such a formula becomes a labelled group whose entries are buttons.
+    for (const h of root.querySelectorAll<HTMLElement>('.katex-html[aria-hidden="true"]')) {
+      if (!h.querySelector(`[data-entry^="${tag}-"]`)) continue;
+      h.removeAttribute('aria-hidden');
+      h.setAttribute('role', 'group');
+      h.setAttribute('aria-label', 'matrix entries: focus one to see the term it multiplies');
+    }
     for (const e of root.querySelectorAll<HTMLElement>(`[data-entry^="${tag}-"]`)) {
       if (e.tabIndex === 0) continue;
       const [, r, c] = e.dataset.entry!.split('-');

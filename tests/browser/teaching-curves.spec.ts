@@ -1,0 +1,65 @@
+import { drawsInside, expect, expectClean, open, params, section, test } from './fixtures';
+
+const goTo = (page: import('@playwright/test').Page, id: string): Promise<void> =>
+  page.evaluate((x) => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo(x), id);
+
+/**
+ * Issue 16's new pictures on the Hermite, Bézier, Catmull-Rom and continuity slides, on one page
+ * load: each draws, reacts, and reads what src/math computes.
+ */
+test('continuity κ(u), equal-u ticks, matrix entries, product step-through, hodograph', async ({ page, problems }) => {
+  test.setTimeout(180_000);
+  await open(page, '#/continuity');
+  let s = section(page, 'continuity');
+  // κ(u) beside each comb, and predict "C1 or C2?": the arcs start C1, the curvature steps 1 → −1
+  const kappa = s.locator('.plot.continuity-kappa');
+  await expect(kappa).toHaveCount(2);
+  expect(await drawsInside(page, kappa.first().locator('.panel-view')), 'the κ plot draws').toBe(true);
+  await expect(s.locator('.panel-alt').first()).toContainText('step from 1.00 to -1.00');
+  await s.getByLabel('C2: it looks smooth').check();
+  await s.getByRole('button', { name: 'Reveal the answer' }).click();
+  await expect(s.locator('.predict-verdict')).toContainText('Not quite');
+  await expect(s.locator('.world-label', { hasText: 'κ steps: C1' }).first()).toBeVisible();
+  await s.getByRole('button', { name: 'C2', exact: true }).click();
+  await expect(s.locator('.predict-verdict')).toContainText('κ has no step');
+
+  // Equal-u ticks: the toggle draws marks across the curve, in the permalink
+  await goTo(page, 'catmull-rom');
+  s = section(page, 'catmull-rom');
+  const view = s.locator('.panel-view').first();
+  const before = await view.screenshot();
+  await s.getByLabel(/^Ticks at u = 0/).check();
+  await page.waitForTimeout(300);
+  expect((await params(page)) as { ticks: boolean }).toMatchObject({ ticks: true });
+  expect(before.equals(await view.screenshot()), 'the ticks draw').toBe(false);
+
+  // Pointing at an entry of M lights the row of B it multiplies (column 4 of M: p′_{i+1})
+  await goTo(page, 'hermite-matrix');
+  s = section(page, 'hermite-matrix');
+  await s.locator('[data-entry="m-2-3"]').focus();
+  await expect(s.locator('[data-entry^="b-3-"].entry-lit')).toHaveCount(2);
+  await expect(s.locator('.world-label', { hasText: 'p′2 × 0' })).toBeVisible();
+  await s.getByLabel('i = 2: p2 → p3').check();
+  expect((await params(page)) as { seg: string }).toMatchObject({ seg: '2' });
+
+  // H × T(s) built entry by entry: the first entry is 2·0 + (−2)·0 + 1·(−s) + 1·0 = −s
+  await goTo(page, 'catmull-rom-matrix');
+  s = section(page, 'catmull-rom-matrix');
+  await s.getByRole('button', { name: 'clear H × T(s)' }).click();
+  await s.getByRole('button', { name: 'next entry of H × T(s)' }).click();
+  await expect(s.locator('.product-steps-where')).toHaveText('1 of 16 entries');
+  await expect(s.locator('.cr-steps .formula')).toContainText('−0.50');
+  await expect(s.locator('[data-entry="t-2-0"].entry-lit')).toHaveCount(1);
+
+  // The hodograph draws and follows u
+  await goTo(page, 'bezier');
+  s = section(page, 'bezier');
+  const hodo = s.locator('.bezier-hodograph');
+  expect(await drawsInside(page, hodo.locator('.panel-view')), 'the hodograph draws').toBe(true);
+  const was = await hodo.locator('.panel-alt').textContent();
+  await s.getByLabel('u', { exact: true }).focus();
+  await page.keyboard.press('ArrowRight');
+  await expect(hodo.locator('.panel-alt')).not.toHaveText(was ?? '');
+  await expect(hodo.locator('.panel-alt')).toContainText('At u = 0.51');
+  expectClean(problems);
+});
