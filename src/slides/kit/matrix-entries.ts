@@ -66,7 +66,8 @@ export function entryFocus(
       const [, r, c] = e.dataset.entry!.split('-');
       e.tabIndex = 0;
       e.setAttribute('role', 'button');
-      e.setAttribute('aria-label', label(Number(r), Number(c)));
+      // the name is the entry as shown (a live number changes); what it multiplies is its description
+      e.setAttribute('aria-description', label(Number(r), Number(c)));
     }
   };
   root.addEventListener('pointerover', enter);
