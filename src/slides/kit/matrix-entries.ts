@@ -53,12 +53,21 @@ export function entryFocus(
     if (!at(to)) on(null);
   };
   const prepare = (): void => {
+    // KaTeX hides its visual HTML from assistive technology (aria-hidden): entries inside it could
+    // not be focused by name. Such a formula becomes a labelled group whose entries are buttons.
+    for (const h of root.querySelectorAll<HTMLElement>('.katex-html[aria-hidden="true"]')) {
+      if (!h.querySelector(`[data-entry^="${tag}-"]`)) continue;
+      h.removeAttribute('aria-hidden');
+      h.setAttribute('role', 'group');
+      h.setAttribute('aria-label', 'matrix entries: focus one to see the term it multiplies');
+    }
     for (const e of root.querySelectorAll<HTMLElement>(`[data-entry^="${tag}-"]`)) {
       if (e.tabIndex === 0) continue;
       const [, r, c] = e.dataset.entry!.split('-');
       e.tabIndex = 0;
       e.setAttribute('role', 'button');
-      e.setAttribute('aria-label', label(Number(r), Number(c)));
+      // the name is the entry as shown (a live number changes); what it multiplies is its description
+      e.setAttribute('aria-description', label(Number(r), Number(c)));
     }
   };
   root.addEventListener('pointerover', enter);
