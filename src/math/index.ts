@@ -19,6 +19,7 @@ export * from './easing';
 export * from './ease-jumps';
 export * from './ease-compare';
 export * from './ease-presets';
+export * from './newton-inverse';
 export * from './monotone';
 export * from './speed';
 export * from './spatial';

@@ -327,6 +327,7 @@ export class Plot {
     if (fx !== this.cursorLeft) {
       this.cursorLeft = fx;
       this.cursorLabel.style.left = `${(fx * 100).toFixed(2)}%`;
+      this.cursorLabel.classList.toggle('cursor-label-left', fx > 0.65);
     }
     this.cursorLabel.hidden = !this.cursorText;
     this.panel.invalidate();

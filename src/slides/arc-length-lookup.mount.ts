@@ -1,4 +1,4 @@
-import { arcLength, arcLengthTable, lookupSteps, preciseArcLengthTable, uAtArcLength, type Curve } from '../math';
+import { arcLength, arcLengthTable, lookupSteps, newtonArcLengthInverse, preciseArcLengthTable, uAtArcLength, type Curve } from '../math';
 import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { Formula, num } from '../scene/formula';
@@ -6,7 +6,7 @@ import { color, surface } from '../scene/theme';
 import { ARC_BOUNDS, arcCurve, keyHandles } from './kit/arc-keys';
 import { ArcTableView } from './kit/arc-table-view';
 import { button, choices, slider } from './kit/controls';
-import { atStep, bullets, el, para, row, split } from './kit/layout';
+import { atStep, bullets, el, para, row, scientific, split } from './kit/layout';
 import type slide from './arc-length-lookup';
 import type { SlideContext, SlideInstance } from './types';
 import { lookupHalf } from './exercises/arc-length';
@@ -24,11 +24,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   ]);
   slider(side, ctx, 'target', { label: 's* (fraction of the length)' });
   slider(side, ctx, 'n', { label: 'Table intervals N' });
-  choices(side, ctx, 'mode', 'Lookup', { nearest: 'Nearest entry', linear: 'Interpolate linearly' });
+  choices(side, ctx, 'mode', 'Lookup', { nearest: 'Nearest entry', linear: 'Interpolate linearly', newton: 'Newton–Raphson' });
   const formula = new Formula(side, '');
   const answer = el('div', 'arc-answer', side);
   const errNearest = para(answer, '');
   const errLinear = para(answer, '');
+  const errNewton = para(answer, '');
   atStep(ctx, answer, 1);
 
   const top = row(main);
@@ -82,7 +83,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     truth.setPoints([pt[0]!, pt[1]!, 0], 1);
     const uN = uAtArcLength(table, s, 'nearest');
     const uL = uAtArcLength(table, s, 'linear');
-    const u = p.mode === 'nearest' ? uN : uL;
+    // Newton–Raphson from the linear answer: the table gives the start, the precise integral the rest.
+    const newton = newtonArcLengthInverse(curve, s, { start: uL });
+    const u = p.mode === 'nearest' ? uN : p.mode === 'linear' ? uL : newton.u;
     const pf = curve.at(u);
     found.setPoints([pf[0]!, pf[1]!, 0], done ? 1 : 0);
     foundLabel.setVisible(done);
@@ -99,17 +102,26 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
           : `Step ${k}: s at row ${mid} is ${sm} ≥ s* = ${num(s)}: keep rows ${lo} to ${hi}.`;
     }
     if (done)
-      stepText.textContent += ` Bracket found: rows ${lo} and ${hi}${p.mode === 'linear' ? `; interpolate ${num(s - sl)} of the ${num(sh - sl)} between them.` : '; take the nearer.'}`;
+      stepText.textContent += ` Bracket found: rows ${lo} and ${hi}${
+        p.mode === 'linear'
+          ? `; interpolate ${num(s - sl)} of the ${num(sh - sl)} between them.`
+          : p.mode === 'nearest'
+            ? '; take the nearer.'
+            : `; Newton from the linear u = ${num(uL, 3)}: ${newton.steps.map((st, i) => `${i + 1}: u = ${num(st.u, 6)} (${st.kind === 'newton' ? 'off' : 'bisect, off'} ${scientific(Math.abs(st.residual))})`).join('; ')}.`
+      }`;
     formula.set(
       !done
         ? `s_{${lo}} = ${num(sl)} \\le s^* = ${num(s)} \\le s_{${hi}} = ${num(sh)}`
         : p.mode === 'nearest'
           ? `u = u_{${s - sl <= sh - s ? lo : hi}} = ${num(uN, 3)}`
-          : `u = u_{${lo}} + \\frac{s^* - s_{${lo}}}{s_{${hi}} - s_{${lo}}}\\,(u_{${hi}} - u_{${lo}}) = ${num(uL, 3)}`,
+          : p.mode === 'newton'
+            ? `u_{k+1} = u_k - \\frac{\\text{arclength}(0, u_k) - s^*}{\\lvert P'(u_k) \\rvert}`
+            : `u = u_{${lo}} + \\frac{s^* - s_{${lo}}}{s_{${hi}} - s_{${lo}}}\\,(u_{${hi}} - u_{${lo}}) = ${num(uL, 3)}`,
     );
     const off = (x: number): string => num(Math.abs(arcLength(curve, 0, x) - s), 3);
     errNearest.textContent = `Nearest: u = ${num(uN, 3)}, off by ${num(Math.abs(uN - uTrue), 3)} in u, ${off(uN)} along the curve`;
     errLinear.textContent = `Linear: u = ${num(uL, 3)}, off by ${num(Math.abs(uL - uTrue), 3)} in u, ${off(uL)} along the curve`;
+    errNewton.textContent = `Newton–Raphson: ${newton.iterations} iterations from the linear u, off by ${scientific(Math.abs(arcLength(curve, 0, newton.u) - s))} along the curve`;
     path.describe(
       `Looking up s* = ${num(s)} in a table of ${p.n + 1} rows: ${done ? `the search ended between rows ${lo} and ${hi}; ${p.mode} gives u = ${num(u, 3)}, the precise answer is ${num(uTrue, 3)}` : `after ${k} steps the answer lies between rows ${lo} and ${hi}`}.`,
     );
