@@ -4,6 +4,7 @@ import { color, surface } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
 import { fmt, PathRunner, quantityPlot } from './kit/ease-views';
 import { slider } from './kit/controls';
+import { predict } from './kit/predict';
 import { bullets, readout, row, split } from './kit/layout';
 import type slide from './constant-speed';
 import type { SlideContext, SlideInstance } from './types';
@@ -39,6 +40,14 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const speed = readout(side, 'Units');
   const step = readout(side, 'Step per frame');
   const jump = readout(side, 'Velocity jump at t = 0');
+  const { answer } = predict(side, ctx, {
+    question: 'What does a real object feel at t = 0?',
+    guess: { key: 'guess', legend: 'Your prediction', labels: { nothing: 'Nothing: the speed is constant', jolt: 'A jolt' } },
+    verdict: (p) =>
+      (p.guess === 'jolt' ? 'Right: ' : p.guess === 'nothing' ? 'No: ' : '') +
+      'v jumps from 0 to 1 in no time: an infinite acceleration, a jolt at the start and again at the stop. This is why the lecture calls it too simple.',
+  });
+  answer.append(jump.el);
 
   const draw = (t: number): void => {
     runner.draw(t);

@@ -1,9 +1,10 @@
-import { parabolicEase, type ParabolicEase } from '../math';
+import { accelerationJumps, parabolicEase, type ParabolicEase } from '../math';
 import { Formula, num as texNum, tex } from '../scene/formula';
 import { Polyline } from '../scene/polyline';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
+import { predict } from './kit/predict';
 import { AccelerationPlot } from './kit/accel-plot';
 import { fmt, quantity, quantityPlot } from './kit/ease-views';
 import { knotHandles } from './kit/knot-handles';
@@ -47,11 +48,22 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   new Formula(side, S_FORMULA, true, 'parabolic-s-formula');
   tex(side, String.raw`V_1 = V_2 \rightarrow A * t_1 = -D * (1 - t_2)`, true);
   const live = new Formula(side, '');
-  tex(side, String.raw`v_0 = \frac{2}{1 + t_2 - t_1}`, true);
   const v0Live = new Formula(side, '');
-  el('p', 'ease-note', side, 'The lecture’s D is signed: a deceleration is a negative acceleration, so D < 0 and −D·(1 − t2) > 0.');
+  el('p', 'ease-note', side, 'The lecture’s D is signed: D < 0 while slowing down.');
   slider(side, ctx, 't1', { label: 't1: end of acceleration' });
   slider(side, ctx, 't2', { label: 't2: start of deceleration' });
+  predict(side, ctx, {
+    question: 'How often does the acceleration jump?',
+    guess: { key: 'guess', legend: 'Your prediction', labels: { none: 'Never', two: 'Twice', four: 'Four times' } },
+    verdict: (p) =>
+      (p.guess === 'four' ? 'Right: ' : p.guess === '' ? '' : 'No: ') +
+      `${accelerationJumps(parabolicEase(p.t1, p.t2)).length} times here: 0 → A at the start, A → 0 at t1, 0 → −D at t2, −D → 0 at the end (three if t1 = t2). The sine ease jumps only twice.`,
+  });
+  ctx.onStep((st) => {
+    accel.showLabels(ctx.print || st >= 1);
+    update();
+  });
+  accel.showLabels(ctx.print || ctx.step >= 1);
 
   knotHandles(vPlot, ctx, ['t1', 't2'], {
     color: c,
@@ -68,7 +80,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     ease = parabolicEase(t1, t2);
     vPlot.setFn('v', quantity(ease, 'v'));
     const jumps = accel.set('a', c, ease);
-    aPlot.panel.setCaption(`a(t): A, 0, −D: ${jumps.length} jumps`);
+    // The count is the prediction's answer: named only once it is revealed.
+    aPlot.panel.setCaption(ctx.print || ctx.step >= 1 ? `a(t): A, 0, −D: ${jumps.length} jumps` : 'a(t): A, 0, −D');
     aPlot.panel.describe(
       `Acceleration: ${jumps.length} jumps, ` +
         jumps.map((j) => (j.impulse ? `the velocity jumps at t = ${fmt(j.t)}` : `at t = ${fmt(j.t)} from ${fmt(j.before)} to ${fmt(j.after)}`)).join('; ') +

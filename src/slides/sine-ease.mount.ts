@@ -4,6 +4,7 @@ import { Plot } from '../scene/plot';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
+import { predict } from './kit/predict';
 import { AccelerationPlot, REST } from './kit/accel-plot';
 import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { el, readout, row, split } from './kit/layout';
@@ -62,6 +63,20 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const mapping = readout(side, 'Now');
   slider(side, ctx, 'frames', { label: 'Frames (equal time steps)' });
   const peaks = readout(side, 'Peaks');
+  // Predict, then reveal: the steps of a(t) are drawn, their sizes are the answer.
+  const { answer } = predict(side, ctx, {
+    question: 'When is the acceleration largest?',
+    guess: { key: 'guess', legend: 'Your prediction', labels: { ends: 'At the very start and end', middle: 'In the middle', never: 'Nowhere: it is smooth' } },
+    verdict: (p) =>
+      p.guess === 'ends'
+        ? 'Yes: a = π²/2 cos(tπ) is largest at t = 0 and 1, and it jumps there from rest: 0 → π²/2 ≈ 4.93.'
+        : p.guess === ''
+          ? 'At t = 0 and t = 1: a jumps from 0 to π²/2 ≈ 4.93 (and back at the end).'
+          : 'No: in the middle a = 0 (v is at its peak). a is largest at t = 0 and 1, where it jumps from 0 to π²/2 ≈ 4.93.',
+  });
+  answer.append(peaks.el);
+  ctx.onStep((st) => accel.showLabels(ctx.print || st >= 1));
+  accel.showLabels(ctx.print || ctx.step >= 1);
   peaks.set(`v = ${fmt(peakVelocity(sineEase))} (π/2), |a| = ${fmt(peakAcceleration(sineEase))} (π²/2)`);
 
   const timePlots = [sPlot, vPlot, aPlot];

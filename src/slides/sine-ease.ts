@@ -1,4 +1,4 @@
-import { int } from './kit/schema';
+import { choice, int } from './kit/schema';
 import { defineSlide } from './types';
 
 export default defineSlide({
@@ -9,7 +9,9 @@ export default defineSlide({
 Scrub the clock and watch the small sine panel: the cursor runs along α while the object runs along the path. Look at the three plots: s is the S-shape, v is a sine hump starting and ending at 0, a is a cosine: largest at the very start and end.
 
 Ask: the velocity is continuous, but is the acceleration? (At t = 0 it jumps from 0 to π²/2 ≈ 4.9: the sine ease still has a kick in acceleration.)`,
+  steps: 1,
   params: {
+    guess: choice('', ['', 'ends', 'middle', 'never'] as const, 'your prediction'),
     frames: int(14, 4, 40, 'frames'),
   },
 });

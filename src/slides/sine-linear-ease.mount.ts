@@ -3,6 +3,7 @@ import { Formula, num as texNum } from '../scene/formula';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
+import { predict } from './kit/predict';
 import { AccelerationPlot, REST } from './kit/accel-plot';
 import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { knotHandles } from './kit/knot-handles';
@@ -44,6 +45,15 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   slider(side, ctx, 'k2', { label: 'k2: start of ease-out' });
   const cruise = readout(side, 'Cruise');
   const ends = readout(side, 'Normalised');
+  predict(side, ctx, {
+    question: 'Where the sine quarter meets the straight cruise at k1, does a(t) jump?',
+    guess: { key: 'guess', legend: 'Your prediction', labels: { jumps: 'Yes, a step at k1 and k2', smooth: 'No, it is continuous there' } },
+    verdict: (p) =>
+      (p.guess === 'smooth' ? 'Right: ' : p.guess === 'jumps' ? 'No: ' : '') +
+      'the quarter sine reaches the cruise with zero slope, so a = 0 on both sides of k1 and k2. a jumps only at t = 0 and t = 1, from rest.',
+  });
+  ctx.onStep((st) => accel.showLabels(ctx.print || st >= 1));
+  accel.showLabels(ctx.print || ctx.step >= 1);
 
   // time only: the height follows from the normalisation
   // When k1 and k2 meet, k2's knot steps down off the plateau so that it cannot hide k1's.

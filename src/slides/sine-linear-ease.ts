@@ -1,4 +1,4 @@
-import { num } from './kit/schema';
+import { choice, num } from './kit/schema';
 import { defineSlide } from './types';
 import { attemptParams } from './exercises/params';
 
@@ -10,7 +10,9 @@ export default defineSlide({
 Drag k1 and k2 on the velocity plot (or use the sliders). The pieces alone would cover a distance f, not 1: dividing by f keeps s(1) = 1. Watch f and the cruise velocity 1/f change. Push k1 to 0 or k2 to 1: that ease disappears and the object starts or stops abruptly.
 
 Ask: if the ease-in and ease-out get shorter, must the cruise velocity go up or down? (Down: towards 1, since less time is spent slow. Longer eases mean a faster cruise.)`,
+  steps: 1,
   params: {
+    guess: choice('', ['', 'jumps', 'smooth'] as const, 'your prediction'),
     ...attemptParams(),
     k1: num(0.25, 0, 1, 0.01, 'k1 (end of ease-in)'),
     k2: num(0.7, 0, 1, 0.01, 'k2 (start of ease-out)', { atLeast: 'k1' }),

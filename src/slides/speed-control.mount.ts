@@ -8,6 +8,7 @@ import { ARC_BOUNDS, arcCurve, keyHandles } from './kit/arc-keys';
 import { clockBar } from './kit/clock-bar';
 import { describeWhenStill } from './kit/describe-still';
 import { choices, slider } from './kit/controls';
+import { predict } from './kit/predict';
 import { bullets, readout, row, split } from './kit/layout';
 import type slide from './speed-control';
 import type { SlideContext, SlideInstance } from './types';
@@ -25,6 +26,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   choices(side, ctx, 'profile', 'Speed curve', { constant: 'Constant velocity', ease: 'Ease-in/ease-out' });
   slider(side, ctx, 'marks', { label: 'Dots at equal steps Δt' });
   const now = readout(side, 'Now');
+  predict(side, ctx, {
+    question: 'With ease-in/ease-out, how are the dots at equal steps of t spread along the path?',
+    guess: { key: 'guess', legend: 'Your prediction', labels: { even: 'Evenly, as for constant velocity', bunched: 'Bunched at both ends' } },
+    verdict: (p) =>
+      (p.guess === 'bunched' ? 'Right: ' : p.guess === 'even' ? 'No: ' : '') +
+      'they bunch at both ends, where s(t) is flat (slow), and spread out in the middle, where it is steep. Switch the speed curve to see it.',
+  });
 
   const panels = row(main);
   const path = ctx.stage.panel(panels, { bounds: ARC_BOUNDS, caption: 'The path: arc length s' });

@@ -10,7 +10,9 @@ export default defineSlide({
 Press K to play. The same cursor runs on both panels: the point on the path is exactly the height of the plot at the current t. The dots are equal steps of time; on the path they are evenly spaced because the plot is a straight line. Switch to ease-in/ease-out and watch the dots bunch at both ends of the path, exactly where the plot is flat.
 
 Ask: on the plot, where do you read the speed? (The slope of s(t). Flat means slow, steep means fast; a straight line means constant velocity.)`,
+  steps: 1,
   params: {
+    guess: choice('', ['', 'even', 'bunched'] as const, 'your prediction'),
     keys: arcKeysParam(),
     profile: choice('constant', ['constant', 'ease'] as const, 'speed curve'),
     marks: int(10, 4, 24, 'equal time steps'),

@@ -73,6 +73,11 @@ export class AccelerationPlot {
     return jumps;
   }
 
+  /** Show or hide every jump label (predict, then reveal: the sizes are the answer). */
+  showLabels(v: boolean): void {
+    this.plot.panel.el.classList.toggle('jump-labels-hidden', !v);
+  }
+
   private draw(track: Track): void {
     const { xs, ys } = stepSamples(accelerationAtRest(track.profile), track.jumps, -REST, 1 + REST, 480);
     // Off the scale, a value is drawn at the edge and its label says the real number.
