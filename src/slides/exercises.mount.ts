@@ -40,6 +40,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   panel.add(line, open, done, ring);
 
   const progress = readProgress();
+  let lastAt = ctx.params.at;
   const update = (): void => {
     list.replaceChildren();
     const xyOpen: number[] = [];
@@ -61,6 +62,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       el('p', 'exercises-task', li, e.task);
     });
     if (!list.children.length) el('li', 'exercises-empty', list, ctx.params.show === 'solved' ? 'None solved yet.' : 'All solved.');
+    // the item pointed at scrolls into the list's view when the slider moves (the list is its offset parent)
+    const current = list.querySelector<HTMLElement>('[aria-current="true"]');
+    if (current && ctx.params.at !== lastAt) list.scrollTop = current.offsetTop - (list.clientHeight - current.offsetHeight) / 2;
+    lastAt = ctx.params.at;
     const at = EXERCISES[ctx.params.at - 1]!;
     ring.setPoints([ctx.params.at - 1, 0, 0], 1);
     pointed.textContent = `Hint for “${at.title}”: ${at.hint}`;
