@@ -13,6 +13,9 @@ import { applyTheme, initialTheme, toggleTheme } from './theme';
 
 /** The line, as a fraction of the window's height from its top, whose section is "being read". */
 const READING_LINE = 0.35;
+/** A section a link named is held at the top until nothing moved it for this long (at most PIN_MAX_MS). */
+const PIN_STILL_MS = 800;
+const PIN_MAX_MS = 8000;
 
 /**
  * The study view (`?view=study`): the whole lecture as one scrolling page, in lecture order. Each
@@ -94,10 +97,39 @@ export function startStudy(): void {
     const section = slide && page.sections.get(slide.id);
     if (!slide || !section) return false;
     if (p.query !== '') mounts.setValues(slide.id, parseParams(slide.params, p.query), 'url');
-    section.scrollIntoView({ block: 'start' });
+    pin(section);
     readAt(slide.id);
     if (focus) section.querySelector<HTMLElement>('h2')?.focus({ preventScroll: true });
     return true;
+  };
+
+  /**
+   * Scroll to `section` and keep it there until the page holds still: the demos around it mount as
+   * it comes into view and change the heights above it. The student's own scrolling (wheel, touch,
+   * keys, a click) lets go at once.
+   */
+  let pinned: HTMLElement | null = null;
+  let lastMove = 0;
+  let pinStart = 0;
+  const letGo = (): void => void (pinned = null);
+  for (const t of ['wheel', 'touchstart', 'keydown', 'pointerdown'] as const) window.addEventListener(t, letGo, { passive: true });
+  const pin = (section: HTMLElement): void => {
+    section.scrollIntoView({ block: 'start' });
+    const first = !pinned;
+    pinned = section;
+    pinStart = lastMove = performance.now();
+    if (!first) return;
+    const hold = (now: number): void => {
+      if (!pinned) return;
+      const margin = parseFloat(getComputedStyle(pinned).scrollMarginTop) || 0;
+      if (Math.abs(pinned.getBoundingClientRect().top - margin) > 1) {
+        pinned.scrollIntoView({ block: 'start' });
+        lastMove = now;
+      }
+      if (now - lastMove < PIN_STILL_MS && now - pinStart < PIN_MAX_MS) requestAnimationFrame(hold);
+      else pinned = null;
+    };
+    requestAnimationFrame(hold);
   };
 
   bindDeckKeys({
@@ -117,9 +149,9 @@ export function startStudy(): void {
   if (!deepLinked && first.asked) announce(`There is no slide called “${first.asked}”; showing the whole lecture from the start.`, true);
   followLinks();
   loc.bind();
-  void whenMounted(mounts, deepLinked ? first.id! : null).then(() => {
-    // The sections above may have changed height as their demos mounted: land on the section again.
-    if (deepLinked) page.sections.get(first.id!)?.scrollIntoView({ block: 'start' });
+  void whenMounted(mounts, deepLinked ? first.id! : null).then(async () => {
+    // Ready once the page holds still: the section a link named is in place.
+    while (pinned) await new Promise((r) => requestAnimationFrame(r));
     html.dataset.ready = '1';
   });
 }

@@ -179,8 +179,12 @@ test('a deep link lands on its section with its state; the address follows the r
   // A link inside the page (the contents) to a section with a state: it goes there with that state.
   await page.evaluate(() => (location.hash = '#/hermite?component=x'));
   await page.waitForFunction(() => (window as unknown as { __study: StudyProbe }).__study.params('hermite')?.component === 'x');
-  expect(Math.abs((await hermite.boundingBox())!.y)).toBeLessThan(40);
+  await expect.poll(async () => Math.abs((await hermite.boundingBox())!.y), { timeout: 10_000 }).toBeLessThan(40);
   await expect(hermite.locator('h2')).toBeFocused();
+  // A change in the section being read is written back to the address, as the deck does.
+  await hermite.locator('input[type="radio"][value="y"]').check();
+  await page.waitForFunction(() => location.hash === '#/hermite?component=y');
+  await expect(page.locator('.study-switch')).toHaveAttribute('href', /\?view=slides#\/hermite\?component=y$/);
 
   await settled(page);
   expect(await axePage(page), 'axe on the study page').toEqual([]);
