@@ -46,7 +46,8 @@ for (const s of SCREENS) {
   test(`every slide at ${s.size}: readable, nothing covered, every control reachable, demos draw`, async ({ browser, baseURL }) => {
     test.setTimeout(240_000);
     const { page, errors } = await screenPage(browser, s);
-    await page.goto(`${baseURL}#/${ids[0]}`);
+    // The slides, not the study view a phone gets by default (deck/study-route.ts).
+    await page.goto(`${baseURL}?view=slides#/${ids[0]}`);
     await page.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
     const all: SlideMeasure[] = [];
     for (const id of ids) {
