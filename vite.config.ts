@@ -1,8 +1,10 @@
 import { defineConfig } from 'vite';
+import { fileProtocolBuild } from './scripts/file-build';
 
 // base './': the static build works from any folder of any web server (and from a file share).
 export default defineConfig({
   base: './',
+  plugins: [fileProtocolBuild()],
   build: {
     target: 'es2022',
     sourcemap: false,

@@ -11,5 +11,11 @@ import { opensStudy } from './deck/study-route';
 
 // The study view when asked for (?view=study), and on a phone unless the slides are asked for.
 const screen = { width: window.innerWidth, height: window.innerHeight, coarse: window.matchMedia?.('(pointer: coarse)').matches ?? false };
-if (opensStudy(location.search, modeFromSearch(location.search), screen)) startStudy();
-else startDeck();
+// Started once: from disk, a browser that does run module scripts there (Firefox, for files of
+// one folder) would otherwise also start the classic build that public/file-boot.js loads.
+const flag = window as unknown as { __keyframingStarted?: boolean };
+if (!flag.__keyframingStarted) {
+  flag.__keyframingStarted = true;
+  if (opensStudy(location.search, modeFromSearch(location.search), screen)) startStudy();
+  else startDeck();
+}
