@@ -4,6 +4,7 @@ import { Panel, type PanelOptions } from './panel';
 import type { Box, SharedRenderer } from './renderer';
 import type { StageGroup } from './stage-group';
 import { markDrawn, recordFrameWork } from './stats';
+import { onTypeset } from './typeset';
 import { note, stillPicture } from './still-note';
 import './stage.css';
 
@@ -41,6 +42,8 @@ export class Stage {
   private spare = new Map<object, () => void>();
   private disposed = false;
   private readonly offRestore: (() => void) | null;
+  /** A late-typeset formula may have moved the panels: redraw them where they are now. */
+  private readonly offTypeset = onTypeset(() => this.invalidate());
   private readonly offLost: (() => void) | null;
   private readonly onResize = (): void => this.invalidate();
 
@@ -258,6 +261,7 @@ export class Stage {
     g?.remove(this);
     window.removeEventListener('resize', this.onResize);
     this.offRestore?.();
+    this.offTypeset();
     this.offLost?.();
     for (const c of this.clocks) c.dispose();
     for (const p of this.panels) p.dispose(keepDom);
