@@ -29,7 +29,7 @@ test('the deck works in a cross-origin iframe sandboxed to allow-scripts only (n
   await expect(frame.locator('section[data-slide="keyframing"]')).toBeVisible({ timeout: 30_000 });
   await expect(frame.locator('html')).toHaveAttribute('data-ready', '1');
   await expect(frame.locator('.demo-side input[type=range]').first()).toHaveValue('5');
-  await expect(frame.locator('a.open-full')).toHaveText('open in the full lecture');
+  await expect(frame.locator('a.open-full:not(.open-study)')).toHaveText('open in the full lecture');
   // Theme switch writes to storage, which throws here: nothing may break.
   await frame.locator('.panel-view').first().click({ position: { x: 5, y: 5 } });
   await page.keyboard.press('d');

@@ -32,7 +32,20 @@ function win(key: string | null, onMessage?: (m: SyncMessage) => boolean | void)
   return w;
 }
 /** Let the channel's messages arrive (they are delivered as tasks). */
-const settle = (): Promise<void> => new Promise((r) => setTimeout(r, 20));
+const settle = (ms = 20): Promise<void> => new Promise((r) => setTimeout(r, ms));
+/**
+ * Wait until `n` messages have gone over the pair's channel (a tap on it counts them), then a
+ * little more for the windows' own listeners: no fixed wait that a loaded machine outruns.
+ */
+async function posted(key: string, n: number, send: () => void): Promise<void> {
+  const tap = new BroadcastChannel(`keyframing-deck/${key}`);
+  let seen = 0;
+  tap.onmessage = () => void seen++;
+  send();
+  for (let i = 0; i < 500 && seen < n; i++) await settle(10);
+  tap.close();
+  await settle(20);
+}
 afterEach(() => {
   for (const s of open.splice(0)) s.close();
 });
@@ -45,10 +58,11 @@ describe('Sync: who pairs', () => {
     const stranger = win(newPairKey());
     const embed = win(null);
     expect(embed.sync.paired).toBe(false);
-    a.sync.slide('hermite', 1);
-    embed.sync.slide('bezier', 0);
-    stranger.sync.slide('title', 0);
-    await settle();
+    await posted(key, 1, () => {
+      a.sync.slide('hermite', 1);
+      embed.sync.slide('bezier', 0);
+      stranger.sync.slide('title', 0);
+    });
     for (const w of [a, b, stranger, embed]) w.frame();
     expect(b.heard).toMatchObject([{ type: 'slide', id: 'hermite', step: 1, key }]);
     expect(a.heard).toEqual([]);
@@ -97,8 +111,9 @@ describe('Sync: floods and frames', () => {
     const key = newPairKey();
     const a = win(key);
     const b = win(key);
-    for (let i = 0; i < 2000; i++) a.sync.slide(i % 2 ? 'hermite' : 'bezier', i % 3);
-    await settle();
+    await posted(key, 2000, () => {
+      for (let i = 0; i < 2000; i++) a.sync.slide(i % 2 ? 'hermite' : 'bezier', i % 3);
+    });
     b.frame();
     expect(b.heard).toHaveLength(1);
     expect(b.heard[0]).toMatchObject({ type: 'slide', id: 'hermite', step: 1999 % 3 });
@@ -110,9 +125,10 @@ describe('Sync: floods and frames', () => {
     const key = newPairKey();
     const a = win(key);
     const b = win(key);
-    a.sync.slide('hermite', 0);
-    for (let i = 0; i < 50; i++) a.sync.params('hermite', { x: i });
-    await settle();
+    await posted(key, 2, () => {
+      a.sync.slide('hermite', 0);
+      for (let i = 0; i < 50; i++) a.sync.params('hermite', { x: i });
+    });
     b.frame();
     expect(b.heard.map((m) => m.type)).toEqual(['slide', 'params']);
     expect(b.heard[1]).toMatchObject({ id: 'hermite', values: { x: 49 } });
@@ -122,8 +138,9 @@ describe('Sync: floods and frames', () => {
     const key = newPairKey();
     const a = win(key);
     const b = win(key);
-    for (let i = 0; i < 5; i++) a.sync.params('hermite', { x: i });
-    await settle();
+    await posted(key, 1, () => {
+      for (let i = 0; i < 5; i++) a.sync.params('hermite', { x: i });
+    });
     b.frame();
     expect(b.heard).toEqual([{ type: 'params', id: 'hermite', values: { x: 4 }, sender: a.sync.sender, key, seq: expect.any(Number) }]);
   });
@@ -146,8 +163,7 @@ describe('Sync: floods and frames', () => {
     const a = win(key);
     let ready = false;
     const b = win(key, (m) => (m.type === 'params' ? ready : true));
-    a.sync.params('hermite', { x: 1 });
-    await settle();
+    await posted(key, 1, () => a.sync.params('hermite', { x: 1 }));
     b.frame();
     b.frame();
     ready = true;
@@ -170,21 +186,22 @@ describe('Sync: floods and frames', () => {
 
 describe('Sync: order', () => {
   /** Two windows that apply what they hear, as the deck does, without echoing it. */
-  function deckPair(): { a: Win & { slide: string }; b: Win & { slide: string } } {
+  function deckPair(): { a: Win & { slide: string }; b: Win & { slide: string }; key: string } {
     const key = newPairKey();
     const a = Object.assign(win(key, (m) => void (m.type === 'slide' && (a.slide = m.id))), { slide: 'hermite' });
     const b = Object.assign(win(key, (m) => void (m.type === 'slide' && (b.slide = m.id))), { slide: 'hermite' });
-    return { a, b };
+    return { a, b, key };
   }
 
   it('→ in one window and ← in the other at the same moment: both end on the same slide', async () => {
     for (let run = 0; run < 20; run++) {
-      const { a, b } = deckPair();
-      a.slide = 'bezier';
-      a.sync.slide('bezier', 0); // →
-      b.slide = 'lagrange';
-      b.sync.slide('lagrange', 0); // ←
-      await settle();
+      const { a, b, key } = deckPair();
+      await posted(key, 2, () => {
+        a.slide = 'bezier';
+        a.sync.slide('bezier', 0); // →
+        b.slide = 'lagrange';
+        b.sync.slide('lagrange', 0); // ←
+      });
       a.frame();
       b.frame();
       expect(a.slide).toBe(b.slide);
@@ -221,14 +238,14 @@ describe('Sync: order', () => {
         if (rand(2)) a.frame();
         if (rand(2)) b.frame();
       }
-      await settle();
+      await settle(100);
       a.frame();
       b.frame();
       expect(a.slide).toBe(b.slide);
       a.sync.close();
       b.sync.close();
     }
-  });
+  }, 60_000);
 });
 
 describe('parseSyncMessage', () => {
