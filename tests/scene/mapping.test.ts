@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { clientToWorld, fitBounds, worldToBox, worldToBoxInto } from '../../src/scene/mapping';
+import { clientToWorld, fitBounds, naturalAspect, worldToBox, worldToBoxInto } from '../../src/scene/mapping';
 import { ROUND_TRIP } from '../math/tolerances';
 
 describe('fitBounds', () => {
@@ -55,5 +55,21 @@ describe('world ↔ box ↔ client', () => {
       ),
       { seed: 20261214, numRuns: 2000 },
     );
+  });
+});
+
+describe('naturalAspect', () => {
+  it('is the world rectangle’s shape for a round 2-D view, within 3:4 to 2:1', () => {
+    expect(naturalAspect('2d', 'equal', { x: [0, 3], y: [0, 2] })).toBe(1.5);
+    expect(naturalAspect('2d', 'equal', { x: [-1, 1], y: [-1, 1] })).toBe(1);
+    expect(naturalAspect('2d', 'equal', { x: [0, 10], y: [0, 1] })).toBe(2);
+    expect(naturalAspect('2d', 'equal', { x: [0, 1], y: [0, 10] })).toBe(0.75);
+  });
+
+  it('is 16:10 for a plot, 4:3 in 3-D, and 16:10 for an empty rectangle', () => {
+    expect(naturalAspect('2d', 'stretch', { x: [0, 1], y: [0, 5] })).toBe(1.6);
+    expect(naturalAspect('3d', 'equal', { x: [0, 1], y: [0, 1] })).toBeCloseTo(4 / 3, 15);
+    expect(naturalAspect('2d', 'equal', { x: [0, 0], y: [0, 1] })).toBe(1.6);
+    expect(naturalAspect('2d', 'equal', { x: [0, 1], y: [1, 1] })).toBe(1.6);
   });
 });
