@@ -21,6 +21,12 @@ const WEIGHTS = {
   lagrange: pointWeights(lagrangeCurve, COUNT),
   catmullRom: pointWeights((p) => catmullRomSpline(p), COUNT),
 };
+/** The weights sampled once for the plots: they never depend on the points. */
+const US = Float64Array.from({ length: 241 }, (_, i) => i / 240);
+const WEIGHT_VALUES = {
+  lagrange: WEIGHTS.lagrange.map((w) => US.map((u) => w.at(u)[0]!)),
+  catmullRom: WEIGHTS.catmullRom.map((w) => US.map((u) => w.at(u)[0]!)),
+};
 /** Where a weight is non-zero, from its samples: [first u, last u] (the support, as the plot shows it). */
 function support(w: Curve, samples = 600): [number, number] {
   let lo = NaN;
@@ -87,9 +93,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       legend: false,
       caption: name,
     });
-    // every point's weight faint, the chosen point's on top in the scheme's colour
-    WEIGHTS[scheme].forEach((w, i) => plot.fn(`w${i + 1}`, s.faint, (u) => w.at(u)[0]!, 240, 2));
-    plot.fn('focus', color(scheme), () => NaN, 240, 5);
+    // every point's weight faint, the chosen point's on top in the scheme's colour (data series:
+    // empty until the reveal, so nothing is drawn before it, not even a line at 0)
+    WEIGHTS[scheme].forEach((_, i) => plot.data(`w${i + 1}`, s.faint, [], [], 2));
+    plot.data('focus', color(scheme), [], [], 5);
     return plot;
   };
   const weightPlots = [weightPlot('lagrange', 'Lagrange weights over u'), weightPlot('catmullRom', 'Catmull-Rom weights over u')];
@@ -164,8 +171,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const k = ctx.params.focus - 1;
     weightPlots.forEach((plot, i) => {
       const ws = i === 0 ? WEIGHTS.lagrange : WEIGHTS.catmullRom;
-      ws.forEach((w, j) => plot.setFn(`w${j + 1}`, shown ? (u) => w.at(u)[0]! : () => NaN));
-      plot.setFn('focus', shown ? (u) => ws[k]!.at(u)[0]! : () => NaN);
+      const sc = i === 0 ? 'lagrange' : 'catmullRom';
+      ws.forEach((_, j) => plot.data(`w${j + 1}`, s.faint, shown ? US : [], shown ? WEIGHT_VALUES[sc][j]! : [], 2));
+      plot.data('focus', color(sc), shown ? US : [], shown ? WEIGHT_VALUES[sc][k]! : [], 5);
       const [a, b] = support(ws[k]!);
       plot.panel.setCaption(shown ? `${i === 0 ? 'Lagrange' : 'Catmull-Rom'}: weight of p${k + 1} (thick)` : 'Weights over u: reveal first');
       plot.panel.describe(
