@@ -33,12 +33,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
 
   bullets(side, [
     'A spline is a piecewise polynomial',
-    'A springy wire minimizes its bending energy',
-    'Aim for zero curvature everywhere; if you can’t, spread the bends evenly',
-    'Cubic: the lowest degree through two points with given tangents, so C1 is possible',
+    'A springy wire minimizes bending energy',
+    'Aim for zero curvature, else even bends',
+    'Cubic: the lowest degree that allows C1',
   ]);
   new Formula(side, 'E \\approx \\int_0^1 \\lVert P\'\'(u) \\rVert^2 \\, du');
-  para(side, 'Bending energy of each curve (smaller is smoother):');
+  para(side, 'Bending energy (smaller is smoother):');
   const list = el('ul', 'legend energy-list', side);
   const rows = kinds.map((k) => {
     const li = el('li', '', list);
