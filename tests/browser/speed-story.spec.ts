@@ -1,0 +1,46 @@
+import { expect, expectClean, open, params, section, test } from './fixtures';
+
+/**
+ * The acceleration story on screen (issue 17), one page load across the speed slides: the sine ease's
+ * steps wait for the prediction and then read +π²/2 with the α axis in multiples of π; the parabolic
+ * ease's a axis ranges itself for a small t1; the designer pins v(0) = 0; Newton–Raphson lists its steps.
+ */
+test('speed slides: labelled jumps after the reveal, an a axis that ranges itself, the designer, Newton', async ({ page, problems }) => {
+  test.setTimeout(120_000);
+  await open(page, '#/sine-ease');
+  const sine = section(page, 'sine-ease');
+  await expect(sine.locator('.tick-x', { hasText: '−π/2' })).toHaveCount(1);
+  const labels = sine.locator('.jump-label');
+  await expect(labels.first()).toBeHidden();
+  await sine.getByRole('radio', { name: 'At the very start and end' }).check();
+  expect(await params(page)).toMatchObject({ guess: 'ends' });
+  await sine.getByRole('button', { name: 'Reveal the answer' }).click();
+  await expect(labels).toHaveText(['+π²/2', '+π²/2']);
+  await expect(sine.locator('.predict-verdict')).toContainText('π²/2 ≈ 4.93');
+
+  await page.evaluate(() => (location.hash = '#/parabolic-ease'));
+  const para = section(page, 'parabolic-ease');
+  await expect(para).toHaveClass(/present/);
+  // t1 from 0.30 to 0.05 by keyboard on its slider: 25 steps of 0.01 down.
+  const t1 = para.getByRole('slider', { name: /^t1/ }).first();
+  await t1.focus();
+  for (let i = 0; i < 25; i++) await page.keyboard.press('ArrowLeft');
+  await expect.poll(async () => ((await params(page)) as { t1?: number } | null)?.t1).toBe(0.05);
+  // A = v0/t1 = 24.24: the a axis grows to ±30 (a tick at 20), from the default ±10.
+  await expect(para.locator('.plot').filter({ hasText: 'a(t)' }).locator('.tick-y', { hasText: /^20$/ })).toHaveCount(1);
+
+  await page.evaluate(() => (location.hash = '#/speed-curve-designer'));
+  const designer = section(page, 'speed-curve-designer');
+  await expect(designer).toHaveClass(/present/);
+  await expect(designer.locator('.readout-value').first()).toContainText('v(0) = 0.00');
+  await designer.locator('.designer-preset select').selectOption('easeInOutQuad');
+  await expect.poll(async () => ((await params(page)) as { pts?: number[][] } | null)?.pts?.length).toBe(7);
+
+  await page.evaluate(() => (location.hash = '#/arc-length-lookup'));
+  const lookup = section(page, 'arc-length-lookup');
+  await expect(lookup).toHaveClass(/present/);
+  await lookup.getByRole('radio', { name: 'Newton–Raphson' }).check();
+  await lookup.getByRole('button', { name: 'Finish' }).click();
+  await expect(lookup.locator('.arc-step')).toContainText('Newton from the linear u');
+  expectClean(problems);
+});
