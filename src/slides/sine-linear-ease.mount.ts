@@ -56,8 +56,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       (p.guess === 'smooth' ? 'Right: ' : p.guess === 'jumps' ? 'No: ' : '') +
       'the quarter sine reaches the cruise with zero slope, so a = 0 on both sides of k1 and k2. a jumps only at t = 0 and t = 1, from rest.',
   });
-  ctx.onStep((st) => accel.showLabels(ctx.print || st >= 1));
-  accel.showLabels(ctx.print || ctx.step >= 1);
+  // The caption and the step sizes are the answer: shown from the reveal on.
+  const revealed = (st: number): void => {
+    accel.showLabels(ctx.print || st >= 1);
+    accel.plot.panel.setCaption(ctx.print || st >= 1 ? 'a(t): smooth at k1, k2' : 'a(t)');
+  };
+  ctx.onStep(revealed);
+  revealed(ctx.step);
 
   // time only: the height follows from the normalisation
   // When k1 and k2 meet, k2's knot steps down off the plateau so that it cannot hide k1's.

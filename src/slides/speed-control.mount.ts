@@ -27,11 +27,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   slider(side, ctx, 'marks', { label: 'Dots at equal steps Δt' });
   const now = readout(side, 'Now');
   predict(side, ctx, {
-    question: 'With ease-in/ease-out, how are the dots at equal steps of t spread along the path?',
+    question: 'With ease-in/out, how are the dots spread?',
     guess: { key: 'guess', legend: 'Your prediction', labels: { even: 'Evenly, as for constant velocity', bunched: 'Bunched at both ends' } },
     verdict: (p) =>
       (p.guess === 'bunched' ? 'Right: ' : p.guess === 'even' ? 'No: ' : '') +
-      'they bunch at both ends, where s(t) is flat (slow), and spread out in the middle, where it is steep. Switch the speed curve to see it.',
+      'bunched at both ends, where s(t) is flat (slow).',
   });
 
   const panels = row(main);
