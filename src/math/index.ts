@@ -20,6 +20,7 @@ export * from './ease-jumps';
 export * from './ease-compare';
 export * from './ease-presets';
 export * from './newton-inverse';
+export * from './motion-speed';
 export * from './monotone';
 export * from './speed';
 export * from './spatial';

@@ -1,4 +1,4 @@
-import { arcLength, arcLengthTable, type ArcLengthTable, type Curve } from '../math';
+import { arcLength, arcLengthTable, constantSpeed, largestPositionGap, motionSpeed, moveAlong, type ArcLengthTable, type Curve } from '../math';
 import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { num } from '../scene/formula';
@@ -13,6 +13,7 @@ import type slide from './arc-length-table';
 import type { SlideContext, SlideInstance } from './types';
 import { tableSamples } from './exercises/arc-length';
 import { exercise } from './kit/exercise';
+import './arc-length-table.css';
 
 /** Errors below this are drawn on the floor of the log plot (a zero-length curve has error 0). */
 const ERR_FLOOR = 1e-7;
@@ -49,6 +50,21 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const totals = readout(side, 'Table');
   const precise = readout(side, 'Precise');
   const errOut = para(side, '', 'arc-result');
+  // The error felt: the speed |dP/dt| of constant-speed motion (s = t) through a table of N rows with
+  // the lecture's linear lookup, against the precise inversion (which holds it at L).
+  const feltBox = el('div', 'arc-felt', side);
+  const felt = new Plot(ctx.stage, feltBox, {
+    x: [0, 1],
+    y: [0, 8],
+    xLabel: 't',
+    yLabel: '|dP/dt|',
+    caption: 'Speed of s = t: linear lookup in N rows vs precise',
+    legend: true,
+    flat: true,
+  });
+  const FELT_N = [10, 50, 200] as const;
+  const feltColors = [color('uniformU'), color('natural'), color('linear')];
+  const feltOut = readout(side, 'Position off by');
 
   const top = row(main);
   top.style.flex = '1.4';
@@ -114,6 +130,31 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
 
   keyHandles([path], ctx, 'keys');
   exercise(side, ctx, tableSamples);
+  const updateFelt = (): void => {
+    feltKeys = ctx.params.keys;
+    const curve = arcCurve(ctx.params.keys);
+    const precise = moveAlong(curve, constantSpeed, { method: 'precise', samples: 200 });
+    const L = precise.length;
+    felt.setRange({ y: [0, Math.max(2, Math.ceil(1.6 * L))] });
+    const ts = Array.from({ length: 401 }, (_, k) => k / 400);
+    const gaps = FELT_N.map((n, i) => {
+      const m = moveAlong(curve, constantSpeed, { method: 'table', samples: n });
+      felt.data(`N = ${n}`, feltColors[i]!, ts, ts.map((t) => motionSpeed(m, t)), 3);
+      return largestPositionGap(m, precise);
+    });
+    felt.data('precise', color('uniformS'), ts, ts.map((t) => motionSpeed(precise, t)), 4);
+    feltOut.set(FELT_N.map((n, i) => `N = ${n}: ${scientific(gaps[i]!)} m`).join(', '));
+    felt.panel.describe(
+      `With the linear lookup the speed of s = t jumps at every table row; the precise inversion holds it at L = ${num(L)}. ` +
+        `The position is off by at most ${FELT_N.map((n, i) => `${scientific(gaps[i]!)} m for N = ${n}`).join(', ')}.`,
+    );
+  };
+  // Only the keys change this plot (N of the slider is the other table): a key drag redraws it.
+  let feltKeys: unknown = null;
+  ctx.onParams((p) => {
+    if (p.keys !== feltKeys) updateFelt();
+  });
+  updateFelt();
   ctx.onParams(update);
   update();
 }
