@@ -1,5 +1,5 @@
 import { defineConfig } from 'vite';
-import { fileProtocolBuild } from './scripts/file-build';
+import { fileProtocolBuild } from './scripts/file-build.mjs';
 
 // base './': the static build works from any folder of any web server (and from a file share).
 export default defineConfig({

@@ -1,5 +1,5 @@
 // Opened from disk (file://): Chromium refuses module scripts there, so load the classic build of
-// the deck (dist/file/, built by scripts/file-build.ts) unless the module build has already
+// the deck (dist/file/, built by scripts/file-build.mjs) unless the module build has already
 // started (module scripts run before DOMContentLoaded). Over http(s) this does nothing.
 (function () {
   if (location.protocol !== 'file:') return;

@@ -1,4 +1,4 @@
-import { build, type Plugin } from 'vite';
+import { build } from 'vite';
 
 /**
  * The deck from disk: Chromium and Firefox refuse module scripts on `file://` (a file has no
@@ -8,12 +8,17 @@ import { build, type Plugin } from 'vite';
  * stylesheet, and `public/file-boot.js` loads it when the page is a file. Same CSP: both are
  * files of the page's own folder, no inline script, no eval.
  */
-export function fileProtocolBuild(): Plugin {
+/** @returns {import('vite').Plugin} */
+export function fileProtocolBuild() {
   let outDir = 'dist';
   let nested = false;
   return {
     name: 'keyframing-file-protocol-build',
     apply: 'build',
+    // The loader, a classic script of the page's folder (public/file-boot.js), last in the body.
+    transformIndexHtml() {
+      return [{ tag: 'script', attrs: { src: './file-boot.js' }, injectTo: 'body' }];
+    },
     configResolved(c) {
       outDir = c.build.outDir;
       nested = c.build.lib !== false;
