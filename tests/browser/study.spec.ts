@@ -19,11 +19,17 @@ const study = <T>(page: Page, f: (s: StudyProbe) => T): Promise<T> =>
   page.evaluate(`(${f.toString()})(window.__study)`) as Promise<T>;
 
 const AXE = readFileSync('node_modules/axe-core/axe.min.js', 'utf8');
-/** axe-core on the whole page (landmarks, headings, the mounted demos), in the page's current state. */
+/**
+ * axe-core on the study page: its landmarks, headings, contents, notes and answer buttons. The slides'
+ * own DOM inside each section (.study-body) is left out: slides.spec.ts runs axe on every slide.
+ */
 async function axePage(page: Page): Promise<string[]> {
   await page.evaluate(AXE);
   const r = (await page.evaluate(() =>
-    (window as unknown as { axe: { run(c: unknown, o: unknown): Promise<unknown> } }).axe.run(document, { resultTypes: ['violations'] }),
+    (window as unknown as { axe: { run(c: unknown, o: unknown): Promise<unknown> } }).axe.run(
+      { include: [['body']], exclude: [['.study-body']] },
+      { resultTypes: ['violations'] },
+    ),
   )) as { violations: { id: string; help: string; nodes: { target: string[] }[] }[] };
   return r.violations.map((v) => `${v.id}: ${v.help} at ${v.nodes.map((n) => n.target.join(' ')).slice(0, 3).join(', ')}`);
 }
@@ -171,10 +177,14 @@ test('a deep link lands on its section with its state; the address follows the r
 
   // Reading on: the address follows by replacing, never pushing.
   const entries = await page.evaluate(() => history.length);
-  await page.locator('section[data-slide="bezier"]').evaluate((el) => el.scrollIntoView({ block: 'start' }));
+  // (Scrolled there twice: the demos mounting around it on the first arrival change the heights above.)
+  const bezier = page.locator('section[data-slide="bezier"]');
+  await bezier.evaluate((el) => el.scrollIntoView({ block: 'start' }));
+  await settled(page);
+  await bezier.evaluate((el) => el.scrollIntoView({ block: 'start' }));
   await page.waitForFunction(() => location.hash === '#/bezier');
   expect(await page.evaluate(() => history.length)).toBe(entries);
-  expect(await study(page, (s) => s.reading())).toBe('bezier');
+  await expect.poll(() => study(page, (s) => s.reading())).toBe('bezier');
 
   // A link inside the page (the contents) to a section with a state: it goes there with that state.
   await page.evaluate(() => (location.hash = '#/hermite?component=x'));
