@@ -6,10 +6,10 @@ import './styles/speaker.css';
 import './styles/print.css';
 import { startDeck } from './deck/deck';
 import { modeFromSearch } from './deck/mode';
-import { startStudy } from './deck/study';
 import { opensStudy } from './deck/study-route';
 
-// The study view when asked for (?view=study), and on a phone unless the slides are asked for.
+// The study view when asked for (?view=study), and on a phone unless the slides are asked for; a
+// chunk of its own, so that the deck's first download and every embed carry none of it.
 const screen = { width: window.innerWidth, height: window.innerHeight, coarse: window.matchMedia?.('(pointer: coarse)').matches ?? false };
-if (opensStudy(location.search, modeFromSearch(location.search), screen)) startStudy();
+if (opensStudy(location.search, modeFromSearch(location.search), screen)) void import('./deck/study').then((m) => m.startStudy());
 else startDeck();
