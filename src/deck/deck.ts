@@ -5,6 +5,7 @@ import { slides as allSlides } from '../slides/index';
 import type { Slide } from '../slides/types';
 import { parseParams } from './codec';
 import { studyHelpLine } from './chrome';
+import { ClockMirror } from './clock-sync';
 import { CurrentSlide } from './current';
 import { bindDeckKeys, DECK_KEYS } from './keyboard';
 import { bindLayoutMode } from './reflow';
@@ -105,13 +106,21 @@ export function startDeck(): void {
         deckStepTo(m.step);
       } else if (m.type === 'params' && m.id === current.id) {
         current.mounted?.state.replace(m.values, 'remote', true);
+      } else if (m.type === 'clock' && m.id === current.id && current.mounted) {
+        clocks.apply(current.mounted, m.index, m.state);
       } else if (m.type === 'hello' && current.mounted) {
         sync.slide(current.mounted.slide.id, stepOfDeck());
         sync.params(current.mounted.slide.id, current.mounted.state.values);
+        clocks.sendAll(current.mounted);
       }
     } finally {
       applyingRemote = false;
     }
+  });
+
+  // Play, pause, scrub, loop and speed of the slide's clocks mirror too (the clock is not in the params).
+  const clocks = new ClockMirror((id, index, state) => {
+    if (!applyingRemote) sync.clock(id, index, state);
   });
 
   const current: CurrentSlide = new CurrentSlide({
@@ -152,10 +161,14 @@ export function startDeck(): void {
     const initial = here.id === slide.id ? parseParams(slide.params, here.query) : defaults(slide.params);
     shown = current.show(slide, initial).then((m) => {
       if (!m) return;
+      clocks.watch(m);
       // A slide change is a history entry; a link's state is written back as it is shown (canonical).
       loc.write(here.id !== slide.id);
       prefetch(i);
       if (deck.isOverview()) void thumbnails.show(); // the selection moved: the slide left becomes a thumbnail
+      // The speaker view shows the next slide as a picture, drawn once it is this slide's turn to wait.
+      const upcoming = deckSlides[i + 1];
+      if (speaker && upcoming) void thumbnails.still(upcoming).then((still) => speaker?.nextPicture(upcoming.id, still));
       height?.update();
     });
     speaker?.show(slide, deckSlides[i + 1] ?? null);
@@ -208,7 +221,7 @@ export function startDeck(): void {
       // Colours are read at mount: remount the slide in its current state, and draw thumbnails anew.
       thumbnails.clear();
       const slide = deckSlides[indexOf(m?.slide.id ?? null)];
-      if (m && slide) shown = current.show(slide, m.state.values);
+      if (m && slide) shown = current.show(slide, m.state.values).then((again) => again && clocks.watch(again));
     },
     clock: () => current.mounted?.stage.clocks[0],
     active: () => mode !== 'embed' || document.hasFocus(),

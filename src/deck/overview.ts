@@ -58,6 +58,24 @@ export class OverviewPictures {
     }
   }
 
+  /**
+   * A still copy of `slide` (drawn now if it was not yet), for a picture elsewhere: the speaker
+   * view's next slide. Null when it cannot be drawn (its demo did not load, or it is on screen).
+   */
+  async still(slide: Slide<ParamSpec>): Promise<Node[] | null> {
+    let still = this.cache.get(slide.id);
+    if (!still) {
+      await katexReady();
+      const mount = await slide.load().catch(() => null);
+      const body = this.o.bodies.get(slide.id);
+      if (!mount || !body || this.o.current()?.slide.id === slide.id || body.childElementCount) return null;
+      still = this.draw(slide, mount, body);
+      this.cache.set(slide.id, still);
+      this.o.current()?.stage.invalidate(); // the live slide draws again over what the picture used
+    }
+    return still.map((n) => n.cloneNode(true));
+  }
+
   /** The overview closed: the thumbnails leave the DOM (the cache keeps them) and the live slide is live again. */
   hide(): void {
     this.open = false;

@@ -8,7 +8,13 @@ import type { ParamSpec } from '../slides/kit/schema';
 export interface SpeakerPanel {
   el: HTMLElement;
   show(current: Slide<ParamSpec>, next: Slide<ParamSpec> | null): void;
+  /** The next slide as a picture: a still copy of its body (deck/overview.ts), or null for its title only. */
+  nextPicture(id: string, body: Node[] | null): void;
 }
+
+/** The slide size the next slide's still copy is laid out at, before it is scaled into the panel. */
+const SLIDE_W = 1920;
+const SLIDE_H = 1080;
 
 export function buildSpeakerPanel(): SpeakerPanel {
   const el = document.createElement('aside');
@@ -37,8 +43,41 @@ export function buildSpeakerPanel(): SpeakerPanel {
   nextHead.textContent = 'Next';
   const next = document.createElement('div');
   next.className = 'speaker-next';
-  el.append(timer, notesHead, notes, nextHead, next);
+  // The next slide at slide size (its own stylesheets lay it out as in the deck), scaled to the panel.
+  const view = document.createElement('div');
+  view.className = 'speaker-next-view';
+  view.setAttribute('aria-hidden', 'true');
+  const frame = document.createElement('section');
+  frame.className = 'speaker-next-frame';
+  frame.style.width = `${SLIDE_W}px`;
+  frame.style.height = `${SLIDE_H}px`;
+  view.append(frame);
+  new ResizeObserver(() => {
+    frame.style.transform = `scale(${view.clientWidth / SLIDE_W})`;
+  }).observe(view);
+  let nextId = '';
+  // Notes scroll in the room left between the timer and the next slide; the next slide stays in view.
+  const notesBox = document.createElement('div');
+  notesBox.className = 'speaker-notes-box';
+  notesBox.tabIndex = 0;
+  notesBox.setAttribute('aria-label', 'Notes');
+  notesBox.append(notes);
+  const nextBox = document.createElement('div');
+  nextBox.className = 'speaker-next-box';
+  nextBox.append(nextHead, next, view);
+  el.append(timer, notesHead, notesBox, nextBox);
   return {
+    nextPicture(id, body) {
+      if (id !== nextId) return; // the deck moved on meanwhile
+      const title = document.createElement('h2');
+      title.textContent = next.textContent;
+      const content = document.createElement('div');
+      content.className = 'slide-body';
+      content.append(...(body ?? []));
+      frame.dataset.slide = id;
+      frame.replaceChildren(title, content);
+      view.hidden = !body;
+    },
     el,
     show(current, upcoming) {
       notes.replaceChildren(
@@ -52,6 +91,11 @@ export function buildSpeakerPanel(): SpeakerPanel {
           }),
       );
       next.textContent = upcoming ? upcoming.title : 'End of the lecture';
+      nextId = upcoming?.id ?? '';
+      if (frame.dataset.slide !== nextId) {
+        frame.replaceChildren();
+        view.hidden = true;
+      }
     },
   };
 }

@@ -9,7 +9,24 @@ import { SLIDE_ID } from './codec';
 export type SyncMessage =
   | { type: 'slide'; id: string; step: number; sender: string }
   | { type: 'params'; id: string; values: unknown; sender: string }
-  | { type: 'hello'; sender: string };
+  | { type: 'hello'; sender: string }
+  | { type: 'clock'; id: string; index: number; state: ClockState; sender: string };
+
+/** One clock of a slide as the other window must show it (deck/clock-sync.ts). */
+export interface ClockState {
+  t: number;
+  playing: boolean;
+  loop: boolean;
+  speed: number;
+}
+
+function clockState(v: unknown): ClockState | null {
+  if (typeof v !== 'object' || v === null) return null;
+  const c = v as Record<string, unknown>;
+  const finite = (x: unknown): x is number => typeof x === 'number' && Number.isFinite(x);
+  if (!finite(c.t) || !finite(c.speed) || typeof c.playing !== 'boolean' || typeof c.loop !== 'boolean') return null;
+  return { t: Math.min(1, Math.max(0, c.t)), playing: c.playing, loop: c.loop, speed: Math.min(8, Math.max(0.01, c.speed)) };
+}
 
 const CHANNEL = 'keyframing-deck';
 
@@ -23,6 +40,10 @@ export function parseSyncMessage(data: unknown): SyncMessage | null {
   if (d.type === 'params' && idOk && typeof d.values === 'object' && d.values !== null)
     return { type: 'params', id: d.id as string, values: d.values, sender: d.sender };
   if (d.type === 'hello') return { type: 'hello', sender: d.sender };
+  if (d.type === 'clock' && idOk && typeof d.index === 'number' && Number.isInteger(d.index) && d.index >= 0 && d.index < 16) {
+    const state = clockState(d.state);
+    if (state) return { type: 'clock', id: d.id as string, index: d.index, state, sender: d.sender };
+  }
   return null;
 }
 
@@ -67,6 +88,11 @@ export class Sync {
     this.due = null;
     if (m) this.post(m);
   };
+
+  /** A clock was played, paused, scrubbed, looped or sped up: the other window follows at once. */
+  clock(id: string, index: number, state: ClockState): void {
+    this.post({ type: 'clock', id, index, state, sender: this.sender });
+  }
 
   hello(): void {
     this.post({ type: 'hello', sender: this.sender });

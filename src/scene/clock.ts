@@ -26,6 +26,8 @@ export class Clock {
   private held = 0;
   private readonly listeners = new Set<(t: number) => void>();
   private readonly stateListeners = new Set<() => void>();
+  /** Told of what a person did (play, pause, seek, loop, speed), not of the frames' ticks. */
+  private readonly controlListeners = new Set<() => void>();
   private readonly callTick = (cb: (t: number) => void): void => cb(this.t);
 
   constructor(opts: ClockOptions = {}) {
@@ -45,6 +47,15 @@ export class Clock {
   onState(cb: () => void): () => void {
     this.stateListeners.add(cb);
     return () => this.stateListeners.delete(cb);
+  }
+
+  /**
+   * Called after every change a person makes (play, pause, seek, step, loop, speed), but not on the
+   * ticks of playing: what another window needs to mirror this clock (deck/clock-sync.ts).
+   */
+  onControl(cb: () => void): () => void {
+    this.controlListeners.add(cb);
+    return () => this.controlListeners.delete(cb);
   }
 
   play(): void {
@@ -75,6 +86,7 @@ export class Clock {
     this.t = clamp01(t);
     this.held = 0;
     this.emit();
+    this.emitControl();
   }
 
   /** Move by a step of time in seconds (the J/L keys), pausing first. */
@@ -111,11 +123,17 @@ export class Clock {
 
   private emitState(): void {
     for (const cb of this.stateListeners) cb();
+    this.emitControl();
+  }
+
+  private emitControl(): void {
+    for (const cb of this.controlListeners) cb();
   }
 
   dispose(): void {
     this.listeners.clear();
     this.stateListeners.clear();
+    this.controlListeners.clear();
     this.playing = false;
   }
 }

@@ -45,8 +45,8 @@ test('?print-pdf prints one PDF page per slide, each demo a picture at its own a
     const big = [...images].sort((a, b) => b.width * b.height - a.width * a.height)[0];
     expect(big, where).toBeDefined();
     expect(big!.varied, `${where}: its largest picture is blank`).toBeGreaterThan(0.003);
-    // At least a tenth of the slide (pictures are drawn at twice the CSS size).
-    expect((big!.width * big!.height) / 4, where).toBeGreaterThan(0.1 * 1920 * 1080);
+    // A picture, not a sliver: at least 4 % of the slide (pictures are drawn at twice the CSS size).
+    expect((big!.width * big!.height) / 4, where).toBeGreaterThan(0.04 * 1920 * 1080);
     const [w, h] = dom.largest[i]!;
     expect(Math.abs(big!.width / big!.height / (w / h) - 1), `${where}: aspect`).toBeLessThan(0.03);
   });

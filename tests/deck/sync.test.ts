@@ -52,3 +52,24 @@ describe('parseSyncMessage', () => {
     expect(parseSyncMessage('hello')).toBeNull();
   });
 });
+
+describe('clock messages', () => {
+  const state = { t: 0.85, playing: false, loop: true, speed: 0.5 };
+  it('carry a clock\'s whole state, clamped into its ranges', () => {
+    expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 0, state, sender: 'a' })).toEqual({ type: 'clock', id: 'bezier', index: 0, state, sender: 'a' });
+    expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 1, state: { ...state, t: 7, speed: 100 }, sender: 'a' })).toEqual({
+      type: 'clock',
+      id: 'bezier',
+      index: 1,
+      state: { ...state, t: 1, speed: 8 },
+      sender: 'a',
+    });
+  });
+  it('refuse a bad index, a missing field or a number that is not finite', () => {
+    expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 16, state, sender: 'a' })).toBeNull();
+    expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 0.5, state, sender: 'a' })).toBeNull();
+    expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 0, state: { ...state, t: NaN }, sender: 'a' })).toBeNull();
+    expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 0, state: { t: 0.5, playing: 'yes', loop: true, speed: 1 }, sender: 'a' })).toBeNull();
+    expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 0, sender: 'a' })).toBeNull();
+  });
+});

@@ -1,0 +1,58 @@
+import { expect, expectClean, open, section, test } from './fixtures';
+import type { Page } from '@playwright/test';
+
+/** What the clock bar of `id` shows: its time, whether it plays, its loop and speed. */
+async function clockShown(page: Page, id: string): Promise<{ t: string; playing: boolean; loop: boolean; speed: string }> {
+  const bar = section(page, id).locator('.clock-bar').first();
+  return {
+    t: (await bar.locator('.clock-value').textContent()) ?? '',
+    playing: (await bar.locator('.clock-play').getAttribute('aria-label')) === 'Pause (K)',
+    loop: await bar.locator('.clock-loop input').isChecked(),
+    speed: await bar.locator('.clock-speed').inputValue(),
+  };
+}
+
+test('the speaker view and the projector keep every clock in lockstep, both ways; the next slide is a picture beside notes that scroll', async ({
+  context,
+  problems,
+}) => {
+  test.setTimeout(120_000);
+  const audience = await context.newPage();
+  const speaker = await context.newPage();
+  await open(audience, '#/now-what');
+  await open(speaker, '#/now-what', '?speaker');
+
+  // Paused at t = 0.85 in the speaker view: the projector shows t = 0.85, paused.
+  const bar = section(speaker, 'now-what').locator('.clock-bar');
+  await bar.locator('.clock-scrub').fill('0.85');
+  await expect.poll(() => clockShown(speaker, 'now-what')).toMatchObject({ t: 't = 0.85', playing: false });
+  await expect.poll(() => clockShown(audience, 'now-what')).toMatchObject({ t: 't = 0.85', playing: false });
+
+  // The other way: speed, loop and play from the projector.
+  const abar = section(audience, 'now-what').locator('.clock-bar');
+  await abar.locator('.clock-speed').selectOption('2');
+  await abar.locator('.clock-loop input').uncheck();
+  await expect.poll(() => clockShown(speaker, 'now-what')).toMatchObject({ speed: '2', loop: false, playing: false, t: 't = 0.85' });
+  await abar.locator('.clock-play').click();
+  await expect.poll(async () => (await clockShown(speaker, 'now-what')).playing).toBe(true);
+  // K pauses in the speaker view; both stop at the same t.
+  await speaker.locator('body').press('k');
+  await expect.poll(async () => (await clockShown(audience, 'now-what')).playing).toBe(false);
+  const a = await clockShown(audience, 'now-what');
+  await expect.poll(() => clockShown(speaker, 'now-what')).toEqual(a);
+
+  // The next slide is shown as a picture (its panels' pictures in a scaled copy), under notes that scroll.
+  const next = speaker.locator('.speaker-next-view');
+  await expect(next).toBeVisible();
+  await expect(next.locator('img.panel-snapshot').first()).toBeVisible();
+  const boxes = await speaker.evaluate(() => {
+    const r = (s: string): DOMRect => document.querySelector(s)!.getBoundingClientRect();
+    const notes = document.querySelector<HTMLElement>('.speaker-notes-box')!;
+    return { notes: r('.speaker-notes-box').toJSON() as DOMRect, next: r('.speaker-next-view').toJSON() as DOMRect, panel: r('.speaker-panel').toJSON() as DOMRect, scrolls: getComputedStyle(notes).overflowY };
+  });
+  expect(boxes.notes.bottom).toBeLessThanOrEqual(boxes.next.top);
+  expect(boxes.next.bottom).toBeLessThanOrEqual(boxes.panel.bottom + 0.5);
+  expect(boxes.next.height).toBeGreaterThan(100);
+  expect(boxes.scrolls).toBe('auto');
+  expectClean(problems);
+});
