@@ -25,6 +25,9 @@ export default defineConfig({
   use: {
     baseURL: `http://127.0.0.1:${PORT}/`,
     viewport: { width: 1280, height: 720 },
+    // The deck's service worker (offline after one visit) would serve the demos from its cache and
+    // fetch the whole build on every first visit; only offline.spec.ts lets it run.
+    serviceWorkers: 'block',
     launchOptions: {
       executablePath: findChromium() ?? '/usr/bin/chromium',
       args: chromiumArgs,

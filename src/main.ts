@@ -6,6 +6,7 @@ import './styles/speaker.css';
 import './styles/print.css';
 import { startDeck } from './deck/deck';
 import { modeFromSearch } from './deck/mode';
+import { registerOffline } from './deck/offline';
 import { startStudy } from './deck/study';
 import { opensStudy } from './deck/study-route';
 
@@ -13,3 +14,5 @@ import { opensStudy } from './deck/study-route';
 const screen = { width: window.innerWidth, height: window.innerHeight, coarse: window.matchMedia?.('(pointer: coarse)').matches ?? false };
 if (opensStudy(location.search, modeFromSearch(location.search), screen)) startStudy();
 else startDeck();
+
+registerOffline();
