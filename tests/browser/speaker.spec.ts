@@ -1,4 +1,4 @@
-import { expect, expectClean, open, section, test } from './fixtures';
+import { expect, expectClean, open, openSpeaker, section, test } from './fixtures';
 import type { Page } from '@playwright/test';
 
 /** What the clock bar of `id` shows: its time, whether it plays, its loop and speed. */
@@ -18,9 +18,8 @@ test('the speaker view and the projector keep every clock in lockstep, both ways
 }) => {
   test.setTimeout(120_000);
   const audience = await context.newPage();
-  const speaker = await context.newPage();
   await open(audience, '#/now-what');
-  await open(speaker, '#/now-what', '?speaker');
+  const speaker = await openSpeaker(audience); // S: the pair's key travels in the popup's URL
 
   // Paused at t = 0.85 in the speaker view: the projector shows t = 0.85, paused.
   const bar = section(speaker, 'now-what').locator('.clock-bar');
