@@ -197,6 +197,7 @@ export function startDeck(): void {
   /** The notice waiting for the first slide's announcement, so that one message says both. */
   let noticeDue: string | null = null;
 
+  let nextPicture = 0;
   /** Mount the slide reveal now shows, with the URL's state when the URL names it. */
   const onSlideChanged = (): void => {
     const i = deck.getIndices().h;
@@ -217,9 +218,12 @@ export function startDeck(): void {
       loc.write(push);
       prefetch(i);
       if (deck.isOverview()) void thumbnails.show(); // the selection moved: the slide left becomes a thumbnail
-      // The speaker view shows the next slide as a picture, drawn once it is this slide's turn to wait.
+      // The speaker view shows the next slide as a picture, drawn once the presenter stays on this
+      // slide a moment (paging through quickly draws none of the pictures passed over).
       const upcoming = deckSlides[i + 1];
-      if (speaker && upcoming) void thumbnails.still(upcoming).then((still) => speaker?.nextPicture(upcoming.id, still));
+      window.clearTimeout(nextPicture);
+      if (speaker && upcoming)
+        nextPicture = window.setTimeout(() => void thumbnails.still(upcoming).then((still) => speaker?.nextPicture(upcoming.id, still)), 300);
       height?.update();
     });
     speaker?.show(slide, deckSlides[i + 1] ?? null);

@@ -1,7 +1,7 @@
 /**
  * Print: a printed page cannot be dragged or clicked, so every control of a slide is replaced by
  * what it says, in text: a slider by its value, a checkbox by ☑/☐, a group of options by the one
- * chosen, a menu by its choice, a clock bar by its time; buttons (actions) are left out. Handles
+ * chosen, a menu by its choice, a clock bar by its time; buttons with words (actions) are left out. Handles
  * stay where they are as marks on the picture, no longer focusable.
  */
 export function freezeControls(root: HTMLElement): void {
@@ -35,9 +35,14 @@ export function freezeControls(root: HTMLElement): void {
   }
   for (const area of root.querySelectorAll('textarea')) area.replaceWith(value(area.value, 'pre'));
   for (const b of root.querySelectorAll('button')) {
-    // A pressed toggle is a state, and says so; any other button is an action and is left out.
+    // A pressed toggle is a state, and says so; a button with words is an action and is left out;
+    // one without (a key's mark on a timeline) is part of the picture and stays, out of reach.
     if (b.getAttribute('aria-pressed') === 'true') b.replaceWith(value(b.textContent ?? ''));
-    else b.remove();
+    else if (b.textContent?.trim()) b.remove();
+    else {
+      b.tabIndex = -1;
+      b.setAttribute('aria-hidden', 'true');
+    }
   }
   for (const h of root.querySelectorAll<HTMLElement>('.handle')) {
     h.removeAttribute('tabindex');

@@ -17,7 +17,9 @@ test('?print-pdf prints one PDF page per slide, each demo a picture at its own a
       blank: views.filter((v) => (v.querySelector<HTMLImageElement>('img.panel-snapshot')?.src.length ?? 0) < 2000).length,
       handles: document.querySelectorAll('.slides .handle').length,
       focusableHandles: document.querySelectorAll('.slides .handle[tabindex]').length,
-      controls: document.querySelectorAll('.slides input, .slides select, .slides button, .slides textarea').length,
+      controls:
+        document.querySelectorAll('.slides input, .slides select, .slides textarea').length +
+        [...document.querySelectorAll<HTMLButtonElement>('.slides button')].filter((b) => b.textContent?.trim() || b.tabIndex >= 0).length,
       // The largest panel of each slide, as drawn (CSS px), in page order.
       largest: [...document.querySelectorAll<HTMLElement>('.pdf-page')].map((p) => {
         const boxes = [...p.querySelectorAll<HTMLElement>('.panel-view')].map((v) => [v.clientWidth, v.clientHeight] as const);
