@@ -1,5 +1,6 @@
 import { defineConfig } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
+import { fileProtocolBuild } from './scripts/file-build.mjs';
 
 // base './': the static build works from any folder of any web server (and from a file share).
 export default defineConfig({
@@ -15,6 +16,7 @@ export default defineConfig({
     license: { fileName: 'THIRD-PARTY-NOTICES.md' },
   },
   plugins: [
+    fileProtocolBuild(),
     // Offline after one visit: a web app manifest and a Workbox service worker that precaches the
     // whole build (every slide's demo chunk, KaTeX's fonts), so a lecturer who opened the deck once
     // presents with the Wi-Fi down. Registered by src/deck/offline.ts (http(s) only, never inline:
@@ -35,6 +37,8 @@ export default defineConfig({
       },
       workbox: {
         globPatterns: ['**/*.{js,css,html,svg,woff2,woff,ttf,webmanifest,md}'],
+        // dist/file/ is the classic build for file:// pages, which have no service worker.
+        globIgnores: ['file/**'],
         // The deck's main chunk (three.js, reveal.js) is about 0.8 MB; leave room for it to grow.
         maximumFileSizeToCacheInBytes: 4 * 1024 * 1024,
         // ?embed, ?speaker, ?print-pdf are the precached index.html: its query words are ignored when
