@@ -6,6 +6,7 @@ import './styles/speaker.css';
 import './styles/print.css';
 import { startDeck } from './deck/deck';
 import { modeFromSearch } from './deck/mode';
+import { registerOffline } from './deck/offline';
 import { opensStudy } from './deck/study-route';
 
 // The study view when asked for (?view=study), and on a phone unless the slides are asked for; a
@@ -19,3 +20,6 @@ if (!flag.__keyframingStarted) {
   if (opensStudy(location.search, modeFromSearch(location.search), screen)) void import('./deck/study').then((m) => m.startStudy());
   else startDeck();
 }
+
+// Offline after one visit (http(s) only; a file:// page has no service worker).
+registerOffline();

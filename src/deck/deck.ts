@@ -5,6 +5,7 @@ import { slides as allSlides } from '../slides/index';
 import type { Slide } from '../slides/types';
 import { formatHash, parseParams } from './codec';
 import { studyHelpLine } from './chrome';
+import { ClockMirror } from './clock-sync';
 import { CurrentSlide } from './current';
 import { fillHelp } from './help';
 import { bindDeckKeys, DECK_KEYS } from './keyboard';
@@ -124,10 +125,14 @@ export function startDeck(): void {
         } else if (m.type === 'params') {
           if (m.id === current.id) current.mounted?.state.replace(m.values, 'remote', true);
           else if (m.id === deckSlides[deck.getIndices().h]?.id) return false; // still mounting
+        } else if (m.type === 'clock') {
+          if (m.id === current.id && current.mounted) clocks.apply(current.mounted, m.index, m.state);
+          else if (m.id === deckSlides[deck.getIndices().h]?.id) return false; // still mounting
         } else if (m.type === 'hello') {
           if (!current.mounted) return false;
           sync.slide(current.mounted.slide.id, stepOfDeck());
           sync.params(current.mounted.slide.id, current.mounted.state.values);
+          clocks.sendAll(current.mounted);
         }
         return true;
       } finally {
@@ -136,6 +141,11 @@ export function startDeck(): void {
     },
     { key: pairKey, knows: (id) => indexOf(id) >= 0 },
   );
+
+  // Play, pause, scrub, loop and speed of the slide's clocks mirror too (the clock is not in the params).
+  const clocks = new ClockMirror((id, index, state) => {
+    if (!applyingRemote) sync.sendClock(id, index, state);
+  });
 
   const current: CurrentSlide = new CurrentSlide({
     bodies,
@@ -187,6 +197,7 @@ export function startDeck(): void {
   /** The notice waiting for the first slide's announcement, so that one message says both. */
   let noticeDue: string | null = null;
 
+  let nextPicture = 0;
   /** Mount the slide reveal now shows, with the URL's state when the URL names it. */
   const onSlideChanged = (): void => {
     const i = deck.getIndices().h;
@@ -201,11 +212,18 @@ export function startDeck(): void {
     const push = started && here.id !== slide.id;
     shown = current.show(slide, initial).then((m) => {
       if (!m) return;
+      clocks.watch(m);
       // A slide change is a history entry; a link's state is written back as it is shown
       // (canonical), and so is the first slide, whatever the address named: no entry of its own.
       loc.write(push);
       prefetch(i);
       if (deck.isOverview()) void thumbnails.show(); // the selection moved: the slide left becomes a thumbnail
+      // The speaker view shows the next slide as a picture, drawn once the presenter stays on this
+      // slide a moment (paging through quickly draws none of the pictures passed over).
+      const upcoming = deckSlides[i + 1];
+      window.clearTimeout(nextPicture);
+      if (speaker && upcoming)
+        nextPicture = window.setTimeout(() => void thumbnails.still(upcoming).then((still) => speaker?.nextPicture(upcoming.id, still)), 300);
       height?.update();
     });
     speaker?.show(slide, deckSlides[i + 1] ?? null);
@@ -277,7 +295,7 @@ export function startDeck(): void {
       // Colours are read at mount: remount the slide in its current state, and draw thumbnails anew.
       thumbnails.clear();
       const slide = deckSlides[indexOf(m?.slide.id ?? null)];
-      if (m && slide) shown = current.show(slide, m.state.values);
+      if (m && slide) shown = current.show(slide, m.state.values).then((again) => again && clocks.watch(again));
     },
     clock: () => current.mounted?.stage.clocks[0],
     active: () => mode !== 'embed' || document.hasFocus(),

@@ -20,7 +20,27 @@ import { SLIDE_ID } from './codec';
 export type SyncMessage =
   | { type: 'slide'; id: string; step: number; sender: string; key?: string; seq?: number }
   | { type: 'params'; id: string; values: unknown; sender: string; key?: string; seq?: number }
-  | { type: 'hello'; sender: string; key?: string; seq?: number };
+  | { type: 'hello'; sender: string; key?: string; seq?: number }
+  | { type: 'clock'; id: string; index: number; state: ClockState; sender: string; key?: string; seq?: number };
+
+/** One clock of a slide as the other window must show it (deck/clock-sync.ts). */
+export interface ClockState {
+  t: number;
+  playing: boolean;
+  loop: boolean;
+  speed: number;
+}
+
+function clockState(v: unknown): ClockState | null {
+  if (typeof v !== 'object' || v === null) return null;
+  const c = v as Record<string, unknown>;
+  const finite = (x: unknown): x is number => typeof x === 'number' && Number.isFinite(x);
+  if (!finite(c.t) || !finite(c.speed) || typeof c.playing !== 'boolean' || typeof c.loop !== 'boolean') return null;
+  return { t: Math.min(1, Math.max(0, c.t)), playing: c.playing, loop: c.loop, speed: Math.min(8, Math.max(0.01, c.speed)) };
+}
+
+/** What a message is the latest of: its type, and for a clock which of the slide's clocks. */
+const kindOf = (m: SyncMessage): string => (m.type === 'clock' ? `clock:${m.index}` : m.type);
 
 const CHANNEL = 'keyframing-deck';
 /** A pairing key: 22 to 64 URL-safe characters (the deck makes 128 random bits, 22 characters). */
@@ -41,6 +61,10 @@ export function parseSyncMessage(data: unknown): SyncMessage | null {
   if (d.type === 'params' && idOk && typeof d.values === 'object' && d.values !== null)
     return { type: 'params', id: d.id as string, values: d.values, sender: d.sender, ...extra };
   if (d.type === 'hello') return { type: 'hello', sender: d.sender, ...extra };
+  if (d.type === 'clock' && idOk && typeof d.index === 'number' && Number.isInteger(d.index) && d.index >= 0 && d.index < 16) {
+    const state = clockState(d.state);
+    if (state) return { type: 'clock', id: d.id as string, index: d.index, state, sender: d.sender, ...extra };
+  }
   return null;
 }
 
@@ -151,10 +175,11 @@ export class Sync {
     if (!m || m.sender === this.sender || m.key !== this.key || m.seq === undefined) return;
     if ('id' in m && !this.knows(m.id)) return;
     this.clock = Math.max(this.clock, m.seq);
-    if (m.type !== 'hello' && !later({ seq: m.seq, sender: m.sender }, this.stamps.get(m.type) ?? { seq: -1, sender: '' }))
+    const kind = kindOf(m);
+    if (m.type !== 'hello' && !later({ seq: m.seq, sender: m.sender }, this.stamps.get(kind) ?? { seq: -1, sender: '' }))
       return;
-    this.inbox.delete(m.type); // re-inserted last: kinds are handed on in the order they last arrived
-    this.inbox.set(m.type, m);
+    this.inbox.delete(kind); // re-inserted last: kinds are handed on in the order they last arrived
+    this.inbox.set(kind, m);
     if (!this.scheduled) {
       this.scheduled = true;
       this.schedule(this.deliver);
@@ -167,20 +192,21 @@ export class Sync {
     this.inbox.clear();
     for (const m of due) {
       // A change made here after the message arrived is later than it: the message lost.
-      if (m.type !== 'hello' && !later({ seq: m.seq!, sender: m.sender }, this.stamps.get(m.type) ?? { seq: -1, sender: '' }))
+      const kind = kindOf(m);
+      if (m.type !== 'hello' && !later({ seq: m.seq!, sender: m.sender }, this.stamps.get(kind) ?? { seq: -1, sender: '' }))
         continue;
-      const before = this.stamps.get(m.type);
-      if (m.type !== 'hello') this.stamps.set(m.type, { seq: m.seq!, sender: m.sender });
+      const before = this.stamps.get(kind);
+      if (m.type !== 'hello') this.stamps.set(kind, { seq: m.seq!, sender: m.sender });
       let done: boolean | void = true;
       try {
         done = this.onMessage(m);
       } finally {
         // Not applied yet (its slide is still being mounted): kept for the next frame, unless a
         // newer one arrived meanwhile or a change here made it stale.
-        if (done === false && this.stamps.get(m.type)?.seq === m.seq) {
-          if (before) this.stamps.set(m.type, before);
-          else this.stamps.delete(m.type);
-          if (!this.inbox.has(m.type)) this.inbox.set(m.type, m);
+        if (done === false && this.stamps.get(kind)?.seq === m.seq) {
+          if (before) this.stamps.set(kind, before);
+          else this.stamps.delete(kind);
+          if (!this.inbox.has(kind)) this.inbox.set(kind, m);
         }
       }
     }
@@ -216,6 +242,11 @@ export class Sync {
     if (m) this.send(m);
   };
 
+  /** A clock was played, paused, scrubbed, looped or sped up: the other window follows within a frame. */
+  sendClock(id: string, index: number, state: ClockState): void {
+    this.post({ type: 'clock', id, index, state, sender: this.sender });
+  }
+
   /** Ask the other window for its slide and values (a window that joins the pair). */
   hello(): void {
     this.post({ type: 'hello', sender: this.sender });
@@ -232,8 +263,9 @@ export class Sync {
   /** Give a message of ours its key and the next clock tick, and make it the latest of its kind. */
   private stamped<M extends SyncMessage>(m: M): M {
     const seq = ++this.clock;
-    if (m.type !== 'hello') this.stamps.set(m.type, { seq, sender: this.sender });
-    this.inbox.delete(m.type); // what arrived before our own change is older than it
+    const kind = kindOf(m);
+    if (m.type !== 'hello') this.stamps.set(kind, { seq, sender: this.sender });
+    this.inbox.delete(kind); // what arrived before our own change is older than it
     return { ...m, key: this.key ?? undefined, seq };
   }
 

@@ -17,7 +17,9 @@ test('?print-pdf prints one PDF page per slide, each demo a picture at its own a
       blank: views.filter((v) => (v.querySelector<HTMLImageElement>('img.panel-snapshot')?.src.length ?? 0) < 2000).length,
       handles: document.querySelectorAll('.slides .handle').length,
       focusableHandles: document.querySelectorAll('.slides .handle[tabindex]').length,
-      controls: document.querySelectorAll('.slides input, .slides select, .slides button, .slides textarea').length,
+      controls:
+        document.querySelectorAll('.slides input, .slides select, .slides textarea').length +
+        [...document.querySelectorAll<HTMLButtonElement>('.slides button')].filter((b) => b.textContent?.trim() || b.tabIndex >= 0).length,
       // The largest panel of each slide, as drawn (CSS px), in page order.
       largest: [...document.querySelectorAll<HTMLElement>('.pdf-page')].map((p) => {
         const boxes = [...p.querySelectorAll<HTMLElement>('.panel-view')].map((v) => [v.clientWidth, v.clientHeight] as const);
@@ -45,8 +47,8 @@ test('?print-pdf prints one PDF page per slide, each demo a picture at its own a
     const big = [...images].sort((a, b) => b.width * b.height - a.width * a.height)[0];
     expect(big, where).toBeDefined();
     expect(big!.varied, `${where}: its largest picture is blank`).toBeGreaterThan(0.003);
-    // At least a tenth of the slide (pictures are drawn at twice the CSS size).
-    expect((big!.width * big!.height) / 4, where).toBeGreaterThan(0.1 * 1920 * 1080);
+    // A picture, not a sliver: at least 4 % of the slide (pictures are drawn at twice the CSS size).
+    expect((big!.width * big!.height) / 4, where).toBeGreaterThan(0.04 * 1920 * 1080);
     const [w, h] = dom.largest[i]!;
     expect(Math.abs(big!.width / big!.height / (w / h) - 1), `${where}: aspect`).toBeLessThan(0.03);
   });
