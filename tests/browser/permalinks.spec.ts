@@ -18,7 +18,11 @@ test('permalinks saved from an earlier build open the same state', async ({ page
     // Every field saved then is the same now; a field added since is at its default.
     const now = (await params(page)) as Record<string, unknown>;
     const spec = (await page.evaluate(() => (window as unknown as { __deck: { spec(): unknown } }).__deck.spec())) as Record<string, { default: unknown }>;
-    const old = expected as Record<string, unknown>;
+    // A number field that became a choice of the same values (hermite-matrix's seg: 1 | 2 → '1' | '2')
+    // reads the old link's number as its text.
+    const old = Object.fromEntries(
+      Object.entries(expected as Record<string, unknown>).map(([k, v]) => [k, typeof v === 'number' && typeof now[k] === 'string' ? String(v) : v]),
+    );
     const added = Object.fromEntries(Object.keys(now).filter((k) => !(k in old)).map((k) => [k, spec[k]!.default]));
     expect(now, link).toEqual({ ...old, ...added });
   }

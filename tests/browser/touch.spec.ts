@@ -31,7 +31,7 @@ test('a swipe turns the slide, except when it starts on a demo canvas or a handl
   expect(after.keys[0]![0]!).toBeGreaterThan(before.keys[0]![0]!);
   // On the title: a swipe to the left is the next slide.
   const title = (await s.locator('h2').boundingBox())!;
-  await swipe(page, cdp, { x: title.x + title.width / 2 + 200, y: title.y + title.height / 2 }, -400);
+  await swipe(page, cdp, { x: title.x + Math.min(40, title.width / 2), y: title.y + title.height / 2 }, -400);
   await expect.poll(() => currentSlide(page)).not.toBe('keyframing');
   expectClean(problems);
 });
