@@ -1,13 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { arcLength, catmullRomSpline, constantSpeed, largestPositionGap, motionSpeed, moveAlong } from '../../src/math';
+import { ARC_KEYS } from './arc-keys';
 
-const KEYS = [
-  [-1.7, -0.55],
-  [-1.25, 0.25],
-  [-0.85, 0.45],
-  [0.55, -0.5],
-  [1.7, 0.55],
-];
+const KEYS = ARC_KEYS;
 
 describe('the table error felt: speed and position of s = t', () => {
   const curve = catmullRomSpline(KEYS);

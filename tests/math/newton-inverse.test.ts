@@ -2,15 +2,9 @@ import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { arcLength, arcLengthTable, catmullRomSpline, newtonArcLengthInverse, uAtArcLength } from '../../src/math';
 import { IDENTITY } from './tolerances';
+import { ARC_KEYS } from './arc-keys';
 
-/** The arc-length slides' default keys (kit/arc-path.ts). */
-const KEYS = [
-  [-1.7, -0.55],
-  [-1.25, 0.25],
-  [-0.85, 0.45],
-  [0.55, -0.5],
-  [1.7, 0.55],
-];
+const KEYS = ARC_KEYS;
 
 /** An independent inverse: plain bisection on arclength(0, u) = s, 80 halvings (to below 1e-16). */
 function bisect(curve: ReturnType<typeof catmullRomSpline>, s: number): number {
