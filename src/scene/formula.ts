@@ -48,6 +48,35 @@ export function shownNumber(v: string): string {
 }
 
 /**
+ * How far to stretch a matrix's rows (KaTeX's \\arraystretch) so that entries whose CSS line
+ * height is `lineHeight` do not overlap the next row: KaTeX puts rows 1.2 em apart at stretch 1.
+ * A touch-sized entry (the reflowing layout makes each one a 44 px target) needs rows that far
+ * apart; an ordinary one (line height 1.2 em, or unknown) leaves the matrix as it was.
+ */
+export function rowStretch(lineHeight: number, fontSize: number): number {
+  if (!(lineHeight > 0) || !(fontSize > 0)) return 1;
+  const s = lineHeight / (1.2 * fontSize);
+  // 8 % more than touching: an entry in KaTeX's math italic (s, p_i) stands a little taller than
+  // its line height around the main font's baseline, and two rows' boxes must still not meet
+  return s > 1.001 ? Math.ceil(s * 1.08 * 100) / 100 : 1;
+}
+
+/** Formulas with pointable matrix entries (kit/matrix-entries.ts), re-fitted when the layout changes. */
+const entryFormulas = new Set<Formula>();
+let layoutWatch: MutationObserver | null = null;
+function watchLayout(f: Formula): void {
+  entryFormulas.add(f);
+  // The reflowing layout is a class on the root (deck/reflow.ts); its CSS sizes the entries.
+  layoutWatch ??= new MutationObserver(() => {
+    for (const g of entryFormulas) {
+      if (g.el.isConnected) g.refit();
+      else entryFormulas.delete(g);
+    }
+  });
+  layoutWatch.observe(document.documentElement, { attributes: true, attributeFilter: ['class'] });
+}
+
+/**
  * A formula typeset by KaTeX into the DOM (its HTML-string output would need inline styles that
  * the CSP forbids to be injected as markup), and kept current cheaply: when only its numbers
  * change (a drag), the numbers are rewritten in place instead of typesetting again, which took
@@ -59,6 +88,8 @@ export class Formula {
   private frame: string | null = null;
   private values: string[] = [];
   private slots: HTMLElement[] = [];
+  /** \\arraystretch of the last typesetting (rowStretch of its entries). */
+  private stretch = 1;
 
   constructor(
     parent: HTMLElement,
@@ -96,6 +127,28 @@ export class Formula {
       void katexReady();
       return;
     }
+    this.typeset();
+    if (!this.tex.includes('\\htmlData{entry=')) return;
+    watchLayout(this);
+    // measured once the caller's code has run: a slide often sets the formula's font size just
+    // after creating it, and the row spacing depends on it
+    queueMicrotask(() => this.refit());
+  }
+
+  /** Typeset again if the entries' CSS size asks for other row spacing than they were set with. */
+  refit(): void {
+    const e = this.el.querySelector('[data-entry]');
+    if (!e) return;
+    const cs = getComputedStyle(e);
+    const s = rowStretch(parseFloat(cs.lineHeight), parseFloat(cs.fontSize));
+    if (s === this.stretch) return;
+    this.stretch = s;
+    this.typeset();
+    typesetDone(); // the page below the formula moved
+  }
+
+  private typeset(): void {
+    if (!katex) return;
     const { frame, values } = liveNumbers(this.tex);
     this.frame = null;
     try {
@@ -105,6 +158,8 @@ export class Formula {
         output: 'html',
         trust: (t) => t.command === '\\htmlData',
         strict: 'ignore',
+        // every matrix of the formula, so a tagged M beside an untagged vector keeps one rhythm
+        macros: this.stretch === 1 ? {} : { '\\arraystretch': String(this.stretch) },
       });
       // KaTeX lays a matrix out column by column: find each number by its mark, not by DOM order.
       const slots: HTMLElement[] = [];

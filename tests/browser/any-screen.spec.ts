@@ -9,7 +9,9 @@ import { measureSlide, type SlideMeasure } from './lib/screen-measure';
  * in a narrow course page. One page per screen, `__deck.goTo` from slide to slide, one in-page
  * measurement per slide (lib/screen-measure.ts); a failure lists every slide, element and size.
  */
-const ids = slideIds();
+// SWEEP_SLIDES=hermite-matrix,space-curve measures only those slides (to work on a finding).
+const only = process.env.SWEEP_SLIDES?.split(',').filter(Boolean);
+const ids = slideIds().filter((id) => !only?.length || only.includes(id));
 
 const SCREENS = [
   { size: '390x844', width: 390, height: 844, dpr: 3, touch: true, layout: 'reflow' },

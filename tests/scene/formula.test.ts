@@ -1,6 +1,6 @@
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
-import { liveNumbers, markedTex, shownNumber } from '../../src/scene/formula';
+import { liveNumbers, markedTex, rowStretch, shownNumber } from '../../src/scene/formula';
 
 describe('liveNumbers', () => {
   it('takes out every decimal literal and keeps integers, exponents and subscripts in the frame', () => {
@@ -58,5 +58,27 @@ describe('shownNumber', () => {
   it('writes the minus sign as U+2212, as KaTeX does', () => {
     expect(shownNumber('-0.50')).toBe('\u22120.50');
     expect(shownNumber('0.50')).toBe('0.50');
+  });
+});
+
+describe('rowStretch', () => {
+  it('leaves a matrix whose entries have KaTeX\'s own line height (1.2 em) as it is', () => {
+    expect(rowStretch(1.2 * 32.67, 32.67)).toBe(1);
+    expect(rowStretch(20, 32.67)).toBe(1);
+  });
+
+  it('spreads the rows at least as far apart as a touch-sized entry is tall, with room to spare', () => {
+    // rows are 1.2 em × stretch apart
+    for (const [lh, fs] of [[70.97, 32.67], [70.97, 31.46], [44, 16], [100, 20]] as const) {
+      const s = rowStretch(lh, fs);
+      expect(1.2 * fs * s).toBeGreaterThanOrEqual(lh * 1.08);
+      expect(1.2 * fs * s).toBeLessThan(lh * 1.08 + 1.2 * fs * 0.01 + 1e-9);
+    }
+  });
+
+  it('gives 1 for sizes it cannot use (normal line height is NaN, a hidden element 0)', () => {
+    expect(rowStretch(Number.NaN, 30)).toBe(1);
+    expect(rowStretch(70, 0)).toBe(1);
+    expect(rowStretch(70, Number.NaN)).toBe(1);
   });
 });
