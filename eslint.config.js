@@ -46,6 +46,15 @@ export default tseslint.config(
     files: ['src/slides/**/*.ts'],
     rules: {
       'no-restricted-imports': ['error', { patterns: [{ group: ['**/deck/**'], message: 'Slides may not import the deck.' }] }],
+      'no-restricted-syntax': [
+        'error',
+        { selector: "CallExpression[callee.name='eval']", message: 'No eval: the CSP forbids it.' },
+        {
+          // reveal.js takes a slide holding a <section> for a vertical stack and turns its pointer events off
+          selector: "CallExpression[arguments.0.value='section'][callee.name='el'], CallExpression[arguments.0.value='section'][callee.property.name='createElement']",
+          message: 'No <section> inside a slide (reveal.js makes the slide a stack): a div, with role="region" and a label if it is one.',
+        },
+      ],
     },
   },
 );

@@ -162,7 +162,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
 
   // What these seven points give, measured at the joints: data, not a property of the scheme, so
   // apart from the table (Bézier measures C0 here because p3, p4, p5 are not on one line).
-  const measured = el('section', 'summary-measured', side);
+  // a div: a <section> inside a slide makes reveal.js treat the slide as a vertical stack (kit/predict.ts)
+  const measured = el('div', 'summary-measured', side);
   el('h3', 'summary-measured-title', measured, 'Measured at the joints of these seven points');
   const mlist = el('ul', 'legend summary-measured-list', measured);
   const contCells = new Map<Key, HTMLElement>();

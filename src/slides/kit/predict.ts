@@ -31,7 +31,10 @@ export function predict<S extends ParamSpec>(
   o: PredictOptions<S>,
 ): { answer: HTMLElement } {
   const step = o.step ?? 1;
-  const box = el('section', 'predict', parent);
+  // A region, not a <section>: reveal.js takes a slide holding a <section> for a vertical stack
+  // (on its next sync, e.g. a resize) and turns the whole slide's pointer events off.
+  const box = el('div', 'predict', parent);
+  box.setAttribute('role', 'region');
   box.setAttribute('aria-label', 'Predict, then reveal');
   el('p', 'predict-question', box, o.question);
   if (o.guess) {

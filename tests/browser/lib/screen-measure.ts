@@ -36,6 +36,9 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
   const at = `${o.size} ${id}`;
   if (!section) return { id, layout: reflow ? 'reflow' : 'projector', minBody: { px: 0, where: '' }, minSmall: { px: 0, where: '' }, problems: [`${at}: no slide shown`], colours: [], controls: 0 };
 
+  // reveal.js makes a slide holding a <section> a vertical stack on its next sync: pointer events off
+  if (section.querySelector('section') || section.classList.contains('stack')) problems.push(`${at}: the slide holds a <section>: reveal.js makes it a stack and its controls dead`);
+
   // The formulas are typeset when KaTeX has arrived; the fonts must be in for sizes to be final.
   await document.fonts.ready;
   // KaTeX arrives once and typesets every waiting formula together (one may stay empty on purpose).
