@@ -221,7 +221,10 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
   lap();
   // ---- the demo draws
   const deck = (window as unknown as { __deck: { panelColours(): number[]; hasWebGL(): boolean } }).__deck;
-  // Only panels on screen are drawn: each is scrolled to before its pixels are read.
+  // Only panels on screen are drawn: each is scrolled to before its pixels are read. The controls
+  // above scrolled the column; the stage reads the panels' boxes once a frame, so one passes first
+  // (a panel that ended up in view would otherwise be read where the stage last saw it).
+  await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
   let colours: number[] = [];
   let readInView = false;
   for (const v of section.querySelectorAll<HTMLElement>('.panel-view')) {
