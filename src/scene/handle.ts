@@ -104,7 +104,11 @@ export class Handle {
       ? this.opts.describe(pos)
       : `${this.opts.label} at (${pos.map((v) => v.toFixed(2)).join(', ')})`;
     const w = this.written;
-    if (left !== w.left) this.el.style.left = left;
+    if (left !== w.left) {
+      this.el.style.left = left;
+      // where across its panel the handle is: the reflowed layout keeps its tag inside (deck/reflow.css)
+      this.el.style.setProperty('--fx', fx.toFixed(4));
+    }
     if (top !== w.top) this.el.style.top = top;
     if (text !== w.text) {
       this.el.setAttribute('aria-valuetext', text);

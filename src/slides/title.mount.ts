@@ -23,7 +23,15 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   el('h1', 'title-main', text, 'Keyframing by Interpolation');
   para(text, 'Wen-Chieh (Steve) Lin, National Chiao-Tung University', 'title-author');
   para(text, 'after Parent, Computer Animation, chapter 3 and appendix B', 'title-source');
-  para(text, 'Drag a key. Press K to play or pause, → for the next slide.', 'title-hint');
+  // How to go on depends on where the slide is read: the keys in the deck, the Next button of the
+  // reflowed deck, scrolling in the study view (title.css shows the one that applies); an embed
+  // holds this slide alone.
+  const hint = para(text, 'Drag a key. ', 'title-hint');
+  el('span', 'title-hint-keys', hint, ctx.embed ? 'Press K to play or pause.' : 'Press K to play or pause, → for the next slide.');
+  if (!ctx.embed) {
+    el('span', 'title-hint-reflow', hint, 'Next › at the foot of the screen goes on.');
+    el('span', 'title-hint-study', hint, 'Scroll down to read on.');
+  }
   const demo = el('div', 'title-demo', root);
   const panel = ctx.stage.panel(demo, {
     bounds: { x: [-2, 2], y: [-1.1, 1.1] },
