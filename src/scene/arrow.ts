@@ -6,8 +6,12 @@ import { Polyline, type PolylineOptions } from './polyline';
  * strip the hairpin at the tip made the miter join collapse the shaft to a hairline.
  * A zero-length vector draws nothing.
  */
+/** The barbs' half-angle (0.45 rad, about 26°), its cosine and sine computed once. */
+const COS = Math.cos(0.45);
+const SIN = Math.sin(0.45);
+
 export class Arrow extends Polyline {
-  private readonly buf = new Float32Array(15);
+  private readonly buf = new Float32Array(6);
   private readonly headBuf = new Float32Array(9);
   private readonly head: Polyline;
 
@@ -49,25 +53,30 @@ export class Arrow extends Polyline {
     const uy = dy / len;
     const bx = ax + dx;
     const by = ay + dy;
-    const c = Math.cos(0.45);
-    const s = Math.sin(0.45);
-    const pts = [
-      ax, ay,
-      bx, by,
-      bx - h * (ux * c - uy * s), by - h * (uy * c + ux * s),
-      bx, by,
-      bx - h * (ux * c + uy * s), by - h * (uy * c - ux * s),
-    ];
-    for (let i = 0; i < 5; i++) {
-      this.buf[3 * i] = pts[2 * i]!;
-      this.buf[3 * i + 1] = pts[2 * i + 1]!;
-      this.buf[3 * i + 2] = 0;
-    }
-    this.setPoints(this.buf, 2);
-    // head: barb, tip, barb (points 2, 1, 4 of the list above)
-    this.headBuf.set(this.buf.subarray(6, 9), 0);
-    this.headBuf.set(this.buf.subarray(3, 6), 3);
-    this.headBuf.set(this.buf.subarray(12, 15), 6);
+    // Shaft a → tip, head barb → tip → barb: written straight into the two buffers (this runs every
+    // frame on a moving object, so no point list and no subarray views are made).
+    const lx = bx - h * (ux * COS - uy * SIN);
+    const ly = by - h * (uy * COS + ux * SIN);
+    const rx = bx - h * (ux * COS + uy * SIN);
+    const ry = by - h * (uy * COS - ux * SIN);
+    const buf = this.buf;
+    buf[0] = ax;
+    buf[1] = ay;
+    buf[2] = 0;
+    buf[3] = bx;
+    buf[4] = by;
+    buf[5] = 0;
+    this.setPoints(buf, 2);
+    const hb = this.headBuf;
+    hb[0] = lx;
+    hb[1] = ly;
+    hb[2] = 0;
+    hb[3] = bx;
+    hb[4] = by;
+    hb[5] = 0;
+    hb[6] = rx;
+    hb[7] = ry;
+    hb[8] = 0;
     this.head.setPoints(this.headBuf, 3);
   }
 
