@@ -6,6 +6,7 @@ import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
 import { fmt, PathRunner, quantityPlot } from './kit/ease-views';
 import { bullets, readout, row, split } from './kit/layout';
+import { copyAs, easingItems } from './kit/copy-as';
 import { MAX_FRAMES } from './ease-in-out';
 import type slide from './ease-in-out';
 import type { SlideContext, SlideInstance } from './types';
@@ -74,6 +75,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     draw(clock.t);
   };
   clock.onTick(draw);
+  copyAs(side, () => easingItems(sineEase));
   ctx.onParams(update);
   update();
 }

@@ -101,5 +101,20 @@ test('Copy as … on a slide: the menu lists the formats and copies the CSS easi
   await expect(menu.locator('.copy-as-status')).toHaveText('Copied: CSS linear() easing.');
   const text = await page.evaluate(() => navigator.clipboard.readText());
   expect(text).toBe(cssLinear(parabolicEase(0.3, 0.7)).css);
+  // The same page, two more slides: ease-in-out copies the sine ease; sine-vs-parabolic both eases, named.
+  const copied = async (id: string, name: RegExp): Promise<string> => {
+    await page.evaluate((id) => (window as unknown as { __deck: { goTo(id: string): void } }).__deck.goTo(id), id);
+    const m = section(page, id).locator('.copy-as');
+    await m.locator('summary').click();
+    await m.getByRole('button', { name }).click();
+    await expect(m.locator('.copy-as-status')).toHaveText(/^Copied: /);
+    return page.evaluate(() => navigator.clipboard.readText());
+  };
+  expect(await copied('ease-in-out', /CSS linear\(\) easing/)).toBe(cssLinear(sineEase).css);
+  expect(await copied('sine-vs-parabolic', /CSS linear\(\) easing, parabolic/)).toBe(cssLinear(parabolicEase(0.3, 0.7)).css);
+  const svp = section(page, 'sine-vs-parabolic').locator('.copy-as');
+  await svp.getByRole('button', { name: /cubic-bezier\(\), sine/ }).click();
+  await expect(svp.locator('.copy-as-status')).toHaveText('Copied: CSS cubic-bezier(), sine.');
+  expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(cubicBezierFit(sineEase).css);
   expectClean(problems);
 });

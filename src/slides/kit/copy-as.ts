@@ -20,14 +20,18 @@ export interface CopyItem {
 /** A cubic-bezier() counts as a good fit below this largest distance error (it is offered above too, with its error). */
 export const GOOD_BEZIER_FIT = 0.01;
 
-/** A speed profile: CSS linear() (error ≤ 1e-3) and the best cubic-bezier() with its largest error. */
-export function easingItems(profile: SpeedProfile): CopyItem[] {
+/**
+ * A speed profile: CSS linear() (error ≤ 1e-3) and the best cubic-bezier() with its largest error.
+ * `name` tells two profiles of one slide apart ("CSS linear() easing, sine: …").
+ */
+export function easingItems(profile: SpeedProfile, name?: string): CopyItem[] {
   const lin = cssLinear(profile, 1e-3);
   const fit = cubicBezierFit(profile);
   const fits = fit.maxError <= GOOD_BEZIER_FIT ? 'a good fit' : 'a rough fit';
+  const of = name ? `, ${name}` : '';
   return [
-    { label: `CSS linear() easing: ${lin.stops} stops, distance error ≤ ${lin.maxError.toExponential(1)}`, text: lin.css },
-    { label: `CSS cubic-bezier(): ${fits}, largest distance error ${fit.maxError.toFixed(3)}`, text: fit.css },
+    { label: `CSS linear() easing${of}: ${lin.stops} stops, distance error ≤ ${lin.maxError.toExponential(1)}`, text: lin.css },
+    { label: `CSS cubic-bezier()${of}: ${fits}, largest distance error ${fit.maxError.toFixed(3)}`, text: fit.css },
   ];
 }
 
