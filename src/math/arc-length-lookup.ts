@@ -70,6 +70,55 @@ export function arcLengthInverse(table: ArcLengthTable, mode: LookupMode = 'line
   };
 }
 
+/**
+ * The slope du/ds of arcLengthInverse(table, mode) at s, exact (no difference quotient): the table's
+ * own error shows, not an estimator's. 'linear': Δu/Δs of the row, constant within it and jumping at
+ * every row; `side` picks the row at a row boundary ('left': the row ending at s). 'cubic': the
+ * Hermite's derivative (0 where it is clamped). 'nearest' is a staircase: 0. s is clamped to
+ * [0, length]; a zero-length table gives 0.
+ */
+export function arcLengthInverseSlope(table: ArcLengthTable, mode: LookupMode = 'linear'): (s: number, side?: 'left' | 'right') => number {
+  const ss = table.s;
+  const L = table.length;
+  const last = ss.length - 1;
+  const scale = L > 0 ? last / L : 0;
+  return (s: number, side: 'left' | 'right' = 'right') => {
+    if (!(L > 0) || mode === 'nearest') return 0;
+    const x = s > 0 ? (s < L ? s : L) : 0;
+    let lo = Math.min(last - 1, Math.floor(x * scale));
+    // 'right': s[lo] <= x < s[lo + 1]; 'left': s[lo] < x <= s[lo + 1] (the ends take the end rows)
+    if (side === 'right') {
+      while (lo > 0 && ss[lo]! > x) lo--;
+      while (lo < last - 1 && ss[lo + 1]! <= x) lo++;
+    } else {
+      while (lo > 0 && !(ss[lo]! < x)) lo--;
+      while (lo < last - 1 && ss[lo + 1]! < x) lo++;
+    }
+    return slope(table, lo, x, mode);
+  };
+}
+
+function slope(table: ArcLengthTable, lo: number, target: number, mode: LookupMode): number {
+  const { u, s: ss } = table;
+  const h = ss[lo + 1]! - ss[lo]!;
+  const du = u[lo + 1]! - u[lo]!;
+  if (!(h > 0)) return 0;
+  const left = table.speedLeft;
+  const right = table.speedRight;
+  if (mode === 'linear' || !left || !right) return du / h;
+  // the derivative of interpolate's cubic, in s: the same slopes and limit
+  const x = (target - ss[lo]!) / h;
+  const cap = (3 * du) / h;
+  const v0 = right[lo]!;
+  const v1 = left[lo + 1]!;
+  const m0 = (v0 > 0 && 1 / v0 < cap ? 1 / v0 : cap) * h;
+  const m1 = (v1 > 0 && 1 / v1 < cap ? 1 / v1 : cap) * h;
+  const raw = (x * x * x - 2 * x * x + x) * m0 + (-2 * x * x * x + 3 * x * x) * du + (x * x * x - x * x) * m1;
+  if (raw < 0 || raw > du) return 0; // interpolate clamps it there: flat
+  const dr = (3 * x * x - 4 * x + 1) * m0 + (-6 * x * x + 6 * x) * du + (3 * x * x - 2 * x) * m1;
+  return dr / h;
+}
+
 /** u between rows lo and lo + 1 for a target with s[lo] < target <= s[lo + 1]. */
 function interpolate(table: ArcLengthTable, lo: number, target: number, mode: LookupMode): number {
   const { u, s: ss } = table;

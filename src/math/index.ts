@@ -37,6 +37,7 @@ export * from './moved';
 export * from './miss-distance';
 export * from './frames';
 export * from './point-weights';
+export * from './position-error';
 export * from './equal-u';
 export * from './band';
 export * from './peak';

@@ -37,6 +37,11 @@ export interface NewtonOptions {
   readonly maxIterations?: number;
   /** The total length L, if known (saves one integration). */
   readonly length?: number;
+  /**
+   * arclength(0, u) to use instead of integrating from 0 each time (e.g. exactArcLength, which
+   * integrates only from the nearest precise row): the same answer, far cheaper in a loop.
+   */
+  readonly arcLengthTo?: (u: number) => number;
 }
 
 export function newtonArcLengthInverse(curve: Curve, s: number, options: NewtonOptions = {}): NewtonInverse {
@@ -46,7 +51,8 @@ export function newtonArcLengthInverse(curve: Curve, s: number, options: NewtonO
   const target = s > 0 ? (s < L ? s : L) : 0;
   const tol = (options.tolerance ?? 1e-13) * Math.max(1, L);
   const max = options.maxIterations ?? 50;
-  const f = (u: number): number => arcLength(curve, 0, u) - target;
+  const to = options.arcLengthTo ?? ((u: number) => arcLength(curve, 0, u));
+  const f = (u: number): number => to(u) - target;
   const speed = new Float64Array(curve.dimension);
   let lo = 0;
   let hi = 1;

@@ -1,6 +1,6 @@
 import { arcLengthTable, preciseArcLengthTable } from './arc-length';
 import type { ArcLengthTable } from './arc-length';
-import { arcLengthInverse } from './arc-length-lookup';
+import { arcLengthInverse, arcLengthInverseSlope } from './arc-length-lookup';
 import { checkInteger } from './checks';
 import type { SpeedProfile } from './easing';
 import type { Curve, NumericArray } from './types';
@@ -29,6 +29,11 @@ export interface Motion {
   stages(t: number): MotionStages;
   /** Writes the point at time t into out (no allocation). */
   atInto<T extends NumericArray>(t: number, out: T, offset?: number): T;
+  /**
+   * The speed |dP/dt| at t, exact: |P′(u)| · du/ds · ds/dt with the lookup's own du/ds (a linear
+   * lookup's jumps at every row; `side` picks the row at a boundary). No difference quotient.
+   */
+  speedAt(t: number, side?: 'left' | 'right'): number;
 }
 
 /** Options of moveAlong: table rows (intervals) and the inversion method. */
@@ -58,6 +63,15 @@ export function moveAlong(curve: Curve, profile: SpeedProfile, options: MoveAlon
     const d = profile.distance(t);
     return d === 1 ? 1 : inverse(d * L);
   };
+  const slope = arcLengthInverseSlope(table, mode);
+  const tangent = new Float64Array(curve.dimension);
+  const speedAt = (t: number, side: 'left' | 'right' = 'right'): number => {
+    const u = uAt(t);
+    curve.derivativeInto(u, 1, tangent, side);
+    let d = 0;
+    for (let i = 0; i < tangent.length; i++) d += tangent[i]! * tangent[i]!;
+    return Math.sqrt(d) * slope(profile.distance(t) * L, side) * profile.velocity(t) * L;
+  };
   const motion = ((t: number) => curve.at(uAt(t))) as Motion;
   // a function's own `length` is read-only but configurable: redefine it as the arc length
   Object.defineProperty(motion, 'length', { value: L, enumerable: true });
@@ -66,6 +80,7 @@ export function moveAlong(curve: Curve, profile: SpeedProfile, options: MoveAlon
     method,
     uAt,
     sAt,
+    speedAt,
     stages(t: number): MotionStages {
       const u = uAt(t);
       return { t, s: sAt(t), u, point: curve.at(u) };

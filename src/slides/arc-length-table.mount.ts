@@ -1,4 +1,4 @@
-import { arcLength, arcLengthTable, constantSpeed, largestPositionGap, motionSpeed, moveAlong, type ArcLengthTable, type Curve } from '../math';
+import { arcLength, arcLengthTable, constantSpeed, moveAlong, positionErrors, speedSamples, type ArcLengthTable, type Curve, type PositionErrors } from '../math';
 import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { num } from '../scene/formula';
@@ -16,7 +16,13 @@ import { exercise } from './kit/exercise';
 import './arc-length-table.css';
 
 /** Errors below this are drawn on the floor of the log plot (a zero-length curve has error 0). */
-const ERR_FLOOR = 1e-7;
+const ERR_FLOOR = 1e-9;
+/** The error plot's lines: the total length's error, and the position's with and without Newton. */
+const ERR_LINES = [
+  { name: 'length L − L_N', scheme: 'linear' },
+  { name: 'position, linear lookup', scheme: 'uniformU' },
+  { name: 'position, + 1 Newton step', scheme: 'catmullRom' },
+] as const;
 /** Index of the stop nearest to n on the log scale (a URL may carry any N). */
 function nearestStop(n: number): number {
   let best = 0;
@@ -65,6 +71,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const FELT_N = [10, 50, 200] as const;
   const feltColors = [color('uniformU'), color('natural'), color('linear')];
   const feltOut = readout(side, 'Position off by');
+  const feltNewton = readout(side, 'After one Newton step');
 
   const top = row(main);
   top.style.flex = '1.4';
@@ -77,21 +84,34 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     y: [ERR_FLOOR, 10],
     logX: true,
     logY: true,
+    // every other decade: eleven labels would touch on this height
+    yTicks: [1e-9, 1e-7, 1e-5, 1e-3, 0.1, 10],
+    yTickLabels: ['10⁻⁹', '10⁻⁷', '10⁻⁵', '10⁻³', '0.1', '10'],
     xLabel: 'N',
     yLabel: 'error',
-    caption: 'Error: precise length minus table length, against N',
-    legend: false, // its 3-decimal readout would say 0.000 for N > 100; the side gives the error
+    caption: 'Errors in m against N: the total length, and the position with s = t',
+    legend: false, // its 3-decimal readout would say 0.000 for N > 100; the side gives the errors
   });
+  // A legend without readouts (the plot's own reads 3 decimals), the plot's look (scene/plot.css).
+  const legend = el('ul', 'legend', plot.panel.el);
+  plot.panel.el.insertBefore(legend, plot.panel.view);
+  for (const line of ERR_LINES) {
+    const li = el('li', '', legend);
+    el('span', 'swatch', li).style.background = color(line.scheme);
+    el('span', '', li, line.name);
+  }
 
   const faint = new CurveLine(400, { width: 8, color: surface().faint, opacity: 0.5 });
   const chords = new Polyline({ capacity: MAX_N + 1, width: 3, color: color('linear') });
   const samples = new Dots({ capacity: MAX_N + 1, size: 11, color: color('uniformU') });
   path.add(faint, chords, samples);
-  const mark = new Dots({ capacity: 1, size: 20, color: color('uniformU') });
+  const mark = new Dots({ capacity: 1, size: 20, color: color('linear') }); // on the length line
   plot.panel.add(mark);
   const buf = new Float32Array((MAX_N + 1) * 3);
   let curve: Curve = arcCurve(ctx.params.keys);
-  let plotReady = false;
+  // Per key layout: the position errors at every stop (positionErrors: Newton to the exact inverse).
+  let errors: PositionErrors | null = null;
+  let errorsKeys: unknown = null;
 
   const update = (): void => {
     const p = ctx.params;
@@ -108,15 +128,21 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const L = arcLength(curve);
     const err = L - table.length;
     const errs = SAMPLE_STOPS.map((m) => Math.max(ERR_FLOOR, L - arcLengthTable(curve, m).length));
-    if (plotReady) plot.data('error', color('uniformU'), SAMPLE_STOPS, errs);
-    else {
-      plot.data('error', color('uniformU'), SAMPLE_STOPS, errs);
-      plotReady = true;
+    if (p.keys !== errorsKeys || !errors) {
+      errors = positionErrors(curve, SAMPLE_STOPS);
+      errorsKeys = p.keys;
     }
+    const floor = (e: readonly number[]): number[] => e.map((v) => Math.max(ERR_FLOOR, v));
+    const lines = [errs, floor(errors.linear), floor(errors.newton)];
+    ERR_LINES.forEach((line, i) => plot.data(line.name, color(line.scheme), SAMPLE_STOPS, lines[i]!));
     mark.setPoints([...plot.world(n, Math.max(ERR_FLOOR, err)), 0], 1);
+    const k = (SAMPLE_STOPS as readonly number[]).indexOf(n);
+    const here = k >= 0 ? { linear: [errors.linear[k]!], newton: [errors.newton[k]!] } : positionErrors(curve, [n]);
+    feltOut.set(`N = ${n}: ${scientific(here.linear[0]!)} m`);
+    feltNewton.set(`${scientific(here.newton[0]!)} m`);
     plot.cursor(n, `N = ${n}`);
-    const k = nearestStop(n);
-    if (input.valueAsNumber !== k) input.value = String(k);
+    const stop = nearestStop(n);
+    if (input.valueAsNumber !== stop) input.value = String(stop);
     out.textContent = String(n);
     input.setAttribute('aria-valuetext', `N = ${n} samples`);
     totals.set(`N = ${n}: length ${num(table.length, 4)}`);
@@ -136,17 +162,19 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const precise = moveAlong(curve, constantSpeed, { method: 'precise', samples: 200 });
     const L = precise.length;
     felt.setRange({ y: [0, Math.max(2, Math.ceil(1.6 * L))] });
-    const ts = Array.from({ length: 401 }, (_, k) => k / 400);
-    const gaps = FELT_N.map((n, i) => {
+    // Exact speeds (|P′| · du/ds · L), every row's start, middle and end: each jump a step, none missed.
+    // The precise line goes first, underneath: N = 200 lies almost on it and must stay visible.
+    const exact = speedSamples(precise, 1);
+    felt.data('precise', color('uniformS'), exact.t, exact.v, 3);
+    const worst = FELT_N.map((n, i) => {
       const m = moveAlong(curve, constantSpeed, { method: 'table', samples: n });
-      felt.data(`N = ${n}`, feltColors[i]!, ts, ts.map((t) => motionSpeed(m, t)), 3);
-      return largestPositionGap(m, precise);
+      const { t, v } = speedSamples(m, 1);
+      felt.data(`N = ${n}`, feltColors[i]!, t, v, 3);
+      return v.reduce((w, x) => Math.max(w, Math.abs(x - m.length)), 0);
     });
-    felt.data('precise', color('uniformS'), ts, ts.map((t) => motionSpeed(precise, t)), 4);
-    feltOut.set(FELT_N.map((n, i) => `N = ${n}: ${scientific(gaps[i]!)} m`).join(', '));
     felt.panel.describe(
       `With the linear lookup the speed of s = t jumps at every table row; the precise inversion holds it at L = ${num(L)}. ` +
-        `The position is off by at most ${FELT_N.map((n, i) => `${scientific(gaps[i]!)} m for N = ${n}`).join(', ')}.`,
+        `The speed is off by up to ${FELT_N.map((n, i) => `${num((100 * worst[i]!) / Math.max(L, 1e-12), 1)} % for N = ${n}`).join(', ')}.`,
     );
   };
   // Only the keys change this plot (N of the slider is the other table): a key drag redraws it.

@@ -3,7 +3,8 @@ import { expect, expectClean, open, params, section, test } from './fixtures';
 /**
  * The acceleration story on screen (issue 17), one page load across the speed slides: the sine ease's
  * steps wait for the prediction and then read +π²/2 with the α axis in multiples of π; the parabolic
- * ease's a axis ranges itself for a small t1; the designer pins v(0) = 0; Newton–Raphson lists its steps.
+ * ease's a axis ranges itself for a small t1; the designer pins v(0) = 0; the
+ * table's position error against N; Newton–Raphson lists its steps.
  */
 test('speed slides: labelled jumps after the reveal, an a axis that ranges itself, the designer, Newton', async ({ page, problems }) => {
   test.setTimeout(120_000);
@@ -35,6 +36,15 @@ test('speed slides: labelled jumps after the reveal, an a axis that ranges itsel
   await expect(designer.locator('.readout-value').first()).toContainText('v(0) = 0.00');
   await designer.locator('.designer-preset select').selectOption('easeInOutQuad');
   await expect.poll(async () => ((await params(page)) as { pts?: number[][] } | null)?.pts?.length).toBe(7);
+
+  // The table's error in position against N: three lines, and at N = 10 the lecture's lookup is off by
+  // 6.0 cm, one Newton step from it by 4.0 mm (positionErrors, tests/math/position-error.test.ts).
+  await page.evaluate(() => (location.hash = '#/arc-length-table'));
+  const table = section(page, 'arc-length-table');
+  await expect(table).toHaveClass(/present/);
+  await expect(table.locator('.plot .legend li')).toContainText(['length L − L_N', 'position, linear lookup', 'position, + 1 Newton step', 'precise']);
+  await expect(table.locator('.readout-line', { hasText: 'Position off by' })).toContainText('N = 10: 6.0 × 10⁻² m');
+  await expect(table.locator('.readout-line', { hasText: 'After one Newton step' })).toContainText('4.0 × 10⁻³ m');
 
   await page.evaluate(() => (location.hash = '#/arc-length-lookup'));
   const lookup = section(page, 'arc-length-lookup');
