@@ -38,6 +38,7 @@ export * from './miss-distance';
 export * from './frames';
 export * from './point-weights';
 export * from './position-error';
+export * from './sketch-score';
 export * from './equal-u';
 export * from './band';
 export * from './peak';

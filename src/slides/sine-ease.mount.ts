@@ -1,13 +1,16 @@
-import { peakAcceleration, peakVelocity, sineEase } from '../math';
+import { peakAcceleration, peakVelocity, sineEase, sketchScore } from '../math';
 import { tex } from '../scene/formula';
 import { Plot } from '../scene/plot';
-import { color } from '../scene/theme';
+import { Polyline } from '../scene/polyline';
+import { color, surface } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
 import { predict } from './kit/predict';
 import { AccelerationPlot, REST } from './kit/accel-plot';
 import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { el, readout, row, split } from './kit/layout';
+import { pointHandles } from './kit/point-handles';
+import { SKETCH_START, SKETCH_T, sketchGrade } from './sine-ease';
 import type slide from './sine-ease';
 import type { SlideContext, SlideInstance } from './types';
 import { copyAs, easingItems } from './kit/copy-as';
@@ -33,7 +36,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   // All three plots show a little rest before 0 and after 1: v is continuous there, a is not.
   const x: [number, number] = [-REST, 1 + REST];
   const sPlot = quantityPlot(ctx.stage, plots, 's', { x, caption: 's(t)', legend: false });
-  const vPlot = quantityPlot(ctx.stage, plots, 'v', { x, y: [0, 1.8], caption: 'v(t): no jump', legend: false });
+  const vPlot = quantityPlot(ctx.stage, plots, 'v', { x, y: [0, 1.8], caption: 'v(t): sketch it', legend: false });
   // a(t) with the rest either side: the kick 0 → π²/2 at t = 0 is a step on screen.
   const accel = new AccelerationPlot(ctx.stage, plots, {
     y: [-6, 6],
@@ -42,7 +45,28 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   });
   const aPlot = accel.plot;
   sPlot.fn('s', c, quantity(sineEase, 's'));
-  vPlot.fn('v', c, quantity(sineEase, 'v'));
+  // The real v(t) is the prediction's answer: drawn only once it is revealed (no points before).
+  const vT = Array.from({ length: 301 }, (_, i) => x[0] + ((x[1] - x[0]) * i) / 300);
+  const vV = vT.map(quantity(sineEase, 'v'));
+  const revealed = (): boolean => ctx.print || ctx.step >= 1;
+  // The student's sketch: five points at fixed t, straight lines between them.
+  const sketchLine = new Polyline({ capacity: SKETCH_T.length, width: 3, color: surface().axis, onTop: true });
+  vPlot.panel.add(sketchLine);
+  const sketchBuf = new Float32Array(SKETCH_T.length * 3);
+  const sketchV = (i: number): number => ctx.params.sketch[i]?.[1] ?? SKETCH_START;
+  pointHandles(vPlot.panel, ctx, 'sketch', {
+    axis: 1,
+    min: [-1, 0],
+    max: [2, 1.8],
+    step: 0.05,
+    color: surface().axis,
+    tag: false,
+    label: (i) => `your v at t = ${SKETCH_T[i]}`,
+    // x is fixed by the slide (a permalink's x is ignored): only v is the student's.
+    at: (p, i) => vPlot.world(SKETCH_T[i]!, p.sketch[i]?.[1] ?? SKETCH_START),
+    constrain: (q, i) => [SKETCH_T[i]!, Math.min(1.8, Math.max(0, q[1] ?? 0))],
+    describe: (q) => `v = ${fmt(q[1] ?? 0)}`,
+  });
   accel.set('a', c, sineEase);
 
   tex(side, 's(t) = \\frac{1}{2} \\sin\\left(t\\pi - \\frac{\\pi}{2}\\right) + \\frac{1}{2}, \\quad 0 \\leq t \\leq 1', true);
@@ -64,19 +88,23 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const mapping = readout(side, 'Now');
   slider(side, ctx, 'frames', { label: 'Frames (equal time steps)' });
   const peaks = readout(side, 'Peaks');
-  // Predict, then reveal: the steps of a(t) are drawn, their sizes are the answer.
+  // Predict, then reveal: the real v(t) over the sketch, with its score; the steps of a(t) get their sizes.
   const { answer } = predict(side, ctx, {
-    question: 'When is the acceleration largest?',
-    guess: { key: 'guess', legend: 'Your prediction', labels: { ends: 'At the very start and end', middle: 'In the middle', never: 'Nowhere: it is smooth' } },
-    verdict: (p) =>
-      p.guess === 'ends'
-        ? 'Yes: a = π²/2 cos(tπ) is largest at t = 0 and 1, and it jumps there from rest: 0 → π²/2 ≈ 4.93.'
-        : p.guess === ''
-          ? 'At t = 0 and t = 1: a jumps from 0 to π²/2 ≈ 4.93 (and back at the end).'
-          : 'No: in the middle a = 0 (v is at its peak). a is largest at t = 0 and 1, where it jumps from 0 to π²/2 ≈ 4.93.',
+    question: 'Sketch v(t) = ds/dt first: drag the five points on the v plot.',
+    verdict: (p) => {
+      const pts = SKETCH_T.map((t, i) => [t, p.sketch[i]?.[1] ?? SKETCH_START]);
+      const score = sketchScore(pts, (t) => sineEase.velocity(t));
+      const rel = score.rms / peakVelocity(sineEase);
+      const untouched = pts.every((q) => q[1] === SKETCH_START) ? 'Untouched (v = 1, constant speed): ' : '';
+      return `${untouched}RMS error ${fmt(score.rms)} = ${fmt(100 * rel, 0)} % of the peak π/2: ${sketchGrade(rel)}.`;
+    },
   });
+  el('p', 'sine-sketch-note', answer, 'a(t), the slope of v, jumps 0 → π²/2 ≈ 4.93 at t = 0.');
   answer.append(peaks.el);
-  ctx.onStep((st) => accel.showLabels(ctx.print || st >= 1));
+  ctx.onStep((st) => {
+    accel.showLabels(ctx.print || st >= 1);
+    update();
+  });
   accel.showLabels(ctx.print || ctx.step >= 1);
   peaks.set(`v = ${fmt(peakVelocity(sineEase))} (π/2), |a| = ${fmt(peakAcceleration(sineEase))} (π²/2)`);
 
@@ -90,6 +118,16 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   };
   const update = (): void => {
     const n = ctx.params.frames;
+    const shown = revealed();
+    vPlot.data('v', c, shown ? vT : [], vV, 4);
+    vPlot.panel.setCaption(shown ? 'v(t) over your sketch (grey)' : 'v(t): sketch it');
+    SKETCH_T.forEach((t, i) => vPlot.worldInto(t, sketchV(i), sketchBuf, 3 * i));
+    sketchLine.setPoints(sketchBuf, SKETCH_T.length);
+    vPlot.panel.describe(
+      `Your sketch of v(t): ${SKETCH_T.map((t, i) => `${fmt(sketchV(i))} at t = ${t}`).join(', ')}` +
+        (shown ? '; the real v(t) = π/2 sin(tπ) rises from 0 to π/2 at t = 0.5 and back to 0.' : '.'),
+    );
+    vPlot.panel.invalidate();
     runner.setProfile(0, sineEase, n);
     runner.panel.describe(
       `Sine ease-in/ease-out with ${n} frames: marks bunch at both ends of the path. Velocity rises from 0 to π/2 ≈ 1.57 at t = 0.5 and falls back to 0; ` +

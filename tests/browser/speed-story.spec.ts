@@ -1,9 +1,10 @@
+import { sineEase, sketchScore } from '../../src/math';
 import { expect, expectClean, open, params, section, test } from './fixtures';
 
 /**
  * The acceleration story on screen (issue 17), one page load across the speed slides: the sine ease's
- * steps wait for the prediction and then read +π²/2 with the α axis in multiples of π; the parabolic
- * ease's a axis ranges itself for a small t1; the designer pins v(0) = 0; the
+ * sketch of v(t) is scored at the reveal, its a(t) steps then read +π²/2, its α axis is in multiples
+ * of π; the parabolic ease's a axis ranges itself for a small t1; the designer pins v(0) = 0; the
  * table's position error against N; Newton–Raphson lists its steps.
  */
 test('speed slides: labelled jumps after the reveal, an a axis that ranges itself, the designer, Newton', async ({ page, problems }) => {
@@ -13,11 +14,17 @@ test('speed slides: labelled jumps after the reveal, an a axis that ranges itsel
   await expect(sine.locator('.tick-x', { hasText: '−π/2' })).toHaveCount(1);
   const labels = sine.locator('.jump-label');
   await expect(labels.first()).toBeHidden();
-  await sine.getByRole('radio', { name: 'At the very start and end' }).check();
-  expect(await params(page)).toMatchObject({ guess: 'ends' });
+  // Sketch v(t) first: the middle point from v = 1 up to 1.5 by keyboard (10 steps of 0.05), then reveal.
+  const mid = sine.getByRole('slider', { name: 'your v at t = 0.5' });
+  await mid.focus();
+  for (let i = 0; i < 10; i++) await page.keyboard.press('ArrowUp');
+  await expect.poll(async () => ((await params(page)) as { sketch?: number[][] } | null)?.sketch?.[2]?.[1]).toBeCloseTo(1.5, 9);
   await sine.getByRole('button', { name: 'Reveal the answer' }).click();
   await expect(labels).toHaveText(['+π²/2', '+π²/2']);
-  await expect(sine.locator('.predict-verdict')).toContainText('π²/2 ≈ 4.93');
+  const score = sketchScore([[0, 1], [0.25, 1], [0.5, 1.5], [0.75, 1], [1, 1]], (t) => sineEase.velocity(t));
+  await expect(sine.locator('.predict-verdict')).toContainText(
+    `RMS error ${score.rms.toFixed(2)} = ${((100 * score.rms) / (Math.PI / 2)).toFixed(0)} % of the peak π/2`,
+  );
 
   await page.evaluate(() => (location.hash = '#/parabolic-ease'));
   const para = section(page, 'parabolic-ease');
