@@ -3,7 +3,6 @@ import { Formula, num as texNum, tex } from '../scene/formula';
 import { Polyline } from '../scene/polyline';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
-import { slider } from './kit/controls';
 import { predict } from './kit/predict';
 import { AccelerationPlot } from './kit/accel-plot';
 import { fmt, quantity, quantityPlot } from './kit/ease-views';
@@ -47,18 +46,21 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   sPlot.fn('s', c, quantity(ease, 's'));
 
   new Formula(side, S_FORMULA, true, 'parabolic-s-formula');
-  tex(side, String.raw`V_1 = V_2 \rightarrow A * t_1 = -D * (1 - t_2)`, true);
+  // The lecture's D is signed (D < 0 while slowing down): said in the formula, not in a line of its own.
+  tex(side, String.raw`V_1 = V_2 \rightarrow A * t_1 = -D * (1 - t_2),\;\; D < 0`, true);
   const live = new Formula(side, '');
   const v0Live = new Formula(side, '');
-  el('p', 'ease-note', side, 'The lecture’s D is signed: D < 0 while slowing down.');
-  slider(side, ctx, 't1', { label: 't1: end of acceleration' });
-  slider(side, ctx, 't2', { label: 't2: start of deceleration' });
+  // t1 and t2 are dragged on v(t) (also ← → on a focused knot); sliders too overfilled the column.
   predict(side, ctx, {
     question: 'How often does the acceleration jump?',
     guess: { key: 'guess', legend: 'Your prediction', labels: { none: 'Never', two: 'Twice', four: 'Four times' } },
-    verdict: (p) =>
-      (p.guess === 'four' ? 'Right: ' : p.guess === '' ? '' : 'No: ') +
-      `${accelerationJumps(parabolicEase(p.t1, p.t2)).length} times here: 0 → A at the start, A → 0 at t1, 0 → −D at t2, −D → 0 at the end (three if t1 = t2). The sine ease jumps only twice.`,
+    verdict: (p) => {
+      const n = accelerationJumps(parabolicEase(p.t1, p.t2)).length;
+      const named: Record<number, string> = { 0: 'none', 2: 'two', 4: 'four' };
+      const mark = p.guess === '' ? '' : p.guess === named[n] ? 'Right: ' : 'No: ';
+      const where = n === 4 ? '0 → A at 0, A → 0 at t1, 0 → −D at t2, −D → 0 at 1' : 'at 0, at t1 = t2 (A → −D at once) and at 1';
+      return `${mark}${n} times: ${where}. The sine jumps twice.`;
+    },
   });
   ctx.onStep((st) => {
     accel.showLabels(ctx.print || st >= 1);

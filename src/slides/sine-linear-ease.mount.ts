@@ -2,7 +2,6 @@ import { sineLinearEase, type SineLinearEase } from '../math';
 import { Formula, num as texNum } from '../scene/formula';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
-import { slider } from './kit/controls';
 import { predict } from './kit/predict';
 import { AccelerationPlot, REST } from './kit/accel-plot';
 import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
@@ -45,16 +44,15 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
 
   new Formula(side, FORMULA, true, 'ease-formula');
   const norm = new Formula(side, '');
-  slider(side, ctx, 'k1', { label: 'k1: end of ease-in' });
-  slider(side, ctx, 'k2', { label: 'k2: start of ease-out' });
+  // k1 and k2 are dragged on v(t) (also ↑ ↓ ← → on a focused knot): a pair of sliders too would
+  // push the formula out of the column.
   const cruise = readout(side, 'Cruise');
-  const ends = readout(side, 'Normalised');
   predict(side, ctx, {
-    question: 'Where the sine quarter meets the straight cruise at k1, does a(t) jump?',
-    guess: { key: 'guess', legend: 'Your prediction', labels: { jumps: 'Yes, a step at k1 and k2', smooth: 'No, it is continuous there' } },
+    question: 'Does a(t) jump at k1 and k2?',
+    guess: { key: 'guess', legend: 'Your prediction', labels: { jumps: 'Yes, a step', smooth: 'No, continuous' } },
     verdict: (p) =>
       (p.guess === 'smooth' ? 'Right: ' : p.guess === 'jumps' ? 'No: ' : '') +
-      'the quarter sine reaches the cruise with zero slope, so a = 0 on both sides of k1 and k2. a jumps only at t = 0 and t = 1, from rest.',
+      'a = 0 on both sides: each quarter sine meets the cruise flat.',
   });
   // The caption and the step sizes are the answer: shown from the reveal on.
   const revealed = (st: number): void => {
@@ -96,7 +94,6 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       String.raw`f = k_1\frac{2}{\pi} + k_2 - k_1 + (1 - k_2)\frac{2}{\pi} = ${texNum(ease.f, 3)}`,
     );
     cruise.set(`v = 1/f = ${fmt(ease.peakVelocity, 3)}, peak |a| = ${fmt(ease.peakAcceleration)}`);
-    ends.set(`s(1) = ${fmt(ease.distance(1), 3)}, v(0) = ${fmt(ease.velocity(0), 3)}, v(1) = ${fmt(ease.velocity(1), 3)}`);
     runner.setProfile(0, ease, 16);
     const eases = [p.k1 > 0 ? `eases in until t = ${fmt(p.k1)}` : 'starts abruptly (k1 = 0)', p.k2 < 1 ? `eases out from t = ${fmt(p.k2)}` : 'stops abruptly (k2 = 1)'];
     runner.panel.describe(
