@@ -83,7 +83,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     sPlot.setFn('s', quantity(ease, 's'));
     const jumps = accel.set('a', c, ease);
     joins[0]!.set(accel.plot.world(p.k1, 0));
-    joins[1]!.set(accel.plot.world(p.k2, 0));
+    // k2's name below the axis, left of the knot: above it sits the label of the jump at t = 1.
+    joins[1]!.set(accel.plot.world(p.k2 - 0.06, -0.22 * accel.plot.range.y[1]));
     joins[0]!.setVisible(p.k1 > 0 && p.k1 < 1);
     joins[1]!.setVisible(p.k2 < 1 && p.k2 > 0 && p.k2 - p.k1 > 0.1);
     accel.plot.panel.describe(

@@ -11,6 +11,7 @@ import { MAX_POINTS } from './speed-curve-designer';
 import type slide from './speed-curve-designer';
 import type { SlideContext, SlideInstance } from './types';
 import { copyAs, easingItems } from './kit/copy-as';
+import './kit/world-label.css'; // builds .world-label tags itself
 import './speed-curve-designer.css';
 
 /** Smallest gap in t between neighbours, so t increases strictly (the interpolant needs it). */
@@ -55,6 +56,8 @@ function addSpeedPoint(inner: readonly (readonly number[])[]): number[][] {
   return sanitizeSpeedPoints(next);
 }
 
+/** The race's lanes: the opponents' copies of the path sit this far above and below yours. */
+const LANE = 0.42;
 /** The race's opponents: the lecture's two eases at their slide defaults. */
 const PARABOLIC = parabolicEase(0.3, 0.7);
 
@@ -65,10 +68,33 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const cs = color('sine');
   const cp = color('parabolic');
   // One path, three objects on one clock: yours, the sine ease and the parabolic ease.
+  // The race in three lanes (sine above, parabolic below): on one path the two eases, never more than
+  // 1.3 % apart, hid each other, and yours hid both whenever it was close.
   const runner = new PathRunner(ctx.stage, main, {
     caption: 'Your speed curve on the path (race: sine, parabolic)',
-    runners: [{ color: cs }, { color: cp }, { color: c }],
+    runners: [
+      { color: cs, offset: [0, LANE] },
+      { color: cp, offset: [0, -LANE] },
+      { color: c },
+    ],
+    bounds: { x: [-1.9, 1.9], y: [-0.78, 0.8] },
   });
+  // Each name above its lane's left end (which sits 0.22 below the lane), placed again on every layout
+  // (the panel's shown rectangle follows its size).
+  const lanes = [['sine', LANE, cs], ['parabolic', -LANE, cp], ['yours', 0, c]] as const;
+  const tags = lanes.map(([text, , col]) => {
+    const tag = el('span', 'world-label ease-path-tag', runner.panel.overlay, text);
+    tag.style.color = col;
+    return tag;
+  });
+  const placeTags = (): void =>
+    lanes.forEach(([, y], i) => {
+      const [fx, fy] = runner.panel.toBox([-1.9, y]);
+      tags[i]!.style.left = `${fx * 100}%`;
+      tags[i]!.style.top = `${fy * 100}%`;
+    });
+  runner.panel.onLayout(placeTags);
+  placeTags();
   runner.setProfile(0, sineEase, 1);
   runner.setProfile(1, PARABOLIC, 1);
   const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.4 });
@@ -186,6 +212,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     runner.setProfile(2, profile, 20);
     runner.setVisible(0, ctx.params.race);
     runner.setVisible(1, ctx.params.race);
+    for (const tag of tags.slice(0, 2)) tag.hidden = !ctx.params.race;
     race.el.hidden = !ctx.params.race;
     const n = profile.kinks.length;
     kinks.textContent = n

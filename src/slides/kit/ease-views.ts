@@ -45,6 +45,7 @@ export class PathRunner {
   private readonly motions: Motion[] = [];
   private readonly marks: Dots[] = [];
   private readonly movers: Silhouettes[] = [];
+  private readonly paths: CurveLine[] = [];
   private readonly buf: Float32Array;
   private readonly offsets: (readonly [number, number])[];
   private readonly at = new Float64Array(2);
@@ -83,6 +84,7 @@ export class PathRunner {
       const marks = new Dots({ capacity: cap, size: 14, color: r.color });
       const mover = new Silhouettes(CHARACTER, 1, r.color);
       this.panel.add(path, marks, mover);
+      this.paths.push(path);
       this.marks.push(marks);
       this.movers.push(mover);
       if (opts.arrows) {
@@ -156,12 +158,15 @@ export class PathRunner {
     this.panel.invalidate();
   }
 
-  /** Show or hide runner i (its marks and its object; the path stays). */
+  /** Show or hide runner i (its marks and its object; its copy of the path too if it has a lane of its own). */
   setVisible(i: number, v: boolean): void {
     const marks = this.marks[i];
     const mover = this.movers[i];
     if (marks) marks.visible = v;
     if (mover) mover.visible = v;
+    const [dx, dy] = this.offsets[i] ?? [0, 0];
+    const path = this.paths[i];
+    if (path && (dx !== 0 || dy !== 0)) path.visible = v;
     this.panel.invalidate();
   }
 
