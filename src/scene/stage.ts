@@ -3,10 +3,15 @@ import { drawFallback } from './fallback-2d';
 import { Panel, type PanelOptions } from './panel';
 import type { Box, SharedRenderer } from './renderer';
 import type { StageGroup } from './stage-group';
+import { coverOf } from './cover';
+import { snapshotPanels } from './snapshot';
 import { markDrawn, recordFrameWork } from './stats';
 import { onTypeset } from './typeset';
 import { note, stillPicture } from './still-note';
 import './stage.css';
+
+// The canvas box of a slide's panels lives in cover.ts; kept importable from here.
+export { coverOf } from './cover';
 
 /**
  * Everything one mounted slide draws: its panels, its clock, and the render loop. It draws only
@@ -215,35 +220,12 @@ export class Stage {
   }
 
   /**
-   * For print (and the overview's thumbnails): draw each panel and leave a picture of it in its
-   * box, since a printed page has no live canvas behind it. `pixelRatio`: pixels per CSS pixel
-   * (print is read up close: 2; a thumbnail needs less).
+   * For print (and the overview's thumbnails): leave a picture of each panel in its box
+   * (snapshot.ts). `pixelRatio`: pixels per CSS pixel (print is read up close: 2; a thumbnail needs less).
    */
   snapshot(pixelRatio = 2): void {
-    const shared = this.shared;
-    const r = shared?.renderer;
-    if (!shared || !r) return;
-    for (const p of this.panels) {
-      let src: string;
-      if (p.flat) {
-        p.fit(); // its size is otherwise learnt from a resize observer, which may not have run yet
-        drawFallback(p);
-        src = p.view.querySelector<HTMLCanvasElement>('canvas.fallback-2d')?.toDataURL('image/png') ?? '';
-      } else {
-        const w = Math.max(1, Math.round(p.view.clientWidth));
-        const h = Math.max(1, Math.round(p.view.clientHeight));
-        r.setPixelRatio(pixelRatio);
-        r.setSize(w, h, false);
-        p.drawAt(r, 0, 0, w, h);
-        src = shared.canvas.toDataURL('image/png');
-      }
-      const img = document.createElement('img');
-      img.className = 'panel-snapshot';
-      img.alt = p.view.getAttribute('aria-label') ?? '';
-      img.src = src;
-      p.view.prepend(img);
-    }
-    shared.cover(null, true);
+    if (!this.shared?.renderer) return;
+    snapshotPanels(this.shared, this.panels, pixelRatio);
     this.draw();
   }
 
@@ -278,41 +260,4 @@ export class Stage {
       r.clear();
     }
   }
-}
-
-/**
- * The canvas box for a slide: the whole-pixel rectangle around its panels' boxes, clipped to the
- * window; null when no panel is on screen. `skip(i)` leaves box i out (a flat panel draws itself);
- * `out`, when given, receives the box (and is returned), so that a frame allocates nothing.
- */
-export function coverOf(
-  rects: readonly Box[],
-  winWidth: number,
-  winHeight: number,
-  skip?: (index: number) => boolean,
-  out?: Box,
-): Box | null {
-  let l = Infinity;
-  let t = Infinity;
-  let r = -Infinity;
-  let b = -Infinity;
-  for (let i = 0; i < rects.length; i++) {
-    const q = rects[i]!;
-    if (skip?.(i) || !(q.width >= 1 && q.height >= 1)) continue;
-    l = Math.min(l, q.left);
-    t = Math.min(t, q.top);
-    r = Math.max(r, q.left + q.width);
-    b = Math.max(b, q.top + q.height);
-  }
-  l = Math.max(0, Math.floor(l));
-  t = Math.max(0, Math.floor(t));
-  r = Math.min(Math.ceil(winWidth), Math.ceil(r));
-  b = Math.min(Math.ceil(winHeight), Math.ceil(b));
-  if (!(r - l >= 1 && b - t >= 1)) return null;
-  const box = out ?? { left: 0, top: 0, width: 0, height: 0 };
-  box.left = l;
-  box.top = t;
-  box.width = r - l;
-  box.height = b - t;
-  return box;
 }

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import type { Box } from '../../src/scene/renderer';
-import { coverOf } from '../../src/scene/stage';
+import { coverOf } from '../../src/scene/cover';
 
 const box = (left: number, top: number, width: number, height: number): Box => ({ left, top, width, height });
 
