@@ -1,15 +1,9 @@
-import {
-  Color,
-  type Object3D,
-  OrthographicCamera,
-  PerspectiveCamera,
-  Scene,
-  Vector3,
-  type WebGLRenderer,
-} from 'three';
+import { Color, type Object3D, OrthographicCamera, PerspectiveCamera, Scene, Vector3, type WebGLRenderer } from 'three';
 import type { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { FrameRect } from './frame-rect';
 import { orbitCamera } from './orbit';
+import type { PanelOptions } from './panel-options';
+import { disposeScene } from './dispose-scene';
 import { clientToWorld, fitBounds, naturalAspect, worldToBox, worldToBoxInto, type Bounds2 } from './mapping';
 import { surface } from './theme';
 import { setViewportUniforms } from './viewport';
@@ -17,31 +11,7 @@ import { drawIntoOnePixel } from './warm';
 import './panel.css';
 
 export type { Bounds2 } from './mapping';
-
-export interface PanelOptions {
-  /** '2d': orthographic, for plots and plane curves; '3d': perspective with orbit controls. */
-  kind?: '2d' | '3d';
-  /** Caption under the panel, in the lecture's words ("Lagrange P8"). */
-  caption?: string;
-  /** 2-D: the world rectangle that must be visible. */
-  bounds?: Bounds2;
-  /** 2-D: 'equal' keeps circles round (grows the bounds to the box's aspect); 'stretch' fills. */
-  aspect?: 'equal' | 'stretch';
-  /** 3-D: share one camera between panels of a slide. */
-  camera?: PerspectiveCamera;
-  /** 3-D: where the camera looks and starts from. */
-  target?: readonly [number, number, number];
-  eye?: readonly [number, number, number];
-  /** A text alternative for the drawing, kept current by the slide (panel.describe). */
-  description?: string;
-  className?: string;
-  /**
-   * Draw with Canvas 2D instead of the shared WebGL canvas: for a small, flat plot that sits far
-   * from the slide's other panels. The WebGL canvas covers the box around its panels, and without
-   * a GPU every pixel of it costs on every frame; such a plot would stretch the box over the gap.
-   */
-  flat?: boolean;
-}
+export type { PanelOptions } from './panel-options';
 
 /**
  * One drawing area of a slide: an HTML box in the slide's layout (caption, overlay for handles
@@ -294,12 +264,7 @@ export class Panel {
     this.controls?.dispose();
     for (const part of this.owned) part.dispose();
     this.owned.clear();
-    this.scene.traverse((o) => {
-      const m = o as unknown as { geometry?: { dispose(): void }; material?: { dispose(): void } };
-      m.geometry?.dispose();
-      m.material?.dispose();
-    });
-    this.scene.clear();
+    disposeScene(this.scene);
     this.layoutListeners.clear();
     if (!keepDom) this.el.remove();
   }
