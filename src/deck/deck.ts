@@ -4,8 +4,6 @@ import type { ParamSpec } from '../slides/kit/schema';
 import { slides as allSlides } from '../slides/index';
 import type { Slide } from '../slides/types';
 import { formatHash, parseParams } from './codec';
-import { studyHelpLine } from './chrome';
-import { ClockMirror } from './clock-sync';
 import { CurrentSlide } from './current';
 import { fillHelp } from './help';
 import { bindDeckKeys, DECK_KEYS } from './keyboard';
@@ -19,9 +17,10 @@ import { OverviewPictures } from './overview';
 import { printAll, printWithNotes } from './print';
 import { isPortrait, marginFor, revealOptions, slideSize } from './reveal-options';
 import { announcer, buildSections } from './sections';
-import { buildSpeakerPanel, type SpeakerPanel } from './speaker';
-import { newPairKey, pairKeyFromSearch, storedPairKey, storePairKey, Sync } from './sync';
-import { showUnknownSlide, type UnknownSlideNotice } from './unknown-slide';
+import { RemoteWindow } from './remote';
+import { mountSpeakerView, NextSlidePicture } from './speaker-layout';
+import { newPairKey, pairKeyFromSearch, storedPairKey, storePairKey } from './sync';
+import { UnknownSlideSlot } from './unknown-slide';
 import { installProbe } from './probe';
 import { installReporter } from './report';
 import { initialTheme, applyTheme, toggleTheme } from './theme';
@@ -50,23 +49,8 @@ export function startDeck(): void {
 
   const host = document.getElementById('deck') ?? document.body;
   const { reveal, bodies } = buildSections(deckSlides);
-  let speaker: SpeakerPanel | null = null;
-  if (mode === 'speaker') {
-    const wrap = document.createElement('div');
-    wrap.className = 'speaker-layout';
-    const stageBox = document.createElement('div');
-    stageBox.className = 'speaker-current';
-    stageBox.append(reveal);
-    speaker = buildSpeakerPanel();
-    if (!pairKeyFromSearch(location.search)) {
-      const lone = document.createElement('p');
-      lone.className = 'speaker-unpaired';
-      lone.textContent = 'Not paired with a lecture window: press S in the lecture to open its speaker view.';
-      speaker.el.prepend(lone);
-    }
-    wrap.append(stageBox, speaker.el);
-    host.append(wrap);
-  } else host.append(reveal);
+  const speaker = mode === 'speaker' ? mountSpeakerView(host, reveal, !!pairKeyFromSearch(location.search)) : null;
+  if (!speaker) host.append(reveal);
   const nav = mode === 'deck' ? reflowNav(host, deckSlides.length) : null;
   const announce = announcer(host);
 
@@ -111,41 +95,16 @@ export function startDeck(): void {
     if (stepOfDeck() !== step) deck.navigateFragment(step - 1);
   };
 
-  // Messages from the other window are applied without being echoed back.
-  let applyingRemote = false;
-  // At most one message of each kind per frame, the latest (sync.ts); `false`: again next frame.
-  const sync = new Sync(
-    (m) => {
-      applyingRemote = true;
-      try {
-        if (m.type === 'slide') {
-          if (indexOf(m.id) < 0) return true; // not ours (Sync drops these already): never slide 1
-          if (m.id !== current.id) deck.slide(indexOf(m.id));
-          deckStepTo(m.step);
-        } else if (m.type === 'params') {
-          if (m.id === current.id) current.mounted?.state.replace(m.values, 'remote', true);
-          else if (m.id === deckSlides[deck.getIndices().h]?.id) return false; // still mounting
-        } else if (m.type === 'clock') {
-          if (m.id === current.id && current.mounted) clocks.apply(current.mounted, m.index, m.state);
-          else if (m.id === deckSlides[deck.getIndices().h]?.id) return false; // still mounting
-        } else if (m.type === 'hello') {
-          if (!current.mounted) return false;
-          sync.slide(current.mounted.slide.id, stepOfDeck());
-          sync.params(current.mounted.slide.id, current.mounted.state.values);
-          clocks.sendAll(current.mounted);
-        }
-        return true;
-      } finally {
-        applyingRemote = false;
-      }
-    },
-    { key: pairKey, knows: (id) => indexOf(id) >= 0 },
-  );
-
-  // Play, pause, scrub, loop and speed of the slide's clocks mirror too (the clock is not in the params).
-  const clocks = new ClockMirror((id, index, state) => {
-    if (!applyingRemote) sync.sendClock(id, index, state);
+  // Messages from the other window are applied without being echoed back (remote.ts).
+  const remote = new RemoteWindow(pairKey, {
+    slides: deckSlides,
+    mounted: () => current.mounted,
+    shownId: () => deckSlides[deck.getIndices().h]?.id,
+    slideTo: (i) => deck.slide(i),
+    step: stepOfDeck,
+    stepTo: deckStepTo,
   });
+  const { sync, clocks } = remote;
 
   const current: CurrentSlide = new CurrentSlide({
     bodies,
@@ -157,11 +116,12 @@ export function startDeck(): void {
     step: stepOfDeck,
     stepTo: (step) => deckStepTo(step),
     onChange: (slide, values, source, committed) => {
-      if (source !== 'remote' && !applyingRemote) sync.params(slide.id, values);
+      if (source !== 'remote' && !remote.applying) sync.params(slide.id, values);
       if (committed) loc.schedule();
     },
   });
   const thumbnails = new OverviewPictures({ slides: deckSlides, bodies, shared, current: () => current.mounted });
+  const nextPicture = speaker ? new NextSlidePicture(speaker, thumbnails) : null;
   installProbe({ shared, current: () => current.mounted, ids: () => deckSlides.map((s) => s.id), goTo: (id) => goTo(id) });
 
   /** The slide last asked for, mounted (what `goTo` waits for). */
@@ -181,32 +141,22 @@ export function startDeck(): void {
    * in the live region (never a silent fallback). An embed holds one slide: following the link
    * replaces its address and loads that slide (the host page's history is left alone).
    */
-  let notice: UnknownSlideNotice | null = null;
-  const noSuchSlide = (asked: string, fallback: boolean): UnknownSlideNotice => {
-    notice?.remove();
-    notice = showUnknownSlide(host, {
-      asked,
-      ids: allSlides.map((s) => s.id),
-      fallback,
-      follow: mode === 'embed' ? (id) => location.replace(formatHash(id, '')) : undefined,
-    });
-    return notice;
-  };
+  const notice = new UnknownSlideSlot(
+    host,
+    allSlides.map((s) => s.id),
+    mode === 'embed' ? (id) => location.replace(formatHash(id, '')) : undefined,
+  );
   /** The first slide has been shown: later slide changes are history entries. */
   let started = false;
   /** The notice waiting for the first slide's announcement, so that one message says both. */
   let noticeDue: string | null = null;
 
-  let nextPicture = 0;
   /** Mount the slide reveal now shows, with the URL's state when the URL names it. */
   const onSlideChanged = (): void => {
     const i = deck.getIndices().h;
     const slide = deckSlides[i];
     if (!slide || current.id === slide.id) return;
-    if (noticeDue === null) {
-      notice?.remove();
-      notice = null;
-    }
+    if (noticeDue === null) notice.clear();
     const here = loc.read();
     const initial = here.id === slide.id ? parseParams(slide.params, here.query) : defaults(slide.params);
     const push = started && here.id !== slide.id;
@@ -218,18 +168,13 @@ export function startDeck(): void {
       loc.write(push);
       prefetch(i);
       if (deck.isOverview()) void thumbnails.show(); // the selection moved: the slide left becomes a thumbnail
-      // The speaker view shows the next slide as a picture, drawn once the presenter stays on this
-      // slide a moment (paging through quickly draws none of the pictures passed over).
-      const upcoming = deckSlides[i + 1];
-      window.clearTimeout(nextPicture);
-      if (speaker && upcoming)
-        nextPicture = window.setTimeout(() => void thumbnails.still(upcoming).then((still) => speaker?.nextPicture(upcoming.id, still)), 300);
+      nextPicture?.follow(deckSlides[i + 1] ?? null); // the speaker view's picture of the next slide
       height?.update();
     });
     speaker?.show(slide, deckSlides[i + 1] ?? null);
     nav?.update();
     // The first slide is not posted: a window joining the pair asks for the other's (hello).
-    if (!applyingRemote && started) sync.slide(slide.id, stepOfDeck());
+    if (!remote.applying && started) sync.slide(slide.id, stepOfDeck());
     const where = `Slide ${i + 1} of ${deckSlides.length}: ${slide.title}`;
     // One message, urgent: a later "Slide 1 of 41" in the same frame must not replace the notice.
     if (noticeDue !== null) announce(`${noticeDue} ${where}`, true);
@@ -242,7 +187,7 @@ export function startDeck(): void {
     height?.update();
     if (!current.mounted) return;
     current.mounted.setStep(stepOfDeck());
-    if (!applyingRemote) sync.slide(current.mounted.slide.id, stepOfDeck());
+    if (!remote.applying) sync.slide(current.mounted.slide.id, stepOfDeck());
   };
   /** Back, Forward or an edited hash: another slide, or the same slide in another state. */
   const navigate = (p: Place): void => {
@@ -251,11 +196,10 @@ export function startDeck(): void {
       return;
     }
     if (indexOf(p.id) < 0 && p.asked !== '') {
-      announce(noSuchSlide(p.asked, false).text, true);
+      announce(notice.show(p.asked, false), true);
       return;
     }
-    notice?.remove(); // the address names a slide again
-    notice = null;
+    notice.clear(); // the address names a slide again
     if (p.id && p.id !== current.id) goTo(p.id);
     else if (current.mounted && p.id === current.id)
       current.mounted.state.replace(parseParams(current.mounted.slide.params, p.query), 'url');
@@ -266,12 +210,7 @@ export function startDeck(): void {
   deck.on('fragmenthidden', onStepChanged);
   deck.on('resize', () => current.mounted?.stage.invalidate());
   // Reveal's help (?) lists the keys; under them, the way to the study view at this slide.
-  deck.on('showhelp', () => {
-    const help = document.querySelector('.r-overlay-help-content');
-    if (!help) return;
-    fillHelp(help, mode); // exactly the deck's keys, one meaning each
-    help.append(studyHelpLine(viewLink(location.href, 'study', current.id ?? allSlides[0]!.id, current.query())));
-  });
+  deck.on('showhelp', () => fillHelp(mode, () => viewLink(location.href, 'study', current.id ?? allSlides[0]!.id, current.query())));
   deck.on('overviewshown', () => {
     html.classList.add('overview');
     void thumbnails.show();
@@ -320,7 +259,7 @@ export function startDeck(): void {
     // An address that names no slide: the deck shows its first slide, and says so. (An embed
     // without any id too: a course page's frame must name its slide.)
     if (indexOf(first.id) < 0 && (first.asked !== '' || mode === 'embed'))
-      noticeDue = noSuchSlide(first.asked, true).text;
+      noticeDue = notice.show(first.asked, true);
     onSlideChanged();
     await shown;
     loc.bind();

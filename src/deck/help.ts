@@ -1,3 +1,4 @@
+import { studyHelpLine } from './chrome';
 import type { Mode } from './mode';
 
 /**
@@ -40,10 +41,14 @@ export function helpRows(mode: Mode): [keys: string, meaning: string][] {
   return rows;
 }
 
-/** Replace reveal's help table (in `root`, its help overlay) with the deck's. */
-export function fillHelp(root: Element, mode: Mode): void {
-  const old = root.querySelector('table');
-  if (!old) return;
+/**
+ * Replace the table of reveal's open help overlay with the deck's, and add under it the way to the
+ * study view (`studyLink()`: the link to this slide in its state there).
+ */
+export function fillHelp(mode: Mode, studyLink: () => string): void {
+  const root = document.querySelector('.r-overlay-help-content');
+  const old = root?.querySelector('table');
+  if (!root || !old) return;
   const table = document.createElement('table');
   table.className = 'deck-help';
   const head = table.createTHead().insertRow();
@@ -60,4 +65,5 @@ export function fillHelp(root: Element, mode: Mode): void {
     tr.insertCell().textContent = meaning;
   }
   old.replaceWith(table);
+  root.append(studyHelpLine(studyLink()));
 }

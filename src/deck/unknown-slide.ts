@@ -55,3 +55,26 @@ export function showUnknownSlide(
   host.append(el);
   return { text: p.textContent ?? '', remove };
 }
+
+/** The one place for the notice on a page: showing another replaces it; the deck clears it when an address names a slide again. */
+export class UnknownSlideSlot {
+  private notice: UnknownSlideNotice | null = null;
+
+  constructor(
+    private readonly host: HTMLElement,
+    private readonly ids: readonly string[],
+    private readonly follow?: (id: string) => void,
+  ) {}
+
+  /** Show the notice for `asked` (see showUnknownSlide); returns its words for the live region. */
+  show(asked: string, fallback: boolean): string {
+    this.notice?.remove();
+    this.notice = showUnknownSlide(this.host, { asked, ids: this.ids, fallback, follow: this.follow });
+    return this.notice.text;
+  }
+
+  clear(): void {
+    this.notice?.remove();
+    this.notice = null;
+  }
+}
