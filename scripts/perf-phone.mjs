@@ -2,6 +2,8 @@
 // (?view=study) scrolled from top to bottom, and one reflowed embed (?embed#/hermite) played and
 // dragged, each against the blank three.js page at the same size and ratio, measured alone after it.
 
+import { dragRound } from './perf-drag.mjs';
+
 const PHONE = { viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, hasTouch: true, isMobile: true };
 /** Scroll speed of the study run: about 1.8 px a frame at DPR 3 per CSS px, a brisk read (≈ 1700 CSS px/s). */
 const SCROLL_PX_PER_FRAME = Number(process.env.PERF_SCROLL_PX ?? 28);
@@ -68,24 +70,7 @@ export async function measurePhone(browser, { deckUrl, blankUrl, intervals, pct,
   await page.evaluate(() => window.__deck.play());
   const play = await intervals(page, 3000);
   await page.evaluate(() => window.__deck.pause());
-  const handle = page.locator('section[data-slide="hermite"] .handle:visible').first();
-  let drag = [];
-  if ((await handle.count()) > 0) {
-    await handle.scrollIntoViewIfNeeded();
-    const box = await handle.boundingBox();
-    const cx = box.x + box.width / 2;
-    const cy = box.y + box.height / 2;
-    await page.mouse.move(cx, cy);
-    await page.mouse.down();
-    const measuring = intervals(page, dragMs);
-    const start = Date.now();
-    while (Date.now() - start < dragMs) {
-      const a = ((Date.now() - start) / dragMs) * Math.PI * 2;
-      await page.mouse.move(cx + 30 * Math.sin(a), cy + 20 * (1 - Math.cos(a)));
-    }
-    drag = await measuring;
-    await page.mouse.up();
-  }
+  const drag = await dragRound(page, page.locator('section[data-slide="hermite"] .handle:visible'), { ms: dragMs, rx: 30, ry: 20, intervals, scroll: true });
   const reflowed = await page.evaluate(() => document.documentElement.classList.contains('layout-reflow'));
   const eb = await base();
   rows.push({ what: `embed \`?embed#/hermite\`${reflowed ? ', reflowed' : ' (not reflowed)'}: 3 s playing + ${dragMs / 1000} s drag`, all: [...play, ...drag], base: eb });

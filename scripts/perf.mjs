@@ -7,6 +7,7 @@ import { execSync } from 'node:child_process';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { findChromium } from './ensure-chromium.mjs';
+import { dragRound } from './perf-drag.mjs';
 import { measurePhone } from './perf-phone.mjs';
 import { serve } from './serve.mjs';
 
@@ -143,23 +144,7 @@ for (const id of ids.filter((i) => !only || only.includes(i))) {
   if (TRACE) await browser.startTracing(deck, { categories: TRACE_CATEGORIES });
   const play = await intervals(deck, PLAY_MS);
   await deck.evaluate(() => window.__deck.pause());
-  const handle = deck.locator(`section[data-slide="${id}"] .handle:visible`).first();
-  let drag = [];
-  if ((await handle.count()) > 0) {
-    const box = await handle.boundingBox();
-    const cx = box.x + box.width / 2;
-    const cy = box.y + box.height / 2;
-    await deck.mouse.move(cx, cy);
-    await deck.mouse.down();
-    const measuring = intervals(deck, DRAG_MS);
-    const start = Date.now();
-    while (Date.now() - start < DRAG_MS) {
-      const a = ((Date.now() - start) / DRAG_MS) * Math.PI * 2;
-      await deck.mouse.move(cx + 40 * Math.sin(a), cy + 30 * (1 - Math.cos(a)));
-    }
-    drag = await measuring;
-    await deck.mouse.up();
-  }
+  const drag = await dragRound(deck, deck.locator(`section[data-slide="${id}"] .handle:visible`), { ms: DRAG_MS, rx: 40, ry: 30, intervals });
   const cpu = TRACE ? scriptCpuPerFrame(JSON.parse((await browser.stopTracing()).toString()).traceEvents) : [];
   const work = await deck.evaluate(() => window.__deck.frameWork());
   // The blank page runs only while it is measured: left running, it would compete with the deck.
