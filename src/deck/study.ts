@@ -2,7 +2,7 @@ import { sharedRenderer, StageGroup, type SharedRenderer } from '../scene/host';
 import type { ParamSpec } from '../slides/kit/schema';
 import { slides } from '../slides/index';
 import type { Slide } from '../slides/types';
-import { parseParams } from './codec';
+import { formatHash, parseParams } from './codec';
 import { bindDeckKeys } from './keyboard';
 import { Location, type Place } from './location';
 import { announcer } from './sections';
@@ -10,6 +10,7 @@ import { buildStudyPage } from './study-page';
 import { StudyMounts } from './study-mounts';
 import { viewLink } from './study-route';
 import { applyTheme, initialTheme, toggleTheme } from './theme';
+import { UnknownSlideSlot } from './unknown-slide';
 
 /** The line, as a fraction of the window's height from its top, whose section is "being read". */
 const READING_LINE = 0.35;
@@ -50,8 +51,18 @@ export function startStudy(): void {
   const loc: Location = new Location({
     replaceOnly: true,
     current: () => (reading ? { id: reading, query: mounts.query(reading) } : null),
-    onNavigate: (p) => go(p, true),
+    onNavigate: (p) => {
+      if (go(p, true)) notice.clear();
+      else if (p.asked !== '') announce(notice.show(p.asked, false), true);
+    },
   });
+  // An address that names no slide: said on the page, with the nearest id as a link, as in the
+  // deck. The link replaces the address (the study view never pushes history) and so goes there.
+  const notice = new UnknownSlideSlot(
+    main,
+    slides.map((s) => s.id),
+    { follow: (id) => location.replace(formatHash(id, '')), instead: 'Showing the whole lecture from the start.' },
+  );
   const mounts: StudyMounts = new StudyMounts({
     slides,
     bodies: page.bodies,
@@ -146,7 +157,7 @@ export function startStudy(): void {
 
   const first = loc.read();
   const deepLinked = go(first, false);
-  if (!deepLinked && first.asked) announce(`There is no slide called “${first.asked}”; showing the whole lecture from the start.`, true);
+  if (!deepLinked && first.asked) announce(notice.show(first.asked, true), true);
   followLinks();
   loc.bind();
   void whenMounted(mounts, deepLinked ? first.id! : null).then(async () => {

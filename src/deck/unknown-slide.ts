@@ -16,12 +16,13 @@ export interface UnknownSlideNotice {
 
 /**
  * Show the notice at the top of `host`. `ids` are the registry's ids (for the suggestion);
- * `fallback`: the deck shows its first slide instead. `follow(id)` is how the link goes there: an
- * embed replaces its address (the host page's Back button must not navigate inside the frame).
+ * `fallback`: the deck shows its first slide instead (`instead`: how the page says so, if not
+ * "Showing the first slide instead."). `follow(id)` is how the link goes there: an embed replaces
+ * its address (the host page's Back button must not navigate inside the frame).
  */
 export function showUnknownSlide(
   host: HTMLElement,
-  o: { asked: string; ids: readonly string[]; fallback: boolean; follow?: (id: string) => void },
+  o: { asked: string; ids: readonly string[]; fallback: boolean; follow?: (id: string) => void; instead?: string },
 ): UnknownSlideNotice {
   host.querySelector(':scope > .unknown-slide')?.remove();
   const suggestion = closestId(o.asked, o.ids);
@@ -43,7 +44,7 @@ export function showUnknownSlide(
     }
     p.append(' Did you mean ', a, '?');
   }
-  if (o.fallback) p.append(' Showing the first slide instead.');
+  if (o.fallback) p.append(` ${o.instead ?? 'Showing the first slide instead.'}`);
   const close = document.createElement('button');
   close.type = 'button';
   close.className = 'unknown-slide-close';
@@ -63,13 +64,13 @@ export class UnknownSlideSlot {
   constructor(
     private readonly host: HTMLElement,
     private readonly ids: readonly string[],
-    private readonly follow?: (id: string) => void,
+    private readonly o: { follow?: (id: string) => void; instead?: string } = {},
   ) {}
 
   /** Show the notice for `asked` (see showUnknownSlide); returns its words for the live region. */
   show(asked: string, fallback: boolean): string {
     this.notice?.remove();
-    this.notice = showUnknownSlide(this.host, { asked, ids: this.ids, fallback, follow: this.follow });
+    this.notice = showUnknownSlide(this.host, { asked, ids: this.ids, fallback, ...this.o });
     return this.notice.text;
   }
 

@@ -149,6 +149,11 @@ test.describe('on a phone', () => {
 test('a deep link lands on its section with its state; the address follows the reading; answers open on a click; axe passes', async ({ page, problems }) => {
   test.setTimeout(120_000);
   await page.setViewportSize({ width: 1366, height: 768 });
+  // A mistyped id on arrival: the page says so, with the nearest id as a link (as the deck does).
+  await page.goto('./?view=study#/hermit');
+  await expect(page.locator('.unknown-slide')).toHaveText(
+    "No slide named 'hermit'. Did you mean 'hermite'? Showing the whole lecture from the start.×",
+  );
   await page.goto('./?view=study#/hermite?component=y');
   await page.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
   const hermite = page.locator('section[data-slide="hermite"]');
@@ -196,8 +201,18 @@ test('a deep link lands on its section with its state; the address follows the r
   await page.waitForFunction(() => location.hash === '#/hermite?component=y');
   await expect(page.locator('.study-switch')).toHaveAttribute('href', /\?view=slides#\/hermite\?component=y$/);
 
+  // An id typed into the address bar: the notice, its link goes there without a history entry.
+  await page.evaluate(() => (location.hash = '#/bezeir'));
+  const notice = page.locator('.unknown-slide');
+  await expect(notice).toHaveText("No slide named 'bezeir'. Did you mean 'bezier'?×");
+  await expect(notice).toBeInViewport();
   await settled(page);
-  expect(await axePage(page), 'axe on the study page').toEqual([]);
+  expect(await axePage(page), 'axe on the study page, the notice shown').toEqual([]);
+  const before = await page.evaluate(() => history.length);
+  await notice.getByRole('link', { name: "'bezier'" }).click();
+  await expect.poll(() => study(page, (s) => s.reading())).toBe('bezier');
+  await expect(notice).toHaveCount(0);
+  expect(await page.evaluate(() => history.length)).toBe(before);
   expect(await glContexts(page)).toBe(1);
   expectClean(problems);
 });
