@@ -185,9 +185,11 @@ export function startDeck(): void {
   const onStepChanged = (): void => {
     nav?.update();
     height?.update();
-    if (!current.mounted) return;
-    current.mounted.setStep(stepOfDeck());
-    if (!remote.applying) sync.slide(current.mounted.slide.id, stepOfDeck());
+    current.mounted?.setStep(stepOfDeck());
+    // Posted even while the slide is still mounting (a quick → → on arrival): the other window
+    // must end on this step too. The slide is reveal's, which the mount will read its step from.
+    const id = deckSlides[deck.getIndices().h]?.id;
+    if (id && started && !remote.applying) sync.slide(id, stepOfDeck());
   };
   /** Back, Forward or an edited hash: another slide, or the same slide in another state. */
   const navigate = (p: Place): void => {

@@ -20,6 +20,8 @@ export function installProbe(src: {
       memory: () => ({ ...(src.shared?.renderer?.info.memory ?? { geometries: 0, textures: 0 }) }),
       render: () => ({ ...(src.shared?.renderer?.info.render ?? {}) }),
       slide: () => src.current()?.slide.id ?? null,
+      /** The reveal step of the slide on screen (0: no fragment shown), or null while none is mounted. */
+      step: () => src.current()?.currentStep ?? null,
       ids: () => src.ids(),
       params: () => (src.current() ? copy(src.current()!.state.values) : null),
       spec: () => (src.current() ? copy(src.current()!.slide.params) : null),

@@ -1,6 +1,7 @@
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
-import { currentSlide, expect, expectClean, open, openSpeaker, params, test } from './fixtures';
+import type { Page } from '@playwright/test';
+import { currentSlide, expect, expectClean, open, openSpeaker, test } from './fixtures';
 
 // The speaker view's channel, tried as the hostile sweep did: a second tab, two embeds on one
 // course page, floods, unknown slides and presses in both windows at once.
@@ -20,6 +21,17 @@ test.beforeAll(async () => {
   await new Promise<void>((r) => server.listen(0, 'localhost', r));
 });
 test.afterAll(() => server.close());
+
+/** Both windows show the same slide, mounted, at the same step, with the same values. */
+async function agreed(a: Page, b: Page): Promise<boolean> {
+  const where = (p: Page): Promise<string> =>
+    p.evaluate(() => {
+      const d = (window as unknown as { __deck: { slide(): string | null; step(): number | null; params(): unknown } }).__deck;
+      return JSON.stringify([d.slide(), d.step(), d.params()]);
+    });
+  const [x, y] = await Promise.all([where(a), where(b)]);
+  return x === y && !x.startsWith('[null');
+}
 
 test('only the speaker view and the window that opened it pair: a second tab, two embeds and a speaker view opened by hand stay apart', async ({ context, baseURL, problems }) => {
   test.setTimeout(180_000);
@@ -110,12 +122,22 @@ test('a flood from the pair is applied at most once a frame, an unknown slide is
   await audience.keyboard.press('ArrowRight');
   await expect.poll(() => currentSlide(audience)).not.toBe('hermite');
   await expect.poll(() => currentSlide(speaker)).toBe(await currentSlide(audience));
-  // → in one window and ← in the other at the same moment: both end on the same slide, same values.
+  // → in one window and ← in the other at the same moment: both end on the same slide, step and
+  // values. Agreement counts only once both have mounted it (two windows both still mounting
+  // report null and null), and a loaded machine may take seconds to mount: a long poll, no wait.
   for (let i = 0; i < 3; i++) {
     await Promise.all([audience.keyboard.press('ArrowRight'), speaker.keyboard.press('ArrowLeft')]);
-    await expect.poll(async () => (await currentSlide(audience)) === (await currentSlide(speaker))).toBe(true);
+    await expect.poll(() => agreed(audience, speaker), { timeout: 30_000 }).toBe(true);
   }
-  await expect.poll(async () => JSON.stringify(await params(audience)) === JSON.stringify(await params(speaker))).toBe(true);
+  // → → on arrival: the second press shows a step of a slide still mounting; the other window
+  // takes that step too.
+  // (Pressed as soon as lagrange is mounted, while the next slide's demo is still being fetched.)
+  await audience.evaluate(() => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo('lagrange'));
+  await audience.keyboard.press('ArrowRight');
+  await audience.keyboard.press('ArrowRight');
+  await expect.poll(() => agreed(audience, speaker), { timeout: 30_000 }).toBe(true);
+  expect(await audience.evaluate(() => (window as unknown as { __deck: { step(): number | null } }).__deck.step())).toBe(1);
+  expect(await currentSlide(speaker)).toBe('lagrange-wiggle');
   expectClean(problems);
 });
 
