@@ -160,9 +160,13 @@ export function startDeck(): void {
     const here = loc.read();
     const initial = here.id === slide.id ? parseParams(slide.params, here.query) : defaults(slide.params);
     const push = started && here.id !== slide.id;
+    // This window turned the slide (not the other's message): the other window, mounting it too,
+    // takes its clocks from here, so autoplaying clocks start in lockstep.
+    const lead = started && !remote.applying;
     shown = current.show(slide, initial).then((m) => {
       if (!m) return;
       clocks.watch(m);
+      if (lead) clocks.sendAll(m);
       // A slide change is a history entry; a link's state is written back as it is shown
       // (canonical), and so is the first slide, whatever the address named: no entry of its own.
       loc.write(push);

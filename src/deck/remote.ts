@@ -60,8 +60,11 @@ export class RemoteWindow {
       },
       { key, knows: (id) => indexOf(id) >= 0 },
     );
-    this.clocks = new ClockMirror((id, index, state) => {
-      if (!this.applying) this.sync.sendClock(id, index, state);
-    });
+    this.clocks = new ClockMirror(
+      (id, index, state) => {
+        if (!this.applying) this.sync.sendClock(id, index, state);
+      },
+      () => this.sync.paired,
+    );
   }
 }

@@ -29,6 +29,11 @@ export interface ClockState {
   playing: boolean;
   loop: boolean;
   speed: number;
+  /**
+   * While playing: the clock's phase (seconds into its cycle) at wall time `wall` (ms since the
+   * epoch, performance.timeOrigin + performance.now()), from which both windows compute t.
+   */
+  anchor?: { phase: number; wall: number };
 }
 
 function clockState(v: unknown): ClockState | null {
@@ -36,11 +41,19 @@ function clockState(v: unknown): ClockState | null {
   const c = v as Record<string, unknown>;
   const finite = (x: unknown): x is number => typeof x === 'number' && Number.isFinite(x);
   if (!finite(c.t) || !finite(c.speed) || typeof c.playing !== 'boolean' || typeof c.loop !== 'boolean') return null;
-  return { t: Math.min(1, Math.max(0, c.t)), playing: c.playing, loop: c.loop, speed: Math.min(8, Math.max(0.01, c.speed)) };
+  const state: ClockState = { t: Math.min(1, Math.max(0, c.t)), playing: c.playing, loop: c.loop, speed: Math.min(8, Math.max(0.01, c.speed)) };
+  const a = c.anchor as Record<string, unknown> | undefined;
+  // A phase of at most an hour, a wall time after 2001: anything else is not a clock's.
+  if (typeof a === 'object' && a !== null && finite(a.phase) && finite(a.wall) && a.phase >= 0 && a.phase <= 3600 && a.wall > 1e12)
+    state.anchor = { phase: a.phase, wall: a.wall };
+  return state;
 }
 
-/** What a message is the latest of: its type, and for a clock which of the slide's clocks. */
-const kindOf = (m: SyncMessage): string => (m.type === 'clock' ? `clock:${m.index}` : m.type);
+/**
+ * What a message is the latest of: its type, and for a clock which clock of which slide (a clock
+ * message for the slide one window is leaving must not outrank one for the slide both end on).
+ */
+const kindOf = (m: SyncMessage): string => (m.type === 'clock' ? `clock:${m.id}:${m.index}` : m.type);
 
 const CHANNEL = 'keyframing-deck';
 /** A pairing key: 22 to 64 URL-safe characters (the deck makes 128 random bits, 22 characters). */

@@ -24,6 +24,12 @@ export class Clock {
   readonly duration: number;
   readonly hold: number;
   private held = 0;
+  /**
+   * While two windows mirror this clock (the speaker view and the projector, deck/clock-sync.ts):
+   * where it was at a moment both share, so that both compute t from the same start and stay in
+   * lockstep however their frames fall. `at` is in this page's performance.now() milliseconds.
+   */
+  private anchor: { phase: number; at: number } | null = null;
   private readonly listeners = new Set<(t: number) => void>();
   private readonly stateListeners = new Set<() => void>();
   /** Told of what a person did (play, pause, seek, loop, speed), not of the frames' ticks. */
@@ -95,8 +101,29 @@ export class Clock {
     this.seek(this.t + seconds / this.duration);
   }
 
-  /** Advance by dt seconds of wall time; the stage calls this every frame while playing. */
-  advance(dt: number): void {
+  /**
+   * Seconds of clock time into the cycle: t · duration, plus the time held at the end (a looping
+   * clock rests `hold` at t = 1 before it starts again). What `anchorAt` takes.
+   */
+  get phase(): number {
+    return this.t * this.duration + (this.t >= 1 ? this.held : 0);
+  }
+
+  /**
+   * From now on (until `anchorAt(null)`) t is `phase` at time `at` (performance.now() ms) plus the
+   * time since, at the clock's speed: what two mirrored windows share. Playing then follows the
+   * frames' time stamps exactly, without the cap on a slow frame's step.
+   */
+  anchorAt(anchor: { phase: number; at: number } | null): void {
+    this.anchor = anchor && Number.isFinite(anchor.phase) && Number.isFinite(anchor.at) ? { ...anchor } : null;
+  }
+
+  /**
+   * Advance by dt seconds of wall time; the stage calls this every frame while playing, with the
+   * frame's time stamp `now` (performance.now() ms), which an anchored clock reads instead.
+   */
+  advance(dt: number, now?: number): void {
+    if (this.playing && this.anchor && now !== undefined) return this.follow(now);
     if (!this.playing || !(dt > 0)) return;
     const step = Math.min(dt, 0.1) * this.speed; // a background tab must not jump the motion
     if (this.t >= 1) {
@@ -108,6 +135,22 @@ export class Clock {
     } else {
       this.t = Math.min(1, this.t + step / this.duration);
     }
+    this.emit();
+  }
+
+  /** t from the anchor at time `now`: the phase, wrapped round a looping clock's cycle. */
+  private follow(now: number): void {
+    const a = this.anchor!;
+    let p = a.phase + (Math.max(0, now - a.at) / 1000) * this.speed;
+    if (this.loop) p %= this.duration + this.hold;
+    else if (p >= this.duration) {
+      this.t = 1;
+      this.held = 0;
+      this.emit();
+      return this.pause();
+    }
+    this.t = Math.min(1, p / this.duration);
+    this.held = Math.max(0, p - this.duration);
     this.emit();
   }
 

@@ -5,6 +5,7 @@
  */
 export { sharedRenderer, type SharedRenderer } from './renderer';
 export { Stage } from './stage';
+export type { Clock } from './clock';
 export { firstDrawAt, takeFrameWork } from './stats';
 export { katexReady } from './formula';
 export type { ThemeName } from './theme';

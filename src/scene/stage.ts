@@ -143,7 +143,7 @@ export class Stage {
     let playing = false;
     for (let i = 0; i < this.clocks.length; i++) playing ||= this.clocks[i]!.playing;
     this.last = playing ? now : 0;
-    for (let i = 0; i < this.clocks.length; i++) this.clocks[i]!.advance(dt);
+    for (let i = 0; i < this.clocks.length; i++) this.clocks[i]!.advance(dt, now);
     this.frameDt = dt;
     this.frameListeners.forEach(this.callFrameListener);
     this.drawWith(rects);

@@ -296,6 +296,14 @@ describe('clock messages', () => {
       sender: 'a',
     });
   });
+  it('keep a playing clock\'s anchor (phase at a wall time) when it is well formed, and drop it otherwise', () => {
+    const playing = { ...state, playing: true, anchor: { phase: 1.25, wall: 1_797_000_000_000.5 } };
+    expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 0, state: playing, sender: 'a' })).toMatchObject({ state: playing });
+    for (const anchor of [{ phase: -1, wall: 1_797_000_000_000 }, { phase: 1, wall: 5 }, { phase: Infinity, wall: 1_797_000_000_000 }, 'soon', null]) {
+      const m = parseSyncMessage({ type: 'clock', id: 'bezier', index: 0, state: { ...state, anchor }, sender: 'a' });
+      expect(m).toEqual({ type: 'clock', id: 'bezier', index: 0, state, sender: 'a' });
+    }
+  });
   it('refuse a bad index, a missing field or a number that is not finite', () => {
     expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 16, state, sender: 'a' })).toBeNull();
     expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 0.5, state, sender: 'a' })).toBeNull();
