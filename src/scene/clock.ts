@@ -30,6 +30,8 @@ export class Clock {
    * lockstep however their frames fall. `at` is in this page's performance.now() milliseconds.
    */
   private anchor: { phase: number; at: number } | null = null;
+  /** The frame time (performance.now() ms) the anchored clock's t was last computed for. */
+  frameAt = 0;
   private readonly listeners = new Set<(t: number) => void>();
   private readonly stateListeners = new Set<() => void>();
   /** Told of what a person did (play, pause, seek, loop, speed), not of the frames' ticks. */
@@ -116,6 +118,7 @@ export class Clock {
    */
   anchorAt(anchor: { phase: number; at: number } | null): void {
     this.anchor = anchor && Number.isFinite(anchor.phase) && Number.isFinite(anchor.at) ? { ...anchor } : null;
+    if (this.anchor) this.frameAt = this.anchor.at; // t is the anchor's until the next frame
   }
 
   /**
@@ -141,6 +144,7 @@ export class Clock {
   /** t from the anchor at time `now`: the phase, wrapped round a looping clock's cycle. */
   private follow(now: number): void {
     const a = this.anchor!;
+    this.frameAt = now;
     let p = a.phase + (Math.max(0, now - a.at) / 1000) * this.speed;
     if (this.loop) p %= this.duration + this.hold;
     else if (p >= this.duration) {

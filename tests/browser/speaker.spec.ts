@@ -12,6 +12,16 @@ async function clockShown(page: Page, id: string): Promise<{ t: string; playing:
   };
 }
 
+interface ClockAt {
+  phase: number;
+  wall: number;
+  cycle: number;
+  speed: number;
+  playing: boolean;
+}
+const clockAt = (page: Page): Promise<ClockAt> =>
+  page.evaluate(() => (window as unknown as { __deck: { clock(): ClockAt } }).__deck.clock());
+
 test('the speaker view and the projector keep every clock in lockstep, both ways; the next slide is a picture beside notes that scroll', async ({
   context,
   problems,
@@ -39,6 +49,25 @@ test('the speaker view and the projector keep every clock in lockstep, both ways
   await expect.poll(async () => (await clockShown(audience, 'now-what')).playing).toBe(false);
   const a = await clockShown(audience, 'now-what');
   await expect.poll(() => clockShown(speaker, 'now-what')).toEqual(a);
+
+  // Both play for a few seconds: t agrees within one frame (16.7 ms of clock time at speed 1),
+  // measured by carrying each window's last frame forward to one shared wall time.
+  await abar.locator('.clock-speed').selectOption('1');
+  await abar.locator('.clock-loop input').check();
+  await abar.locator('.clock-play').click();
+  await expect.poll(async () => (await clockShown(speaker, 'now-what')).playing).toBe(true);
+  let worst = 0;
+  for (let i = 0; i < 8; i++) {
+    await audience.waitForTimeout(400);
+    const [x, y] = await Promise.all([clockAt(audience), clockAt(speaker)]);
+    expect(x.playing && y.playing && x.speed === 1 && y.speed === 1).toBe(true);
+    const w = Math.max(x.wall, y.wall);
+    const at = (c: ClockAt): number => (c.phase + ((w - c.wall) / 1000) * c.speed) % c.cycle;
+    const d = Math.abs(at(x) - at(y));
+    worst = Math.max(worst, Math.min(d, x.cycle - d));
+  }
+  expect(worst, 'the two clocks apart, in seconds of clock time').toBeLessThanOrEqual(1 / 60);
+  await audience.locator('body').press('k');
 
   // The next slide is shown as a picture (its panels' pictures in a scaled copy), under notes that scroll.
   const next = speaker.locator('.speaker-next-view');
