@@ -52,6 +52,20 @@ export class ClockMirror {
     }
   }
 
+  /**
+   * The clocks of `m` as they are now, to be given to the same slide mounted again (a theme
+   * change remounts it): returns how to restore them there, without sending anything.
+   */
+  carry(m: Mounted): (again: Mounted) => void {
+    const states = m.stage.clocks.map((c): ClockState => {
+      const a = c.anchored;
+      const state: ClockState = { t: c.t, playing: c.playing, loop: c.loop, speed: c.speed };
+      if (a) state.anchor = { phase: a.phase, wall: performance.timeOrigin + a.at };
+      return state;
+    });
+    return (again) => states.forEach((s, i) => this.apply(again, i, s));
+  }
+
   /** The clock's state to send; a playing clock is anchored here first, at its phase now. */
   private stateOf(c: Clock): ClockState {
     const state: ClockState = { t: c.t, playing: c.playing, loop: c.loop, speed: c.speed };

@@ -121,7 +121,7 @@ export function startDeck(): void {
     },
   });
   const thumbnails = new OverviewPictures({ slides: deckSlides, bodies, shared, current: () => current.mounted });
-  const nextPicture = speaker ? new NextSlidePicture(speaker, thumbnails) : null;
+  const nextPicture = speaker ? new NextSlidePicture(speaker, thumbnails, (id) => bodies.get(id)) : null;
   installProbe({ shared, current: () => current.mounted, ids: () => deckSlides.map((s) => s.id), goTo: (id) => goTo(id) });
 
   /** The slide last asked for, mounted (what `goTo` waits for). */
@@ -237,10 +237,18 @@ export function startDeck(): void {
     theme: () => {
       toggleTheme();
       const m = current.mounted;
-      // Colours are read at mount: remount the slide in its current state, and draw thumbnails anew.
+      // Colours are read at mount: remount the slide in its current state (its clocks where they
+      // were: still in lockstep with the other window), and draw thumbnails and the next slide anew.
       thumbnails.clear();
       const slide = deckSlides[indexOf(m?.slide.id ?? null)];
-      if (m && slide) shown = current.show(slide, m.state.values).then((again) => again && clocks.watch(again));
+      if (!m || !slide) return;
+      const restore = clocks.carry(m);
+      shown = current.show(slide, m.state.values).then((again) => {
+        if (!again) return;
+        restore(again);
+        clocks.watch(again);
+        nextPicture?.redraw();
+      });
     },
     clock: () => current.mounted?.stage.clocks[0],
     active: () => mode !== 'embed' || document.hasFocus(),

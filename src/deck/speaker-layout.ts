@@ -40,6 +40,8 @@ export class NextSlidePicture {
   constructor(
     private readonly speaker: SpeakerPanel,
     private readonly pictures: OverviewPictures,
+    /** A slide's body: its classes and inline style (its layout) go with the still copy of its children. */
+    private readonly bodyOf: (id: string) => HTMLElement | undefined,
   ) {}
 
   /** The slide after the one now shown is `upcoming` (null: the last slide). */
@@ -48,7 +50,11 @@ export class NextSlidePicture {
     window.clearTimeout(this.timer);
     if (!upcoming) return;
     this.timer = window.setTimeout(
-      () => void this.pictures.still(upcoming).then((still) => this.speaker.nextPicture(upcoming.id, still)),
+      () =>
+        void this.pictures.still(upcoming).then((still) => {
+          const body = this.bodyOf(upcoming.id);
+          this.speaker.nextPicture(upcoming.id, still, body && { className: body.className, style: body.style.cssText });
+        }),
       SETTLE_MS,
     );
   }

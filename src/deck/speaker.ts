@@ -8,8 +8,12 @@ import type { ParamSpec } from '../slides/kit/schema';
 export interface SpeakerPanel {
   el: HTMLElement;
   show(current: Slide<ParamSpec>, next: Slide<ParamSpec> | null): void;
-  /** The next slide as a picture: a still copy of its body (deck/overview.ts), or null for its title only. */
-  nextPicture(id: string, body: Node[] | null): void;
+  /**
+   * The next slide as a picture: a still copy of its body's children (deck/overview.ts), or null
+   * for its title only, and `layout`, the body's own classes and inline style (`split`, a column)
+   * that its demo gave it when mounted.
+   */
+  nextPicture(id: string, body: Node[] | null, layout?: { className: string; style: string }): void;
 }
 
 /** The slide size the next slide's still copy is laid out at, before it is scaled into the panel. */
@@ -52,9 +56,18 @@ export function buildSpeakerPanel(): SpeakerPanel {
   frame.style.width = `${SLIDE_W}px`;
   frame.style.height = `${SLIDE_H}px`;
   view.append(frame);
-  new ResizeObserver(() => {
-    frame.style.transform = `scale(${view.clientWidth / SLIDE_W})`;
-  }).observe(view);
+  // Fitted whole at its own aspect: a slide wider or taller than the slide size (a wide matrix) is
+  // scaled down further and centred, never clipped.
+  const fit = (): void => {
+    const w = Math.max(SLIDE_W, frame.scrollWidth);
+    const h = Math.max(SLIDE_H, frame.scrollHeight);
+    const k = Math.min(view.clientWidth / w, view.clientHeight / h);
+    if (!(k > 0)) return;
+    frame.style.width = `${w}px`;
+    frame.style.height = `${h}px`;
+    frame.style.transform = `translate(${(view.clientWidth - w * k) / 2}px, ${(view.clientHeight - h * k) / 2}px) scale(${k})`;
+  };
+  new ResizeObserver(fit).observe(view);
   let nextId = '';
   // Notes scroll in the room left between the timer and the next slide; the next slide stays in view.
   const notesBox = document.createElement('div');
@@ -67,16 +80,20 @@ export function buildSpeakerPanel(): SpeakerPanel {
   nextBox.append(nextHead, next, view);
   el.append(timer, notesHead, notesBox, nextBox);
   return {
-    nextPicture(id, body) {
+    nextPicture(id, body, layout) {
       if (id !== nextId) return; // the deck moved on meanwhile
       const title = document.createElement('h2');
       title.textContent = next.textContent;
       const content = document.createElement('div');
-      content.className = 'slide-body';
+      content.className = layout?.className || 'slide-body';
+      content.style.cssText = layout?.style ?? '';
       content.append(...(body ?? []));
       frame.dataset.slide = id;
+      frame.style.width = `${SLIDE_W}px`; // laid out at the slide size first, then measured
+      frame.style.height = `${SLIDE_H}px`;
       frame.replaceChildren(title, content);
       view.hidden = !body;
+      fit();
     },
     el,
     show(current, upcoming) {

@@ -121,6 +121,11 @@ export class Clock {
     if (this.anchor) this.frameAt = this.anchor.at; // t is the anchor's until the next frame
   }
 
+  /** The anchor set by `anchorAt`, or null. */
+  get anchored(): { phase: number; at: number } | null {
+    return this.anchor ? { ...this.anchor } : null;
+  }
+
   /**
    * Advance by dt seconds of wall time; the stage calls this every frame while playing, with the
    * frame's time stamp `now` (performance.now() ms), which an anchored clock reads instead.

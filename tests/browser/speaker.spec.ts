@@ -82,5 +82,21 @@ test('the speaker view and the projector keep every clock in lockstep, both ways
   expect(boxes.next.bottom).toBeLessThanOrEqual(boxes.panel.bottom + 0.5);
   expect(boxes.next.height).toBeGreaterThan(100);
   expect(boxes.scrolls).toBe('auto');
+
+  // A wide slide next (catmull-rom-matrix lays its body out as a column, wider than the panel):
+  // fitted whole, nothing clipped; a theme change draws the picture again in the new colours.
+  await audience.evaluate(() => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo('catmull-rom'));
+  const frame = speaker.locator('.speaker-next-frame[data-slide="catmull-rom-matrix"]');
+  await expect(frame.locator('img.panel-snapshot').first()).toBeVisible({ timeout: 30_000 });
+  const fit = await speaker.evaluate(() => {
+    const f = document.querySelector<HTMLElement>('.speaker-next-frame')!;
+    const v = document.querySelector('.speaker-next-view')!.getBoundingClientRect();
+    const r = f.getBoundingClientRect();
+    return { inside: r.left >= v.left - 0.5 && r.right <= v.right + 0.5 && r.top >= v.top - 0.5 && r.bottom <= v.bottom + 0.5, clipped: f.scrollWidth > f.offsetWidth || f.scrollHeight > f.offsetHeight, column: getComputedStyle(f.querySelector('.slide-body')!).flexDirection };
+  });
+  expect(fit).toEqual({ inside: true, clipped: false, column: 'column' });
+  const before = await frame.locator('img.panel-snapshot').first().getAttribute('src');
+  await speaker.locator('body').press('d');
+  await expect.poll(() => frame.locator('img.panel-snapshot').first().getAttribute('src'), { timeout: 30_000 }).not.toBe(before);
   expectClean(problems);
 });
