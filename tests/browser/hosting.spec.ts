@@ -14,6 +14,8 @@ const TYPES: Record<string, string> = {
   '.woff2': 'font/woff2',
   '.woff': 'font/woff',
   '.ttf': 'font/ttf',
+  '.svg': 'image/svg+xml',
+  '.webmanifest': 'application/manifest+json',
 };
 
 // The built site in a sub-folder of a plain static server that sends the strict CSP as a header,
@@ -49,6 +51,31 @@ test('served from a sub-folder under the strict CSP: opens at #/title, → turns
   await page.waitForSelector('html[data-ready="1"]');
   await expect(page.locator('.katex').first()).toBeVisible();
   expectClean(problems);
+});
+
+test.describe('offline from a sub-folder', () => {
+  test.use({ serviceWorkers: 'allow' });
+  test('the service worker\'s scope and the manifest\'s start and scope are the sub-folder; the page reloads offline', async ({ context, page, problems }) => {
+    test.setTimeout(90_000);
+    await page.goto(`${base}#/hermite`);
+    await page.waitForSelector('html[data-ready="1"]');
+    const scope = await page.evaluate(() => navigator.serviceWorker.ready.then((r) => r.scope));
+    expect(scope).toBe(base);
+    await page.waitForFunction(() => !!navigator.serviceWorker.controller, null, { timeout: 60_000 });
+    const manifest = await page.evaluate(async () => {
+      const href = new URL(document.querySelector<HTMLLinkElement>('link[rel="manifest"]')!.href);
+      const m = (await (await fetch(href)).json()) as { start_url: string; scope: string; icons: { src: string }[] };
+      return { start: new URL(m.start_url, href).href, scope: new URL(m.scope, href).href, icon: new URL(m.icons[0]!.src, href).href };
+    });
+    expect(manifest).toEqual({ start: base, scope: base, icon: `${base}favicon.svg` });
+    await context.setOffline(true);
+    await page.reload();
+    await page.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
+    await expect(page.locator('section[data-slide="hermite"] .mount-error')).toHaveCount(0);
+    await expect(page.locator('section[data-slide="hermite"] .panel-view').first()).toBeVisible();
+    await context.setOffline(false);
+    expectClean(problems);
+  });
 });
 
 test('initial JS + CSS stays under 300 KiB gzip (deterministic: bytes of the build)', () => {
