@@ -1,10 +1,10 @@
 import { Color } from 'three';
-import { Dots } from './dots';
-import { decades, formatTick, niceTicks, tickLabel } from './ticks';
 import type { Panel } from './panel';
+import { PlotAxes } from './plot-axes';
+import { PlotCursor } from './plot-cursor';
+import { clampFinite, interpolate } from './plot-data';
 import { Polyline } from './polyline';
 import type { Stage } from './stage';
-import { surface } from './theme';
 import './panel.css';
 import './plot.css';
 
@@ -50,9 +50,6 @@ interface Series {
   n: number;
 }
 
-/** Dots the cursor can show: one per series. */
-const CURSOR_DOTS = 16;
-
 /**
  * A function plot on a 2-D panel: axes with ticks and the lecture's symbols, several series with
  * a legend, and a cursor (following the slide's clock) with the values under it read out live.
@@ -60,20 +57,10 @@ const CURSOR_DOTS = 16;
 export class Plot {
   readonly panel: Panel;
   private readonly series: Series[] = [];
-  private readonly cursorLine: Polyline;
-  private readonly cursorDots: Dots;
   private readonly legendEl: HTMLElement | null;
   private cursorX: number | null = null;
-  private readonly cursorLabel: HTMLElement;
-  private cursorText = '';
-  private cursorLeft = NaN;
-  /** The cursor's line, dots and dot colours, rewritten in place on every move. */
-  private readonly cursorLineXyz = new Float32Array(6);
-  private readonly cursorXyz = new Float32Array(CURSOR_DOTS * 3);
-  private readonly cursorColors: number[] = new Array<number>(CURSOR_DOTS).fill(0);
-  private readonly grid: Polyline;
-  private readonly axes: Polyline;
-  private tickEls: HTMLElement[] = [];
+  private readonly cursorMark: PlotCursor;
+  private readonly axes: PlotAxes;
 
   /** The options, copied: setRange changes the ranges of this copy only. */
   private readonly opts: PlotOptions;
@@ -91,52 +78,14 @@ export class Plot {
       className: `plot${opts.className ? ' ' + opts.className : ''}`,
       flat: opts.flat,
     });
-    const colors = surface();
-    this.grid = new Polyline({ capacity: 128, width: 1, color: colors.grid });
-    this.axes = new Polyline({ capacity: 3, width: 2, color: colors.axis });
-    this.cursorLine = new Polyline({ capacity: 2, width: 2, color: colors.axis, opacity: 0.7, onTop: true });
-    this.cursorDots = new Dots({ capacity: CURSOR_DOTS, size: 14 });
-    this.panel.add(this.grid, this.axes, this.cursorLine, this.cursorDots);
-    this.buildAxes();
-
-    const o = this.panel.overlay;
-    const xl = document.createElement('span');
-    xl.className = 'axis-label axis-label-x';
-    xl.textContent = opts.xLabel;
-    const yl = document.createElement('span');
-    yl.className = 'axis-label axis-label-y';
-    yl.textContent = opts.yLabel;
-    this.cursorLabel = document.createElement('span');
-    this.cursorLabel.className = 'cursor-label';
-    this.cursorLabel.hidden = true;
-    o.append(xl, yl, this.cursorLabel);
+    this.axes = new PlotAxes(this.panel, opts, (v) => this.tx(v), (v) => this.ty(v));
+    this.axes.build(opts);
+    this.cursorMark = new PlotCursor(this.panel);
     if (opts.legend !== false) {
       this.legendEl = document.createElement('ul');
       this.legendEl.className = 'legend';
       this.panel.el.insertBefore(this.legendEl, this.panel.view);
     } else this.legendEl = null;
-  }
-
-  /** Grid, axes and tick labels for the current ranges (again after setRange). */
-  private buildAxes(): void {
-    const opts = this.opts;
-    const [x0, x1] = opts.x.map((v) => this.tx(v)) as [number, number];
-    const [y0, y1] = opts.y.map((v) => this.ty(v)) as [number, number];
-    const xt = opts.xTicks ?? (opts.logX ? decades(opts.x) : niceTicks(opts.x[0], opts.x[1]));
-    const yt = opts.yTicks ?? (opts.logY ? decades(opts.y) : niceTicks(opts.y[0], opts.y[1]));
-    const pts: number[] = [];
-    // One polyline for the whole grid: segments joined through NaN-free "pen up" doubles.
-    for (const t of xt) pts.push(this.tx(t), y0, 0, this.tx(t), y1, 0, this.tx(t), y0, 0);
-    pts.push(x0, y0, 0); // back to the corner along the axis, so no diagonal joins the two sets
-    for (const t of yt) pts.push(x0, this.ty(t), 0, x1, this.ty(t), 0, x0, this.ty(t), 0);
-    this.grid.setPoints(pts.slice(0, this.grid.capacity * 3));
-    this.axes.setPoints([x0, y1, 0, x0, y0, 0, x1, y0, 0]);
-    for (const el of this.tickEls) el.remove();
-    const o = this.panel.overlay;
-    const xs = xt.map((t, i) => tickLabel(opts.xTickLabels?.[i] ?? formatTick(t), 'x', (this.tx(t) - x0) / (x1 - x0)));
-    const ys = yt.map((t, i) => tickLabel(opts.yTickLabels?.[i] ?? formatTick(t), 'y', 1 - (this.ty(t) - y0) / (y1 - y0)));
-    this.tickEls = [...xs, ...ys];
-    o.prepend(...this.tickEls);
   }
 
   /**
@@ -156,7 +105,7 @@ export class Plot {
       o.yTicks = o.yTickLabels = undefined;
     }
     this.panel.setBounds({ x: [this.tx(o.x[0]), this.tx(o.x[1])], y: [this.ty(o.y[0]), this.ty(o.y[1])] });
-    this.buildAxes();
+    this.axes.build(o);
     for (const s of this.series) {
       if (s.xs && s.ys) {
         for (let i = 0; i < s.n; i++) {
@@ -283,53 +232,31 @@ export class Plot {
   /** Put the cursor at x (null hides it); the legend reads out each series there. */
   cursor(x: number | null, label?: string): void {
     this.cursorX = x;
-    if (label !== undefined && label !== this.cursorText) {
-      this.cursorText = label;
-      this.cursorLabel.textContent = label;
-    }
+    if (label !== undefined) this.cursorMark.setText(label);
     this.updateCursor();
+  }
+
+  /** Where the cursor is (null: hidden). */
+  get cursorAt(): number | null {
+    return this.cursorX;
   }
 
   /** Runs on every cursor move (every tick of a playing clock): writes into the plot's own buffers. */
   private updateCursor(): void {
     const x = this.cursorX;
     if (x === null) {
-      this.cursorLine.setPoints(this.cursorLineXyz, 0);
-      this.cursorDots.setPoints(this.cursorXyz, 0);
-      this.cursorLabel.hidden = true;
+      this.cursorMark.hide();
       for (const s of this.series) this.read(s, null);
-      this.panel.invalidate();
-      return;
-    }
-    const X = this.tx(x);
-    const { y } = this.panel.shown;
-    const line = this.cursorLineXyz;
-    line[0] = line[3] = X;
-    line[1] = y[0];
-    line[4] = y[1];
-    this.cursorLine.setPoints(line, 2);
-    const flat = this.cursorXyz;
-    const cols = this.cursorColors;
-    let n = 0;
-    for (let i = 0; i < this.series.length; i++) {
-      const s = this.series[i]!;
-      const v = s.value(x);
-      if (Number.isFinite(v) && n < CURSOR_DOTS) {
-        flat[3 * n] = X;
-        flat[3 * n + 1] = this.ty(v);
-        flat[3 * n + 2] = 0;
-        cols[n++] = s.hex;
+    } else {
+      const X = this.tx(x);
+      this.cursorMark.begin(X);
+      for (const s of this.series) {
+        const v = s.value(x);
+        if (Number.isFinite(v)) this.cursorMark.dot(X, this.ty(v), s.hex);
+        this.read(s, v);
       }
-      this.read(s, v);
+      this.cursorMark.end();
     }
-    this.cursorDots.setPoints(flat, n, cols);
-    const fx = (X - this.panel.shown.x[0]) / (this.panel.shown.x[1] - this.panel.shown.x[0]);
-    if (fx !== this.cursorLeft) {
-      this.cursorLeft = fx;
-      this.cursorLabel.style.left = `${(fx * 100).toFixed(2)}%`;
-      this.cursorLabel.classList.toggle('cursor-label-left', fx > 0.65);
-    }
-    this.cursorLabel.hidden = !this.cursorText;
     this.panel.invalidate();
   }
 
@@ -354,24 +281,4 @@ export class Plot {
     out[offset + 1] = this.ty(y);
     return out;
   }
-}
-
-function clampFinite(v: number): number {
-  return Number.isFinite(v) ? Math.max(-1e6, Math.min(1e6, v)) : 0;
-}
-
-/** Linear interpolation in the first n points of (xs, ys), xs ascending; held at the ends. */
-function interpolate(xs: Float64Array, ys: Float64Array, n: number, x: number): number {
-  if (n === 0) return NaN;
-  if (x <= xs[0]!) return ys[0]!;
-  if (x >= xs[n - 1]!) return ys[n - 1]!;
-  let lo = 0;
-  let hi = n - 1;
-  while (hi - lo > 1) {
-    const mid = (lo + hi) >> 1;
-    if (xs[mid]! <= x) lo = mid;
-    else hi = mid;
-  }
-  const f = (x - xs[lo]!) / (xs[hi]! - xs[lo]! || 1);
-  return ys[lo]! + f * (ys[hi]! - ys[lo]!);
 }
