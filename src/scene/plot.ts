@@ -275,6 +275,11 @@ export class Plot {
     return [this.tx(x), this.ty(y)];
   }
 
+  /** The plot's x at a world x (a pointer on the plot, through panel.fromClient). */
+  xOfWorld(X: number): number {
+    return this.opts.logX ? 10 ** X : X;
+  }
+
   /** world() written into `out` at `offset` (x, y), for a mark moved every tick. */
   worldInto<T extends { [i: number]: number }>(x: number, y: number, out: T, offset = 0): T {
     out[offset] = this.tx(x);

@@ -2,6 +2,7 @@ import { constantSpeed } from '../math';
 import { tex } from '../scene/formula';
 import { color, surface } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
+import { scrubPlot } from './kit/scrub';
 import { fmt, PathRunner, quantityPlot } from './kit/ease-views';
 import { slider } from './kit/controls';
 import { predict } from './kit/predict';
@@ -71,6 +72,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     );
     draw(clock.t);
   };
+  runner.scrub(clock);
+  for (const p of [sPlot, vPlot]) scrubPlot(p, clock);
   clock.onTick(draw);
   copyAs(side, () => easingItems(constantSpeed));
   ctx.onParams(update);

@@ -4,6 +4,7 @@ import { Polyline } from '../scene/polyline';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
+import { scrubPlot } from './kit/scrub';
 import { fmt, PathRunner, quantityPlot } from './kit/ease-views';
 import { bullets, readout, row, split } from './kit/layout';
 import { MAX_FRAMES } from './ease-in-out';
@@ -73,6 +74,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     sPlot.panel.invalidate();
     draw(clock.t);
   };
+  runner.scrub(clock);
+  scrubPlot(sPlot, clock);
   clock.onTick(draw);
   ctx.onParams(update);
   update();

@@ -6,6 +6,7 @@ import { Plot } from '../scene/plot';
 import { color, surface, type Scheme } from '../scene/theme';
 import { ARC_BOUNDS, arcCurve, keyHandles } from './kit/arc-keys';
 import { clockBar } from './kit/clock-bar';
+import { scrubPath, scrubPlot } from './kit/scrub';
 import { describeWhenStill } from './kit/describe-still';
 import { slider } from './kit/controls';
 import { atStep, bullets, el, para, row, split } from './kit/layout';
@@ -179,10 +180,16 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       plotReady = true;
     }
     drawFrame(clock.t);
+    for (const o of objects) o.place();
     describe();
   };
 
   let plotReady = false;
+  const objects = [
+    scrubPath(byU.panel, clock, { at: (t, out) => void curve.atInto(t, out), label: 'uniform-u object: drag along the path to set t' }),
+    scrubPath(byS.panel, clock, { at: (t, out) => void motion.atInto(t, out), label: 'uniform arc-length object: drag along the path to set t' }),
+  ];
+  scrubPlot(plot, clock);
   keyHandles([byU.panel, byS.panel], ctx, 'keys');
   clock.onTick(drawFrame);
   ctx.onParams(rebuild);

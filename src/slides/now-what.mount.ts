@@ -5,6 +5,7 @@ import type { Panel } from '../scene/panel';
 import { color, surface, type Scheme } from '../scene/theme';
 import { ARC_BOUNDS, arcCurve, keyHandles } from './kit/arc-keys';
 import { clockBar } from './kit/clock-bar';
+import { scrubPath } from './kit/scrub';
 import { describeWhenStill } from './kit/describe-still';
 import { slider } from './kit/controls';
 import { bullets, el, row } from './kit/layout';
@@ -86,9 +87,17 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       v.marks.setPoints(flat, p.marks + 1);
     });
     drawFrame(clock.t);
+    for (const o of objects) o.place();
     describe();
   };
 
+  // Each view's object scrubs the one clock; placeAt writes its position (before rebuild: the curve's start).
+  const objects = views.map((v, i) =>
+    scrubPath(v.panel, clock, {
+      at: (t, out) => void (motions.length ? placeAt(i, t, out) : curve.atInto(0, out)),
+      label: `${v.name.toLowerCase()} object: drag along the path to set t`,
+    }),
+  );
   keyHandles(views.map((v) => v.panel), ctx, 'keys');
   clock.onTick(drawFrame);
   ctx.onParams(rebuild);

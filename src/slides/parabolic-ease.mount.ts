@@ -6,6 +6,7 @@ import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
 import { predict } from './kit/predict';
 import { AccelerationPlot } from './kit/accel-plot';
+import { scrubPlot } from './kit/scrub';
 import { fmt, quantity, quantityPlot } from './kit/ease-views';
 import { knotHandles } from './kit/knot-handles';
 import { el, row, split } from './kit/layout';
@@ -116,6 +117,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     vPlot.panel.invalidate();
     draw(clock.t);
   };
+  for (const p of timePlots) scrubPlot(p, clock);
   clock.onTick(draw);
   exercise(side, ctx, decelTwice);
   copyAs(side, () => easingItems(parabolicEase(ctx.params.t1, ctx.params.t2)));

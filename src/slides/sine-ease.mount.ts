@@ -6,6 +6,7 @@ import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
 import { predict } from './kit/predict';
 import { AccelerationPlot, REST } from './kit/accel-plot';
+import { scrubPlot } from './kit/scrub';
 import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { el, readout, row, split } from './kit/layout';
 import type slide from './sine-ease';
@@ -98,6 +99,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     sinPlot.panel.describe('The sine between −π/2 and π/2 rises from −1 to 1; the cursor shows α = tπ − π/2 for the current time.');
     draw(clock.t);
   };
+  runner.scrub(clock);
+  for (const p of timePlots) scrubPlot(p, clock);
+  scrubPlot(sinPlot, clock, { x: sineAngle, label: 'cursor of sin(α) at α = tπ − π/2: drag to set t' });
   clock.onTick(draw);
   copyAs(side, () => easingItems(sineEase));
   ctx.onParams(update);

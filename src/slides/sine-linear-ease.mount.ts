@@ -5,6 +5,7 @@ import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
 import { predict } from './kit/predict';
 import { AccelerationPlot, REST } from './kit/accel-plot';
+import { scrubPlot } from './kit/scrub';
 import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { knotHandles } from './kit/knot-handles';
 import { readout, row, split } from './kit/layout';
@@ -105,6 +106,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     );
     draw(clock.t);
   };
+  runner.scrub(clock);
+  for (const p of [vPlot, accel.plot, sPlot]) scrubPlot(p, clock);
   clock.onTick(draw);
   exercise(side, ctx, peakVelocityLimit);
   copyAs(side, () => easingItems(sineLinearEase(ctx.params.k1, ctx.params.k2)));

@@ -4,6 +4,7 @@ import { color } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
 import { AccelerationPlot, niceCeil, REST } from './kit/accel-plot';
+import { scrubPlot } from './kit/scrub';
 import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { el, para, readout, row, split } from './kit/layout';
 import type slide from './sine-vs-parabolic';
@@ -120,6 +121,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     gapPlot.panel.describe(`The sine ease's distance minus the parabolic ease's: at most ${fmt(Math.abs(g.gap), 3)} of the path, at t = ${fmt(g.t)}.`);
     draw(clock.t);
   };
+  runner.scrub(clock, ['sine', 'parabolic']);
+  for (const p of charts) scrubPlot(p, clock);
   clock.onTick(draw);
   exercise(side, ctx, easeOrder, { choose: { key: 'order', legend: 'Gentlest first', labels: ORDER_LABELS } });
   ctx.onParams(update);

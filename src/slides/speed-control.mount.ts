@@ -6,6 +6,7 @@ import { Plot } from '../scene/plot';
 import { color, surface } from '../scene/theme';
 import { ARC_BOUNDS, arcCurve, keyHandles } from './kit/arc-keys';
 import { clockBar } from './kit/clock-bar';
+import { scrubPath, scrubPlot } from './kit/scrub';
 import { describeWhenStill } from './kit/describe-still';
 import { choices, slider } from './kit/controls';
 import { predict } from './kit/predict';
@@ -105,9 +106,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
         : `s(t) = L\\left(\\tfrac{1}{2}\\sin\\!\\left(t\\pi - \\tfrac{\\pi}{2}\\right) + \\tfrac{1}{2}\\right),\\; L = ${L}`,
     );
     drawFrame(clock.t);
+    object.place();
     describe();
   };
 
+  const object = scrubPath(path, clock, { at: (t, out) => void motion.atInto(t, out) });
+  scrubPlot(plot, clock);
   keyHandles([path], ctx, 'keys');
   clock.onTick(drawFrame);
   ctx.onParams(rebuild);

@@ -5,6 +5,7 @@ import { color } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
 import { AccelerationPlot, niceCeil } from './kit/accel-plot';
 import { button, toggle } from './kit/controls';
+import { scrubPlot } from './kit/scrub';
 import { fmt, PathRunner, quantity, quantityPlot } from './kit/ease-views';
 import { el, para, readout, row, split } from './kit/layout';
 import { MAX_POINTS } from './speed-curve-designer';
@@ -205,6 +206,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     );
     draw(clock.t);
   };
+  runner.scrub(clock, ['sine', 'parabolic', 'your']);
+  for (const p of [sPlot, vPlot, accel.plot]) scrubPlot(p, clock);
   clock.onTick(draw);
   copyAs(side, () => easingItems(profile));
   ctx.onParams(update);

@@ -1,4 +1,4 @@
-import { constantSpeed, moveAlong, sineEase, type Curve, type Motion } from '../math';
+import { constantSpeed, invertMonotone, moveAlong, sineEase, type Curve, type Motion } from '../math';
 import { CurveLine } from '../scene/curve-line';
 import { Dots } from '../scene/dots';
 import { Formula, num } from '../scene/formula';
@@ -6,6 +6,8 @@ import { Plot } from '../scene/plot';
 import { color, surface } from '../scene/theme';
 import { ARC_BOUNDS, arcCurve, keyHandles } from './kit/arc-keys';
 import { clockBar } from './kit/clock-bar';
+import { PanelGuide, type GuideStop } from './kit/panel-guide';
+import { scrubPath, scrubPlot } from './kit/scrub';
 import { describeWhenStill } from './kit/describe-still';
 import { choices, slider } from './kit/controls';
 import { el, row } from './kit/layout';
@@ -58,6 +60,15 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
 
   // The point P(u*), written in place every tick (x, y, z for the mover's dot).
   const point = new Float64Array(3);
+  // One guide carries t* up to s(t*), across to s* on the table's axis, up to u*, and over to P.
+  const guide = new PanelGuide(panels, [speedPlot.panel, tablePlot.panel, path], color('accent'), 5);
+  const stops: GuideStop[] = [
+    { panel: speedPlot.panel, x: 0, y: 0, label: 't*' },
+    { panel: speedPlot.panel, x: 0, y: 0, label: '' },
+    { panel: tablePlot.panel, x: 0, y: 0, label: 's*' },
+    { panel: tablePlot.panel, x: 0, y: 0, label: 'u*' },
+    { panel: path, x: 0, y: 0, label: 'P' },
+  ];
   const describe = describeWhenStill(clock, path, (t) => {
     const st = motion.stages(t);
     return `At t* = ${t.toFixed(2)} the speed curve asks for s* = ${num(st.s)} of the length ${num(motion.length)}; the table gives u* = ${num(st.u, 3)}; the point is P(u*) = (${num(st.point[0]!)}, ${num(st.point[1]!)}).`;
@@ -72,6 +83,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     curve.atInto(u, point);
     mover.setPoints(point, 1);
     done.setCurveRange(curve, 0, u);
+    const [a, b, c, d, e] = stops as [GuideStop, GuideStop, GuideStop, GuideStop, GuideStop];
+    a.x = b.x = t;
+    b.y = c.x = d.x = f;
+    d.y = u;
+    e.x = point[0]!;
+    e.y = point[1]!;
+    guide.set(stops);
     chain.set(
       `P(u^*) = (${num(point[0]!)}, ${num(point[1]!)}) \\;\\leftarrow\\; u^* = ${num(u, 3)} \\;\\leftarrow\\; s^* = ${num(s)} \\;\\leftarrow\\; t^* = ${t.toFixed(2)}`,
     );
@@ -91,9 +109,18 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     xs.forEach((x, i) => flat.push(...tablePlot.world(x, u[i]!), 0));
     rows.setPoints(flat, xs.length);
     drawFrame(clock.t);
+    object.place();
     describe();
   };
 
+  // Scrub t* from any stage: the speed plot's cursor, the table's (s*/L back to t* through s(t)), the point.
+  const object = scrubPath(path, clock, { at: (t, out) => void motion.atInto(t, out), label: 'the point P: drag along the curve to set t*' });
+  scrubPlot(speedPlot, clock, { label: 'cursor t* of the speed curve: drag to set t*' });
+  scrubPlot(tablePlot, clock, {
+    x: (t) => PROFILES[ctx.params.profile].distance(t),
+    t: (f) => invertMonotone((t) => PROFILES[ctx.params.profile].distance(t), f),
+    label: 'cursor s*/L of the arc-length table: drag to set t*',
+  });
   keyHandles([path], ctx, 'keys');
   clock.onTick(drawFrame);
   ctx.onParams(rebuild);

@@ -4,6 +4,7 @@ import { Dots } from '../scene/dots';
 import { CHARACTER, Silhouettes } from '../scene/silhouette';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
+import { scrubPath } from './kit/scrub';
 import { choices, slider } from './kit/controls';
 import { fmt } from './kit/ease-views';
 import { el, split } from './kit/layout';
@@ -59,6 +60,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     mover.setOnCurve(curve, u, 0.22);
     panel.invalidate();
   };
+  const object = scrubPath(panel, clock, { at: (t, out) => void motion.atInto(t, out) });
   pointHandles(panel, ctx, 'keys', { label: (i) => `key ${i + 1}`, min: [-1.9, -0.95], max: [1.9, 0.95], color: color('key') });
   const update = (): void => {
     const p = ctx.params;
@@ -83,6 +85,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
         `${n} in-betweens at equal time steps ${ease === 'constant' ? 'are evenly spaced' : 'bunch near the ends'}.`,
     );
     draw(clock.t);
+    object.place();
   };
   clock.onTick(draw);
   ctx.onParams(update);

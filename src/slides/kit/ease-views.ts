@@ -2,11 +2,13 @@ import { catmullRomSpline, moveAlong, type Curve, type Motion, type SpeedProfile
 import { CurveLine } from '../../scene/curve-line';
 import { Dots } from '../../scene/dots';
 import { Arrow } from '../../scene/arrow';
+import type { Clock } from '../../scene/clock';
 import type { Panel } from '../../scene/panel';
 import { Plot } from '../../scene/plot';
 import { CHARACTER, Silhouettes, type Pose2 } from '../../scene/silhouette';
 import type { Stage } from '../../scene/stage';
 import { surface } from '../../scene/theme';
+import { scrubPath, type Scrubber } from './scrub';
 import { WorldLabel } from './world-label';
 import './ease-views.css';
 
@@ -55,6 +57,7 @@ export class PathRunner {
   private readonly from = [0, 0];
   private readonly tip = [0, 0];
   private readonly atip = [0, 0];
+  private readonly scrubbers: Scrubber[] = [];
 
   constructor(
     stage: Stage,
@@ -134,6 +137,29 @@ export class PathRunner {
     rig.aLabel.setVisible(Math.abs(a) > 0.2);
   }
 
+  /**
+   * Every runner's object as a slider of the clock (kit/scrub.ts): drag it along its path, or focus
+   * it and press ←/→. `names` labels them when there are several (e.g. "sine", "parabolic").
+   */
+  scrub(clock: Clock, names: readonly string[] = []): Scrubber[] {
+    for (let i = 0; i < this.offsets.length; i++) {
+      const [dx, dy] = this.offsets[i]!;
+      const label = names[i] ? `${names[i]} object: drag along the path to set t` : undefined;
+      const at = (t: number, out: Float64Array): void => {
+        const m = this.motions[i];
+        if (!m) {
+          out[0] = out[1] = NaN;
+          return;
+        }
+        m.atInto(t, out);
+        out[0] = out[0]! + dx;
+        out[1] = out[1]! + dy;
+      };
+      this.scrubbers.push(scrubPath(this.panel, clock, { at, label }));
+    }
+    return this.scrubbers;
+  }
+
   /** Total length of the path (world units, read as metres). */
   get length(): number {
     return this.motions[0]?.length ?? 0;
@@ -153,6 +179,7 @@ export class PathRunner {
       this.buf[3 * k + 2] = 0;
     }
     this.marks[i]!.setPoints(this.buf, n + 1);
+    this.scrubbers[i]?.place(); // the object moved with the motion, the clock did not
     this.panel.invalidate();
   }
 
@@ -162,6 +189,7 @@ export class PathRunner {
     const mover = this.movers[i];
     if (marks) marks.visible = v;
     if (mover) mover.visible = v;
+    this.scrubbers[i]?.setVisible(v);
     this.panel.invalidate();
   }
 
