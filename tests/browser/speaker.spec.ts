@@ -39,6 +39,9 @@ test('the speaker view and the projector keep every clock in lockstep, both ways
   await expect.poll(async () => (await clockShown(audience, 'now-what')).playing).toBe(false);
   const a = await clockShown(audience, 'now-what');
   await expect.poll(() => clockShown(speaker, 'now-what')).toEqual(a);
+  // Scrubbing by the moving object (kit/scrub.ts) is the clock's seek too: End on it in the speaker view.
+  await section(speaker, 'now-what').getByRole('slider', { name: /constant speed object/i }).press('End');
+  await expect.poll(() => clockShown(audience, 'now-what')).toMatchObject({ t: 't = 1.00', playing: false });
 
   // The next slide is shown as a picture (its panels' pictures in a scaled copy), under notes that scroll.
   const next = speaker.locator('.speaker-next-view');
