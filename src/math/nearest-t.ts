@@ -30,10 +30,15 @@ export type PositionInto = (t: number, out: Float64Array) => void;
 export function nearestT(at: PositionInto, target: readonly number[], options: NearestTOptions = {}): number {
   const [t0, t1] = options.range ?? [0, 1];
   if (!(Number.isFinite(t0) && Number.isFinite(t1) && t1 >= t0)) {
-    throw new RangeError(`nearestT: options.range must be finite with range[0] ≤ range[1], got [${t0}, ${t1}]`);
+    throw new RangeError(
+      `nearestT: options.range must be finite with range[0] ≤ range[1], got [${t0}, ${t1}]`,
+    );
   }
   const samples = Math.max(1, Math.floor(options.samples ?? 400));
-  const near = options.near !== undefined && Number.isFinite(options.near) ? Math.min(t1, Math.max(t0, options.near)) : t0;
+  const near =
+    options.near !== undefined && Number.isFinite(options.near)
+      ? Math.min(t1, Math.max(t0, options.near))
+      : t0;
   const tx = target[0]!;
   const ty = target[1]!;
   if (!Number.isFinite(tx) || !Number.isFinite(ty)) return near;

@@ -60,8 +60,12 @@ export class PlotAxes {
     this.grid.setPoints(pts.slice(0, this.grid.capacity * 3));
     this.axes.setPoints([x0, y1, 0, x0, y0, 0, x1, y0, 0]);
     for (const el of this.tickEls) el.remove();
-    const xs = xt.map((t, i) => tickLabel(opts.xTickLabels?.[i] ?? formatTick(t), 'x', (tx(t) - x0) / (x1 - x0)));
-    const ys = yt.map((t, i) => tickLabel(opts.yTickLabels?.[i] ?? formatTick(t), 'y', 1 - (ty(t) - y0) / (y1 - y0)));
+    const xs = xt.map((t, i) =>
+      tickLabel(opts.xTickLabels?.[i] ?? formatTick(t), 'x', (tx(t) - x0) / (x1 - x0)),
+    );
+    const ys = yt.map((t, i) =>
+      tickLabel(opts.yTickLabels?.[i] ?? formatTick(t), 'y', 1 - (ty(t) - y0) / (y1 - y0)),
+    );
     this.tickEls = [...xs, ...ys];
     this.panel.overlay.prepend(...this.tickEls);
   }

@@ -236,11 +236,6 @@ export class Plot {
     this.updateCursor();
   }
 
-  /** Where the cursor is (null: hidden). */
-  get cursorAt(): number | null {
-    return this.cursorX;
-  }
-
   /** Runs on every cursor move (every tick of a playing clock): writes into the plot's own buffers. */
   private updateCursor(): void {
     const x = this.cursorX;

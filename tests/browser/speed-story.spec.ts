@@ -1,11 +1,34 @@
+import type { Locator, Page } from '@playwright/test';
+import { catmullRomSpline, moveAlong, sineEase } from '../../src/math';
+import { ARC_KEYS } from '../math/arc-keys';
 import { expect, expectClean, open, params, section, test } from './fixtures';
+
+/** The centre of an element on screen. */
+async function centre(l: Locator): Promise<[number, number]> {
+  const b = (await l.boundingBox())!;
+  return [b.x + b.width / 2, b.y + b.height / 2];
+}
+
+/** The clock's t as the clock bar's scrub holds it (steps of 0.001). */
+async function clockT(bar: Locator): Promise<number> {
+  return Number(await bar.locator('.clock-scrub').inputValue());
+}
+
+async function drag(page: Page, from: readonly [number, number], to: readonly [number, number]): Promise<void> {
+  await page.mouse.move(from[0], from[1]);
+  await page.mouse.down();
+  await page.mouse.move(to[0], to[1], { steps: 12 });
+  await page.mouse.up();
+}
+
 
 /**
  * The acceleration story on screen (issue 17), one page load across the speed slides: the sine ease's
  * steps wait for the prediction and then read +π²/2 with the α axis in multiples of π; the parabolic
- * ease's a axis ranges itself for a small t1; the designer pins v(0) = 0; Newton–Raphson lists its steps.
+ * ease's a axis ranges itself for a small t1; the designer pins v(0) = 0; Newton–Raphson lists its steps;
+ * then scrubbing: the object and plot cursors of speed-pipeline and sine-ease set t (kit/scrub.ts).
  */
-test('speed slides: labelled jumps after the reveal, an a axis that ranges itself, the designer, Newton', async ({ page, problems }) => {
+test('speed slides: labelled jumps after the reveal, an a axis that ranges itself, the designer, Newton, scrubbing', async ({ page, problems }) => {
   test.setTimeout(120_000);
   await open(page, '#/sine-ease');
   const sine = section(page, 'sine-ease');
@@ -42,5 +65,70 @@ test('speed slides: labelled jumps after the reveal, an a axis that ranges itsel
   await lookup.getByRole('radio', { name: 'Newton–Raphson' }).check();
   await lookup.getByRole('button', { name: 'Finish' }).click();
   await expect(lookup.locator('.arc-step')).toContainText('Newton from the linear u');
+
+  // Scrub anything (item 5): on speed-pipeline the point P is dragged to where src/math puts P at
+  // t = 0.7 (the screen mapping read off two key handles, independent of the scrub code), and t, the
+  // drawn point and the chain's numbers follow; the table's cursor is dragged to s/L = 0.8 and t*
+  // becomes the sine ease's inverse acos(1 − 2·0.8)/π. On sine-ease a plot cursor takes ←/→, Shift,
+  // Home/End while focused, and the slide does not turn.
+  await page.evaluate(() => (location.hash = '#/speed-pipeline?profile=ease'));
+  await expect(section(page, 'speed-pipeline')).toHaveClass(/present/);
+  await expect.poll(async () => ((await params(page)) as { profile?: string } | null)?.profile).toBe('ease');
+  const pipe = section(page, 'speed-pipeline');
+  const bar = pipe.locator('.clock-bar');
+  const object = pipe.getByRole('slider', { name: /the point P/ });
+  const table = pipe.getByRole('slider', { name: /arc-length table/ });
+  // Targets of 52 × 52 and 44 × full height slide pixels: 44 CSS px and more on a projector at 1080p
+  // (the reflowing phone layout widens them to 44 CSS px: scrub.css).
+  const zoom = (await pipe.boundingBox())!.width / 1920;
+  for (const s of [object, table]) {
+    const b = (await s.boundingBox())!;
+    expect(Math.min(b.width, b.height)).toBeGreaterThanOrEqual(44 * zoom - 0.5);
+  }
+  // World → screen from keys 1 and 5 (the panel keeps x and y at one scale, y up).
+  const k1 = await centre(pipe.getByRole('slider', { name: 'key 1' }));
+  const k5 = await centre(pipe.getByRole('slider', { name: 'key 5' }));
+  const [a, b] = [ARC_KEYS[0]!, ARC_KEYS[4]!];
+  const scale = (k5[0] - k1[0]) / (b[0]! - a[0]!);
+  const screen = (p: readonly number[]): [number, number] => [k1[0] + (p[0]! - a[0]!) * scale, k1[1] - (p[1]! - a[1]!) * scale];
+  const motion = moveAlong(catmullRomSpline(ARC_KEYS), sineEase, { samples: 20 });
+
+  await page.evaluate(() => (window as unknown as { __deck: { pause(): void } }).__deck.pause());
+  const target = screen(motion(0.7));
+  await drag(page, await centre(object), target);
+  const t = await clockT(bar);
+  expect(Math.abs(t - 0.7)).toBeLessThan(0.004); // a pixel of the path is about 0.002 of t here
+  await expect(object).toHaveAttribute('aria-valuenow', t.toFixed(2));
+  // The object is drawn where src/math puts P at the scrubbed t: within 2 px of the pointer.
+  const [ox, oy] = await centre(object);
+  expect(Math.hypot(ox - target[0], oy - target[1])).toBeLessThan(2);
+  const p = motion(t);
+  const typeset = (v: number): string => v.toFixed(2).replace('-', '−').replace('.', '\\.'); // KaTeX's minus
+  await expect(pipe.locator('.arc-chain')).toContainText(new RegExp(`\\(\\s*${typeset(p[0]!)}\\s*,\\s*${typeset(p[1]!)}\\s*\\)`));
+
+  // The table's cursor, grabbed while the clock plays (scrubbing pauses it): s*/L = 0.8 on its x axis
+  // (the view spans s/L from 0 to 1).
+  await page.evaluate(() => (window as unknown as { __deck: { play(): void } }).__deck.play());
+  const view = (await table.locator('xpath=ancestor::*[contains(@class, "panel-view")][1]').boundingBox())!;
+  const [tx, ty] = await centre(table);
+  await drag(page, [tx, ty], [view.x + 0.8 * view.width, ty]);
+  await expect(bar.locator('.clock-play')).toHaveAttribute('aria-label', 'Play (K)');
+  const want = Math.acos(1 - 2 * 0.8) / Math.PI; // s(t) = (1 − cos πt)/2 = 0.8
+  expect(Math.abs((await clockT(bar)) - want)).toBeLessThan(0.005);
+
+  await page.evaluate(() => (location.hash = '#/sine-ease'));
+  const sine2 = section(page, 'sine-ease');
+  await expect(sine2).toHaveClass(/present/);
+  const sbar = sine2.locator('.clock-bar');
+  const cursor = sine2.getByRole('slider', { name: /cursor of v\(t\)/ });
+  await cursor.focus();
+  await page.keyboard.press('End');
+  expect(await clockT(sbar)).toBe(1);
+  await page.keyboard.press('Home');
+  for (let i = 0; i < 3; i++) await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('Shift+ArrowRight');
+  expect(await clockT(sbar)).toBeCloseTo(0.13, 6);
+  await expect(cursor).toHaveAttribute('aria-valuenow', '0.13');
+  expect(await page.evaluate(() => (window as unknown as { __deck: { slide(): string } }).__deck.slide())).toBe('sine-ease');
   expectClean(problems);
 });

@@ -1,6 +1,13 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { catmullRomSpline, invertMonotone, moveAlong, nearestT, sineEase, type PositionInto } from '../../src/math';
+import {
+  catmullRomSpline,
+  invertMonotone,
+  moveAlong,
+  nearestT,
+  sineEase,
+  type PositionInto,
+} from '../../src/math';
 import { IDENTITY } from './tolerances';
 import { ARC_KEYS } from './arc-keys';
 
@@ -16,13 +23,17 @@ describe('nearestT: the time whose position is nearest the pointer', () => {
   it('uniform motion on a line: the clamped projection, to rounding', () => {
     const at = line([-1, 0.5], [2, -1]);
     fc.assert(
-      fc.property(fc.double({ min: -3, max: 4, noNaN: true }), fc.double({ min: -3, max: 3, noNaN: true }), (x, y) => {
-        const ex = 3;
-        const ey = -1.5;
-        const proj = ((x + 1) * ex + (y - 0.5) * ey) / (ex * ex + ey * ey);
-        const want = Math.min(1, Math.max(0, proj));
-        expect(Math.abs(nearestT(at, [x, y], { near: 0.5, tie: 0 }) - want)).toBeLessThan(IDENTITY);
-      }),
+      fc.property(
+        fc.double({ min: -3, max: 4, noNaN: true }),
+        fc.double({ min: -3, max: 3, noNaN: true }),
+        (x, y) => {
+          const ex = 3;
+          const ey = -1.5;
+          const proj = ((x + 1) * ex + (y - 0.5) * ey) / (ex * ex + ey * ey);
+          const want = Math.min(1, Math.max(0, proj));
+          expect(Math.abs(nearestT(at, [x, y], { near: 0.5, tie: 0 }) - want)).toBeLessThan(IDENTITY);
+        },
+      ),
       { seed: 17, numRuns: 200 },
     );
   });
@@ -50,15 +61,19 @@ describe('nearestT: the time whose position is nearest the pointer', () => {
     const at: PositionInto = (t, out) => void motion.atInto(t, out);
     const p = new Float64Array(3);
     fc.assert(
-      fc.property(fc.double({ min: -2, max: 2, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), (x, y) => {
-        let best = Infinity;
-        for (let i = 0; i <= 20000; i++) {
-          motion.atInto(i / 20000, p);
-          best = Math.min(best, Math.hypot(p[0]! - x, p[1]! - y));
-        }
-        motion.atInto(nearestT(at, [x, y], { near: 0.3, tie: 0 }), p);
-        expect(Math.hypot(p[0]! - x, p[1]! - y)).toBeLessThan(best + 1e-4);
-      }),
+      fc.property(
+        fc.double({ min: -2, max: 2, noNaN: true }),
+        fc.double({ min: -1, max: 1, noNaN: true }),
+        (x, y) => {
+          let best = Infinity;
+          for (let i = 0; i <= 20000; i++) {
+            motion.atInto(i / 20000, p);
+            best = Math.min(best, Math.hypot(p[0]! - x, p[1]! - y));
+          }
+          motion.atInto(nearestT(at, [x, y], { near: 0.3, tie: 0 }), p);
+          expect(Math.hypot(p[0]! - x, p[1]! - y)).toBeLessThan(best + 1e-4);
+        },
+      ),
       { seed: 9, numRuns: 40 },
     );
   });
@@ -98,7 +113,10 @@ describe('invertMonotone: a plot value back to its x', () => {
     );
   });
   it('the sine ease: t back from s within 1e-12, the ends exact, y outside clamped', () => {
-    for (const t of [0.1, 0.37, 0.5, 0.92]) expect(Math.abs(invertMonotone((x) => sineEase.distance(x), sineEase.distance(t)) - t)).toBeLessThan(IDENTITY);
+    for (const t of [0.1, 0.37, 0.5, 0.92])
+      expect(Math.abs(invertMonotone((x) => sineEase.distance(x), sineEase.distance(t)) - t)).toBeLessThan(
+        IDENTITY,
+      );
     expect(invertMonotone((x) => sineEase.distance(x), 0)).toBe(0);
     expect(invertMonotone((x) => sineEase.distance(x), 1)).toBe(1);
     expect(invertMonotone((x) => x, -3)).toBe(0);

@@ -45,7 +45,14 @@ export class PanelGuide {
     const defs = document.createElementNS(SVG, 'defs');
     const marker = document.createElementNS(SVG, 'marker');
     marker.id = id;
-    for (const [k, v] of Object.entries({ viewBox: '0 0 10 10', refX: '9', refY: '5', markerWidth: '5', markerHeight: '5', orient: 'auto-start-reverse' }))
+    for (const [k, v] of Object.entries({
+      viewBox: '0 0 10 10',
+      refX: '9',
+      refY: '5',
+      markerWidth: '5',
+      markerHeight: '5',
+      orient: 'auto-start-reverse',
+    }))
       marker.setAttribute(k, v);
     const head = document.createElementNS(SVG, 'path');
     head.setAttribute('d', 'M0 0 L10 5 L0 10 z');
@@ -75,7 +82,12 @@ export class PanelGuide {
     this.svg.setAttribute('viewBox', `0 0 ${this.row.offsetWidth} ${this.row.offsetHeight}`);
     for (const panel of this.boxes.keys()) {
       const b = panel.view.getBoundingClientRect();
-      this.boxes.set(panel, { left: (b.left - r.left) * k, top: (b.top - r.top) * k, width: b.width * k, height: b.height * k });
+      this.boxes.set(panel, {
+        left: (b.left - r.left) * k,
+        top: (b.top - r.top) * k,
+        width: b.width * k,
+        height: b.height * k,
+      });
     }
   }
 
@@ -116,7 +128,10 @@ export class PanelGuide {
         path.removeAttribute('marker-end');
       } else {
         // Across panels: out level from the last stop, then down (or up) onto this one, as one curve.
-        path.setAttribute('d', `M${px.toFixed(1)} ${py.toFixed(1)} Q${x.toFixed(1)} ${py.toFixed(1)} ${x.toFixed(1)} ${y.toFixed(1)}`);
+        path.setAttribute(
+          'd',
+          `M${px.toFixed(1)} ${py.toFixed(1)} Q${x.toFixed(1)} ${py.toFixed(1)} ${x.toFixed(1)} ${y.toFixed(1)}`,
+        );
         path.setAttribute('marker-end', `url(#${path.dataset.head})`);
       }
       if (label.textContent !== s.label) label.textContent = s.label;

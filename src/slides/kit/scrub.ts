@@ -139,7 +139,14 @@ class TimeSlider implements Scrubber {
   private readonly key = (e: KeyboardEvent): void => {
     const step = STEP * (e.shiftKey ? 10 : 1);
     const t = this.clock.t;
-    const to: Record<string, number> = { ArrowLeft: t - step, ArrowDown: t - step, ArrowRight: t + step, ArrowUp: t + step, Home: 0, End: 1 };
+    const to: Record<string, number> = {
+      ArrowLeft: t - step,
+      ArrowDown: t - step,
+      ArrowRight: t + step,
+      ArrowUp: t + step,
+      Home: 0,
+      End: 1,
+    };
     const next = to[e.key];
     if (next === undefined || e.ctrlKey || e.metaKey || e.altKey) return;
     e.preventDefault();
@@ -172,8 +179,16 @@ export function scrubPath(panel: Panel, clock: Clock, opts: ScrubPathOptions): S
     opts.at(t, p);
     worldToBoxInto(panel.shown, p[0]!, p[1]!, out);
   };
-  const fromClient = (x: number, y: number): number => nearestT(opts.at, panel.fromClient(x, y), { near: clock.t });
-  return new TimeSlider(panel, clock, 'scrub-object', opts.label ?? 'moving object: drag along the path to set t', box, fromClient);
+  const fromClient = (x: number, y: number): number =>
+    nearestT(opts.at, panel.fromClient(x, y), { near: clock.t });
+  return new TimeSlider(
+    panel,
+    clock,
+    'scrub-object',
+    opts.label ?? 'moving object: drag along the path to set t',
+    box,
+    fromClient,
+  );
 }
 
 export interface ScrubPlotOptions {
@@ -187,7 +202,8 @@ export interface ScrubPlotOptions {
 /** A plot's cursor as a slider of t: drag the vertical line anywhere along its height. */
 export function scrubPlot(plot: Plot, clock: Clock, opts: ScrubPlotOptions = {}): Scrubber {
   const xOf = opts.x ?? ((t: number) => t);
-  const tOf = opts.t ?? (opts.x ? (x: number) => invertMonotone(xOf, x) : (x: number) => Math.min(1, Math.max(0, x)));
+  const tOf =
+    opts.t ?? (opts.x ? (x: number) => invertMonotone(xOf, x) : (x: number) => Math.min(1, Math.max(0, x)));
   const w = new Float64Array(2);
   const box = (t: number, out: Float64Array): void => {
     plot.worldInto(xOf(t), plot.range.y[0], w);
@@ -195,6 +211,8 @@ export function scrubPlot(plot: Plot, clock: Clock, opts: ScrubPlotOptions = {})
     out[1] = NaN;
   };
   const fromClient = (x: number, y: number): number => tOf(plot.xOfWorld(plot.panel.fromClient(x, y)[0]!));
-  const name = opts.label ?? `cursor of ${plot.panel.el.querySelector('figcaption')?.textContent ?? 'the plot'}: drag to set t`;
+  const name =
+    opts.label ??
+    `cursor of ${plot.panel.el.querySelector('figcaption')?.textContent ?? 'the plot'}: drag to set t`;
   return new TimeSlider(plot.panel, clock, 'scrub-cursor', name, box, fromClient);
 }
