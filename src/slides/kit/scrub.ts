@@ -43,6 +43,8 @@ class TimeSlider implements Scrubber {
     private readonly box: (t: number, out: Float64Array) => void,
     /** The t under a pointer at client (x, y). */
     private readonly fromClient: (x: number, y: number) => number,
+    /** The time's name in the value text ("t* = 0.30" on speed-pipeline). */
+    private readonly symbol = 't',
   ) {
     const el = (this.el = document.createElement('div'));
     el.className = `scrub ${className}`;
@@ -91,7 +93,7 @@ class TimeSlider implements Scrubber {
     if (t === this.aria) return;
     this.aria = t;
     this.el.setAttribute('aria-valuenow', t);
-    this.el.setAttribute('aria-valuetext', `t = ${t}`);
+    this.el.setAttribute('aria-valuetext', `${this.symbol} = ${t}`);
   }
 
   private seek(t: number): void {
@@ -167,6 +169,8 @@ export interface ScrubPathOptions {
   at: PositionInto;
   /** What the slider is called (aria-label). Default "moving object: drag along the path to set t". */
   label?: string;
+  /** The time's name in the value text (default 't'). */
+  symbol?: string;
 }
 
 /**
@@ -188,6 +192,7 @@ export function scrubPath(panel: Panel, clock: Clock, opts: ScrubPathOptions): S
     opts.label ?? 'moving object: drag along the path to set t',
     box,
     fromClient,
+    opts.symbol,
   );
 }
 
@@ -197,6 +202,8 @@ export interface ScrubPlotOptions {
   /** t at the plot's x (default: t = x clamped to [0, 1]; else the inverse of a non-decreasing `x`). */
   t?: (x: number) => number;
   label?: string;
+  /** The time's name in the value text (default 't'). */
+  symbol?: string;
 }
 
 /** A plot's cursor as a slider of t: drag the vertical line anywhere along its height. */
@@ -214,5 +221,5 @@ export function scrubPlot(plot: Plot, clock: Clock, opts: ScrubPlotOptions = {})
   const name =
     opts.label ??
     `cursor of ${plot.panel.el.querySelector('figcaption')?.textContent ?? 'the plot'}: drag to set t`;
-  return new TimeSlider(plot.panel, clock, 'scrub-cursor', name, box, fromClient);
+  return new TimeSlider(plot.panel, clock, 'scrub-cursor', name, box, fromClient, opts.symbol);
 }
