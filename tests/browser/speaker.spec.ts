@@ -49,6 +49,9 @@ test('the speaker view and the projector keep every clock in lockstep, both ways
   await expect.poll(async () => (await clockShown(audience, 'now-what')).playing).toBe(false);
   const a = await clockShown(audience, 'now-what');
   await expect.poll(() => clockShown(speaker, 'now-what')).toEqual(a);
+  // Scrubbing by the moving object (kit/scrub.ts) is the clock's seek too: End on it in the speaker view.
+  await section(speaker, 'now-what').getByRole('slider', { name: /constant speed object/i }).press('End');
+  await expect.poll(() => clockShown(audience, 'now-what')).toMatchObject({ t: 't = 1.00', playing: false });
 
   // Both play for a few seconds: t agrees within one frame (16.7 ms of clock time at speed 1),
   // measured by carrying each window's last frame forward to one shared wall time.
