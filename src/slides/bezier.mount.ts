@@ -7,7 +7,7 @@ import { Polyline } from '../scene/polyline';
 import { color, surface } from '../scene/theme';
 import { slider, toggle } from './kit/controls';
 import { bullets, el, readout, split } from './kit/layout';
-import { entriesOf, light, taggedMatrix } from './kit/matrix-entries';
+import { entriesOf, entryFocus, light, taggedMatrix } from './kit/matrix-entries';
 import { partialMatrix, productSteps, stepEntry, sumTex } from './kit/product-steps';
 import { WorldLabel } from './kit/world-label';
 import { pointHandles } from './kit/point-handles';
@@ -37,6 +37,22 @@ function compact(f: Formula): Formula {
 /** The hodograph panel's half-width, and the part of it the hodograph's largest control reaches. */
 const HODO_BOX = 1.2;
 const HODO_VIEW = 1;
+type EntryTag = 'h' | 'c' | 'mb';
+/** The Hermite geometry C·B row by row: what H's columns multiply. */
+const HERMITE_TERMS = ['p1', 'p4', 'P′(0) = 3(p2 − p1)', 'P′(1) = 3(p4 − p3)'];
+/**
+ * Where Hermite term c sits in the picture: p1, p4, or the tip of the tangent arrow drawn at ⅓
+ * (P′(0)/3 from p1 ends at p2; P′(1)/3 arriving at p4 starts at p3).
+ */
+function hermiteTerm(p: readonly (readonly number[])[], c: number): { at: readonly number[]; name: string } {
+  const [p1, p2, p3, p4] = p as [readonly number[], readonly number[], readonly number[], readonly number[]];
+  return [
+    { at: p1, name: 'p1' },
+    { at: p4, name: 'p4' },
+    { at: p2, name: 'P′(0)' },
+    { at: p3, name: 'P′(1)' },
+  ][c]!;
+}
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
@@ -56,19 +72,22 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       `\\underbrace{${taggedMatrix(HERMITE, 'h')}}_{\\displaystyle\\text{Hermite } H} \\underbrace{${taggedMatrix(BEZIER_TO_HERMITE, 'c')}}_{\\displaystyle\\text{conversion } C} = \\underbrace{${partialMatrix(BEZIER, k, 'mb', 0)}}_{\\displaystyle\\text{Bézier } M_B}`,
     );
     sum.set(sumTex(HERMITE, BEZIER_TO_HERMITE, BEZIER, k < 16 ? k : 0, '(M_B)', 0));
-    const at = k < 16 ? stepEntry(k) : null;
-    const lit = at
-      ? [
-          ...entriesOf(product.el, 'h', at[0], 'row'),
-          ...entriesOf(product.el, 'c', at[1], 'column'),
-          ...entriesOf(product.el, 'mb', at[0], 'row').filter((e) => e.dataset.entry === `mb-${at[0]}-${at[1]}`),
-        ]
-      : [];
-    light(product.el, lit);
+    lightEntries();
   };
-  ctx.onParams(showProduct);
-  showProduct();
-  void katexReady().then(showProduct); // a first typesetting replaces the entries: light them again
+  const lightEntries = (): void => {
+    const k = ctx.params.k;
+    const at = k < 16 ? stepEntry(k) : null;
+    const one = (tag: string, r: number, c: number): HTMLElement[] =>
+      entriesOf(product.el, tag, r, 'row').filter((e) => e.dataset.entry === `${tag}-${r}-${c}`);
+    const lit = at
+      ? [...entriesOf(product.el, 'h', at[0], 'row'), ...entriesOf(product.el, 'c', at[1], 'column'), ...one('mb', at[0], at[1])]
+      : [];
+    if (pointed) lit.push(...one(pointed.tag, pointed.r, pointed.c));
+    // H's column c multiplies row c of C·B: the row of C that makes that Hermite term
+    if (pointed?.tag === 'h') lit.push(...entriesOf(product.el, 'c', pointed.c, 'row'));
+    light(product.el, lit);
+    showPointed();
+  };
 
   bullets(side, [
     'Four control points instead of end points and tangents',
@@ -120,6 +139,37 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   hodo.add(hodoAxes, hodoPolygon, hodoCurve, hodoArrow, hodoEnds);
   const hodoLabel = new WorldLabel(hodo, 'P′(u)', color('object'));
   const hodoZero = new WorldLabel(hodo, 'O', surface().text);
+
+  // Pointing at an entry lights the geometric term it multiplies: H's column c multiplies the
+  // Hermite term c of C·B (p1, p4, P′(0), P′(1)); C's and M_B's column c multiply the point p_{c+1}.
+  const ring = new Dots({ capacity: 1, size: 46, ring: 5, color: color('object') });
+  panel.add(ring);
+  const ringLabel = new WorldLabel(panel, '', color('object'));
+  let pointed: { tag: EntryTag; r: number; c: number } | null = null;
+  const showPointed = (): void => {
+    ring.visible = pointed !== null;
+    ringLabel.setVisible(pointed !== null);
+    if (!pointed) return panel.invalidate();
+    const p = ctx.params.p;
+    const { tag, r, c } = pointed;
+    const { at, name } = tag === 'h' ? hermiteTerm(p, c) : { at: p[c]!, name: `p${c + 1}` };
+    const weight = tag === 'h' ? HERMITE[r]![c]! : tag === 'c' ? BEZIER_TO_HERMITE[r]![c]! : BEZIER[r]![c]!;
+    ring.setPoints2([at]);
+    ringLabel.set([at[0]!, at[1]! - 0.26], `${name} × ${fmt(weight, 0).replace('-', '−')}`);
+    panel.invalidate();
+  };
+  const focusOn = (tag: EntryTag) => (e: readonly [number, number] | null): void => {
+    pointed = e ? { tag, r: e[0], c: e[1] } : null;
+    lightEntries();
+  };
+  const off = [
+    entryFocus(product.el, 'h', (r, c) => `H row ${r + 1}, column ${c + 1}: multiplies ${HERMITE_TERMS[c]}`, focusOn('h')),
+    entryFocus(product.el, 'c', (r, c) => `C row ${r + 1}, column ${c + 1}: multiplies p${c + 1}, into ${HERMITE_TERMS[r]}`, focusOn('c')),
+    entryFocus(product.el, 'mb', (r, c) => `M_B row ${r + 1}, column ${c + 1}: multiplies p${c + 1}`, focusOn('mb')),
+  ];
+  ctx.onParams(showProduct);
+  showProduct();
+  void katexReady().then(showProduct); // a first typesetting replaces the entries: light them again
 
   let spline = bezierSpline(ctx.params.p);
   const drawArrows = (): void => {
@@ -206,4 +256,5 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   copyAs(side, () => curveItems(bezierSpline(ctx.params.p)));
   ctx.onParams(update);
   update();
+  return { dispose: () => off.forEach((f) => f()) };
 }

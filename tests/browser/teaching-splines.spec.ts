@@ -61,5 +61,13 @@ test('continuity κ(u), equal-u ticks, matrix entries, product step-through, hod
   await page.keyboard.press('ArrowRight');
   await expect(hodo.locator('.panel-alt')).not.toHaveText(was ?? '');
   await expect(hodo.locator('.panel-alt')).toContainText('At u = 0.51');
+  // Pointing at H's column 3 rings P′(0), the Hermite term it multiplies (row 1: weight 1);
+  // M_B's column 1 multiplies p1 (row 1: weight −1)
+  await s.locator('[data-entry="h-0-2"]').focus();
+  await expect(s.locator('[data-entry="h-0-2"].entry-lit')).toHaveCount(1);
+  await expect(s.locator('[data-entry^="c-2-"].entry-lit')).toHaveCount(4);
+  await expect(s.locator('.world-label', { hasText: 'P′(0) × 1' })).toBeVisible();
+  await s.locator('[data-entry="mb-0-0"]').focus();
+  await expect(s.locator('.world-label', { hasText: 'p1 × −1' })).toBeVisible();
   expectClean(problems);
 });
