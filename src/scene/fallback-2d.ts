@@ -1,4 +1,5 @@
 import { Color, Matrix4, Vector3, type Object3D } from 'three';
+import { CrossMarks } from './cross-marks';
 import { Dots } from './dots';
 import type { Panel } from './panel';
 import { Polyline } from './polyline';
@@ -46,6 +47,7 @@ export function drawFallback(panel: Panel): void {
     if (o instanceof Polyline) drawLine(g, o, at, scale);
     else if (o instanceof Dots) drawDots(g, o, at, scale);
     else if (o instanceof Silhouettes) drawObjects(g, o, at);
+    else if (o instanceof CrossMarks) drawMarks(g, o, at, scale);
   });
 }
 
@@ -92,6 +94,31 @@ function drawDots(g: CanvasRenderingContext2D, d: Dots, at: At, scale: number): 
     g.arc(x, y, r, 0, Math.PI * 2);
     g.fill();
   }
+}
+
+/** Equal-u ticks: each mark across the curve, its length and stroke in screen px as the shader draws them. */
+function drawMarks(g: CanvasRenderingContext2D, k: CrossMarks, at: At, scale: number): void {
+  const p = k.geometry.getAttribute('position').array as Float32Array;
+  const t = k.geometry.getAttribute('toward').array as Float32Array;
+  const u = k.material.uniforms;
+  const half = (u.length!.value as number) / 2 / scale;
+  g.strokeStyle = css(u.color!.value as Color, u.opacity!.value as number);
+  g.lineWidth = (u.width!.value as number) / scale;
+  g.lineCap = 'butt';
+  g.beginPath();
+  // four vertices per mark, all holding the mark's point (position) and its point along the curve (toward)
+  const n = Math.floor(k.geometry.drawRange.count / 6);
+  for (let i = 0; i < n; i++) {
+    const a = at(k, p[12 * i]!, p[12 * i + 1]!, p[12 * i + 2]!);
+    const [x, y] = [a[0]!, a[1]!];
+    const b = at(k, t[12 * i]!, t[12 * i + 1]!, t[12 * i + 2]!);
+    let [dx, dy] = [b[0]! - x, b[1]! - y];
+    const len = Math.hypot(dx, dy);
+    [dx, dy] = len < 1e-9 ? [1, 0] : [dx / len, dy / len];
+    g.moveTo(x + dy * half, y - dx * half);
+    g.lineTo(x - dy * half, y + dx * half);
+  }
+  g.stroke();
 }
 
 function drawObjects(g: CanvasRenderingContext2D, s: Silhouettes, at: At): void {

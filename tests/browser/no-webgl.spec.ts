@@ -52,5 +52,21 @@ test('without WebGL: a clear message and a still picture instead of a blank pane
     });
     expect(contrast).toBeGreaterThanOrEqual(4.5);
   }
+  // The equal-u ticks are in the still picture too: bezier-composite shows them by default, and
+  // switching them off takes dark marks off the picture (its panel background is light).
+  await page.evaluate(() => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo('bezier-composite'));
+  const bc = section(page, 'bezier-composite');
+  const dark = (): Promise<number> =>
+    bc.locator('canvas.fallback-2d').first().evaluate((c: HTMLCanvasElement) => {
+      const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) if (d[i]! + d[i + 1]! + d[i + 2]! < 150) n++;
+      return n;
+    });
+  const toggleTicks = bc.getByLabel(/^Ticks at u = 0/);
+  await expect(toggleTicks).toBeChecked();
+  const withTicks = await dark();
+  await toggleTicks.uncheck();
+  await expect.poll(dark, { message: 'the ticks are drawn without WebGL' }).toBeLessThan(withTicks);
   expectClean(problems);
 });
