@@ -32,18 +32,34 @@ function frameStamp(): number {
   return stamp;
 }
 
+/**
+ * The current animation frame's time (document.timeline: the same for every callback of one frame,
+ * new in the next). The paint stamp alone is not enough: its message is posted from the next
+ * frame's callbacks, and under load Chrome runs a frame before a waiting message. A panel resized
+ * after frame N's read (its ResizeObserver refits the camera and asks for frame N + 1) was then
+ * drawn in frame N + 1 into the box read in frame N, and the check after it read the same box: the
+ * picture stayed up to the resize's size away from the handles (they follow the box in %).
+ */
+function frameTime(): number {
+  const t = document.timeline?.currentTime;
+  return typeof t === 'number' ? t : -1;
+}
+
 /** A cached getBoundingClientRect of one element, valid for the current frame. */
 export class FrameRect {
   private rect: DOMRect | null = null;
   private at = -1;
+  private atTime = -1;
 
   constructor(private readonly el: Element) {}
 
   get(): DOMRect {
     const now = frameStamp();
-    if (!this.rect || this.at !== now) {
+    const time = frameTime();
+    if (!this.rect || this.at !== now || this.atTime !== time) {
       this.rect = this.el.getBoundingClientRect();
       this.at = now;
+      this.atTime = time;
     }
     return this.rect;
   }

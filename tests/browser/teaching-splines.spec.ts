@@ -1,4 +1,5 @@
 import { drawsInside, expect, expectClean, open, params, section, test } from './fixtures';
+import { decodePng } from './lib/png';
 
 const goTo = (page: import('@playwright/test').Page, id: string): Promise<void> =>
   page.evaluate((x) => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo(x), id);
@@ -69,5 +70,53 @@ test('continuity κ(u), equal-u ticks, matrix entries, product step-through, hod
   await expect(s.locator('.world-label', { hasText: 'P′(0) × 1' })).toBeVisible();
   await s.locator('[data-entry="mb-0-0"]').focus();
   await expect(s.locator('.world-label', { hasText: 'p1 × −1' })).toBeVisible();
+  expectClean(problems);
+});
+
+/**
+ * The farthest any handle of the slide's first panel sits from the picture's ink (the curve, the
+ * polygon or an arrow drawn through that point), in screen px: handles and labels hidden, the
+ * panel's pixels read from a screenshot, the nearest dark pixel searched within 60 px.
+ */
+async function handleGap(page: import('@playwright/test').Page, id: string): Promise<number> {
+  const view = section(page, id).locator('.panel-view').first();
+  const box = (await view.boundingBox())!;
+  const centres = await view.locator('.handle:not([hidden])').evaluateAll((hs) =>
+    hs.map((h) => {
+      const r = h.getBoundingClientRect();
+      return [r.left + r.width / 2, r.top + r.height / 2] as const;
+    }),
+  );
+  const hide = await page.addStyleTag({ content: '.handle, .world-label { visibility: hidden !important; }' });
+  const shot = decodePng(await page.screenshot({ clip: box }));
+  await hide.evaluate((s) => (s as Element).remove());
+  let worst = 0;
+  for (const [hx, hy] of centres) {
+    let best = Infinity;
+    const [cx, cy] = [hx - box.x, hy - box.y];
+    for (let y = Math.max(0, Math.round(cy - 60)); y < Math.min(shot.height, cy + 60); y++)
+      for (let x = Math.max(0, Math.round(cx - 60)); x < Math.min(shot.width, cx + 60); x++) {
+        const o = 4 * (y * shot.width + x);
+        if (shot.rgba[o]! + shot.rgba[o + 1]! + shot.rgba[o + 2]! < 600) best = Math.min(best, Math.hypot(x - cx, y - cy));
+      }
+    worst = Math.max(worst, best);
+  }
+  return worst;
+}
+
+test('under load a fresh page draws the curve under its handles (bezier, hermite-blending, bezier-composite)', async ({ page, problems }) => {
+  test.setTimeout(120_000);
+  // A slow main thread: the layout settles over many frames while KaTeX, fonts and the side column arrive.
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Emulation.setCPUThrottlingRate', { rate: 4 });
+  await open(page, '#/bezier');
+  for (const id of ['bezier', 'hermite-blending', 'bezier-composite']) {
+    if (id !== 'bezier') {
+      await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 }); // the slow part is the fresh load
+      await goTo(page, id);
+    }
+    // each handle's point is drawn: within 4 px of the ink (a 5 px curve through the point's centre)
+    await expect.poll(() => handleGap(page, id), { message: `${id}: handles on the picture`, timeout: 30_000 }).toBeLessThan(4);
+  }
   expectClean(problems);
 });
