@@ -69,9 +69,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     return { n, plot, ys, fit: rungeFit(n) };
   });
 
-  el('p', 'wiggle-fn', side).append(tex(side, 'f(x) = \\dfrac{1}{1 + 25x^2}'));
+  // one line (text-style fraction): the side column holds the answer and the exercise at 1920×1080
+  el('p', 'wiggle-fn', side).append(tex(side, 'f(x) = 1/(1 + 25x^2)'));
   slider(side, ctx, 'degree', { label: 'Degree n (n + 1 equally spaced knots)', format: (v) => `P${v}` });
-  const question = `The polynomial passes through the same knots. Where does it go wrong?`;
+  // two lines in the side column: with the answer shown, the exercise under it still fits at 1920×1080
+  const question = 'Pₙ passes through the same knots. Where does it go wrong?';
   const { answer } = predict(side, ctx, {
     question,
     guess: { key: 'guess', legend: 'Your prediction', labels: GUESSES },
@@ -120,7 +122,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     lagOut.textContent = wiggleAnswer(fit);
     closing.textContent =
       fit.ratio < 1.3
-        ? 'Not wiggly yet, but already nonlocal: every knot moves the whole polynomial. Raise n.'
+        ? 'Not wiggly yet, but already nonlocal: every knot moves the whole polynomial.'
         : 'Too wiggly, and nonlocal: every knot moves the whole polynomial. This method is poor.';
     for (const m of multiples) {
       m.plot.data(`P${m.n}`, cLag, revealed ? xsDense : [], revealed ? m.ys : [], 3);

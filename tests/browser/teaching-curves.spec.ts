@@ -66,5 +66,15 @@ test('teaching pictures: frames, moved segments, fixed depth, weights, small mul
   const f2 = rungeFit(2);
   await expect(lw.locator('.predict-answer')).toContainText(`P2 goes wrong on the bell's sides, between the knots (x = ±${Math.abs(f2.lagrange.x).toFixed(2)})`);
   await expect(lw.locator('.predict-answer')).toContainText("about the spline's error");
+  // with the answer shown, the side column fits the slide at every degree: the exercise heading is
+  // inside it, not scrolled to the bottom edge
+  for (let n = 2; n <= 12; n++) {
+    if (n > 2) await page.keyboard.press('ArrowRight');
+    const fit = await lw.locator('.demo-side').evaluate((side) => {
+      const h = side.querySelector('.exercise')!.getBoundingClientRect();
+      return { over: side.scrollHeight - side.clientHeight, headingInside: h.top >= side.getBoundingClientRect().top && h.top + 60 <= side.getBoundingClientRect().bottom };
+    });
+    expect(fit, `n = ${n}`).toEqual({ over: 0, headingInside: true });
+  }
   expectClean(problems);
 });
