@@ -36,6 +36,9 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
   const at = `${o.size} ${id}`;
   if (!section) return { id, layout: reflow ? 'reflow' : 'projector', minBody: { px: 0, where: '' }, minSmall: { px: 0, where: '' }, problems: [`${at}: no slide shown`], colours: [], controls: 0 };
 
+  // reveal.js makes a slide holding a <section> a vertical stack on its next sync: pointer events off
+  if (section.querySelector('section') || section.classList.contains('stack')) problems.push(`${at}: the slide holds a <section>: reveal.js makes it a stack and its controls dead`);
+
   // The formulas are typeset when KaTeX has arrived; the fonts must be in for sizes to be final.
   await document.fonts.ready;
   // KaTeX arrives once and typesets every waiting formula together (one may stay empty on purpose).
@@ -218,7 +221,10 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
   lap();
   // ---- the demo draws
   const deck = (window as unknown as { __deck: { panelColours(): number[]; hasWebGL(): boolean } }).__deck;
-  // Only panels on screen are drawn: each is scrolled to before its pixels are read.
+  // Only panels on screen are drawn: each is scrolled to before its pixels are read. The controls
+  // above scrolled the column; the stage reads the panels' boxes once a frame, so one passes first
+  // (a panel that ended up in view would otherwise be read where the stage last saw it).
+  await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
   let colours: number[] = [];
   let readInView = false;
   for (const v of section.querySelectorAll<HTMLElement>('.panel-view')) {
