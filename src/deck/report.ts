@@ -1,4 +1,5 @@
 import { RESULT_EVENT, type ResultDetail } from '../slides/exercises/types';
+import { originParam } from './origin-param';
 
 /**
  * Results to the course page, opt-in: with `?embed&report=<origin>` each checked attempt of an
@@ -13,28 +14,11 @@ export interface ResultMessage extends ResultDetail {
 }
 
 /**
- * The origin the query asks results to go to, or null. Only a bare origin counts: scheme, host and
- * optional port, http or https (`https://lms.example.edu`, a trailing slash tolerated); a path,
- * query, credentials, `*` or another scheme is refused, so results never go anywhere unintended.
+ * The origin the query asks results to go to, or null: exactly one bare http(s) origin, by the
+ * same rule as the embed's height (`origin-param.ts`), so results never go anywhere unintended.
  */
 export function reportOrigin(search: string): string | null {
-  let raw: string | null;
-  try {
-    raw = new URLSearchParams(search).get('report');
-  } catch {
-    return null;
-  }
-  if (!raw || raw.length > 300) return null;
-  let url: URL;
-  try {
-    url = new URL(raw);
-  } catch {
-    return null;
-  }
-  if (url.protocol !== 'https:' && url.protocol !== 'http:') return null;
-  if (url.username || url.password) return null;
-  const origin = url.origin;
-  return raw === origin || raw === `${origin}/` ? origin : null;
+  return originParam(search, 'report');
 }
 
 /** A result event's detail, checked field by field (it crosses into another site's page). */

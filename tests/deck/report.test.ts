@@ -1,5 +1,7 @@
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { reportOrigin, resultMessage } from '../../src/deck/report';
+import { parseResizeOrigin } from '../../src/deck/resize-origin';
 
 describe('reportOrigin', () => {
   it('accepts a bare http(s) origin, encoded or not, with a port or a trailing slash', () => {
@@ -27,9 +29,19 @@ describe('reportOrigin', () => {
     ])
       expect(reportOrigin(q), q).toBeNull();
   });
-  it('takes the host as the URL parser normalises it (case), and compares the text exactly', () => {
-    expect(reportOrigin('?report=https://LMS.example.edu')).toBeNull();
-    expect(reportOrigin('?report=https://lms.example.edu')).toBe('https://lms.example.edu');
+  it('gives the host as the URL parser normalises it (case), and refuses the word twice', () => {
+    expect(reportOrigin('?report=https://LMS.example.edu')).toBe('https://lms.example.edu');
+    expect(reportOrigin('?REPORT=https://lms.example.edu')).toBe('https://lms.example.edu');
+    expect(reportOrigin('?report=https://a.example&report=https://b.example')).toBeNull();
+    expect(reportOrigin('?report=https://a.example+https://b.example')).toBeNull();
+  });
+  it('follows the one rule the embed’s height follows (origin-param.ts), for any query', () => {
+    fc.assert(
+      fc.property(fc.oneof(fc.string(), fc.webUrl().map((u) => `?embed&resize=${u}`), fc.webUrl().map((u) => `?resize=${encodeURIComponent(u)}&x`)), (s) => {
+        expect(reportOrigin(s.replace(/resize/gi, 'report'))).toBe(parseResizeOrigin(s.replace(/report/gi, 'resize')));
+      }),
+      { seed: 20261223, numRuns: 1000 },
+    );
   });
 });
 
