@@ -1,4 +1,4 @@
-import { BEZIER, c1Partner, c2Targets, circularArcs, continuityAt, curvatureCombInto, matrixTimesPoints, piecewiseCubic, signedCurvatureSamples, type Curve } from '../math';
+import { c1Partner, c2Targets, circularArcs, continuityAt, curvatureCombInto, signedCurvatureSamples, type Curve } from '../math';
 import { CurveLine } from '../scene/curve-line';
 import { Formula } from '../scene/formula';
 import { Plot } from '../scene/plot';
@@ -8,6 +8,8 @@ import { button, slider } from './kit/controls';
 import { el, para, readout, row, split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
 import { predict } from './kit/predict';
+import { exercise } from './kit/exercise';
+import { continuityC2, CUBIC_A as A, CUBIC_END, cubicPair } from './exercises/continuity';
 import { WorldLabel } from './kit/world-label';
 import { PRESETS, type Pts } from './continuity';
 import type slide from './continuity';
@@ -26,8 +28,6 @@ const TEETH = 24;
 const KAPPA_SAMPLES = 120;
 /** The κ axis: arcs have |κ| <= 2 (the slider); larger values of the cubics are drawn at the edge. */
 const KAPPA_RANGE = 3;
-/** First cubic's Bézier controls. */
-const A = [[-2, -0.6], [-1.6, 0.4], [-0.7, 0.5], [0, 0]] as const;
 
 /**
  * Two circular arcs as one Curve over u in [0, 1]: the first ends at the origin heading +x with
@@ -39,11 +39,6 @@ const arcPair = (start: readonly number[], theta: number, k2: number): Curve =>
     { point: [0, 0], heading: 0, curvature: K1, length: L, anchor: 'end' },
     { point: start, heading: theta, curvature: k2, length: L },
   ]);
-/** Two cubic Bézier segments: the fixed first one, and one starting with the dragged b0, b1, b2. */
-function cubicPair(b: readonly (readonly number[])[]): Curve {
-  const B: number[][] = [[...b[0]!], [...b[1]!], [...b[2]!], [1.9, -0.3]];
-  return piecewiseCubic([A[0], B[0]!, B[3]!], [matrixTimesPoints(BEZIER, A), matrixTimesPoints(BEZIER, B)], 3);
-}
 /** The arcs of the slide's state; θ within a degree and κ within one slider step count as matching. */
 function slideArcs(p: { start: Pts; theta: number; k2: number }): Curve {
   const theta = Math.abs(p.theta) < 1 ? 0 : (p.theta * Math.PI) / 180;
@@ -114,6 +109,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     guess: { key: 'guess', legend: 'Your prediction', labels: { C1: 'C1 only', C2: 'C2: it looks smooth' } },
     verdict: (p) => continuityVerdict(p.guess, continuityAt(slideArcs(p), 0.5, 1e-6).k),
   });
+  exercise(side, ctx, continuityC2);
 
   const s = surface();
   const hues = [
@@ -187,7 +183,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const update = (): void => {
     const p = ctx.params;
     show(0, slideArcs(p), arcOut, 'The two arcs');
-    views[1]!.poly.setPoints2([...A, ...p.b, [1.9, -0.3]]);
+    views[1]!.poly.setPoints2([...A, ...p.b, CUBIC_END]);
     show(1, cubicPair(p.b), cubOut, 'The two cubics');
   };
   ctx.onParams(update);

@@ -1,3 +1,4 @@
+import { attemptParams } from './exercises/params';
 import { choice, num, points } from './kit/schema';
 import { defineSlide } from './types';
 
@@ -26,5 +27,6 @@ Ask: the C1 pair looks smooth, so why do car designers insist on C2? (The reflec
     k2: num(-1, -2, 2, 0.05, 'curvature of arc 2'),
     b: points(PRESETS.C1!.b, { min: -2.5, max: 2.5, minLength: 3, maxLength: 3, label: 'controls of cubic 2' }),
     guess: choice('', ['', 'C1', 'C2'] as const, 'your prediction'),
+    ...attemptParams(),
   },
 });

@@ -57,7 +57,7 @@ for (const mode of ['deck', 'embed'] as const) {
       await page.evaluate(() => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo('exercises'));
       const item = section(page, 'exercises').locator('li[data-exercise="decel-twice"]');
       await expect(item).toContainText('solved (2 tries)');
-      await expect(section(page, 'exercises').locator('.exercises-summary')).toHaveText('1 of 12 exercises solved in this session.');
+      await expect(section(page, 'exercises').locator('.exercises-summary')).toHaveText('1 of 13 exercises solved in this session.');
       await expect(item.locator('a')).toHaveAttribute('href', /#\/parabolic-ease$/);
     }
     expectClean(problems);

@@ -7,6 +7,13 @@ import type { ExerciseInfo } from './types';
  */
 export const EXERCISES: readonly ExerciseInfo[] = [
   {
+    id: 'continuity-c2',
+    slide: 'continuity',
+    title: 'From C1 to C2',
+    task: 'Move b0, b1, b2 of the second cubic so its joint with the first is C2: P, P′ and P″ each jump by less than 0.1 % of their size.',
+    hint: 'C2 asks P″ to match: b2 − 2b1 + b0 = p2 − 2p3 + p4, with p1 … p4 the first cubic’s controls. With b0 on the joint and b1 mirroring p3 through it (C1), that puts b2 at p2 + 4(p4 − p3); the handles snap there.',
+  },
+  {
     id: 'lagrange-line',
     slide: 'lagrange',
     title: 'A parabola that is a line',
