@@ -1,6 +1,11 @@
 import { defineConfig } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 import { fileProtocolBuild } from './scripts/file-build.mjs';
+import { prerenderFormulas } from './scripts/prerender-formulas.mjs';
+import { frameKey, KATEX_OPTIONS, liveNumbers, markedTex } from './src/scene/live-numbers.ts';
+
+// The slides' formulas typeset at build time (src/slides/typeset/*.formulas), for the deck and the file:// build.
+const formulas = prerenderFormulas({ liveNumbers, markedTex, frameKey, options: KATEX_OPTIONS });
 
 // base './': the static build works from any folder of any web server (and from a file share).
 export default defineConfig({
@@ -16,7 +21,8 @@ export default defineConfig({
     license: { fileName: 'THIRD-PARTY-NOTICES.md' },
   },
   plugins: [
-    fileProtocolBuild(),
+    formulas,
+    fileProtocolBuild([formulas]),
     // Offline after one visit: a web app manifest and a Workbox service worker that precaches the
     // whole build (every slide's demo chunk, KaTeX's fonts), so a lecturer who opened the deck once
     // presents with the Wi-Fi down. Registered by src/deck/offline.ts (http(s) only, never inline:

@@ -1,7 +1,11 @@
 // The download budget, read off a build: what an embed of one slide and the full deck's first view
 // fetch, JS + CSS, gzipped (zlib level 6, what web servers commonly send), from dist/.vite/manifest.json.
-// KaTeX's JS and CSS count where a slide needs them; fonts and images are not counted (the browser
-// fetches a KaTeX font only for glyphs on screen). Run: npx vite build && node scripts/budget.mjs
+// KaTeX's CSS counts where a slide typesets formulas, with the slide's formulas typeset at build time
+// (src/slides/typeset/<id>.formulas, scripts/prerender-formulas.mjs); KaTeX's JS only where a slide
+// has no such file: at its default state the page then needs no KaTeX (tests/browser/slides.spec.ts
+// checks that the build typeset every formula a slide shows there). Fonts and images are not
+// counted (the browser fetches a KaTeX font only for glyphs on screen).
+// Run: npx vite build && node scripts/budget.mjs
 import { existsSync, readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
@@ -59,16 +63,24 @@ export function measure(dist = 'dist', root = '.') {
   const entry = closure('index.html');
   const katexKey = Object.keys(manifest).find((k) => /node_modules\/katex\/dist\/katex\.m?js$/.test(k));
   const katexCss = Object.keys(manifest).find((k) => /node_modules\/katex\/dist\/katex(\.min)?\.css$/.test(k));
-  const withKatex = (files) => {
-    if (katexKey) closure(katexKey, files);
+  const withKatex = (files, js = true) => {
+    if (katexKey && js) closure(katexKey, files);
     if (katexCss) files.add(manifest[katexCss].file);
     return files;
   };
+  const typeset = (id) => `src/slides/typeset/${id}.formulas`;
   const demo = (id, files) => {
     closure(`src/slides/${id}.mount.ts`, files);
-    return usesKatex(id, root) ? withKatex(files) : files;
+    if (!usesKatex(id, root)) return files;
+    if (!manifest[typeset(id)]) return withKatex(files);
+    closure(typeset(id), files);
+    return withKatex(files, false);
   };
-  const slides = slideOrder(root).map((id) => ({ id, bytes: total(demo(id, new Set(entry))), katex: usesKatex(id, root) }));
+  const slides = slideOrder(root).map((id) => ({
+    id,
+    bytes: total(demo(id, new Set(entry))),
+    katex: usesKatex(id, root) ? (manifest[typeset(id)] ? 'css' : 'js') : false,
+  }));
   // the deck opens on the title and fetches its neighbour ahead (a fetched demo builds no formula yet)
   const [first, second] = slideOrder(root);
   const deckFiles = closure(`src/slides/${second}.mount.ts`, demo(first, new Set(entry)));
@@ -83,5 +95,6 @@ if (import.meta.url === `file://${process.argv[1]}`) {
   console.log(`deck, first view (title + keyframing prefetched): ${kib(r.deck)} of ${kib(DECK_BUDGET)}`);
   const sorted = [...r.slides].sort((a, b) => b.bytes - a.bytes);
   console.log(`embeds: largest ${sorted[0].id} ${kib(sorted[0].bytes)}, smallest ${sorted.at(-1).id} ${kib(sorted.at(-1).bytes)}, budget ${kib(EMBED_BUDGET)}`);
-  for (const s of r.slides) console.log(`  ${s.id.padEnd(30)} ${kib(s.bytes).padStart(10)}${s.katex ? '  (KaTeX)' : ''}`);
+  const note = { js: '  (KaTeX)', css: '  (KaTeX CSS, formulas typeset at build time)' };
+  for (const s of r.slides) console.log(`  ${s.id.padEnd(30)} ${kib(s.bytes).padStart(10)}${s.katex ? note[s.katex] : ''}`);
 }

@@ -8,8 +8,11 @@ import { build } from 'vite';
  * stylesheet, and `public/file-boot.js` loads it when the page is a file. Same CSP: both are
  * files of the page's own folder, no inline script, no eval.
  */
-/** @returns {import('vite').Plugin} */
-export function fileProtocolBuild() {
+/**
+ * @param {import('vite').Plugin[]} plugins what the second build needs of the first's (the formulas typeset at build time)
+ * @returns {import('vite').Plugin}
+ */
+export function fileProtocolBuild(plugins = []) {
   let outDir = 'dist';
   let nested = false;
   return {
@@ -27,6 +30,7 @@ export function fileProtocolBuild() {
       if (nested) return;
       await build({
         configFile: false,
+        plugins,
         logLevel: 'warn',
         publicDir: false,
         base: './',

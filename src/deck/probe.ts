@@ -1,4 +1,4 @@
-import { firstDrawAt, takeFrameWork, type SharedRenderer } from '../scene/host';
+import { firstDrawAt, katexReady, takeFrameWork, typesetLog, type SharedRenderer } from '../scene/host';
 import { panelColours } from './ink';
 import type { Mounted } from './mount';
 
@@ -32,6 +32,10 @@ export function installProbe(src: {
       goTo: (id: string) => src.goTo(id).then(() => undefined),
       /** Colours each panel of the slide shows, drawn now (1 or 0: blank). */
       panelColours: () => (src.current() ? panelColours(src.current()!.stage, src.shared) : []),
+      /** Every formula typeset on this page, each frame once, and whether the build had typeset it. */
+      formulas: () => typesetLog(),
+      /** Resolves once every formula built so far is typeset. */
+      typeset: () => katexReady(),
     }),
   });
 }

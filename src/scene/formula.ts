@@ -1,55 +1,103 @@
+import { frameKey, KATEX_OPTIONS, liveNumbers, markedTex, shownNumber } from './live-numbers';
 import { typesetDone } from './typeset';
 import './formula.css';
 
+export { liveNumbers, markedTex, shownNumber } from './live-numbers';
+
 type Katex = typeof import('katex').default;
 
+/** A formula the build typeset (scripts/prerender-formulas.mjs): its HTML and the numbers it shows. */
+interface Typeset {
+  html: string;
+  values: readonly string[];
+}
+/** `[key, html, values]`, what a slide's `typeset/<id>.formulas` module exports. */
+export type TypesetEntry = readonly [string, string, readonly string[]];
+
+const typeset = new Map<string, Typeset>();
+/** Every formula typeset on this page, prerendered or not, by frame key: `npm run formulas` records them. */
+const shown = new Map<string, { tex: string; display: boolean; prerendered: boolean }>();
+
 let katex: Katex | null = null;
+let cssReady = false;
 const waiting = new Set<Formula>();
-let loading: Promise<void> | null = null;
+let loadingCss: Promise<void> | null = null;
+let loadingKatex: Promise<void> | null = null;
+let inFlight: Promise<void> | null = null;
+
+/** Where the rest of a slide's typeset formulas are (other steps and states), not fetched yet. */
+const more: (() => Promise<unknown>)[] = [];
 
 /**
- * KaTeX (and its stylesheet) load on first use: the title slide needs neither, and they are a third
- * of the deck's script. Formulas created before it arrives are typeset as soon as it does.
+ * Formulas a slide's demo will show, typeset at build time: registered when its demo is fetched,
+ * with the way to the rest of them, fetched when a formula is not among these.
  */
-export function katexReady(): Promise<void> {
-  loading ??= Promise.all([import('katex'), import('katex/dist/katex.min.css')]).then(([m]) => {
+export function addTypeset(entries: readonly TypesetEntry[], rest?: () => Promise<unknown>): void {
+  for (const [key, html, values] of entries) if (!typeset.has(key)) typeset.set(key, { html, values });
+  if (rest) more.push(rest);
+}
+
+/** What this page typeset, for the recorder and the tests: each frame once, and whether it came prerendered. */
+export function typesetLog(): { key: string; tex: string; display: boolean; prerendered: boolean }[] {
+  return [...shown].map(([key, f]) => ({ key, ...f }));
+}
+
+function flush(): void {
+  const now = [...waiting];
+  waiting.clear();
+  for (const f of now) f.render();
+  typesetDone();
+}
+
+/** Wait for `load`, then typeset whatever waits; katexReady() waits for every such load. */
+function track(load: Promise<void>, orElse?: () => void): void {
+  const done = load.then(flush, (err: unknown) => (orElse ? orElse() : console.error('KaTeX could not be loaded', err)));
+  const before = inFlight;
+  const all: Promise<void> = (before ? Promise.all([before, done]).then(() => undefined) : done).finally(() => {
+    if (inFlight === all) inFlight = null;
+  });
+  inFlight = all;
+}
+
+/**
+ * The stylesheet alone is enough for a formula the build typeset; KaTeX itself (a third of the
+ * deck's script) loads only for a formula it did not, on first use.
+ */
+function needCss(): void {
+  loadingCss ??= import('katex/dist/katex.min.css').then(() => {
+    cssReady = true;
+  });
+  track(loadingCss);
+}
+let moreLoading = 0;
+/**
+ * Fetch the rest of every registered slide's typeset formulas; false if there is none left to
+ * fetch or on its way (then only KaTeX can typeset it).
+ */
+function needMore(): boolean {
+  if (more.length === 0) return moreLoading > 0;
+  moreLoading++;
+  const load = Promise.all(more.splice(0).map((f) => f())).finally(() => moreLoading--);
+  // if that fails (offline, a new build), what waits is typeset by KaTeX instead
+  track(load.then(() => undefined), flush);
+  return true;
+}
+function needKatex(): void {
+  loadingKatex ??= Promise.all([import('katex'), import('katex/dist/katex.min.css')]).then(([m]) => {
     katex = m.default;
-    for (const f of waiting) f.render();
-    waiting.clear();
-    typesetDone();
+    cssReady = true;
   });
-  return loading;
+  track(loadingKatex);
+}
+
+/** Resolves once every formula built so far is typeset (print and the overview wait for it). */
+export function katexReady(): Promise<void> {
+  return inFlight ? inFlight.then(() => katexReady()) : Promise.resolve();
 }
 
 /**
- * The live numbers of a formula: every decimal literal (`-1.25`, `0.50`; what `num` writes) not
- * directly after `^` or `_`, and the TeX around them. Two formulas with the same `frame` differ
- * only in these numbers. Integers stay in the frame: they are indices and exponents far more often
- * than live values.
- */
-export function liveNumbers(tex: string): { frame: string; values: string[] } {
-  const values: string[] = [];
-  const frame = tex.replace(/(^|[^^_\d.])(-?\d+\.\d+)/g, (_m, before: string, v: string) => {
-    values.push(v);
-    return `${before}\uE000`;
-  });
-  return { frame, values };
-}
-
-/** The TeX that KaTeX typesets: each live number in its own marked group, to be found again. */
-export function markedTex(frame: string, values: readonly string[]): string {
-  let i = 0;
-  return frame.replace(/\uE000/g, () => `\\htmlData{kv=${i}}{${values[i++]}}`);
-}
-
-/** A live number as KaTeX shows it: with a true minus sign. */
-export function shownNumber(v: string): string {
-  return v.replace('-', '\u2212');
-}
-
-/**
- * A formula typeset by KaTeX into the DOM (its HTML-string output would need inline styles that
- * the CSP forbids to be injected as markup), and kept current cheaply: when only its numbers
+ * A formula typeset by KaTeX into the DOM, or inserted as the build typeset it (KaTeX's own HTML,
+ * with the numbers it was typeset with rewritten; the CSP allows its inline styles), and kept current cheaply: when only its numbers
  * change (a drag), the numbers are rewritten in place instead of typesetting again, which took
  * 5-15 ms a formula in software; any other change typesets anew.
  */
@@ -75,7 +123,7 @@ export class Formula {
   set(tex: string): void {
     if (tex === this.tex) return;
     this.tex = tex;
-    if (katex && this.frame !== null) {
+    if (this.frame !== null) {
       const { frame, values } = liveNumbers(tex);
       if (frame === this.frame && values.length === this.slots.length) {
         for (let i = 0; i < values.length; i++) {
@@ -88,24 +136,23 @@ export class Formula {
     this.render();
   }
 
-  /** Typeset the current TeX (called again when KaTeX arrives). */
+  /** Typeset the current TeX: as the build typeset it, else by KaTeX (called again when either arrives). */
   render(): void {
-    if (!katex) {
+    const { frame, values } = liveNumbers(this.tex);
+    const key = frameKey(frame, this.display);
+    const pre = typeset.get(key);
+    if (!(pre ? cssReady : katex)) {
       if (!this.el.firstChild) this.el.textContent = ' ';
       waiting.add(this);
-      void katexReady();
+      if (pre) needCss();
+      else if (!needMore()) needKatex();
       return;
     }
-    const { frame, values } = liveNumbers(this.tex);
+    if (!shown.has(key)) shown.set(key, { tex: this.tex, display: this.display, prerendered: !!pre });
     this.frame = null;
     try {
-      katex.render(markedTex(frame, values), this.el, {
-        displayMode: this.display,
-        throwOnError: false,
-        output: 'html',
-        trust: (t) => t.command === '\\htmlData',
-        strict: 'ignore',
-      });
+      if (pre) this.el.innerHTML = pre.html;
+      else katex!.render(markedTex(frame, values), this.el, { displayMode: this.display, ...KATEX_OPTIONS });
       // KaTeX lays a matrix out column by column: find each number by its mark, not by DOM order.
       const slots: HTMLElement[] = [];
       for (const e of this.el.querySelectorAll<HTMLElement>('[data-kv]')) slots[Number(e.dataset.kv)] = e;
@@ -114,6 +161,12 @@ export class Formula {
         this.frame = frame;
         this.values = values;
         this.slots = slots;
+        // A prerendered frame shows the numbers it was typeset with: write in today's.
+        if (pre) for (let i = 0; i < values.length; i++) if (values[i] !== pre.values[i]) slots[i]!.textContent = shownNumber(values[i]!);
+      } else if (pre && values.some((v, i) => v !== pre.values[i])) {
+        // numbers that cannot be rewritten in place: only KaTeX can show this state
+        typeset.delete(key);
+        this.render();
       }
     } catch {
       this.el.textContent = this.tex;

@@ -6,6 +6,6 @@
 export { sharedRenderer, type SharedRenderer } from './renderer';
 export { Stage } from './stage';
 export { firstDrawAt, takeFrameWork } from './stats';
-export { katexReady } from './formula';
+export { katexReady, typesetLog } from './formula';
 export type { ThemeName } from './theme';
 export { StageGroup } from './stage-group';

@@ -56,6 +56,9 @@ const metas = import.meta.glob<SlideMeta<ParamSpec>>(['./*.ts', '!./*.mount.ts',
   import: 'default',
 });
 const mounts = import.meta.glob<Mount<ParamSpec>>('./*.mount.ts', { import: 'default' });
+// The formulas a demo shows, typeset at build time (scripts/prerender-formulas.mjs): fetched with
+// the demo and registered by importing, so an embed needs KaTeX's stylesheet and not KaTeX.
+const typeset = import.meta.glob('./typeset/*.formulas');
 
 /** A slide of the registry: `load` fetches its demo once and keeps the promise. */
 function withDemo(meta: SlideMeta<ParamSpec>, fetch: () => Promise<Mount<ParamSpec>>): Slide<ParamSpec> {
@@ -76,5 +79,7 @@ function withDemo(meta: SlideMeta<ParamSpec>, fetch: () => Promise<Mount<ParamSp
 export const slides: readonly Slide<ParamSpec>[] = ORDER.flatMap((id) => {
   const meta = metas[`./${id}.ts`];
   const mount = mounts[`./${id}.mount.ts`];
-  return meta && mount ? [withDemo(meta, mount)] : [];
+  const formulas = typeset[`./typeset/${id}.formulas`];
+  const demo = mount && formulas ? (): Promise<Mount<ParamSpec>> => Promise.all([mount(), formulas()]).then(([m]) => m) : mount;
+  return meta && demo ? [withDemo(meta, demo)] : [];
 });

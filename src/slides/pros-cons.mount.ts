@@ -91,7 +91,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     crowd.visible = scene === 'crowd';
     const thing = scene === 'grass' ? 'blades' : 'people';
     formula.set(
-      `\\underbrace{${objects}}_{\\text{${thing}}} \\times \\underbrace{${avars}}_{\\text{avars}} \\times \\underbrace{${perAvar}}_{\\text{keys per avar}}`,
+      `\\underbrace{\\live{${objects}}}_{\\text{${thing}}} \\times \\underbrace{${avars}}_{\\text{avars}} \\times \\underbrace{\\live{${perAvar}}}_{\\text{keys per avar}}`,
     );
     big.textContent = total.toLocaleString('en-US');
     panel.describe(

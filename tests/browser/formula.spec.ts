@@ -30,5 +30,9 @@ test('a drag rewrites a live formula in place, and it reads as a fresh typeset o
   expect(fresh, 'typeset again after a change of the TeX').toBe(false);
   expect(await eqs.innerText()).toBe(patched);
   expect(patched).toContain('−'); // a true minus sign, as KaTeX typesets it
+  // Every formula came typeset by the build (the component's other frame from the slide's rest of
+  // them, src/slides/typeset/hermite.more.formulas): KaTeX's script was never fetched.
+  const scripts = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name.replace(/.*\//, '')));
+  expect(scripts.filter((n) => /^katex-.*\.js$/.test(n))).toEqual([]);
   expectClean(problems);
 });

@@ -20,6 +20,12 @@ for (const [n, id] of slideIds().entries()) {
     await expect(s).toHaveClass(/present/);
     await expect(s.locator('.mount-error')).toHaveCount(0);
     expect(await drawsInside(page, view), 'the first panel draws').toBe(true);
+    // Its formulas at the default state come typeset by the build: KaTeX's script is not fetched.
+    const katexJs = await page.evaluate(async () => {
+      await (window as unknown as { __deck: { typeset(): Promise<void> } }).__deck.typeset();
+      return performance.getEntriesByType('resource').filter((e) => /\/katex-[^/]*\.js$/.test(e.name)).length;
+    });
+    expect(katexJs, 'KaTeX loaded at the default state: rerun npm run formulas (src/slides/typeset/)').toBe(0);
     const alt = (await s.locator('.panel-alt').first().textContent()) ?? '';
     expect(alt.length, 'the drawing has a text alternative').toBeGreaterThan(8);
     expect(alt).not.toMatch(/NaN|undefined/);

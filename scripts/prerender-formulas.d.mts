@@ -1,0 +1,18 @@
+import type { Plugin } from 'vite';
+
+/** Formulas typeset at build time: each src/slides/typeset/<id>.formulas becomes a module of KaTeX's HTML. */
+export function prerenderFormulas(cut: {
+  liveNumbers: (tex: string) => { frame: string; values: string[] };
+  markedTex: (frame: string, values: readonly string[]) => string;
+  frameKey: (frame: string, display: boolean) => string;
+  options: object;
+}): Plugin;
+
+/** The module text of one `.formulas` file (exported for its unit test). */
+export function moduleFor(
+  text: string,
+  id: string,
+  cut: Parameters<typeof prerenderFormulas>[0],
+  formula: string,
+  more?: string | null,
+): string;

@@ -1,0 +1,55 @@
+// Formulas typeset at build time. src/slides/typeset/<id>.formulas lists, as JSON, the formulas a
+// slide's demo shows (`[display, tex]` pairs, recorded from the running deck by
+// `npm run formulas`; <id>.more.formulas, what other steps and states show); this plugin turns each file into a module that hands KaTeX's HTML of every
+// formula's frame to src/scene/formula.ts. A slide whose formulas are all listed then needs only
+// KaTeX's stylesheet at run time, not KaTeX (a third of the deck's script); any formula not listed
+// still loads KaTeX and is typeset as before. The frame cutting (liveNumbers, markedTex) comes in
+// from src/scene/live-numbers.ts through vite.config.ts, so the build and the runtime cut alike.
+import { existsSync, readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import katex from 'katex';
+
+/**
+ * @param {{ liveNumbers: (tex: string) => { frame: string; values: string[] };
+ *   markedTex: (frame: string, values: readonly string[]) => string;
+ *   frameKey: (frame: string, display: boolean) => string; options: object }} cut
+ */
+export function prerenderFormulas(cut) {
+  const formula = resolve('src/scene/formula.ts');
+  return {
+    name: 'keyframing:prerender-formulas',
+    enforce: 'pre',
+    load(id) {
+      if (!id.endsWith('.formulas')) return null;
+      this.addWatchFile(id);
+      const more = id.endsWith('.more.formulas') ? null : id.replace(/\.formulas$/, '.more.formulas');
+      return moduleFor(readFileSync(id, 'utf8'), id, cut, formula, more && existsSync(more) ? more : null);
+    },
+  };
+}
+
+/**
+ * The module of one `.formulas` file: `addTypeset([[key, html, values], …], more)`, each frame once;
+ * `more`, the slide's `.more.formulas` (its other steps and states), is fetched only when a formula
+ * is not among these.
+ */
+export function moduleFor(text, id, cut, formula, more = null) {
+  let list;
+  try {
+    list = JSON.parse(text);
+  } catch (err) {
+    throw new Error(`${id}: not JSON (${err.message})`, { cause: err });
+  }
+  if (!Array.isArray(list) || !list.every((e) => Array.isArray(e) && e.length === 2 && typeof e[0] === 'boolean' && typeof e[1] === 'string'))
+    throw new Error(`${id}: expected a JSON array of [display (boolean), tex (string)] pairs`);
+  const entries = new Map();
+  for (const [display, tex] of list) {
+    const { frame, values } = cut.liveNumbers(tex);
+    const key = cut.frameKey(frame, display);
+    if (entries.has(key)) continue;
+    const html = katex.renderToString(cut.markedTex(frame, values), { ...cut.options, displayMode: display });
+    entries.set(key, [key, html, values]);
+  }
+  const rest = more ? `, () => import(${JSON.stringify(more)})` : '';
+  return `import { addTypeset } from ${JSON.stringify(formula)};\naddTypeset(${JSON.stringify([...entries.values()])}${rest});\n`;
+}

@@ -1,0 +1,49 @@
+import { readdirSync, readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { moduleFor } from '../../scripts/prerender-formulas.mjs';
+import { frameKey, KATEX_OPTIONS, liveNumbers, markedTex } from '../../src/scene/live-numbers';
+import { ORDER } from '../../src/slides/index';
+
+const cut = { liveNumbers, markedTex, frameKey, options: KATEX_OPTIONS };
+const dir = 'src/slides/typeset';
+const files = readdirSync(dir).filter((f) => f.endsWith('.formulas'));
+
+/** The entries a `.formulas` module registers: `addTypeset([...])` parsed back. */
+function entries(file: string): [string, string, string[]][] {
+  const code = moduleFor(readFileSync(`${dir}/${file}`, 'utf8'), file, cut, '/formula.ts');
+  return JSON.parse(code.slice(code.indexOf('addTypeset(') + 'addTypeset('.length, code.lastIndexOf(')'))) as [string, string, string[]][];
+}
+
+describe('the formulas typeset at build time (src/slides/typeset)', () => {
+  it('belong to slides that exist', () => {
+    expect(files.length).toBeGreaterThan(20);
+    for (const f of files) expect(ORDER as readonly string[], f).toContain(f.replace(/(\.more)?\.formulas$/, ''));
+  });
+
+  it.each(files)('%s: every formula typesets without an error, each live number in a marked group', (file) => {
+    for (const [key, html, values] of entries(file)) {
+      expect(html, key).not.toContain('katex-error');
+      const marks = new Set([...html.matchAll(/data-kv="(\d+)"/g)].map((m) => Number(m[1])));
+      expect(marks.size, key).toBe(values.length);
+    }
+  });
+
+  it('keys a frame as the runtime does, so a state with other numbers finds it', () => {
+    const [key, , values] = entries(files[0]!)[0]!;
+    const d = key.startsWith('D');
+    let i = 0;
+    const other = key.slice(1).replace(/\uE000/g, () => (values[i++]!.includes('.') ? '9.99' : '\\live{7}'));
+    expect(frameKey(liveNumbers(other).frame, d)).toBe(key);
+  });
+
+  it('points the opening file at the rest of a slide\'s formulas, and the rest at nothing further', () => {
+    const text = '[[true, "a = 1.25"]]';
+    expect(moduleFor(text, 'a.formulas', cut, '/f.ts', '/x/a.more.formulas')).toContain(', () => import("/x/a.more.formulas"));');
+    expect(moduleFor(text, 'a.more.formulas', cut, '/f.ts')).toMatch(/\]\]\);\n$/);
+  });
+
+  it('rejects a file that is not a list of [display, tex] pairs, naming it', () => {
+    expect(() => moduleFor('{"a":1}', 'x.formulas', cut, '/f.ts')).toThrow(/x\.formulas: expected a JSON array/);
+    expect(() => moduleFor('[', 'y.formulas', cut, '/f.ts')).toThrow(/y\.formulas: not JSON/);
+  });
+});
