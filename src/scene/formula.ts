@@ -96,6 +96,35 @@ export function katexReady(): Promise<void> {
 }
 
 /**
+ * How far to stretch a matrix's rows (KaTeX's \\arraystretch) so that entries whose CSS line
+ * height is `lineHeight` do not overlap the next row: KaTeX puts rows 1.2 em apart at stretch 1.
+ * A touch-sized entry (the reflowing layout makes each one a 44 px target) needs rows that far
+ * apart; an ordinary one (line height 1.2 em, or unknown) leaves the matrix as it was.
+ */
+export function rowStretch(lineHeight: number, fontSize: number): number {
+  if (!(lineHeight > 0) || !(fontSize > 0)) return 1;
+  const s = lineHeight / (1.2 * fontSize);
+  // 8 % more than touching: an entry in KaTeX's math italic (s, p_i) stands a little taller than
+  // its line height around the main font's baseline, and two rows' boxes must still not meet
+  return s > 1.001 ? Math.ceil(s * 1.08 * 100) / 100 : 1;
+}
+
+/** Formulas with pointable matrix entries (kit/matrix-entries.ts), re-fitted when the layout changes. */
+const entryFormulas = new Set<Formula>();
+let layoutWatch: MutationObserver | null = null;
+function watchLayout(f: Formula): void {
+  entryFormulas.add(f);
+  // The reflowing layout is a class on the root (deck/reflow.ts); its CSS sizes the entries.
+  layoutWatch ??= new MutationObserver(() => {
+    for (const g of entryFormulas) {
+      if (g.el.isConnected) g.refit();
+      else entryFormulas.delete(g);
+    }
+  });
+  layoutWatch.observe(document.documentElement, { attributes: true, attributeFilter: ['class'] });
+}
+
+/**
  * A formula typeset by KaTeX into the DOM, or inserted as the build typeset it (KaTeX's own HTML,
  * with the numbers it was typeset with rewritten; the CSP allows its inline styles), and kept current cheaply: when only its numbers
  * change (a drag), the numbers are rewritten in place instead of typesetting again, which took
@@ -107,6 +136,8 @@ export class Formula {
   private frame: string | null = null;
   private values: string[] = [];
   private slots: HTMLElement[] = [];
+  /** \\arraystretch of the last typesetting (rowStretch of its entries). */
+  private stretch = 1;
 
   constructor(
     parent: HTMLElement,
@@ -140,19 +171,48 @@ export class Formula {
   render(): void {
     const { frame, values } = liveNumbers(this.tex);
     const key = frameKey(frame, this.display);
-    const pre = typeset.get(key);
+    // the build typeset each frame at KaTeX's own row spacing; stretched rows need KaTeX
+    const pre = this.stretch === 1 ? typeset.get(key) : undefined;
     if (!(pre ? cssReady : katex)) {
       if (!this.el.firstChild) this.el.textContent = ' ';
       waiting.add(this);
       if (pre) needCss();
-      else if (!needMore()) needKatex();
+      else if (this.stretch !== 1 || !needMore()) needKatex();
       return;
     }
     if (!shown.has(key)) shown.set(key, { tex: this.tex, display: this.display, prerendered: !!pre });
+    this.typeset(pre, frame, values, key);
+    if (!this.tex.includes('\\htmlData{entry=')) return;
+    watchLayout(this);
+    // measured once the caller's code has run: a slide often sets the formula's font size just
+    // after creating it, and the row spacing depends on it
+    queueMicrotask(() => this.refit());
+  }
+
+  /** Typeset again if the entries' CSS size asks for other row spacing than they were set with. */
+  refit(): void {
+    const e = this.el.querySelector('[data-entry]');
+    if (!e) return;
+    const cs = getComputedStyle(e);
+    const s = rowStretch(parseFloat(cs.lineHeight), parseFloat(cs.fontSize));
+    if (s === this.stretch) return;
+    this.stretch = s;
+    this.frame = null;
+    this.render();
+    typesetDone(); // the page below the formula moved
+  }
+
+  private typeset(pre: Typeset | undefined, frame: string, values: string[], key: string): void {
     this.frame = null;
     try {
       if (pre) this.el.innerHTML = pre.html;
-      else katex!.render(markedTex(frame, values), this.el, { displayMode: this.display, ...KATEX_OPTIONS });
+      else
+        katex!.render(markedTex(frame, values), this.el, {
+          displayMode: this.display,
+          ...KATEX_OPTIONS,
+          // every matrix of the formula, so a tagged M beside an untagged vector keeps one rhythm
+          macros: this.stretch === 1 ? {} : { '\\arraystretch': String(this.stretch) },
+        });
       // KaTeX lays a matrix out column by column: find each number by its mark, not by DOM order.
       const slots: HTMLElement[] = [];
       for (const e of this.el.querySelectorAll<HTMLElement>('[data-kv]')) slots[Number(e.dataset.kv)] = e;
