@@ -94,7 +94,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     true,
     'continuity-defs',
   );
-  para(side, 'Comb: teeth as long as the curvature κ; a step in the teeth or in κ(u) is a curvature jump.', 'continuity-comb-note');
+  para(side, 'Comb teeth: κ; a step is a curvature jump.', 'continuity-comb-note');
   const btns = el('div', 'continuity-presets', side);
   for (const k of Object.keys(PRESETS)) {
     const pr = PRESETS[k]!;
@@ -105,7 +105,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const arcOut = readout(side, 'Arcs:');
   const cubOut = readout(side, 'Cubics:');
   predict(side, ctx, {
-    question: 'The arcs meet with the same tangent. Is the joint C1 or C2?',
+    question: 'Same tangent at the joint: C1 or C2?',
     guess: { key: 'guess', legend: 'Your prediction', labels: { C1: 'C1 only', C2: 'C2: it looks smooth' } },
     verdict: (p) => continuityVerdict(p.guess, continuityAt(slideArcs(p), 0.5, 1e-6).k),
   });

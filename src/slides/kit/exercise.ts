@@ -40,7 +40,22 @@ export function exercise<S extends ParamSpec & { tries: IntField }>(
   const box = el('details', 'exercise', parent);
   box.dataset.exercise = info.id;
   box.open = ctx.embed || ctx.print || tries() > 0;
-  el('summary', 'exercise-title', box, `Exercise: ${info.title}`);
+  const summary = el('summary', 'exercise-title', box, `Exercise: ${info.title}`);
+  // In one column (a narrow embed, a phone, the study view) the exercise is at the end of the side
+  // column, screens below the pictures: a button at the top of the slide goes there and opens it.
+  // Shown only in the reflowing layout (exercise.css); the projector slide has it in view.
+  if (!ctx.print) {
+    const jump = document.createElement('button');
+    jump.type = 'button';
+    jump.className = 'control-button exercise-jump';
+    jump.textContent = `Exercise: ${info.title} ↓`;
+    ctx.root.prepend(jump);
+    jump.addEventListener('click', () => {
+      box.open = true;
+      box.scrollIntoView({ block: 'start', behavior: ctx.reducedMotion ? 'auto' : 'smooth' });
+      summary.focus({ preventScroll: true });
+    });
+  }
   el('p', 'exercise-task', box, info.task);
   if (opts.answer) {
     const wrap = el('label', 'control exercise-answer', box);
