@@ -44,3 +44,4 @@ export * from './grid-range';
 export * from './runge-fit';
 export * from './export-css';
 export * from './export-path';
+export * from './ray-plane';

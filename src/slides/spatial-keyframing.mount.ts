@@ -1,4 +1,4 @@
-import { gridRange, linearSpline, spatialKeyframes, type Curve } from '../math';
+import { gridRange, linearSpline, rayAtZ, spatialKeyframes, type Curve } from '../math';
 import { Dots } from '../scene/dots';
 import { Handle } from '../scene/handle';
 import { Polyline } from '../scene/polyline';
@@ -140,8 +140,14 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     max: CURSOR_BOX.max,
     color: color('object'),
     // A plain drag moves the cursor in x and y only; depth is the slider's (a drag on the screen
-    // plane would change z too, unasked).
-    constrain: (q) => [q[0]!, q[1]!, ctx.params.cursor[0]![2]!],
+    // plane would change z too, unasked). The point is where the pointer's ray from the eye meets
+    // the cursor's plane z = const, so it stays under the pointer however the view is tilted.
+    constrain: (q) => {
+      const z = ctx.params.cursor[0]![2]!;
+      const eye = space.camera.position;
+      const hit = rayAtZ([eye.x, eye.y, eye.z], q, z) ?? [q[0]!, q[1]!, z];
+      return hit.map((v, i) => Math.min(CURSOR_BOX.max[i]!, Math.max(CURSOR_BOX.min[i]!, v)));
+    },
     onMove: (q, phase) => {
       clock.pause();
       const patch: { cursor: number[][]; path?: number[][] } = { cursor: [q] };

@@ -36,7 +36,19 @@ test('teaching pictures: frames, moved segments, fixed depth, weights, small mul
 
   await goTo(page, 'spatial-keyframing');
   const z0 = ((await params(page)) as { cursor: number[][] }).cursor[0]![2];
-  await drag(page, 'spatial-keyframing', 'cursor', -50, -60);
+  const grip = section(page, 'spatial-keyframing').locator('[aria-label^="cursor"]').first();
+  const centre = async (): Promise<[number, number]> => {
+    const b = (await grip.boundingBox())!;
+    return [b.x + b.width / 2, b.y + b.height / 2];
+  };
+  const [gx, gy] = await centre();
+  // one jump of the pointer (a fast flick: no chain of small moves to converge on it)
+  await page.mouse.move(gx, gy);
+  await page.mouse.down();
+  await page.mouse.move(gx - 50, gy - 60);
+  await page.mouse.up();
+  // in the tilted view the point lands under the pointer (1.5 px: the state is quantised to 0.01)
+  await expect.poll(async () => Math.max(...(await centre()).map((v, i) => Math.abs(v - [gx - 50, gy - 60][i]!)))).toBeLessThan(1.5);
   const after = ((await params(page)) as { cursor: number[][] }).cursor[0]!;
   expect(after[2], 'a plain drag keeps the depth').toBe(z0);
   expect(after[0]).not.toBe(0);
