@@ -45,3 +45,4 @@ export * from './runge-fit';
 export * from './export-css';
 export * from './export-path';
 export * from './ray-plane';
+export * from './nearest-t';
