@@ -68,7 +68,15 @@ test('continuity κ(u), equal-u ticks, matrix entries, product step-through, hod
   await expect(s.locator('[data-entry="h-0-2"].entry-lit')).toHaveCount(1);
   await expect(s.locator('[data-entry^="c-2-"].entry-lit')).toHaveCount(4);
   await expect(s.locator('.world-label', { hasText: 'P′(0) × 1' })).toBeVisible();
-  await s.locator('[data-entry="mb-0-0"]').focus();
+  // every entry of the product is hit where it is shown (no KaTeX box over it), so hover reaches it
+  const missed = await s.locator('[data-entry]').evaluateAll((es) =>
+    es.filter((e) => {
+      const r = e.getBoundingClientRect();
+      return document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2)?.closest('[data-entry]') !== e;
+    }).map((e) => (e as HTMLElement).dataset.entry),
+  );
+  expect(missed, 'entries covered by another box').toEqual([]);
+  await s.locator('[data-entry="mb-0-0"]').hover();
   await expect(s.locator('.world-label', { hasText: 'p1 × −1' })).toBeVisible();
   expectClean(problems);
 });
