@@ -15,6 +15,7 @@ import { TANGENT_NOTE, TANGENT_SCALE } from './kit/tangent-rig';
 import type slide from './bezier-composite';
 import type { SlideContext, SlideInstance } from './types';
 import './catmull-rom.css'; // the predict box under the panel
+import './bezier-composite.css';
 import { bezierG1 } from './exercises/curves';
 import { exercise } from './kit/exercise';
 import { copyAs, curveItems } from './kit/copy-as';
@@ -81,7 +82,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     guess: { key: 'guess', legend: 'Your prediction', labels: GUESSES },
     verdict: (p) => VERDICTS[p.guess],
   });
-  new Formula(answer, `G^1:\\ p_3,\\,p_4,\\,p_5 \\text{ collinear} \\qquad C^1:\\ p_4 - p_3 = p_5 - p_4`);
+  // two formulas that share a line where it is wide enough and wrap where it is not (a phone, an
+  // embed, print): one TeX line ran past its column
+  const conditions = el('div', 'bc-conditions', answer);
+  new Formula(conditions, `G^1:\\ p_3,\\,p_4,\\,p_5 \\text{ collinear}`, false);
+  new Formula(conditions, `C^1:\\ p_4 - p_3 = p_5 - p_4`, false);
 
   const polygon = new Polyline({ capacity: 7, width: 3, color: surface().faint });
   const curve = new CurveLine(300, { width: 5, color: color('bezier') });

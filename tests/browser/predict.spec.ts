@@ -16,6 +16,12 @@ for (const mode of ['deck', 'embed'] as const) {
     await expect(box.locator('.predict-answer')).toBeVisible();
     await expect(box.getByRole('button', { name: 'Reveal the answer' })).toBeHidden();
     await expect(box.locator('.predict-verdict')).toContainText('Right for the slope');
+    // the answer's G1 and C1 conditions stay inside the box (they wrap rather than run past it)
+    const past = await box.evaluate((b) => {
+      const r = b.getBoundingClientRect();
+      return [...b.querySelectorAll('.bc-conditions .katex')].map((k) => Math.max(0, k.getBoundingClientRect().right - r.right, r.left - k.getBoundingClientRect().left));
+    });
+    expect(past).toEqual([0, 0]);
     // Changing the prediction after the reveal updates the verdict.
     await box.getByLabel('anywhere: the joint is always smooth').check();
     await expect(box.locator('.predict-verdict')).toContainText('Not quite');
