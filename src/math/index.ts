@@ -46,4 +46,5 @@ export * from './grid-range';
 export * from './runge-fit';
 export * from './export-css';
 export * from './export-path';
+export * from './ray-plane';
 export * from './nearest-t';
