@@ -4,8 +4,10 @@ import { Polyline } from '../scene/polyline';
 import { color } from '../scene/theme';
 import { clockBar } from './kit/clock-bar';
 import { slider } from './kit/controls';
+import { scrubPlot } from './kit/scrub';
 import { fmt, PathRunner, quantityPlot } from './kit/ease-views';
 import { bullets, readout, row, split } from './kit/layout';
+import { copyAs, easingItems } from './kit/copy-as';
 import { MAX_FRAMES } from './ease-in-out';
 import type slide from './ease-in-out';
 import type { SlideContext, SlideInstance } from './types';
@@ -73,7 +75,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     sPlot.panel.invalidate();
     draw(clock.t);
   };
+  runner.scrub(clock);
+  scrubPlot(sPlot, clock);
   clock.onTick(draw);
+  copyAs(side, () => easingItems(sineEase));
   ctx.onParams(update);
   update();
 }
