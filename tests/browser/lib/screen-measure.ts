@@ -197,7 +197,10 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
       continue;
     }
     const hit = document.elementFromPoint(cx, cy);
-    if (!hit || !(a.contains(hit) || (label && label.contains(hit) && a.tagName === 'INPUT'))) {
+    // A scrub (kit/scrub.ts: the moving object, a plot's cursor) lies under its panel's handles by
+    // design, and moves with the clock: caught passing a key, the key is on top for that moment.
+    const passing = a.classList.contains('scrub') && !!hit?.closest('.handle') && panelOf(hit!) === panelOf(a);
+    if (!passing && (!hit || !(a.contains(hit) || (label && label.contains(hit) && a.tagName === 'INPUT')))) {
       problems.push(`${at}: ${name} is covered at its centre by ${hit ? describe(hit) : 'nothing'}`);
     }
     if (o.touch) {
