@@ -14,6 +14,7 @@ import { katexReady } from '../scene/formula';
 import { pointHandles } from './kit/point-handles';
 import { equalUTicks } from './kit/equal-u';
 import { TANGENT_NOTE, TANGENT_SCALE } from './kit/tangent-rig';
+import { copyAs, curveItems } from './kit/copy-as';
 import type slide from './catmull-rom-matrix';
 import type { SlideContext, SlideInstance } from './types';
 import './catmull-rom-matrix.css';
@@ -150,6 +151,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     max: [BOUNDS.x[1], BOUNDS.y[1]],
     color: (i) => (i === 1 || i === 2 ? color('catmullRom') : color('key')),
   });
+  // the one segment p2 → p3 with p1, p4 as its ends: as Bézier segments (three.js's CatmullRomCurve3
+  // would draw p1 → p4 through all four)
+  copyAs(side, () => curveItems(crSegment(ctx.params.p, ctx.params.s)));
   ctx.onParams(update);
   update();
   return { dispose: () => off.forEach((f) => f()) };

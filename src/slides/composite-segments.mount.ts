@@ -8,6 +8,7 @@ import { choices } from './kit/controls';
 import { bullets, el, readout, split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
 import { N, SCHEMES } from './composite-segments';
+import { copyAs, curveItems } from './kit/copy-as';
 import type slide from './composite-segments';
 import type { SlideContext, SlideInstance } from './types';
 import './kit/world-label.css'; // builds .world-label labels itself
@@ -127,6 +128,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     );
     panel.invalidate();
   };
+  copyAs(side, () => {
+    const { scheme, pts } = ctx.params;
+    // Catmull-Rom here extrapolates its ends as three.js does: its CatmullRomCurve3 is the same curve
+    return curveItems(BUILD[scheme](pts), scheme === 'catmullRom' ? { points: pts, tension: 0.5 } : undefined);
+  });
   ctx.onParams(update);
   update();
 }

@@ -1,4 +1,4 @@
-import { bezierSpline, catmullRomSpline, continuityAt, hermiteSpline, lagrangeCurve, linearSpline, naturalSpline, type Curve, type Point, sampleAtU } from '../math';
+import { bezierSpline, catmullRomSpline, continuityAt, hermiteSpline, lagrangeCurve, linearSpline, naturalSpline, type Curve, type PiecewiseCubic, type Point, sampleAtU } from '../math';
 import { CurveLine } from '../scene/curve-line';
 import { num as fmt } from '../scene/formula';
 import { Polyline } from '../scene/polyline';
@@ -6,6 +6,7 @@ import { color, surface, type Scheme } from '../scene/theme';
 import { toggle } from './kit/controls';
 import { el, para, split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
+import { copyAs, curveItems } from './kit/copy-as';
 import type slide from './curves-summary';
 import type { SlideContext, SlideInstance } from './types';
 import '../scene/plot.css'; // the measured list is a plot legend
@@ -224,6 +225,14 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     max: [BOUNDS.x[1], BOUNDS.y[1]],
     color: color('key'),
   });
+  // every cubic scheme shown, by name (Lagrange is one polynomial of degree 6: no exact cubic Béziers)
+  const cubic = (c: Curve): c is PiecewiseCubic => 'hermiteGeometry' in c && c.degree <= 3;
+  copyAs(side, () =>
+    ROWS.filter((r) => ctx.params[r.key]).flatMap((r) => {
+      const c = r.build(ctx.params.p);
+      return cubic(c) ? curveItems(c, r.key === 'catmullRom' ? { points: ctx.params.p, tension: 0.5 } : undefined, r.name.replace('*', '')) : [];
+    }),
+  );
   ctx.onParams(update);
   update();
 }

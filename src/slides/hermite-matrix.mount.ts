@@ -9,6 +9,7 @@ import { entriesOf, entryFocus, light, taggedMatrix } from './kit/matrix-entries
 import { WorldLabel } from './kit/world-label';
 import { equalUTicks } from './kit/equal-u';
 import { TANGENT_NOTE, tangentRig, tipOf } from './kit/tangent-rig';
+import { copyAs, curveItems } from './kit/copy-as';
 import type slide from './hermite-matrix';
 import type { SlideContext, SlideInstance } from './types';
 import './hermite.css';
@@ -94,6 +95,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       showLit();
     }),
   ];
+  copyAs(side, () => curveItems(hermiteSpline(ctx.params.p, ctx.params.t)));
   ctx.onParams(update);
   update();
   return { dispose: () => off.forEach((f) => f()) };

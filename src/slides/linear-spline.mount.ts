@@ -9,6 +9,7 @@ import { clockBar } from './kit/clock-bar';
 import { split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
 import { equalUTicks } from './kit/equal-u';
+import { copyAs, curveItems } from './kit/copy-as';
 import type slide from './linear-spline';
 import type { SlideContext, SlideInstance } from './types';
 import './hermite.css';
@@ -77,6 +78,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const u = Math.round(t * 100) / 100;
     if (Math.abs(u - ctx.params.u) > 1e-6) ctx.set({ u }, { commit: !clock.playing });
   });
+  copyAs(side, () => curveItems(linearSpline(ctx.params.pts)));
   ctx.onParams(update);
   update();
 }

@@ -10,6 +10,7 @@ import { slider } from './kit/controls';
 import { bullets, el, row, split } from './kit/layout';
 import { pointHandles } from './kit/point-handles';
 import { R } from './space-curve';
+import { copyAs, curveItems } from './kit/copy-as';
 import type slide from './space-curve';
 import type { SlideContext, SlideInstance } from './types';
 import './kit/world-label.css'; // builds .world-label labels itself
@@ -122,6 +123,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     );
     view.invalidate();
   };
+  // 3-D: three.js code only (an SVG path has no z); the spline extrapolates its ends as three.js does
+  copyAs(side, () => curveItems(catmullRomSpline(ctx.params.keys), { points: ctx.params.keys, tension: 0.5 }));
   ctx.onParams(update);
   update();
 }

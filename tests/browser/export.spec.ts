@@ -12,6 +12,10 @@ import {
   svgPathData,
   bezierSpline,
   hermiteSpline,
+  linearSpline,
+  naturalSpline,
+  threeBezierCode,
+  threeCatmullRomCode,
   uAtArcLength,
   type PiecewiseCubic,
   type SpeedProfile,
@@ -63,6 +67,8 @@ const CURVES: [string, PiecewiseCubic, PiecewiseCubic][] = [
   ['Catmull-Rom', catmullRomSpline(keys, { tension: 0.5 }), catmullRomSpline(scaled(keys), { tension: 0.5 })],
   ['Hermite', hermiteSpline([[-1.6, -0.7], [1.6, 0.6]], [[1.5, 3.6], [2.1, -2.7]]), hermiteSpline(scaled([[-1.6, -0.7], [1.6, 0.6]]), scaled([[1.5, 3.6], [2.1, -2.7]]))],
   ['Bézier', bezierSpline([[-1.5, -0.7], [-0.9, 0.8], [0.7, 0.9], [1.5, -0.5]]), bezierSpline(scaled([[-1.5, -0.7], [-0.9, 0.8], [0.7, 0.9], [1.5, -0.5]]))],
+  ['linear', linearSpline(keys), linearSpline(scaled(keys))],
+  ['natural', naturalSpline(keys), naturalSpline(scaled(keys))],
 ];
 
 test('SVG path d: getTotalLength and getPointAtLength against arcLength and the curve', async ({ page }) => {
@@ -101,5 +107,40 @@ test('Copy as … on a slide: the menu lists the formats and copies the CSS easi
   await expect(menu.locator('.copy-as-status')).toHaveText('Copied: CSS linear() easing.');
   const text = await page.evaluate(() => navigator.clipboard.readText());
   expect(text).toBe(cssLinear(parabolicEase(0.3, 0.7)).css);
+  expectClean(problems);
+});
+
+/** The slides of issue 16 that copy their curves, and what each copies from its own state. */
+type P = Record<string, unknown> & { p: number[][]; pts: number[][]; keys: number[][]; t: number[][]; s: number; scheme: string };
+const crSegment = (v: P): PiecewiseCubic => catmullRomSpline([v.p[1]!, v.p[2]!], { tension: v.s, ends: { before: v.p[0]!, after: v.p[3]! } });
+const COPIES: [string, string, (v: P) => string][] = [
+  ['linear-spline', 'SVG path d', (v) => svgPathData(linearSpline(v.pts))],
+  ['composite-segments', 'SVG path d', (v) => svgPathData(catmullRomSpline(v.pts))],
+  ['curves-summary', 'natural spline: SVG path d', (v) => svgPathData(naturalSpline(v.p))],
+  ['hermite-matrix', 'three.js: CurvePath', (v) => threeBezierCode(hermiteSpline(v.p, v.t))],
+  ['catmull-rom-matrix', 'SVG path d', (v) => svgPathData(crSegment(v))],
+  ['space-curve', 'three.js: CatmullRomCurve3', (v) => threeCatmullRomCode(v.keys, 0.5)],
+];
+
+test('Copy as … on the curve slides: each copies its own curve; a 3-D curve offers no SVG', async ({ page, context, problems }) => {
+  test.setTimeout(90_000);
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+  await open(page, `#/${COPIES[0]![0]}`);
+  for (const [id, label, expected] of COPIES) {
+    await page.evaluate((x) => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo(x), id);
+    const menu = section(page, id).locator('.copy-as');
+    await menu.locator('summary').click();
+    const item = menu.getByRole('button', { name: label });
+    await item.first().click();
+    await expect(menu.locator('.copy-as-status')).toContainText('Copied: ');
+    const v = (await page.evaluate(() => (window as unknown as { __deck: { params(): unknown } }).__deck.params())) as P;
+    expect(await page.evaluate(() => navigator.clipboard.readText()), id).toBe(expected(v));
+    if (id === 'space-curve') await expect(menu.getByRole('button', { name: /SVG/ })).toHaveCount(0);
+    if (id === 'curves-summary') {
+      // one pair per cubic scheme shown; Lagrange (degree 6) is not offered as cubic Béziers
+      await expect(menu.getByRole('button', { name: /Lagrange/ })).toHaveCount(0);
+      await expect(menu.getByRole('button', { name: /^natural spline: / })).toHaveCount(2);
+    }
+  }
   expectClean(problems);
 });

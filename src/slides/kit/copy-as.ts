@@ -15,6 +15,8 @@ import './copy-as.css';
 export interface CopyItem {
   readonly label: string;
   readonly text: string;
+  /** What "Copied: …" names (default: the label up to its first colon). */
+  readonly short?: string;
 }
 
 /** A cubic-bezier() counts as a good fit below this largest distance error (it is offered above too, with its error). */
@@ -31,14 +33,18 @@ export function easingItems(profile: SpeedProfile): CopyItem[] {
   ];
 }
 
-/** A 2-D curve: SVG path data (y up → down), three.js Bézier segments, and for Catmull-Rom its three.js curve. */
-export function curveItems(curve: PiecewiseCubic, catmullRom?: { points: readonly Point[]; tension: number }): CopyItem[] {
+/**
+ * A curve: SVG path data (y up → down; 2-D curves only, SVG has no z), three.js Bézier segments, and
+ * for Catmull-Rom its three.js curve. `name` starts each label where a slide offers several curves.
+ */
+export function curveItems(curve: PiecewiseCubic, catmullRom?: { points: readonly Point[]; tension: number }, name?: string): CopyItem[] {
+  const pre = name ? `${name}: ` : '';
   const items: CopyItem[] = [
-    { label: 'SVG path d (cubic Béziers, y flipped for SVG)', text: svgPathData(curve) },
-    { label: 'three.js: CurvePath of CubicBezierCurve3', text: threeBezierCode(curve) },
+    ...(curve.dimension === 2 ? [{ label: `${pre}SVG path d (cubic Béziers, y flipped for SVG)`, text: svgPathData(curve), short: `${pre}SVG path d` }] : []),
+    { label: `${pre}three.js: CurvePath of CubicBezierCurve3`, text: threeBezierCode(curve), short: `${pre}three.js` },
   ];
   if (catmullRom)
-    items.push({ label: `three.js: CatmullRomCurve3, tension ${catmullRom.tension}`, text: threeCatmullRomCode(catmullRom.points, catmullRom.tension) });
+    items.push({ label: `${pre}three.js: CatmullRomCurve3, tension ${catmullRom.tension}`, short: `${pre}three.js`, text: threeCatmullRomCode(catmullRom.points, catmullRom.tension) });
   return items;
 }
 
@@ -74,7 +80,7 @@ export function copyAs(parent: HTMLElement, items: () => CopyItem[]): HTMLDetail
         try {
           void navigator.clipboard.writeText(item.text).then(() => {
             shown.hidden = true;
-            status.textContent = `Copied: ${item.label.split(':')[0]}.`;
+            status.textContent = `Copied: ${item.short ?? item.label.split(':')[0]}.`;
           }, fallback);
         } catch {
           fallback();
