@@ -60,6 +60,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     bounds: { x: [-2, 2], y: [-1.1, 1.2] },
     caption: `Control polygon and curve; ${TANGENT_NOTE}: P′(0)/3, P′(1)/3`,
   });
+  // P(u) = Uᵀ H C B over the product it names (in the side column it pushed Copy as … off the slide)
+  compact(new Formula(main, 'P(u) = U^T H\\,C\\,[p_1 \\cdots p_4]^T = U^T M_B\\,[p_1 \\cdots p_4]^T'));
   // the lecture's Hermite × conversion, and its product, the Bézier matrix, on one line
   const product = compact(new Formula(main, ''));
   // the step-through of H × C: buttons, and the entry just built as its four products
@@ -99,7 +101,6 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       `\\begin{gathered} P(0) = p_1,\\; P(1) = p_4 \\\\ P'(0) = 3(p_2 - p_1),\\; P'(1) = 3(p_4 - p_3) \\end{gathered}`,
     ),
   );
-  compact(new Formula(side, 'P(u) = U^T H\\,C\\,[p_1 \\cdots p_4]^T = U^T M_B\\,[p_1 \\cdots p_4]^T'));
   const t0 = readout(side, 'P′(0) =');
   slider(side, ctx, 'u', { label: 'u' });
   toggle(side, ctx, 'casteljau', 'de Casteljau at u: q = lerps of p, r = of q');
@@ -204,7 +205,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const shown = h.at(u);
     hodoArrow.set([0, 0], shown, 14 / Math.max(1e-6, hodo.pixelsPerUnit()));
     hodoLabel.set(shown, `P′(${fmt(u)})`);
-    hodoZero.set([0, 0]);
+    hodoZero.set([-0.14, -0.2]); // below-left of the origin: the arrow's label sits above-right of its tip
     hodo.describe(
       `The hodograph of the Bézier curve: P′(u) drawn from the origin, a parabola-like quadratic curve from 3(p2 − p1) = (${fmt(ctl[0]![0]!)}, ${fmt(ctl[0]![1]!)}) to 3(p4 − p3) = (${fmt(ctl[2]![0]!)}, ${fmt(ctl[2]![1]!)}). At u = ${fmt(u)}, P′ = (${fmt(d[0]!)}, ${fmt(d[1]!)}), speed ${fmt(Math.hypot(d[0]!, d[1]!))}.`,
     );
