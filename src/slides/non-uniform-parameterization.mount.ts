@@ -9,7 +9,7 @@ import { clockBar } from './kit/clock-bar';
 import { scrubPath, scrubPlot } from './kit/scrub';
 import { describeWhenStill } from './kit/describe-still';
 import { slider } from './kit/controls';
-import { atStep, bullets, el, para, row, split } from './kit/layout';
+import { atStep, bullets, el, keepTogether, para, row, split } from './kit/layout';
 import type slide from './non-uniform-parameterization';
 import type { SlideContext, SlideInstance } from './types';
 import './non-uniform-parameterization.css';
@@ -131,7 +131,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     if (k !== shownStep) {
       shownStep = k;
       law.set(`u_2 - u_1 = ${num(t2 - t1)} \\;\\neq\\; s(u_2) - s(u_1) = ${num(fracU)}`);
-      stepOut.textContent = `In this step Δt = ${num(t2 - t1)}, uniform u covers ${Math.round(100 * fracU)} %, uniform s ${Math.round(100 * fracS)} % of the path`;
+      stepOut.textContent = keepTogether(`In this step Δt = ${num(t2 - t1)}, uniform u covers ${Math.round(100 * fracU)} %, uniform s ${Math.round(100 * fracS)} % of the path`);
     }
     const textU = `u = ${t.toFixed(2)}, ${percentOfPath(t)} % of the path`;
     if (textU !== tagU) byU.tag.textContent = tagU = textU;
