@@ -13,6 +13,7 @@ import { predict } from './kit/predict';
 import { bullets, readout, row, split } from './kit/layout';
 import type slide from './speed-control';
 import type { SlideContext, SlideInstance } from './types';
+import './speed-control.css';
 
 const PROFILES = { constant: constantSpeed, ease: sineEase } as const;
 
@@ -47,6 +48,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     caption: 'Distance–time plot s(t)',
   });
   plot.panel.el.style.flex = '1';
+  // Square drawing area (at most as tall as it is wide), centred in the column: slope 1 at 45°.
+  plot.panel.el.classList.add('speed-control-square');
   const clock = ctx.stage.clock({ duration: 4, loop: true, autoplay: true, start: 0.35 });
   clockBar(main, clock);
 
