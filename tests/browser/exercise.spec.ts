@@ -4,7 +4,7 @@ import { expect, expectClean, open, params, section, test } from './fixtures';
 
 /**
  * An exercise end to end (kit/exercise.ts), on the parabolic ease (decel-twice: D = 2A): a wrong
- * try says why and brings the hint, Show solution moves the sliders to a passing state, and the
+ * try says why and brings the hint, Show solution moves the knots to a passing state, and the
  * next check is right; by keyboard only; the attempts are in the permalink and, in the deck, in the
  * session's progress that the index slide shows.
  */
@@ -37,7 +37,8 @@ for (const mode of ['deck', 'embed'] as const) {
     await page.keyboard.press('Space');
     await expect(verdict).toContainText('Solution: A = 4.301, D = 8.602: D/A = 2.000');
     expect(await params(page)).toMatchObject({ t1: 0.3, t2: 0.85, tries: 1 });
-    await expect(section(page, 'parabolic-ease').locator('input[type=range]:not(.clock-scrub)').nth(1)).toHaveValue('0.85');
+    // t1 and t2 are the knots on v(t) (the slide has no sliders for them): handles with role slider.
+    await expect(section(page, 'parabolic-ease').getByRole('slider', { name: 't2', exact: true })).toHaveAttribute('aria-valuenow', '0.850');
 
     // Checked again: right, the second attempt.
     await box.getByRole('button', { name: 'Check' }).click();
@@ -47,7 +48,7 @@ for (const mode of ['deck', 'embed'] as const) {
     await expect(box.locator('.exercise-tries')).toHaveText('Checked 2 times.');
 
     // A change of the state hides the verdict that judged the old one.
-    await section(page, 'parabolic-ease').locator('input[type=range]:not(.clock-scrub)').first().focus();
+    await section(page, 'parabolic-ease').getByRole('slider', { name: 't1', exact: true }).focus();
     await page.keyboard.press('ArrowLeft');
     await expect(verdict).toBeHidden();
 
