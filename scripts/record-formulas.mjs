@@ -119,5 +119,9 @@ try {
   }
 } finally {
   await browser.close();
-  server.stop();
+  try {
+    server.stop();
+  } catch {
+    // the preview server has already gone
+  }
 }

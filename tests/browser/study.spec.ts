@@ -161,7 +161,8 @@ test('a deep link lands on its section with its state; the address follows the r
   expect(Math.abs(top), 'the section is at the top of the window').toBeLessThan(40);
   expect(await study(page, (s) => s.reading())).toBe('hermite');
   // The link's state reached the demo: its state and its control.
-  expect((await study(page, (s) => s.params('hermite')))?.component).toBe('y');
+  // (its demo mounts once its chunks have arrived, which under load can be after the page is ready)
+  await expect.poll(async () => (await study(page, (s) => s.params('hermite')))?.component).toBe('y');
   await expect(hermite.locator('input[type="radio"][value="y"]')).toBeChecked();
   expect(await page.evaluate(() => location.hash)).toBe('#/hermite?component=y');
   await expect(page.locator('.study-switch')).toHaveAttribute('href', /\?view=slides#\/hermite\?component=y$/);
@@ -214,5 +215,13 @@ test('a deep link lands on its section with its state; the address follows the r
   await expect(notice).toHaveCount(0);
   expect(await page.evaluate(() => history.length)).toBe(before);
   expect(await glContexts(page)).toBe(1);
+
+  // The exercises' index is a section of its own, and its links go to the exercises within the page.
+  await page.evaluate(() => (location.hash = '#/exercises'));
+  const index = page.locator('section[data-slide="exercises"]');
+  await expect(index.locator('li[data-exercise]')).toHaveCount(13);
+  await index.locator('li[data-exercise="continuity-c2"] a').click();
+  await expect.poll(() => study(page, (s) => s.reading())).toBe('continuity');
+  await expect(page.locator('section[data-slide="continuity"] .exercise[data-exercise="continuity-c2"]')).toHaveCount(1);
   expectClean(problems);
 });
