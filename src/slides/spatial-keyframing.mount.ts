@@ -100,7 +100,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const thumbs = POSES.map((_, i) => new RigFigure(color('key'), { width: 5, scale: 0.55, offset: THUMBS[i], opacity: 0.85 }));
   thumbs.forEach((t, i) => {
     t.setPose(POSES[i]!);
-    new WorldLabel(posePanel, `${String.fromCharCode(65 + i)}`, color('key')).set([THUMBS[i]![0] - 0.12, THUMBS[i]![1] + 0.3]);
+    // above the thumbnail's root, kept off the panel's left edge (A's root is at x = −1.75, the edge at −1.9)
+    new WorldLabel(posePanel, `${String.fromCharCode(65 + i)}`, color('key')).set([Math.max(-1.68, THUMBS[i]![0] - 0.12), THUMBS[i]![1] + 0.3]);
   });
   const figure = new RigFigure(color('object'));
   posePanel.add(...thumbs.flatMap((t) => t.objects), ...figure.objects);
