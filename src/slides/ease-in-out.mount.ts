@@ -7,6 +7,7 @@ import { slider } from './kit/controls';
 import { scrubPlot } from './kit/scrub';
 import { fmt, PathRunner, quantityPlot } from './kit/ease-views';
 import { bullets, readout, row, split } from './kit/layout';
+import { copyAs, easingItems } from './kit/copy-as';
 import { MAX_FRAMES } from './ease-in-out';
 import type slide from './ease-in-out';
 import type { SlideContext, SlideInstance } from './types';
@@ -77,6 +78,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   runner.scrub(clock);
   scrubPlot(sPlot, clock);
   clock.onTick(draw);
+  copyAs(side, () => easingItems(sineEase));
   ctx.onParams(update);
   update();
 }
