@@ -109,7 +109,12 @@ test('speed slides: labelled jumps after the reveal, an a axis that ranges itsel
   const screen = (p: readonly number[]): [number, number] => [k1[0] + (p[0]! - a[0]!) * scale, k1[1] - (p[1]! - a[1]!) * scale];
   const motion = moveAlong(catmullRomSpline(ARC_KEYS), sineEase, { samples: 20 });
 
-  await page.evaluate(() => (window as unknown as { __deck: { pause(): void } }).__deck.pause());
+  // Start from t = 0.5, where P is clear of every key: a key's handle and its touch area lie above the
+  // object (the keys are the state), so a press beside a key takes the key.
+  const clearOfKeys = Math.min(...ARC_KEYS.map((k) => Math.hypot(...([0, 1] as const).map((i) => screen(motion(0.5))[i] - screen(k)[i]))));
+  expect(clearOfKeys).toBeGreaterThan(40);
+  await bar.locator('.clock-scrub').fill('0.5'); // the clock bar's scrub pauses
+  await expect(object).toHaveAttribute('aria-valuenow', '0.50');
   const target = screen(motion(0.7));
   await drag(page, await centre(object), target);
   const t = await clockT(bar);
@@ -122,13 +127,15 @@ test('speed slides: labelled jumps after the reveal, an a axis that ranges itsel
   const typeset = (v: number): string => v.toFixed(2).replace('-', '−').replace('.', '\\.'); // KaTeX's minus
   await expect(pipe.locator('.arc-chain')).toContainText(new RegExp(`\\(\\s*${typeset(p[0]!)}\\s*,\\s*${typeset(p[1]!)}\\s*\\)`));
 
-  // The table's cursor, grabbed while the clock plays (scrubbing pauses it): s*/L = 0.8 on its x axis
-  // (the view spans s/L from 0 to 1).
+  // A key on a slider while the clock plays pauses it, as a drag does (a drag of a moving target would
+  // race the clock). Then the table's cursor: s*/L = 0.8 on its x axis (the view spans s/L from 0 to 1).
   await page.evaluate(() => (window as unknown as { __deck: { play(): void } }).__deck.play());
+  await expect(bar.locator('.clock-play')).toHaveAttribute('aria-label', 'Pause (K)');
+  await table.press('ArrowRight');
+  await expect(bar.locator('.clock-play')).toHaveAttribute('aria-label', 'Play (K)');
   const view = (await table.locator('xpath=ancestor::*[contains(@class, "panel-view")][1]').boundingBox())!;
   const [tx, ty] = await centre(table);
   await drag(page, [tx, ty], [view.x + 0.8 * view.width, ty]);
-  await expect(bar.locator('.clock-play')).toHaveAttribute('aria-label', 'Play (K)');
   const want = Math.acos(1 - 2 * 0.8) / Math.PI; // s(t) = (1 − cos πt)/2 = 0.8
   expect(Math.abs((await clockT(bar)) - want)).toBeLessThan(0.005);
 
