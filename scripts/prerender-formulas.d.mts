@@ -4,7 +4,7 @@ import type { Plugin } from 'vite';
 export function prerenderFormulas(cut: {
   liveNumbers: (tex: string) => { frame: string; values: string[] };
   markedTex: (frame: string, values: readonly string[]) => string;
-  frameKey: (frame: string, display: boolean) => string;
+  frameKey: (frame: string, display: boolean, stretch?: number) => string;
   options: object;
 }): Plugin;
 

@@ -40,14 +40,18 @@ export function moduleFor(text, id, cut, formula, more = null) {
   } catch (err) {
     throw new Error(`${id}: not JSON (${err.message})`, { cause: err });
   }
-  if (!Array.isArray(list) || !list.every((e) => Array.isArray(e) && e.length === 2 && typeof e[0] === 'boolean' && typeof e[1] === 'string'))
-    throw new Error(`${id}: expected a JSON array of [display (boolean), tex (string)] pairs`);
+  const ok = (e) =>
+    Array.isArray(e) && (e.length === 2 || (e.length === 3 && typeof e[2] === 'number' && e[2] > 0)) && typeof e[0] === 'boolean' && typeof e[1] === 'string';
+  if (!Array.isArray(list) || !list.every(ok))
+    throw new Error(`${id}: expected a JSON array of [display (boolean), tex (string), stretch (number, optional)] entries`);
   const entries = new Map();
-  for (const [display, tex] of list) {
+  for (const [display, tex, stretch = 1] of list) {
     const { frame, values } = cut.liveNumbers(tex);
-    const key = cut.frameKey(frame, display);
+    const key = cut.frameKey(frame, display, stretch);
     if (entries.has(key)) continue;
-    const html = katex.renderToString(cut.markedTex(frame, values), { ...cut.options, displayMode: display });
+    // matrix rows stretched as the reflowing layout asks (scene/formula.ts, rowStretch)
+    const macros = stretch === 1 ? {} : { '\\arraystretch': String(stretch) };
+    const html = katex.renderToString(cut.markedTex(frame, values), { ...cut.options, displayMode: display, macros });
     entries.set(key, [key, html, values]);
   }
   const rest = more ? `, () => import(${JSON.stringify(more)})` : '';

@@ -1,7 +1,8 @@
 // Records the formulas each slide's demo shows (all slides, or the ids given as arguments), for the build to typeset (scripts/prerender-formulas.mjs):
 // src/slides/typeset/<id>.formulas, what it shows when it opens (fetched with the demo), and
 // <id>.more.formulas, what other steps and states show (fetched when the first of them is asked for). Run after changing a slide's TeX: `npm run formulas` (it builds first).
-// Per slide that typesets (budget.mjs's usesKatex): its embed at the default state, the deck at each
+// Per slide that typesets (budget.mjs's usesKatex): its embed at the default state (also in a 760 px
+// frame, where matrices' rows are stretched), the deck at each
 // reveal step, then states the schema allows (every option, both ends and the middle of every range,
 // seeded random states) set through the permalink.
 // A formula this misses still works (the page loads KaTeX for it); the budget test says so at default state.
@@ -60,14 +61,19 @@ function states(spec, rnd) {
   return out;
 }
 
-const settle = (page) => page.waitForFunction(() => !document.querySelector('.formula:empty') && !!window.__deck && window.__deck.slide() !== null, null, { timeout: 15_000 }).then(() => page.waitForTimeout(150));
+const settle = (page) =>
+  page
+    .waitForFunction(() => !document.querySelector('.formula:empty') && !!window.__deck && window.__deck.slide() !== null, null, { timeout: 15_000 })
+    .then(() => page.waitForTimeout(150))
+    // every formula typeset, by the build's files or by KaTeX (a stretched matrix re-typesets late)
+    .then(() => page.evaluate(() => window.__deck.typeset()));
 const logOf = (page) => page.evaluate(() => window.__deck.formulas());
 
 const server = await serve('dist', PORT);
 const browser = await chromium.launch({ executablePath: findChromium() ?? '/usr/bin/chromium', args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--no-first-run'] });
 /** Entries of a log not seen yet, by frame key, first seen wins (the opening state first). */
 const add = (into, log) => {
-  for (const f of log) if (!into.has(f.key)) into.set(f.key, [f.display, f.tex]);
+  for (const f of log) if (!into.has(f.key)) into.set(f.key, f.stretch === 1 ? [f.display, f.tex] : [f.display, f.tex, f.stretch]);
 };
 const file = (id, more = false) => `src/slides/typeset/${id}${more ? '.more' : ''}.formulas`;
 const read = (path) => (existsSync(path) ? JSON.parse(readFileSync(path, 'utf8')) : []);
@@ -90,6 +96,12 @@ try {
     await page.goto(`${server.url}#/${id}`);
     await settle(page);
     add(opening, await logOf(page));
+    // and in a course page's narrow frame (reflowed: tagged matrices get their rows stretched)
+    await page.setViewportSize({ width: 760, height: 430 });
+    await page.goto(`${server.url}?embed#/${id}`);
+    await settle(page);
+    add(opening, await logOf(page));
+    await page.setViewportSize({ width: 1920, height: 1080 });
     const rest = new Map();
     if (openingOnly) {
       const shown = new Set([...opening.values()].map((e) => e[1]));

@@ -16,7 +16,7 @@ export type TypesetEntry = readonly [string, string, readonly string[]];
 
 const typeset = new Map<string, Typeset>();
 /** Every formula typeset on this page, prerendered or not, by frame key: `npm run formulas` records them. */
-const shown = new Map<string, { tex: string; display: boolean; prerendered: boolean }>();
+const shown = new Map<string, { tex: string; display: boolean; stretch: number; prerendered: boolean }>();
 
 let katex: Katex | null = null;
 let cssReady = false;
@@ -38,7 +38,7 @@ export function addTypeset(entries: readonly TypesetEntry[], rest?: () => Promis
 }
 
 /** What this page typeset, for the recorder and the tests: each frame once, and whether it came prerendered. */
-export function typesetLog(): { key: string; tex: string; display: boolean; prerendered: boolean }[] {
+export function typesetLog(): { key: string; tex: string; display: boolean; stretch: number; prerendered: boolean }[] {
   return [...shown].map(([key, f]) => ({ key, ...f }));
 }
 
@@ -170,17 +170,16 @@ export class Formula {
   /** Typeset the current TeX: as the build typeset it, else by KaTeX (called again when either arrives). */
   render(): void {
     const { frame, values } = liveNumbers(this.tex);
-    const key = frameKey(frame, this.display);
-    // the build typeset each frame at KaTeX's own row spacing; stretched rows need KaTeX
-    const pre = this.stretch === 1 ? typeset.get(key) : undefined;
+    const key = frameKey(frame, this.display, this.stretch);
+    const pre = typeset.get(key);
     if (!(pre ? cssReady : katex)) {
       if (!this.el.firstChild) this.el.textContent = ' ';
       waiting.add(this);
       if (pre) needCss();
-      else if (this.stretch !== 1 || !needMore()) needKatex();
+      else if (!needMore()) needKatex();
       return;
     }
-    if (!shown.has(key)) shown.set(key, { tex: this.tex, display: this.display, prerendered: !!pre });
+    if (!shown.has(key)) shown.set(key, { tex: this.tex, display: this.display, stretch: this.stretch, prerendered: !!pre });
     this.typeset(pre, frame, values, key);
     if (!this.tex.includes('\\htmlData{entry=')) return;
     watchLayout(this);

@@ -34,9 +34,12 @@ export function shownNumber(v: string): string {
   return v.replace('-', '\u2212');
 }
 
-/** The key of a typeset frame: display and inline formulas of the same TeX differ. */
-export function frameKey(frame: string, display: boolean): string {
-  return `${display ? 'D' : 'I'}${frame}`;
+/**
+ * The key of a typeset frame: display and inline formulas of the same TeX differ, and so do matrix
+ * rows stretched apart (`stretch`, KaTeX's \\arraystretch; 1 is KaTeX's own spacing).
+ */
+export function frameKey(frame: string, display: boolean, stretch = 1): string {
+  return `${stretch === 1 ? '' : `${stretch}|`}${display ? 'D' : 'I'}${frame}`;
 }
 
 /** KaTeX's options for every formula of the deck, at run time and at build time alike. */

@@ -26,4 +26,8 @@ describe('frameKey', () => {
   it('tells a display formula from an inline one of the same TeX', () => {
     expect(frameKey('a', true)).not.toBe(frameKey('a', false));
   });
+  it('tells matrix rows stretched apart from KaTeX\'s own spacing, and 1 from no stretch at all', () => {
+    expect(frameKey('a', true, 1.4)).toBe('1.4|Da');
+    expect(frameKey('a', true, 1)).toBe(frameKey('a', true));
+  });
 });

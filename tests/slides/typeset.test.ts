@@ -42,6 +42,14 @@ describe('the formulas typeset at build time (src/slides/typeset)', () => {
     expect(moduleFor(text, 'a.more.formulas', cut, '/f.ts')).toMatch(/\]\]\);\n$/);
   });
 
+  it('typesets a stretched entry with KaTeX\'s \\arraystretch, under its own key', () => {
+    const text = '[[true, "\\\\begin{bmatrix}1 \\\\\\\\ 2\\\\end{bmatrix}"], [true, "\\\\begin{bmatrix}1 \\\\\\\\ 2\\\\end{bmatrix}", 1.5]]';
+    const code = moduleFor(text, 's.formulas', cut, '/f.ts');
+    const list = JSON.parse(code.slice(code.indexOf('addTypeset(') + 11, code.lastIndexOf(')'))) as [string, string][];
+    expect(list.map(([k]) => k.split('|')[0])).toEqual(['D\\begin{bmatrix}1 \\\\ 2\\end{bmatrix}', '1.5']);
+    expect(list[0]![1]).not.toBe(list[1]![1]);
+  });
+
   it('rejects a file that is not a list of [display, tex] pairs, naming it', () => {
     expect(() => moduleFor('{"a":1}', 'x.formulas', cut, '/f.ts')).toThrow(/x\.formulas: expected a JSON array/);
     expect(() => moduleFor('[', 'y.formulas', cut, '/f.ts')).toThrow(/y\.formulas: not JSON/);
