@@ -17,9 +17,9 @@ export const chromiumArgs = [
 export default defineConfig({
   testDir: 'tests/browser',
   testMatch: '**/*.spec.ts',
-  // The sweep of every slide at seven screen sizes and the overview's picture of every slide take
-  // minutes each: they run with `npm run test:screens`, not in the `npm test` every change waits for.
-  testIgnore: process.env.SLOW_SWEEPS ? [] : ['**/any-screen.spec.ts', '**/overview.spec.ts'],
+  // The sweep of every slide at seven screen sizes takes minutes: it runs with `npm run test:screens`,
+  // not in the `npm test` every change waits for.
+  testIgnore: process.env.SLOW_SWEEPS ? [] : ['**/any-screen.spec.ts'],
   fullyParallel: true,
   workers: 2,
   retries: 0,

@@ -11,15 +11,16 @@ test('the overview (O) shows every slide\'s picture, drawn through the one WebGL
   await page.keyboard.press('o');
   await expect(page.locator('.reveal.overview')).toHaveCount(1);
   // Every section's body gets a picture per panel: the thumbnails are drawn one a frame, nearest first.
+  // A section's own body only: a demo may lay itself out with an inner .slide-body (catmull-rom-matrix).
   await page.waitForFunction(
-    (n) => [...document.querySelectorAll('.slide-body')].filter((b) => b.querySelector('img.panel-snapshot')).length === n,
+    (n) => [...document.querySelectorAll('section[data-slide] > .slide-body')].filter((b) => b.querySelector('img.panel-snapshot')).length === n,
     ids.length,
     { timeout: 280_000, polling: 500 },
   );
   // Not blank: each slide's pictures, decoded, differ from their first pixel somewhere.
   const blank = await page.evaluate(async () => {
     const out: string[] = [];
-    for (const body of document.querySelectorAll<HTMLElement>('.slide-body')) {
+    for (const body of document.querySelectorAll<HTMLElement>('section[data-slide] > .slide-body')) {
       let varied = 0;
       for (const img of body.querySelectorAll<HTMLImageElement>('img.panel-snapshot')) {
         await img.decode();
