@@ -1,7 +1,7 @@
 import { Color, type Object3D, OrthographicCamera, PerspectiveCamera, Scene, Vector3, type WebGLRenderer } from 'three';
 import type { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { FrameRect } from './frame-rect';
-import { orbitCamera } from './orbit';
+import { orbitCamera, type Orbit } from './orbit';
 import type { PanelOptions } from './panel-options';
 import { disposeScene } from './dispose-scene';
 import { clientToWorld, fitBounds, naturalAspect, worldToBox, worldToBoxInto, type Bounds2 } from './mapping';
@@ -25,7 +25,11 @@ export class Panel {
   readonly camera: OrthographicCamera | PerspectiveCamera;
   readonly kind: '2d' | '3d';
   readonly flat: boolean;
-  readonly controls: OrbitControls | null = null;
+  /** A 3-D panel's orbit: its controls arrive a moment after the panel (orbit.ts loads them on demand). */
+  private readonly orbit: Orbit | null = null;
+  get controls(): OrbitControls | null {
+    return this.orbit?.controls ?? null;
+  }
   private bounds: Bounds2;
   private readonly aspect: 'equal' | 'stretch';
   private readonly layoutListeners = new Set<() => void>();
@@ -93,7 +97,7 @@ export class Panel {
         invalidate();
       });
       this.camera = orbit.camera;
-      this.controls = orbit.controls;
+      this.orbit = orbit;
     } else {
       this.camera = new OrthographicCamera(-1, 1, 1, -1, -10, 10);
     }
@@ -261,7 +265,7 @@ export class Panel {
 
   dispose(keepDom = false): void {
     this.resizeObserver.disconnect();
-    this.controls?.dispose();
+    this.orbit?.dispose();
     for (const part of this.owned) part.dispose();
     this.owned.clear();
     disposeScene(this.scene);

@@ -34,7 +34,18 @@ test('teaching pictures: frames, moved segments, fixed depth, weights, small mul
   await drag(page, 'composite-segments', 'p4', 0, 60);
   await expect(cs.locator('.readout-line', { hasText: 'Last drag moved' })).toContainText('segments 1, 2, 3, 4, 5 of 5');
 
+  // Three's OrbitControls arrive on demand (scene/orbit.ts): held back here until the student has
+  // pressed on the 3-D panel, to show a drag begun before they attach still turns the view.
+  let release = (): void => {};
+  const held = new Promise<void>((r) => (release = r));
+  let asked = false;
+  await page.route(/\/OrbitControls-[^/]*\.js$/, async (route) => {
+    asked = true;
+    await held;
+    await route.continue();
+  });
   await goTo(page, 'spatial-keyframing');
+  await expect.poll(() => asked, 'a 3-D panel asks for the orbit controls').toBe(true);
   const z0 = ((await params(page)) as { cursor: number[][] }).cursor[0]![2];
   const grip = section(page, 'spatial-keyframing').locator('[aria-label^="cursor"]').first();
   const centre = async (): Promise<[number, number]> => {
@@ -53,6 +64,24 @@ test('teaching pictures: frames, moved segments, fixed depth, weights, small mul
   expect(after[2], 'a plain drag keeps the depth').toBe(z0);
   expect(after[0]).not.toBe(0);
   await expect(section(page, 'spatial-keyframing')).toContainText('overshoots the keys');
+  // A drag on the panel's empty corner, pressed while the controls are still on their way, turns the
+  // view (the grip follows its point across the screen) and leaves the state alone.
+  const still = await centre();
+  const corner = (await section(page, 'spatial-keyframing').locator('.panel-3d .panel-view').boundingBox())!;
+  let x = corner.x + 12;
+  const y = corner.y + corner.height - 12;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  release();
+  await expect
+    .poll(async () => {
+      x += 6;
+      await page.mouse.move(x, y);
+      return Math.hypot(...(await centre()).map((v, i) => v - still[i]!));
+    }, 'the view turns under an early drag')
+    .toBeGreaterThan(10);
+  await page.mouse.up();
+  expect(((await params(page)) as { cursor: number[][] }).cursor[0], 'orbiting moves no point').toEqual(after);
 
   await goTo(page, 'local-vs-global');
   const lg = section(page, 'local-vs-global');
