@@ -41,6 +41,17 @@ export function usesKatex(id, root = '.') {
   return false;
 }
 
+/**
+ * Whether a slide that typesets shows any formula: its recorded files list one. A slide that imports
+ * the formula module only for `num()` (curves-summary, arc-length-table) builds no formula, so it
+ * fetches neither KaTeX nor its stylesheet (slides.spec.ts checks that in the browser).
+ */
+export function showsFormulas(id, root = '.') {
+  const file = join(root, `src/slides/typeset/${id}.formulas`);
+  if (!existsSync(file)) return true;
+  return JSON.parse(readFileSync(file, 'utf8')).length > 0 || existsSync(join(root, `src/slides/typeset/${id}.more.formulas`));
+}
+
 /** Sizes of what each slide's embed and the deck's first view download. */
 export function measure(dist = 'dist', root = '.') {
   const manifest = JSON.parse(readFileSync(join(dist, '.vite/manifest.json'), 'utf8'));
@@ -74,13 +85,10 @@ export function measure(dist = 'dist', root = '.') {
     if (!usesKatex(id, root)) return files;
     if (!manifest[typeset(id)]) return withKatex(files);
     closure(typeset(id), files);
-    return withKatex(files, false);
+    return showsFormulas(id, root) ? withKatex(files, false) : files;
   };
-  const slides = slideOrder(root).map((id) => ({
-    id,
-    bytes: total(demo(id, new Set(entry))),
-    katex: usesKatex(id, root) ? (manifest[typeset(id)] ? 'css' : 'js') : false,
-  }));
+  const katexOf = (id) => (!usesKatex(id, root) ? false : !manifest[typeset(id)] ? 'js' : showsFormulas(id, root) ? 'css' : false);
+  const slides = slideOrder(root).map((id) => ({ id, bytes: total(demo(id, new Set(entry))), katex: katexOf(id) }));
   // the deck opens on the title and fetches its neighbour ahead (a fetched demo builds no formula yet)
   const [first, second] = slideOrder(root);
   const deckFiles = closure(`src/slides/${second}.mount.ts`, demo(first, new Set(entry)));

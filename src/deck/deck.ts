@@ -122,7 +122,7 @@ export function startDeck(): void {
   });
   const thumbnails = new OverviewPictures({ slides: deckSlides, bodies, shared, current: () => current.mounted });
   const nextPicture = speaker ? new NextSlidePicture(speaker, thumbnails, (id) => bodies.get(id)) : null;
-  installProbe({ shared, current: () => current.mounted, ids: () => deckSlides.map((s) => s.id), goTo: (id) => goTo(id) });
+  installProbe({ shared, current: () => current.mounted, ids: () => deckSlides.map((s) => s.id), goTo: (id) => goTo(id), stepTo: deckStepTo });
 
   /** The slide last asked for, mounted (what `goTo` waits for). */
   let shown: Promise<unknown> = Promise.resolve();

@@ -12,6 +12,8 @@ export function installProbe(src: {
   ids: () => string[];
   /** Go to a slide; resolves once its demo is mounted. */
   goTo: (id: string) => Promise<unknown>;
+  /** Show a reveal step of the slide on screen (the deck's own step API; 0: no fragment shown). */
+  stepTo?: (step: number) => void;
 }): void {
   const clocks = (): Mounted['stage']['clocks'] => src.current()?.stage.clocks ?? [];
   const copy = <T>(v: T): T => JSON.parse(JSON.stringify(v)) as T;
@@ -22,6 +24,10 @@ export function installProbe(src: {
       slide: () => src.current()?.slide.id ?? null,
       /** The reveal step of the slide on screen (0: no fragment shown), or null while none is mounted. */
       step: () => src.current()?.currentStep ?? null,
+      /** How many reveal steps the slide on screen has after its first view (0: none). */
+      steps: () => src.current()?.slide.steps ?? 0,
+      /** Show reveal step `step` of the slide on screen, as the arrow keys or an embed's Next would. */
+      stepTo: (step: number) => src.stepTo?.(step),
       ids: () => src.ids(),
       params: () => (src.current() ? copy(src.current()!.state.values) : null),
       spec: () => (src.current() ? copy(src.current()!.slide.params) : null),

@@ -2,6 +2,8 @@ import type { Page } from '@playwright/test';
 import { drawsInside, expect, expectClean, open, params, section, slideIds, test } from './fixtures';
 import { axe } from './lib/axe';
 import { fuzzQueries, type Field } from './lib/fuzz';
+// @ts-expect-error: a plain .mjs script without declarations
+import { showsFormulas } from '../../scripts/budget.mjs';
 
 const FUZZ_CASES = Number(process.env.FUZZ_CASES ?? 1000);
 
@@ -20,12 +22,28 @@ for (const [n, id] of slideIds().entries()) {
     await expect(s).toHaveClass(/present/);
     await expect(s.locator('.mount-error')).toHaveCount(0);
     expect(await drawsInside(page, view), 'the first panel draws').toBe(true);
-    // Its formulas at the default state come typeset by the build: KaTeX's script is not fetched.
-    const katexJs = await page.evaluate(async () => {
-      await (window as unknown as { __deck: { typeset(): Promise<void> } }).__deck.typeset();
-      return performance.getEntriesByType('resource').filter((e) => /\/katex-[^/]*\.js$/.test(e.name)).length;
+    // Its formulas at the default state, at every reveal step, come typeset by the build: KaTeX's
+    // script is not fetched (and a slide that shows no formula fetches not even KaTeX's stylesheet).
+    const katex = await page.evaluate(async () => {
+      const d = (window as unknown as { __deck: { typeset(): Promise<void>; steps(): number; stepTo(s: number): void; step(): number | null } }).__deck;
+      const fetched = (re: RegExp): number => performance.getEntriesByType('resource').filter((e) => re.test(e.name)).length;
+      const frames = (): Promise<void> => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r())));
+      await d.typeset();
+      const js = [fetched(/\/katex-[^/]*\.js$/)];
+      for (let step = 1; step <= d.steps(); step++) {
+        d.stepTo(step);
+        await frames();
+        await d.typeset();
+        js.push(fetched(/\/katex-[^/]*\.js$/));
+      }
+      d.stepTo(0);
+      await frames();
+      return { js, step: d.step(), css: fetched(/\/katex-[^/]*\.css$/), formulas: document.querySelectorAll('section.present .formula').length };
     });
-    expect(katexJs, 'KaTeX loaded at the default state: rerun npm run formulas (src/slides/typeset/)').toBe(0);
+    expect(katex.js, 'KaTeX loaded at the default state, by reveal step: rerun npm run formulas (src/slides/typeset/)').toEqual(katex.js.map(() => 0));
+    expect(katex.step, 'back at the first step').toBe(0);
+    // budget.mjs counts no KaTeX stylesheet for a slide whose recorded files list no formula (showsFormulas)
+    if (!showsFormulas(id)) expect({ formulas: katex.formulas, css: katex.css }, 'no formula shown, no KaTeX stylesheet fetched').toEqual({ formulas: 0, css: 0 });
     const alt = (await s.locator('.panel-alt').first().textContent()) ?? '';
     expect(alt.length, 'the drawing has a text alternative').toBeGreaterThan(8);
     expect(alt).not.toMatch(/NaN|undefined/);
