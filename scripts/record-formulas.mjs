@@ -1,11 +1,18 @@
 // Records the formulas each slide's demo shows (all slides, or the ids given as arguments), for the build to typeset (scripts/prerender-formulas.mjs):
 // src/slides/typeset/<id>.formulas, what it shows when it opens (fetched with the demo), and
 // <id>.more.formulas, what other steps and states show (fetched when the first of them is asked for). Run after changing a slide's TeX: `npm run formulas` (it builds first).
-// Per slide that typesets (budget.mjs's usesKatex): its embed at the default state (also in a 760 px
-// frame, where matrices' rows are stretched), the deck at each
-// reveal step, then states the schema allows (every option, both ends and the middle of every range,
-// seeded random states) set through the permalink.
-// A formula this misses still works (the page loads KaTeX for it); the budget test says so at default state.
+// Per slide that typesets (budget.mjs's usesKatex), on one browser page:
+// - the deck at the default state, then at each reveal step (the deck's own step API);
+// - its embed at the default state, then the states the schema allows (every option, both ends and
+//   the middle of every range, seeded random states; duplicates visited once), set through the permalink;
+// - its embed in a course page's narrow frame, 760 px and 360 px (the reflowing layout: tagged matrices
+//   get their rows stretched, other frames), at the default state and, where a frame differs there from
+//   the projector layout's, at each reveal step and the same states again.
+// A formula this misses still works (the page loads KaTeX for it); slides.spec.ts fails if one is
+// missed in the deck at any reveal step of the default state, embed.spec.ts for the matrix slides' narrow embeds.
+// --opening: only what each slide shows when it opens (deck and embeds at the default state, no steps,
+// no states), keeping the other frames of the files already there: after a layout change that only
+// moves opening frames, a few minutes instead of all of them.
 import { chromium } from '@playwright/test';
 import { existsSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { slideOrder, usesKatex } from './budget.mjs';
@@ -58,7 +65,8 @@ function states(spec, rnd) {
     for (const v of values) out.push(`${key}=${v}`);
   }
   for (let i = 0; i < RANDOM_STATES; i++) out.push(Object.entries(spec).map(([k, f]) => `${k}=${pick(f)}`).join('&'));
-  return out;
+  // a state reached twice (a field's default among its values, two equal random picks) is visited once
+  return [...new Set(out)];
 }
 
 const settle = (page) =>
@@ -68,6 +76,33 @@ const settle = (page) =>
     // every formula typeset, by the build's files or by KaTeX (a stretched matrix re-typesets late)
     .then(() => page.evaluate(() => window.__deck.typeset()));
 const logOf = (page) => page.evaluate(() => window.__deck.formulas());
+
+/**
+ * In the page: each reveal step, then each state of `queries` through the permalink (as a pasted
+ * link is read); after each, two frames (a slide may rebuild its formulas in its frame) and every
+ * formula typeset, so a frame KaTeX had to load for is typeset, and logged, before the next state
+ * replaces it.
+ */
+const walk = (page, id, queries, steps) =>
+  page.evaluate(
+    async ({ id, queries, steps }) => {
+      const d = window.__deck;
+      const frames = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      for (let s = 1; s <= steps; s++) {
+        d.stepTo(s);
+        await frames();
+        await d.typeset();
+      }
+      if (steps > 0) d.stepTo(0);
+      for (const q of queries) {
+        history.replaceState(null, '', `#/${id}?${q}`);
+        window.dispatchEvent(new PopStateEvent('popstate'));
+        await frames();
+        await d.typeset();
+      }
+    },
+    { id, queries, steps },
+  );
 
 const server = await serve('dist', PORT);
 const browser = await chromium.launch({ executablePath: findChromium() ?? '/usr/bin/chromium', args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--no-first-run'] });
@@ -81,54 +116,66 @@ const write = (path, entries) => {
   if (entries.length === 0 && path.endsWith('.more.formulas')) return existsSync(path) && rmSync(path);
   writeFileSync(path, `[\n${entries.map((e) => `  ${JSON.stringify(e)}`).join(',\n')}\n]\n`);
 };
+/** A course page's frames: the column of a course page, and a phone's. */
+const NARROW = [
+  { width: 760, height: 430 },
+  { width: 360, height: 640 },
+];
+const WIDE = { width: 1920, height: 1080 };
 try {
-  // --opening: record only what each slide shows when it opens, and split the files already there by it
+  const started = Date.now();
   const openingOnly = process.argv.includes('--opening');
   const asked = process.argv.slice(2).filter((a) => !a.startsWith('--'));
   const ids = slideOrder().filter((id) => usesKatex(id) && (asked.length === 0 || asked.includes(id)));
-  const page = await browser.newPage({ viewport: { width: 1920, height: 1080 }, serviceWorkers: 'block' });
+  const page = await browser.newPage({ viewport: WIDE, serviceWorkers: 'block' });
+  const open = async (url, size) => {
+    await page.setViewportSize(size);
+    // a fresh page each time (a link differing only in its hash would be a same-page navigation)
+    await page.goto('about:blank');
+    await page.goto(url);
+    await settle(page);
+  };
   for (const id of ids) {
-    // what the slide shows when it opens: in an embed, and in the deck at its first step
     const opening = new Map();
-    await page.goto(`${server.url}?embed#/${id}`);
-    await settle(page);
-    add(opening, await logOf(page));
-    await page.goto(`${server.url}#/${id}`);
-    await settle(page);
-    add(opening, await logOf(page));
-    // and in a course page's narrow frame (reflowed: tagged matrices get their rows stretched)
-    await page.setViewportSize({ width: 760, height: 430 });
-    await page.goto(`${server.url}?embed#/${id}`);
-    await settle(page);
-    add(opening, await logOf(page));
-    await page.setViewportSize({ width: 1920, height: 1080 });
     const rest = new Map();
-    if (openingOnly) {
-      const shown = new Set([...opening.values()].map((e) => e[1]));
-      for (const e of [...read(file(id)), ...read(file(id, true))]) if (!shown.has(e[1])) rest.set(`tex:${e[1]}`, e);
-    } else {
-      // the deck, stepping through the slide's reveal steps
-      for (let i = 0; i < 6; i++) {
-        await page.keyboard.press('ArrowRight');
-        await page.waitForTimeout(200);
-        if ((await page.evaluate(() => window.__deck.slide())) !== id) break;
-      }
+    // the deck at its first step, then its reveal steps
+    await open(`${server.url}#/${id}`, WIDE);
+    add(opening, await logOf(page));
+    const steps = await page.evaluate(() => window.__deck.steps());
+    const queries = openingOnly ? [] : states(await page.evaluate(() => window.__deck.spec()), random(ids.indexOf(id) + 1));
+    if (!openingOnly) {
+      await walk(page, id, [], steps);
       add(rest, await logOf(page));
-      await page.goto(`${server.url}?embed#/${id}`);
-      await settle(page);
-      const spec = await page.evaluate(() => window.__deck.spec());
-      for (const q of states(spec, random(ids.indexOf(id) + 1))) {
-        await page.evaluate((h) => (location.hash = h), `#/${id}?${q}`);
-        await page.waitForTimeout(60);
-      }
-      await settle(page);
-      add(rest, await logOf(page));
-      for (const k of opening.keys()) rest.delete(k);
     }
+    // an embed, then the states the schema allows
+    await open(`${server.url}?embed#/${id}`, WIDE);
+    add(opening, await logOf(page));
+    const wide = new Set((await logOf(page)).map((f) => f.key));
+    if (!openingOnly) {
+      await walk(page, id, queries, 0);
+      add(rest, await logOf(page));
+      for (const f of await logOf(page)) wide.add(f.key);
+    }
+    // and in a course page's narrow frames: again where the reflowed layout typesets other frames
+    for (const size of NARROW) {
+      await open(`${server.url}?embed#/${id}`, size);
+      const log = await logOf(page);
+      add(opening, log);
+      if (openingOnly || log.every((f) => wide.has(f.key))) continue;
+      await walk(page, id, queries, steps);
+      add(rest, await logOf(page));
+    }
+    if (openingOnly) {
+      const at = (e) => `${e[0]}:${e[2] ?? 1}:${e[1]}`;
+      const shown = new Set([...opening.values()].map(at));
+      for (const e of [...read(file(id)), ...read(file(id, true))]) if (!shown.has(at(e))) rest.set(`kept:${at(e)}`, e);
+    }
+    for (const k of opening.keys()) rest.delete(k);
     write(file(id), [...opening.values()]);
     write(file(id, true), [...rest.values()]);
-    process.stdout.write(`${id}: ${opening.size} frames when it opens, ${rest.size} more\n`);
+    process.stdout.write(`${id}: ${opening.size} frames when it opens, ${rest.size} more (${queries.length} states, ${steps} steps)\n`);
   }
+  process.stdout.write(`recorded ${ids.length} slides in ${((Date.now() - started) / 60_000).toFixed(1)} min\n`);
 } finally {
   await browser.close();
   try {

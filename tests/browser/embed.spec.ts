@@ -1,6 +1,6 @@
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
-import { expect, test } from './fixtures';
+import { expect, open, test } from './fixtures';
 
 // A course page served from another origin on this machine (Chromium does not let a public page
 // frame a local address, so the parent is a real local server too).
@@ -83,5 +83,57 @@ test('an embed with a mistyped or missing id says so, and never adds to the cour
   const now = await page.evaluate(() => history.length);
   await page.waitForTimeout(300);
   expect(await page.evaluate(() => history.length)).toBe(now);
+  expect(problems.console).toEqual([]);
+});
+
+test('a narrow embed of each matrix slide, stepped through its product and its options, never fetches KaTeX', async ({ page, problems }) => {
+  test.setTimeout(90_000);
+  // The reflowing layout stretches the tagged matrices' rows (touch-sized entries): other frames
+  // than the projector's, which the recorder typesets for the course column (760 px) and a phone (360 px).
+  for (const [id, width, height] of [
+    ['bezier', 760, 430],
+    ['catmull-rom-matrix', 360, 640],
+    ['hermite-matrix', 760, 430],
+  ] as const) {
+    await page.setViewportSize({ width, height });
+    await page.goto('about:blank');
+    await open(page, `#/${id}`, '?embed');
+    await expect(page.locator('html')).toHaveClass(/layout-reflow/);
+    const r = await page.evaluate(async (id) => {
+      const d = (
+        window as unknown as {
+          __deck: { typeset(): Promise<void>; formulas(): { stretch: number }[]; spec(): Record<string, { kind: string; options?: string[] }> };
+        }
+      ).__deck;
+      const settle = async (): Promise<void> => {
+        await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+        await d.typeset();
+      };
+      const stretched = d.formulas().some((f) => f.stretch !== 1);
+      // every entry of the product, one button press at a time
+      const next = document.querySelector<HTMLButtonElement>('[aria-label^="next entry of"]');
+      let entries = 0;
+      if (next) {
+        document.querySelector<HTMLButtonElement>('[aria-label^="clear "]')!.click();
+        await settle();
+        for (; entries < 16; entries++) {
+          next.click();
+          await settle();
+        }
+      }
+      // every option of the slide's choices and switches, through the permalink
+      for (const [key, f] of Object.entries(d.spec())) {
+        const values = f.kind === 'bool' ? ['0', '1'] : f.kind === 'enum' ? f.options! : [];
+        for (const v of values) {
+          history.replaceState(null, '', `#/${id}?${key}=${encodeURIComponent(v)}`);
+          window.dispatchEvent(new PopStateEvent('popstate'));
+          await settle();
+        }
+      }
+      const katex = performance.getEntriesByType('resource').filter((e) => /\/katex-[^/]*\.js$/.test(e.name)).length;
+      return { stretched, entries, katex };
+    }, id);
+    expect(r, `${id} at ${width} px`).toEqual({ stretched: true, entries: id === 'hermite-matrix' ? 0 : 16, katex: 0 });
+  }
   expect(problems.console).toEqual([]);
 });
