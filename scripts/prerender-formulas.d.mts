@@ -16,3 +16,6 @@ export function moduleFor(
   formula: string,
   more?: string | null,
 ): string;
+
+/** The file fetched when a formula is not in `id`: .formulas → .more.formulas → .reflow.formulas, the missing skipped. */
+export function nextFile(id: string, exists?: (path: string) => boolean): string | null;

@@ -1,6 +1,7 @@
 // Formulas typeset at build time. src/slides/typeset/<id>.formulas lists, as JSON, the formulas a
 // slide's demo shows (`[display, tex]` pairs, recorded from the running deck by
-// `npm run formulas`; <id>.more.formulas, what other steps and states show); this plugin turns each file into a module that hands KaTeX's HTML of every
+// `npm run formulas`; <id>.more.formulas, what other steps and states show; <id>.reflow.formulas, what
+// only the reflowing layout shows there); this plugin turns each file into a module that hands KaTeX's HTML of every
 // formula's frame to src/scene/formula.ts. A slide whose formulas are all listed then needs only
 // KaTeX's stylesheet at run time, not KaTeX (a third of the deck's script); any formula not listed
 // still loads KaTeX and is typeset as before. The frame cutting (liveNumbers, markedTex) comes in
@@ -22,10 +23,21 @@ export function prerenderFormulas(cut) {
     load(id) {
       if (!id.endsWith('.formulas')) return null;
       this.addWatchFile(id);
-      const more = id.endsWith('.more.formulas') ? null : id.replace(/\.formulas$/, '.more.formulas');
-      return moduleFor(readFileSync(id, 'utf8'), id, cut, formula, more && existsSync(more) ? more : null);
+      return moduleFor(readFileSync(id, 'utf8'), id, cut, formula, nextFile(id));
     },
   };
+}
+
+/**
+ * The file fetched when a formula is not in this one: `<id>.formulas` (what the slide shows when it
+ * opens) → `<id>.more.formulas` (its other steps and states) → `<id>.reflow.formulas` (the frames only
+ * the reflowing layout typesets: stretched matrix rows in a phone's or a course page's narrow frame,
+ * kept apart so the projector's steps do not fetch them); a file that is not there is skipped.
+ */
+export function nextFile(id, exists = existsSync) {
+  const base = id.replace(/(\.more|\.reflow)?\.formulas$/, '');
+  const chain = [`${base}.formulas`, `${base}.more.formulas`, `${base}.reflow.formulas`];
+  return chain.slice(chain.indexOf(id) + 1).find((f) => exists(f)) ?? null;
 }
 
 /**

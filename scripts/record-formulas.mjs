@@ -1,6 +1,8 @@
 // Records the formulas each slide's demo shows (all slides, or the ids given as arguments), for the build to typeset (scripts/prerender-formulas.mjs):
 // src/slides/typeset/<id>.formulas, what it shows when it opens (fetched with the demo), and
-// <id>.more.formulas, what other steps and states show (fetched when the first of them is asked for). Run after changing a slide's TeX: `npm run formulas` (it builds first).
+// <id>.more.formulas, what other steps and states show (fetched when the first of them is asked for), and
+// <id>.reflow.formulas, the frames of those only the reflowing layout shows (stretched matrix rows; fetched after
+// .more, so the projector's steps do not download them). Run after changing a slide's TeX: `npm run formulas` (it builds first).
 // Per slide that typesets (budget.mjs's usesKatex), on one browser page:
 // - the deck at the default state, then at each reveal step (the deck's own step API);
 // - its embed at the default state, then the states the schema allows (every option, both ends and
@@ -110,10 +112,11 @@ const browser = await chromium.launch({ executablePath: findChromium() ?? '/usr/
 const add = (into, log) => {
   for (const f of log) if (!into.has(f.key)) into.set(f.key, f.stretch === 1 ? [f.display, f.tex] : [f.display, f.tex, f.stretch]);
 };
-const file = (id, more = false) => `src/slides/typeset/${id}${more ? '.more' : ''}.formulas`;
+/** A slide's file: when it opens (''), other steps and states ('.more'), the reflowed layout's other frames ('.reflow'). */
+const file = (id, part = '') => `src/slides/typeset/${id}${part}.formulas`;
 const read = (path) => (existsSync(path) ? JSON.parse(readFileSync(path, 'utf8')) : []);
 const write = (path, entries) => {
-  if (entries.length === 0 && path.endsWith('.more.formulas')) return existsSync(path) && rmSync(path);
+  if (entries.length === 0 && !/\/[a-z0-9-]+\.formulas$/.test(path)) return existsSync(path) && rmSync(path);
   writeFileSync(path, `[\n${entries.map((e) => `  ${JSON.stringify(e)}`).join(',\n')}\n]\n`);
 };
 /** A course page's frames: the column of a course page, and a phone's. */
@@ -168,12 +171,16 @@ try {
     if (openingOnly) {
       const at = (e) => `${e[0]}:${e[2] ?? 1}:${e[1]}`;
       const shown = new Set([...opening.values()].map(at));
-      for (const e of [...read(file(id)), ...read(file(id, true))]) if (!shown.has(at(e))) rest.set(`kept:${at(e)}`, e);
+      for (const e of [...read(file(id)), ...read(file(id, '.more')), ...read(file(id, '.reflow'))]) if (!shown.has(at(e))) rest.set(`kept:${at(e)}`, e);
     }
     for (const k of opening.keys()) rest.delete(k);
     write(file(id), [...opening.values()]);
-    write(file(id, true), [...rest.values()]);
-    process.stdout.write(`${id}: ${opening.size} frames when it opens, ${rest.size} more (${queries.length} states, ${steps} steps)\n`);
+    // a stretched frame apart: the projector's steps then do not fetch what only a narrow frame shows
+    const stretched = (e) => e.length === 3;
+    write(file(id, '.more'), [...rest.values()].filter((e) => !stretched(e)));
+    write(file(id, '.reflow'), [...rest.values()].filter(stretched));
+    const narrow = [...rest.values()].filter(stretched).length;
+    process.stdout.write(`${id}: ${opening.size} frames when it opens, ${rest.size - narrow} more, ${narrow} in the reflowed layout (${queries.length} states, ${steps} steps)\n`);
   }
   process.stdout.write(`recorded ${ids.length} slides in ${((Date.now() - started) / 60_000).toFixed(1)} min\n`);
 } finally {

@@ -1,6 +1,6 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { moduleFor } from '../../scripts/prerender-formulas.mjs';
+import { moduleFor, nextFile } from '../../scripts/prerender-formulas.mjs';
 import { frameKey, KATEX_OPTIONS, liveNumbers, markedTex } from '../../src/scene/live-numbers';
 import { ORDER } from '../../src/slides/index';
 
@@ -17,7 +17,7 @@ function entries(file: string): [string, string, string[]][] {
 describe('the formulas typeset at build time (src/slides/typeset)', () => {
   it('belong to slides that exist', () => {
     expect(files.length).toBeGreaterThan(20);
-    for (const f of files) expect(ORDER as readonly string[], f).toContain(f.replace(/(\.more)?\.formulas$/, ''));
+    for (const f of files) expect(ORDER as readonly string[], f).toContain(f.replace(/(\.more|\.reflow)?\.formulas$/, ''));
   });
 
   it.each(files)('%s: every formula typesets without an error, each live number in a marked group', (file) => {
@@ -40,6 +40,19 @@ describe('the formulas typeset at build time (src/slides/typeset)', () => {
     const text = '[[true, "a = 1.25"]]';
     expect(moduleFor(text, 'a.formulas', cut, '/f.ts', '/x/a.more.formulas')).toContain(', () => import("/x/a.more.formulas"));');
     expect(moduleFor(text, 'a.more.formulas', cut, '/f.ts')).toMatch(/\]\]\);\n$/);
+  });
+
+  it('chains a slide\'s files: opening, then other steps and states, then the reflowed layout\'s, skipping a missing one', () => {
+    const all = (): boolean => true;
+    expect(nextFile('/x/b.formulas', all)).toBe('/x/b.more.formulas');
+    expect(nextFile('/x/b.more.formulas', all)).toBe('/x/b.reflow.formulas');
+    expect(nextFile('/x/b.reflow.formulas', all)).toBeNull();
+    expect(nextFile('/x/b.formulas', (f: string) => f.endsWith('.reflow.formulas'))).toBe('/x/b.reflow.formulas');
+    expect(nextFile('/x/b.formulas', () => false)).toBeNull();
+    // the committed files: the reflowed layout's frames only where the projector's steps do not show them
+    for (const f of files.filter((f) => f.endsWith('.reflow.formulas'))) {
+      expect(entries(f).every(([key]) => /^[\d.]+\|/.test(key)), f).toBe(true);
+    }
   });
 
   it('typesets a stretched entry with KaTeX\'s \\arraystretch, under its own key', () => {
