@@ -1,4 +1,7 @@
-import 'reveal.js/reveal.css';
+// First, where reveal.css was: the embed's runtime and its few rules of reveal.css (one-slide.css),
+// which the deck's stylesheets below win ties over. reveal.js and reveal.css themselves are a chunk
+// the deck, the speaker view and print fetch when they start (deck/runtime.ts); an embed needs neither.
+import './deck/one-slide';
 import './styles/tokens.css';
 import './styles/deck.css';
 import './styles/embed.css';
@@ -18,7 +21,7 @@ const flag = window as unknown as { __keyframingStarted?: boolean };
 if (!flag.__keyframingStarted) {
   flag.__keyframingStarted = true;
   if (opensStudy(location.search, modeFromSearch(location.search), screen)) void import('./deck/study').then((m) => m.startStudy());
-  else startDeck();
+  else void startDeck();
 }
 
 // Offline after one visit (http(s) only; a file:// page has no service worker).

@@ -1,4 +1,3 @@
-import Reveal from 'reveal.js';
 import { sharedRenderer, type SharedRenderer } from '../scene/host';
 import type { ParamSpec } from '../slides/kit/schema';
 import { slides as allSlides } from '../slides/index';
@@ -10,6 +9,7 @@ import { bindDeckKeys, DECK_KEYS } from './keyboard';
 import { bindLayoutMode } from './reflow';
 import { reflowNav } from './reflow-nav';
 import { postEmbedHeight } from './embed-height';
+import { loadRuntime } from './runtime';
 import { parseResizeOrigin } from './resize-origin';
 import { Location, type Place } from './location';
 import { modeFromSearch } from './mode';
@@ -28,8 +28,10 @@ import { viewLink } from './study-route';
 import { defaults } from './values';
 
 /** Start the lecture in the mode the URL asks for: wires the deck's controllers together. */
-export function startDeck(): void {
+export async function startDeck(): Promise<void> {
   const mode = modeFromSearch(location.search);
+  // reveal.js (not in an embed) is fetched at once, beside the first slide's demo.
+  const runtime = loadRuntime(mode);
   const html = document.documentElement;
   html.dataset.mode = mode;
   applyTheme(initialTheme());
@@ -46,6 +48,9 @@ export function startDeck(): void {
   const deckSlides: readonly Slide<ParamSpec>[] =
     mode === 'embed' ? [allSlides.find((s) => s.id === first.id) ?? allSlides[0]!] : allSlides;
   const indexOf = (id: string | null): number => deckSlides.findIndex((s) => s.id === id);
+  void deckSlides[indexOf(first.id)]?.load().catch(() => undefined);
+  // Nothing on the page until the runtime is here: no slide shows unlaid-out meanwhile.
+  const Runtime = await runtime;
 
   const host = document.getElementById('deck') ?? document.body;
   const { reveal, bodies } = buildSections(deckSlides);
@@ -77,7 +82,7 @@ export function startDeck(): void {
     sync.pair(key);
     window.open(`${location.pathname}?speaker&pair=${key}${location.hash}`, 'keyframing-speaker', 'popup,width=1400,height=820');
   };
-  const deck = new Reveal(reveal, revealOptions(mode, openSpeaker, layout.current() === 'reflow'));
+  const deck = new Runtime(reveal, revealOptions(mode, openSpeaker, layout.current() === 'reflow'));
   layout.attach(deck);
   nav?.bind(deck);
   const resizeOrigin = mode === 'embed' ? parseResizeOrigin(location.search) : null;

@@ -20,6 +20,21 @@ export const REVEAL_KEYS_OFF: Readonly<Record<number, null>> = {
 
 /** Each row: the keys, and their one meaning. */
 export function helpRows(mode: Mode): [keys: string, meaning: string][] {
+  // An embed holds one slide (deck/one-slide.ts): its steps, the demo's keys, and nothing of the deck.
+  const steps: [string, string][] =
+    mode === 'embed'
+      ? [
+          ['→ , ↓ , Space , PageDown , N', 'Next step of this slide (Next ›)'],
+          ['← , ↑ , Shift+Space , PageUp , P', 'Previous step (‹ Back)'],
+        ]
+      : [];
+  const demo: [string, string][] = [
+    ['K', 'Play / pause the demo'],
+    ['J , L', 'Step the demo back / forward'],
+    ['D', 'Dark / light theme'],
+    ['Ctrl+Z', 'Undo the last change to the demo'],
+  ];
+  if (mode === 'embed') return [...steps, ...demo, ['?', 'This help'], ['Esc', 'Close this help']];
   const rows: [string, string][] = [
     ['→ , ↓ , Space , PageDown , N', 'Next step, or the next slide'],
     ['← , ↑ , Shift+Space , PageUp , P', 'Previous step, or the previous slide'],
@@ -31,13 +46,7 @@ export function helpRows(mode: Mode): [keys: string, meaning: string][] {
     ['B , .', 'Black screen (pause); again to come back'],
   ];
   if (mode === 'deck') rows.push(['S', 'Speaker view: notes, next slide, timer; it steers this window']);
-  rows.push(
-    ['K', 'Play / pause the demo'],
-    ['J , L', 'Step the demo back / forward'],
-    ['D', 'Dark / light theme'],
-    ['Ctrl+Z', 'Undo the last change to the demo'],
-    ['?', 'This help'],
-  );
+  rows.push(...demo, ['?', 'This help']);
   return rows;
 }
 

@@ -36,4 +36,14 @@ describe('help', () => {
     expect(helpRows('speaker').some(([k]) => k === 'S')).toBe(false);
     expect(helpRows('embed').some(([k]) => k === 'S')).toBe(false);
   });
+
+  it('lists, in an embed, only what one slide has: its steps, the demo keys, the help', () => {
+    const rows = helpRows('embed');
+    const listed = rows.flatMap(([k]) => keysOf(k));
+    for (const k of DECK_KEYS) expect(listed.join(' ')).toContain(k.key);
+    expect(listed).toEqual(expect.arrayContaining(['→', '←', 'Space', 'PageDown', 'PageUp', '?', 'Esc']));
+    // no other slide, overview, fullscreen, black screen or jump in a frame of one slide
+    for (const k of ['Home', 'End', 'G', 'O', 'F', 'B', 'S', 'Alt+←']) expect(listed).not.toContain(k);
+    expect(rows.some(([, meaning]) => /slide$/.test(meaning) && !/this slide/.test(meaning))).toBe(false);
+  });
 });
