@@ -1,10 +1,15 @@
 // The download budget, read off a build: what an embed of one slide and the full deck's first view
 // fetch, JS + CSS, gzipped (zlib level 6, what web servers commonly send), from dist/.vite/manifest.json.
-// KaTeX's CSS counts where a slide typesets formulas, with the slide's formulas typeset at build time
-// (src/slides/typeset/<id>.formulas, scripts/prerender-formulas.mjs); KaTeX's JS only where a slide
-// has no such file: at its default state the page then needs no KaTeX (tests/browser/slides.spec.ts
-// checks that the build typeset every formula a slide shows there). Fonts and images are not
-// counted (the browser fetches a KaTeX font only for glyphs on screen).
+// An embed's figure "in all" is what it fetches when it opens plus what it can fetch later: the
+// formulas its other steps and states show (src/slides/typeset/<id>.more.formulas, fetched the first
+// time one is not in the opening file). KaTeX's CSS counts where a slide typesets formulas, with the
+// slide's formulas typeset at build time (src/slides/typeset/<id>.formulas,
+// scripts/prerender-formulas.mjs); KaTeX's JS only where a slide has no such file: at its default
+// state the page then needs no KaTeX (tests/browser/slides.spec.ts checks that the build typeset
+// every formula a slide shows there). An embed runs without reveal.js (src/deck/one-slide.ts); the
+// deck fetches reveal.js and its stylesheet at once, as a chunk (src/deck/reveal-runtime.ts), which
+// its first view counts. Fonts and images are not counted (the browser fetches a KaTeX font only
+// for glyphs on screen).
 // Run: npx vite build && node scripts/budget.mjs
 import { existsSync, readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
@@ -69,6 +74,7 @@ export function measure(dist = 'dist', root = '.') {
     return files;
   };
   const typeset = (id) => `src/slides/typeset/${id}.formulas`;
+  const more = (id) => `src/slides/typeset/${id}.more.formulas`;
   const demo = (id, files) => {
     closure(`src/slides/${id}.mount.ts`, files);
     if (!usesKatex(id, root)) return files;
@@ -76,25 +82,37 @@ export function measure(dist = 'dist', root = '.') {
     closure(typeset(id), files);
     return withKatex(files, false);
   };
-  const slides = slideOrder(root).map((id) => ({
-    id,
-    bytes: total(demo(id, new Set(entry))),
-    katex: usesKatex(id, root) ? (manifest[typeset(id)] ? 'css' : 'js') : false,
-  }));
-  // the deck opens on the title and fetches its neighbour ahead (a fetched demo builds no formula yet)
+  const slides = slideOrder(root).map((id) => {
+    const opening = demo(id, new Set(entry));
+    const later = manifest[more(id)] && usesKatex(id, root) ? closure(more(id), new Set(opening)) : opening;
+    return {
+      id,
+      /** what the embed fetches when it opens */
+      open: total(opening),
+      /** and with what its steps and states can fetch later (its .more formulas) */
+      all: total(later),
+      katex: usesKatex(id, root) ? (manifest[typeset(id)] ? 'css' : 'js') : false,
+    };
+  });
+  // the deck opens on the title, fetches reveal.js (its own chunk, at once) and its neighbour's demo
+  // ahead (a fetched demo builds no formula yet)
   const [first, second] = slideOrder(root);
   const deckFiles = closure(`src/slides/${second}.mount.ts`, demo(first, new Set(entry)));
+  if (manifest['src/deck/reveal-runtime.ts']) closure('src/deck/reveal-runtime.ts', deckFiles);
   const katex = katexKey ? total(withKatex(new Set())) : 0;
-  return { entry: total(entry), deck: total(deckFiles), katex, slides };
+  return { entry: total(entry), entryFiles: [...entry], deck: total(deckFiles), katex, slides };
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
   const r = measure();
   const kib = (b) => `${(b / 1024).toFixed(1)} KiB`;
   console.log(`entry (index.html and its imports): ${kib(r.entry)}; KaTeX JS + CSS: ${kib(r.katex)}`);
-  console.log(`deck, first view (title + keyframing prefetched): ${kib(r.deck)} of ${kib(DECK_BUDGET)}`);
-  const sorted = [...r.slides].sort((a, b) => b.bytes - a.bytes);
-  console.log(`embeds: largest ${sorted[0].id} ${kib(sorted[0].bytes)}, smallest ${sorted.at(-1).id} ${kib(sorted.at(-1).bytes)}, budget ${kib(EMBED_BUDGET)}`);
+  console.log(`deck, first view (title + reveal.js + keyframing prefetched): ${kib(r.deck)} of ${kib(DECK_BUDGET)}`);
+  const by = (k) => [...r.slides].sort((a, b) => b[k] - a[k]);
+  for (const [k, what] of [['open', 'when it opens'], ['all', 'in all']])
+    console.log(`embeds ${what}: largest ${by(k)[0].id} ${kib(by(k)[0][k])}, smallest ${by(k).at(-1).id} ${kib(by(k).at(-1)[k])}, budget ${kib(EMBED_BUDGET)}`);
   const note = { js: '  (KaTeX)', css: '  (KaTeX CSS, formulas typeset at build time)' };
-  for (const s of r.slides) console.log(`  ${s.id.padEnd(30)} ${kib(s.bytes).padStart(10)}${s.katex ? note[s.katex] : ''}`);
+  console.log(`  ${'slide'.padEnd(30)} ${'opens'.padStart(10)} ${'in all'.padStart(10)}`);
+  for (const s of r.slides)
+    console.log(`  ${s.id.padEnd(30)} ${kib(s.open).padStart(10)} ${kib(s.all).padStart(10)}${s.katex ? note[s.katex] : ''}`);
 }
