@@ -40,3 +40,67 @@ test('in the deck, → reveals the answer as the Reveal button does, and ← hid
   await expect(answer).toBeHidden();
   expectClean(problems);
 });
+
+test('an embed steps without reveal.js: → ← Space PageDown PageUp and Back/Next, its layout, and its help (?)', async ({ page, problems }) => {
+  const fetched: string[] = [];
+  page.on('request', (r) => fetched.push(r.url()));
+  await open(page, '#/bezier-composite', '?embed');
+  expect(fetched.filter((u) => /reveal/i.test(u)), 'reveal.js or reveal.css fetched by an embed').toEqual([]);
+  const s = section(page, 'bezier-composite');
+  const answer = s.locator('.predict-answer');
+  const where = page.locator('.step-where');
+  const shown = async (on: boolean): Promise<void> => {
+    await (on ? expect(answer).toBeVisible() : expect(answer).toBeHidden());
+    await expect(where).toHaveText(on ? 'step 2 of 2' : 'step 1 of 2');
+    await expect(s.locator('.fragment')).toHaveClass(on ? 'fragment step-marker visible current-fragment' : 'fragment step-marker');
+    await expect(s).toHaveAttribute('data-fragment', on ? '0' : '-1');
+  };
+  await shown(false);
+  await page.keyboard.press('ArrowLeft'); // nothing before the first step
+  await shown(false);
+  for (const [on, off] of [['ArrowRight', 'ArrowLeft'], ['Space', 'Shift+Space'], ['PageDown', 'PageUp'], ['ArrowDown', 'ArrowUp']]) {
+    await page.keyboard.press(on!);
+    await shown(true);
+    await page.keyboard.press(on!); // nothing after the last step
+    await shown(true);
+    await page.keyboard.press(off!);
+    await shown(false);
+  }
+  await page.getByRole('button', { name: 'Next step' }).click();
+  await shown(true);
+  await expect(page.getByRole('button', { name: 'Next step' })).toBeDisabled();
+  await page.getByRole('button', { name: 'Back one step' }).click();
+  await shown(false);
+  // reveal's layout: the 1920x1080 slide scaled by min(w, h) * (1 - 0.02) / size, in hundredths, centred
+  const box = async (): Promise<{ x: number; y: number; width: number; height: number }> =>
+    page.locator('.reveal .slides').evaluate((e) => {
+      const { x, y, width, height } = e.getBoundingClientRect();
+      return { x, y, width, height };
+    });
+  const scale = Math.round(Math.min((1280 * 0.98) / 1920, (720 * 0.98) / 1080) * 100) / 100;
+  expect(await box()).toEqual({ x: (1280 - 1920 * scale) / 2, y: (720 - 1080 * scale) / 2, width: 1920 * scale, height: 1080 * scale });
+  // a narrow frame reflows (native size, no transform), and back
+  await page.setViewportSize({ width: 760, height: 428 });
+  await expect(page.locator('html')).toHaveClass(/layout-reflow/);
+  expect(await page.locator('.reveal .slides').evaluate((e) => e.style.transform)).toBe('');
+  await page.setViewportSize({ width: 1280, height: 720 });
+  await expect(page.locator('html')).not.toHaveClass(/layout-reflow/);
+  await expect.poll(box).toEqual({ x: (1280 - 1920 * scale) / 2, y: (720 - 1080 * scale) / 2, width: 1920 * scale, height: 1080 * scale });
+  // the help lists the embed's keys only, and Esc closes it with the focus back where it was
+  await page.keyboard.press('Shift+Slash');
+  const help = page.getByRole('dialog', { name: 'Keyboard shortcuts' });
+  await expect(help).toBeVisible();
+  const keys = await help.locator('table.deck-help tbody tr td:first-child').allTextContents();
+  expect(keys.join(' , ')).toContain('PageDown');
+  expect(keys).toContain('Esc');
+  expect(keys.join(' , ')).not.toMatch(/\bO\b|Home|\bG\b|\bS\b/);
+  await expect(help.locator('.help-study a')).toHaveAttribute('href', /\?view=study#\/bezier-composite$/);
+  await expect(help.getByRole('button', { name: 'Close (Esc)' })).toBeFocused();
+  await page.keyboard.press('ArrowRight'); // keys go to the help while it is open
+  await shown(false);
+  await page.keyboard.press('Escape');
+  await expect(help).toHaveCount(0);
+  await page.keyboard.press('ArrowRight');
+  await shown(true);
+  expectClean(problems);
+});
