@@ -46,6 +46,17 @@ export function usesKatex(id, root = '.') {
   return false;
 }
 
+/**
+ * Whether a slide that typesets shows any formula: its recorded files list one. A slide that imports
+ * the formula module only for `num()` (curves-summary, arc-length-table) builds no formula, so it
+ * fetches neither KaTeX nor its stylesheet (slides.spec.ts checks that in the browser).
+ */
+export function showsFormulas(id, root = '.') {
+  const file = join(root, `src/slides/typeset/${id}.formulas`);
+  if (!existsSync(file)) return true;
+  return JSON.parse(readFileSync(file, 'utf8')).length > 0 || existsSync(join(root, `src/slides/typeset/${id}.more.formulas`));
+}
+
 /** Sizes of what each slide's embed and the deck's first view download. */
 export function measure(dist = 'dist', root = '.') {
   const manifest = JSON.parse(readFileSync(join(dist, '.vite/manifest.json'), 'utf8'));
@@ -80,8 +91,9 @@ export function measure(dist = 'dist', root = '.') {
     if (!usesKatex(id, root)) return files;
     if (!manifest[typeset(id)]) return withKatex(files);
     closure(typeset(id), files);
-    return withKatex(files, false);
+    return showsFormulas(id, root) ? withKatex(files, false) : files;
   };
+  const katexOf = (id) => (!usesKatex(id, root) ? false : !manifest[typeset(id)] ? 'js' : showsFormulas(id, root) ? 'css' : false);
   const slides = slideOrder(root).map((id) => {
     const opening = demo(id, new Set(entry));
     const later = manifest[more(id)] && usesKatex(id, root) ? closure(more(id), new Set(opening)) : opening;
@@ -91,7 +103,7 @@ export function measure(dist = 'dist', root = '.') {
       open: total(opening),
       /** and with what its steps and states can fetch later (its .more formulas) */
       all: total(later),
-      katex: usesKatex(id, root) ? (manifest[typeset(id)] ? 'css' : 'js') : false,
+      katex: katexOf(id),
     };
   });
   // the deck opens on the title, fetches reveal.js (its own chunk, at once) and its neighbour's demo
