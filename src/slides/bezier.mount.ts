@@ -62,7 +62,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   });
   // P(u) = Uᵀ H C B over the product it names (in the side column it pushed Copy as … off the slide)
   compact(new Formula(main, 'P(u) = U^T H\\,C\\,[p_1 \\cdots p_4]^T = U^T M_B\\,[p_1 \\cdots p_4]^T'));
-  // the lecture's Hermite × conversion, and its product, the Bézier matrix, on one line
+  // the lecture's Hermite × conversion, and its product, the Bézier matrix, on one line (reflowed on
+  // a narrow column: a factor a line, breaking between H and C and after the =)
   const product = compact(new Formula(main, ''));
   // the step-through of H × C: buttons, and the entry just built as its four products
   const steps = el('div', 'bezier-steps', main);
@@ -71,7 +72,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const showProduct = (): void => {
     const k = ctx.params.k;
     product.set(
-      `\\underbrace{${taggedMatrix(HERMITE, 'h')}}_{\\displaystyle\\text{Hermite } H} \\underbrace{${taggedMatrix(BEZIER_TO_HERMITE, 'c')}}_{\\displaystyle\\text{conversion } C} = \\underbrace{${partialMatrix(BEZIER, k, 'mb', 0)}}_{\\displaystyle\\text{Bézier } M_B}`,
+      `\\underbrace{${taggedMatrix(HERMITE, 'h')}}_{\\displaystyle\\text{Hermite } H} \\allowbreak \\underbrace{${taggedMatrix(BEZIER_TO_HERMITE, 'c')}}_{\\displaystyle\\text{conversion } C} = \\underbrace{${partialMatrix(BEZIER, k, 'mb', 0)}}_{\\displaystyle\\text{Bézier } M_B}`,
     );
     sum.set(sumTex(HERMITE, BEZIER_TO_HERMITE, BEZIER, k < 16 ? k : 0, '(M_B)', 0));
     lightEntries();

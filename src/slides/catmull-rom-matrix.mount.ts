@@ -34,6 +34,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const root = ctx.root;
   root.style.flexDirection = 'column';
   root.style.gap = '10px';
+  // reflowed on a narrow column, the product breaks between H and T(s) and after the =
   const product = new Formula(root, '');
   product.el.style.fontSize = '26px';
   // the step-through of H × T(s): buttons, and the entry just built as its four products
@@ -49,7 +50,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   slider(side, ctx, 's', { label: 'Tension s (typically 1/2)' });
   const lecture = new Formula(
     side,
-    `P(u) = U^T ${taggedMatrix(CR_S, 'l')} ${G}`,
+    // reflowed on a narrow column: P(u) = Uᵀ, then the matrix with its column of points
+    `P(u) = \\nobreak U^T \\allowbreak ${taggedMatrix(CR_S, 'l')} ${G}`,
   );
   lecture.el.style.fontSize = '26px';
   para(side, 'Derivation:');
@@ -125,7 +127,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const t = catmullRomToHermite(s);
     const m = catmullRom(s);
     product.set(
-      `\\underbrace{${taggedMatrix(HERMITE, 'h')}}_{\\displaystyle\\text{Hermite } H} \\underbrace{${taggedMatrix(t, 't', 2)}}_{\\displaystyle T(s),\\ s\\,=\\,${fmt(s)}} = ` +
+      `\\underbrace{${taggedMatrix(HERMITE, 'h')}}_{\\displaystyle\\text{Hermite } H} \\allowbreak \\underbrace{${taggedMatrix(t, 't', 2)}}_{\\displaystyle T(s),\\ s\\,=\\,${fmt(s)}} = ` +
         `\\underbrace{${partialMatrix(m, k, 'cr', 2)}}_{\\displaystyle\\text{Catmull-Rom}}`,
     );
     sum.set(k < 16 ? sumTex(HERMITE, t, m, k, 'M', 2) : sumTex(HERMITE, t, m, 0, 'M', 2));

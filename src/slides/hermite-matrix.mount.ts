@@ -48,8 +48,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     uRow.set(`U^T = ${bmatrix([powerBasis(u)])}`);
     const k = i + 1;
     const names = [`p_${k}`, `p_${k + 1}`, `p'_${k}`, `p'_${k + 1}`];
+    // reflowed on a narrow column the product wraps between M and B (each stays with its name)
     mb.set(
-      `M = ${taggedMatrix(HERMITE, 'm')} \\quad B = ${taggedMatrix(G.map((g) => [g[0]!, g[1]!]), 'b', 2)}\\begin{matrix}${names.join('\\\\')}\\end{matrix}`,
+      `M = \\nobreak ${taggedMatrix(HERMITE, 'm')} \\quad \\allowbreak B = \\nobreak ${taggedMatrix(G.map((g) => [g[0]!, g[1]!]), 'b', 2)}\\begin{matrix}${names.join('\\\\')}\\end{matrix}`,
     );
     result.set(`P(${num(u)}) = U^T M B = (${num(P[0]!)},\\ ${num(P[1]!)})`);
     panel.describe(

@@ -90,8 +90,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     e.x = point[0]!;
     e.y = point[1]!;
     guide.set(stops);
+    // a narrow column breaks the chain only after an arrow: each name stays with its value
     chain.set(
-      `P(u^*) = (${num(point[0]!)}, ${num(point[1]!)}) \\;\\leftarrow\\; u^* = ${num(u, 3)} \\;\\leftarrow\\; s^* = ${num(s)} \\;\\leftarrow\\; t^* = ${t.toFixed(2)}`,
+      `P(u^*) = \\nobreak (${num(point[0]!)}, ${num(point[1]!)}) \\;\\leftarrow\\; u^* = \\nobreak ${num(u, 3)} \\;\\leftarrow\\; s^* = \\nobreak ${num(s)} \\;\\leftarrow\\; t^* = \\nobreak ${t.toFixed(2)}`,
     );
     path.invalidate();
   };
