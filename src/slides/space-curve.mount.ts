@@ -5,6 +5,7 @@ import { Formula, bmatrix } from '../scene/formula';
 import type { Panel } from '../scene/panel';
 import { Plot } from '../scene/plot';
 import { Polyline } from '../scene/polyline';
+import { farthest, fitToSphere } from '../scene/sphere-fit';
 import { color, surface } from '../scene/theme';
 import { slider } from './kit/controls';
 import { bullets, el, row, split } from './kit/layout';
@@ -14,16 +15,40 @@ import { copyAs, curveItems } from './kit/copy-as';
 import type slide from './space-curve';
 import type { SlideContext, SlideInstance } from './types';
 import './kit/world-label.css'; // builds .world-label labels itself
+import './space-curve.css';
 
 const GRID = 5;
-/** A label at a world point of a panel, following orbit and resize. */
-function pin(panel: Panel, text: string, at: readonly number[], colour: string): void {
+/** Room round the fitted sphere for the dots drawn at its edge (a handle, the moving point). */
+const FIT_MARGIN = 1.06;
+/** Inside a panel's box, a little in from its edges (fractions 0..1); `top`: room above for the label. */
+const inBox = ([fx, fy]: [number, number], top = 0.03): boolean => fx >= 0.03 && fx <= 0.97 && fy >= top && fy <= 0.97;
+/** A world label stands 1.3 of its height above its point (kit/world-label.css): about this many px. */
+const LABEL_RISE = 48;
+/**
+ * A label at the end `at` of an axis from `from`, following orbit and resize. Where the end is out of
+ * the panel (a camera fitted close, on a phone) it stands at the last point of the axis still in
+ * view, so the axis keeps its name; it never spills onto the next panel.
+ */
+function pin(panel: Panel, text: string, from: readonly number[], at: readonly number[], colour: string): void {
   const label = el('span', 'world-label', panel.overlay, text);
   label.style.color = colour;
   label.setAttribute('aria-hidden', 'true');
+  const along = (k: number): number[] => at.map((v, i) => from[i]! + k * (v - from[i]!));
   const place = (): void => {
-    const [fx, fy] = panel.toBox(at);
-    label.hidden = !(fx >= 0 && fx <= 1 && fy >= 0 && fy <= 1); // never spill onto the next panel
+    const top = Math.max(0.03, LABEL_RISE / panel.layoutSize().height);
+    let f = panel.toBox(at);
+    if (!inBox(f, top) && inBox(panel.toBox(from), top)) {
+      let lo = 0;
+      let hi = 1;
+      for (let i = 0; i < 20; i++) {
+        const mid = (lo + hi) / 2;
+        if (inBox(panel.toBox(along(mid)), top)) lo = mid;
+        else hi = mid;
+      }
+      f = panel.toBox(along(lo));
+    }
+    const [fx, fy] = f;
+    label.hidden = !inBox(f, top);
     label.style.left = `${(fx * 100).toFixed(2)}%`;
     label.style.top = `${(fy * 100).toFixed(2)}%`;
   };
@@ -53,6 +78,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     kind: '3d',
     eye: [3.9, 2.5, 5.0],
     caption: 'P(u): drag the background to orbit',
+    className: 'space-curve-view',
   });
   view.el.style.flex = '1.35'; // the 3-D view needs the width more than the graphs
   const plot = new Plot(ctx.stage, panels, {
@@ -81,7 +107,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const end = [-R, -R, -R];
     end[k] = R + 0.25;
     a.setPoints([-R, -R, -R, ...end]);
-    pin(view, names[k]!, end, axisColour[k]!);
+    pin(view, names[k]!, [-R, -R, -R], end, axisColour[k]!);
     return a;
   });
   const path = new CurveLine(300, { width: 5, color: color('catmullRom') });
@@ -95,10 +121,22 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const coord = (k: number) => (u: number) => curve.at(u)[k] ?? 0;
   names.forEach((n, k) => plot.fn(`${n}(u)`, axisColour[k]!, coord(k), 200, 4));
 
+  // Reflowed (a phone, a narrow frame), the view is square and its camera fitted to the sphere round
+  // the orbit's centre that holds the points and the curve, so the curve fills the panel and the
+  // handles are a finger apart; on the projector the camera stays at the eye above.
+  const samples = (): number[][] => Array.from({ length: 65 }, (_, i) => curve.at(i / 64));
+  let fittedTo = 0;
+  const fit = fitToSphere(view, () => (fittedTo = farthest([...ctx.params.keys, ...samples()])) * FIT_MARGIN);
+  let dragging = false;
   pointHandles(view, ctx, 'keys', {
     min: [-R, -R, -R],
     max: [R, R, R],
     color: color('key'),
+    onPhase: (phase) => {
+      dragging = phase === 'start';
+      // the camera never moves under a finger; after a drag it backs off only if a point left the sphere
+      if (phase === 'end' && farthest([...ctx.params.keys, ...samples()]) > fittedTo) fit.refit();
+    },
   });
 
   let lastKeys: unknown = null;
@@ -110,6 +148,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       path.setCurve(curve);
       keyDots.setPoints(p.keys.flat());
       names.forEach((n, k) => plot.setFn(`${n}(u)`, coord(k)));
+      if (!dragging) fit.refit(); // Reset, Undo, a permalink: fit the new points
     }
     const at = curve.at(p.u);
     mover.setPoints(at, 1);

@@ -1,4 +1,5 @@
 import type { CDPSession, Page } from '@playwright/test';
+import { PerspectiveCamera, Vector3 } from 'three';
 import { currentSlide, expect, expectClean, open, params, section, test } from './fixtures';
 
 test.use({ hasTouch: true });
@@ -34,4 +35,60 @@ test('a swipe turns the slide, except when it starts on a demo canvas or a handl
   await swipe(page, cdp, { x: title.x + Math.min(40, title.width / 2), y: title.y + title.height / 2 }, -400);
   await expect.poll(() => currentSlide(page)).not.toBe('keyframing');
   expectClean(problems);
+});
+
+test.describe('on a phone', () => {
+  test.use({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true });
+
+  /** Each handle's centre and the overlay it lies on (CSS px on screen), and the axis labels shown. */
+  const layout = (page: Page) =>
+    section(page, 'space-curve').evaluate((s) => {
+      const o = s.querySelector('.panel-3d .panel-overlay')!.getBoundingClientRect();
+      const centres = [...s.querySelectorAll('.panel-3d .handle')].map((h) => {
+        const r = h.getBoundingClientRect();
+        return [r.x + r.width / 2, r.y + r.height / 2] as const;
+      });
+      const labels = [...s.querySelectorAll<HTMLElement>('.panel-3d .world-label')].filter((l) => !l.hidden).map((l) => l.textContent);
+      return { o: { x: o.x, y: o.y, w: o.width, h: o.height }, centres, labels };
+    });
+
+  test('space-curve: the 3-D view is square and fitted to the curve, handles a finger apart; on the projector the eye is the slide’s', async ({ page, problems }) => {
+    await open(page, '#/space-curve', '?view=slides');
+    await expect(page.locator('html')).toHaveClass(/\blayout-reflow\b/);
+    const phone = await layout(page);
+    expect(Math.abs(phone.o.w - phone.o.h), `view ${phone.o.w}×${phone.o.h}`).toBeLessThanOrEqual(1);
+    expect(phone.centres).toHaveLength(6);
+    const gaps: number[] = [];
+    for (const [i, a] of phone.centres.entries()) {
+      // inside the view, clear of its edges by more than a handle's radius
+      expect(a[0] - phone.o.x, `p${i + 1} from the left`).toBeGreaterThan(10);
+      expect(phone.o.x + phone.o.w - a[0], `p${i + 1} from the right`).toBeGreaterThan(10);
+      expect(a[1] - phone.o.y, `p${i + 1} from the top`).toBeGreaterThan(10);
+      expect(phone.o.y + phone.o.h - a[1], `p${i + 1} from the bottom`).toBeGreaterThan(10);
+      for (const b of phone.centres.slice(i + 1)) gaps.push(Math.hypot(a[0] - b[0], a[1] - b[1]));
+    }
+    expect(Math.min(...gaps), 'closest two handles (CSS px)').toBeGreaterThanOrEqual(44);
+    const xs = phone.centres.map((c) => c[0]);
+    expect((Math.max(...xs) - Math.min(...xs)) / phone.o.w, 'the points span the view').toBeGreaterThan(0.5);
+    expect(phone.labels.sort()).toEqual(['x', 'y', 'z']);
+
+    // The projector layout: the camera is back at the slide's eye. Reference: three.js's own
+    // projection of the default points from that eye, for the view's shape.
+    await page.setViewportSize({ width: 1920, height: 1080 });
+    await expect(page.locator('html')).not.toHaveClass(/\blayout-reflow\b/);
+    await page.waitForTimeout(300);
+    const proj = await layout(page);
+    const camera = new PerspectiveCamera(40, proj.o.w / proj.o.h, 0.01, 100);
+    camera.position.set(3.9, 2.5, 5.0);
+    camera.lookAt(0, 0, 0);
+    camera.updateMatrixWorld();
+    const keys = [[-0.9, -0.6, -0.5], [-0.4, 0.5, 0.6], [0.2, -0.2, 0.7], [0.6, 0.7, -0.1], [0.1, -0.2, -0.8], [0.85, -0.5, -0.3]];
+    for (const [i, k] of keys.entries()) {
+      const v = new Vector3(k[0], k[1], k[2]).project(camera);
+      const c = proj.centres[i]!;
+      expect(Math.abs((c[0] - proj.o.x) / proj.o.w - (v.x + 1) / 2), `p${i + 1} across`).toBeLessThan(2e-3);
+      expect(Math.abs((c[1] - proj.o.y) / proj.o.h - (1 - v.y) / 2), `p${i + 1} down`).toBeLessThan(2e-3);
+    }
+    expectClean(problems);
+  });
 });
