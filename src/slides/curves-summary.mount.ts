@@ -125,11 +125,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     caption: 'Six schemes, seven points; Bézier meets only p1, p4, p7',
   });
 
-  const table = el('table', '', side);
+  const table = el('table', 'summary-table', side);
   table.style.borderCollapse = 'collapse';
   table.style.fontSize = '26px';
   const head = el('tr', '', el('thead', '', table));
-  for (const h of ['scheme', 'through points', 'local', 'continuity', 'points / segment']) {
+  const headers = ['scheme', 'through points', 'local', 'continuity', 'points / segment'];
+  for (const h of headers) {
     const th = el('th', '', head, h);
     cellStyle(th);
     th.style.color = 'var(--muted)';
@@ -137,9 +138,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const body = el('tbody', '', table);
   for (const r of ROWS) {
     const tr = el('tr', '', body);
-    const cells = [0, 1, 2, 3, 4].map(() => {
+    const cells = headers.map((h, i) => {
       const td = el('td', '', tr);
       cellStyle(td);
+      // Reflowed, a row is stacked and each value says its column (curves-summary.css).
+      if (i > 0) td.dataset.label = h;
       return td;
     });
     const show = toggle(cells[0]!, ctx, r.key, '');
