@@ -144,7 +144,7 @@ export function startDeck(): void {
   const notice = new UnknownSlideSlot(
     host,
     allSlides.map((s) => s.id),
-    mode === 'embed' ? { follow: (id) => location.replace(formatHash(id, '')) } : {},
+    { relayout: () => deck.layout(), ...(mode === 'embed' ? { follow: (id: string) => location.replace(formatHash(id, '')) } : {}) },
   );
   /** The first slide has been shown: later slide changes are history entries. */
   let started = false;

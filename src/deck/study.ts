@@ -61,7 +61,17 @@ export function startStudy(): void {
   const notice = new UnknownSlideSlot(
     main,
     slides.map((s) => s.id),
-    { follow: (id) => location.replace(formatHash(id, '')), instead: 'Showing the whole lecture from the start.' },
+    {
+      follow: (id) => location.replace(formatHash(id, '')),
+      instead: 'Showing the whole lecture from the start.',
+      // In the column, never over it: before the section being read (the first on arrival), and
+      // scrolled to, so the section follows just below it.
+      place: (el) => {
+        const at = page.sections.get(reading ?? '') ?? page.sections.values().next().value ?? null;
+        main.insertBefore(el, at);
+        if (reading) el.scrollIntoView({ block: 'start' });
+      },
+    },
   );
   const mounts: StudyMounts = new StudyMounts({
     slides,

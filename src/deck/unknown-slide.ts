@@ -14,17 +14,31 @@ export interface UnknownSlideNotice {
   remove(): void;
 }
 
+/** How the notice is placed and what it tells the page (see showUnknownSlide). */
+export interface UnknownSlidePlacing {
+  /** How the link goes to the suggested slide: an embed replaces its address (the host page's Back button must not navigate inside the frame). */
+  follow?: (id: string) => void;
+  /** How the page says what it shows instead, if not "Showing the first slide instead.". */
+  instead?: string;
+  /**
+   * Puts the notice into the page's flow (the study view: before the section being read), where it
+   * pushes the content down. Without it the notice is a band across the top of `host`, and the
+   * slide (`host > .reveal`) starts below the band: it covers nothing.
+   */
+  place?: (el: HTMLElement) => void;
+  /** The band's height changed (shown, wrapped anew, gone): reveal lays the slide out again. */
+  relayout?: () => void;
+}
+
 /**
- * Show the notice at the top of `host`. `ids` are the registry's ids (for the suggestion);
- * `fallback`: the deck shows its first slide instead (`instead`: how the page says so, if not
- * "Showing the first slide instead."). `follow(id)` is how the link goes there: an embed replaces
- * its address (the host page's Back button must not navigate inside the frame).
+ * Show the notice in `host`. `ids` are the registry's ids (for the suggestion); `fallback`: the
+ * deck shows something else instead (`instead` says what).
  */
 export function showUnknownSlide(
   host: HTMLElement,
-  o: { asked: string; ids: readonly string[]; fallback: boolean; follow?: (id: string) => void; instead?: string },
+  o: { asked: string; ids: readonly string[]; fallback: boolean } & UnknownSlidePlacing,
 ): UnknownSlideNotice {
-  host.querySelector(':scope > .unknown-slide')?.remove();
+  host.querySelector('.unknown-slide')?.remove();
   const suggestion = closestId(o.asked, o.ids);
   const el = document.createElement('div');
   el.className = 'unknown-slide';
@@ -42,7 +56,10 @@ export function showUnknownSlide(
         follow(suggestion);
       });
     }
-    p.append(' Did you mean ', a, '?');
+    const keep = document.createElement('span');
+    keep.className = 'unknown-slide-nowrap';
+    keep.append(a, '?');
+    p.append(' Did you mean ', keep);
   }
   if (o.fallback) p.append(` ${o.instead ?? 'Showing the first slide instead.'}`);
   const close = document.createElement('button');
@@ -50,10 +67,31 @@ export function showUnknownSlide(
   close.className = 'unknown-slide-close';
   close.textContent = '×';
   close.setAttribute('aria-label', 'Dismiss this notice');
-  const remove = (): void => el.remove();
-  close.addEventListener('click', remove);
   el.append(p, close);
-  host.append(el);
+  let band: ResizeObserver | null = null;
+  if (o.place) o.place(el);
+  else {
+    // A band across the top: its height is the slide's top margin, so the slide starts below it.
+    host.prepend(el);
+    host.classList.add('has-unknown-slide');
+    const measure = (): void => {
+      host.style.setProperty('--unknown-slide-band', `${Math.ceil(el.getBoundingClientRect().height)}px`);
+      o.relayout?.();
+    };
+    measure();
+    band = new ResizeObserver(measure);
+    band.observe(el);
+  }
+  const remove = (): void => {
+    if (!el.isConnected) return;
+    el.remove();
+    if (!band) return;
+    band.disconnect();
+    host.classList.remove('has-unknown-slide');
+    host.style.removeProperty('--unknown-slide-band');
+    o.relayout?.();
+  };
+  close.addEventListener('click', remove);
   return { text: p.textContent ?? '', remove };
 }
 
@@ -64,7 +102,7 @@ export class UnknownSlideSlot {
   constructor(
     private readonly host: HTMLElement,
     private readonly ids: readonly string[],
-    private readonly o: { follow?: (id: string) => void; instead?: string } = {},
+    private readonly o: UnknownSlidePlacing = {},
   ) {}
 
   /** Show the notice for `asked` (see showUnknownSlide); returns its words for the live region. */

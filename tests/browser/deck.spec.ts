@@ -1,4 +1,5 @@
 import { currentSlide, drawsInside, expect, expectClean, glContexts, open, section, slideIds, test } from './fixtures';
+import { noticeProblems } from './lib/notice-place';
 
 const ids = slideIds();
 
@@ -64,6 +65,9 @@ test('a mistyped id: a notice with the nearest id as a link, spoken once and not
   const notice = page.locator('.unknown-slide');
   await expect(notice).toContainText("No slide named 'lagrange-wigle'. Did you mean 'lagrange-wiggle'? Showing the first slide instead.");
   await expect(notice).toBeInViewport();
+  // It covers nothing: a band above the slide, which reveal scales into the rest of the window.
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  expect(await noticeProblems(page, '.reveal .slides > section.present')).toEqual([]);
   // The live region holds the notice (with where the deck is), after the frame it was written in.
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   await expect(page.locator('#announcer')).toHaveText(/^No slide named 'lagrange-wigle'\. Did you mean 'lagrange-wiggle'\?.*Slide 1 of \d+/);
@@ -77,6 +81,8 @@ test('a mistyped id: a notice with the nearest id as a link, spoken once and not
   expect(await currentSlide(page)).toBe('lagrange-wiggle');
   await notice.getByRole('button', { name: 'Dismiss this notice' }).click();
   await expect(notice).toHaveCount(0);
+  // Dismissed, the band is gone and the slide has the whole window again.
+  await expect.poll(async () => (await page.locator('.reveal').boundingBox())!.y).toBe(0);
   expectClean(problems);
 });
 

@@ -1,6 +1,7 @@
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { expect, test } from './fixtures';
+import { noticeProblems } from './lib/notice-place';
 
 // A course page served from another origin on this machine (Chromium does not let a public page
 // frame a local address, so the parent is a real local server too).
@@ -71,6 +72,9 @@ test('an embed with a mistyped or missing id says so, and never adds to the cour
   const notice = frame.locator('.unknown-slide');
   await expect(notice).toContainText("No slide named 'lagrange-wigle'. Did you mean 'lagrange-wiggle'?");
   await expect(notice).toBeVisible();
+  // A band above the slide's column: it covers nothing; its link and button are touch-sized.
+  const deck = (await (await page.$('#f'))!.contentFrame())!;
+  expect(await noticeProblems(deck, '.reveal .slides > section.present')).toEqual([]);
   await notice.getByRole('link', { name: "'lagrange-wiggle'" }).click();
   await expect(frame.locator('section[data-slide="lagrange-wiggle"]')).toBeVisible({ timeout: 30_000 });
   await expect(frame.locator('html')).toHaveAttribute('data-ready', '1');

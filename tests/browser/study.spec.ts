@@ -1,6 +1,7 @@
 import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import { drawsInside, expect, expectClean, glContexts, slideIds, test } from './fixtures';
+import { noticeProblems } from './lib/notice-place';
 
 // The study view (?view=study, deck/study.ts) in two page loads: a phone scrolled from top to
 // bottom and back, and a deep link on a laptop screen.
@@ -52,6 +53,38 @@ async function settled(page: Page): Promise<void> {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 }
 
+/**
+ * The tables of the mounted sections as a phone shows them: none scrolls sideways, an arc-length
+ * table spans its column with every line shown (nothing cut off by its box, the lookup's highlighted
+ * rows among them) and its numbers are at least 14 CSS px. Returns what reads badly.
+ */
+async function tableProblems(page: Page): Promise<{ seen: string[]; problems: string[] }> {
+  return page.evaluate(() => {
+    const out: string[] = [];
+    const seen: string[] = [];
+    for (const t of document.querySelectorAll<HTMLTableElement>('.study-body table')) {
+      const id = t.closest<HTMLElement>('.study-slide')!.dataset.slide!;
+      seen.push(id);
+      if (t.scrollWidth > t.clientWidth + 1) out.push(`${id}: a table scrolls sideways (${t.scrollWidth} > ${t.clientWidth})`);
+      if (!t.classList.contains('arc-table')) continue;
+      const box = t.closest<HTMLElement>('.arc-table-box')!;
+      const body = t.closest<HTMLElement>('.study-body')!;
+      if (box.scrollHeight > box.clientHeight + 1) out.push(`${id}: the table box cuts the table off (${box.scrollHeight} > ${box.clientHeight})`);
+      const tw = t.getBoundingClientRect().width;
+      const bw = body.getBoundingClientRect().width;
+      if (tw < 0.85 * bw) out.push(`${id}: the table is ${tw.toFixed(0)} px wide in a ${bw.toFixed(0)} px column`);
+      const bottom = box.getBoundingClientRect().bottom;
+      for (const tr of t.querySelectorAll<HTMLElement>('tbody tr:not([hidden])'))
+        if (tr.getBoundingClientRect().bottom > bottom + 1) out.push(`${id}: row "${tr.textContent}" lies outside its box`);
+      if (id === 'arc-length-lookup' && t.querySelectorAll('tr.is-focus').length < 2) out.push(`${id}: the bracketing rows are not shown`);
+      const td = t.querySelector('td')!;
+      const px = parseFloat(getComputedStyle(td).fontSize) * ((td as HTMLElement & { currentCSSZoom?: number }).currentCSSZoom ?? 1);
+      if (px < 14) out.push(`${id}: table numbers at ${px.toFixed(1)} px`);
+    }
+    return { seen, problems: out };
+  });
+}
+
 async function heapMiB(page: Page, cdp: { send(m: string): Promise<unknown> }): Promise<number> {
   for (let i = 0; i < 3; i++) await cdp.send('HeapProfiler.collectGarbage');
   const u = (await cdp.send('Runtime.getHeapUsage')) as { usedSize: number };
@@ -86,6 +119,8 @@ test.describe('on a phone', () => {
     let most = 0;
     let drewHermite = false;
     let playedOnScreen = 0;
+    const tables = new Set<string>();
+    const tablesSeen = new Set<string>();
     // The page grows and shrinks as demos mount: go on until the window is at its end.
     for (let y = 0, end = false; !end; y += 1600) {
       end = await page.evaluate((y) => {
@@ -108,6 +143,9 @@ test.describe('on a phone', () => {
       });
       expect(clocks.offPlaying, `demos playing out of the window at y = ${y}`).toEqual([]);
       playedOnScreen += clocks.onPlaying.length;
+      const tp = await tableProblems(page);
+      tp.problems.forEach((p) => tables.add(p));
+      tp.seen.forEach((id) => tablesSeen.add(id));
       if (!drewHermite && mounted.includes('hermite')) {
         const view = page.locator('section[data-slide="hermite"] .panel-view').first();
         if (await view.isVisible()) {
@@ -119,6 +157,8 @@ test.describe('on a phone', () => {
       }
     }
     expect(drewHermite).toBe(true);
+    expect([...tablesSeen].sort(), 'the tables looked at').toEqual(['arc-length-lookup', 'arc-length-table', 'curves-summary', 'sine-vs-parabolic']);
+    expect([...tables], 'tables on a phone').toEqual([]);
     expect(playedOnScreen, 'autoplaying demos play while on screen').toBeGreaterThan(5);
     const down = await study(page, (s) => ({ log: s.log(), mounted: s.mounted(), stages: s.stages() }));
     expect(down.mounted, 'at the bottom').toContain(ids.at(-1));
@@ -207,6 +247,8 @@ test('a deep link lands on its section with its state; the address follows the r
   const notice = page.locator('.unknown-slide');
   await expect(notice).toHaveText("No slide named 'bezeir'. Did you mean 'bezier'?×");
   await expect(notice).toBeInViewport();
+  // In the column before the section being read, which it pushes down: it covers nothing.
+  expect(await noticeProblems(page, '.unknown-slide + section.study-slide')).toEqual([]);
   await settled(page);
   expect(await axePage(page), 'axe on the study page, the notice shown').toEqual([]);
   const before = await page.evaluate(() => history.length);
