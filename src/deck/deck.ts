@@ -144,7 +144,13 @@ export function startDeck(): void {
   const notice = new UnknownSlideSlot(
     host,
     allSlides.map((s) => s.id),
-    { relayout: () => deck.layout(), ...(mode === 'embed' ? { follow: (id: string) => location.replace(formatHash(id, '')) } : {}) },
+    {
+      relayout: () => {
+        deck.layout();
+        height?.update();
+      },
+      ...(mode === 'embed' ? { follow: (id: string) => location.replace(formatHash(id, '')) } : {}),
+    },
   );
   /** The first slide has been shown: later slide changes are history entries. */
   let started = false;

@@ -13,7 +13,9 @@ export function postEmbedHeight(origin: string, o: { reflowing: () => boolean; m
   const measure = (): number => {
     if (!o.reflowing()) return Math.ceil((window.innerWidth * SLIDE_HEIGHT) / SLIDE_WIDTH / (1 - o.margin));
     const section = document.querySelector<HTMLElement>('.reveal .slides > section.present');
-    return section ? Math.ceil(section.getBoundingClientRect().height) : 0;
+    // The unknown-slide notice's band above the column (deck/unknown-slide.ts) takes its room too.
+    const band = parseFloat(getComputedStyle(document.querySelector('.has-unknown-slide') ?? document.body).getPropertyValue('--unknown-slide-band')) || 0;
+    return section ? Math.ceil(section.getBoundingClientRect().height + band) : 0;
   };
   const send = (): void => {
     frame = 0;
