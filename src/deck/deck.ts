@@ -149,7 +149,13 @@ export async function startDeck(): Promise<void> {
   const notice = new UnknownSlideSlot(
     host,
     allSlides.map((s) => s.id),
-    mode === 'embed' ? { follow: (id) => location.replace(formatHash(id, '')) } : {},
+    {
+      relayout: () => {
+        deck.layout();
+        height?.update();
+      },
+      ...(mode === 'embed' ? { follow: (id: string) => location.replace(formatHash(id, '')) } : {}),
+    },
   );
   /** The first slide has been shown: later slide changes are history entries. */
   let started = false;
