@@ -2,7 +2,8 @@
 // fetch, JS + CSS, gzipped (zlib level 6, what web servers commonly send), from dist/.vite/manifest.json.
 // An embed's figure "in all" is what it fetches when it opens plus what it can fetch later: the
 // formulas its other steps and states show (src/slides/typeset/<id>.more.formulas, fetched the first
-// time one is not in the opening file). KaTeX's CSS counts where a slide typesets formulas, with the
+// time one is not in the opening file, and <id>.reflow.formulas, the reflowed layout's, after it). A 3-D
+// slide's figures include three's OrbitControls, fetched when its panel is built. KaTeX's CSS counts where a slide typesets formulas, with the
 // slide's formulas typeset at build time (src/slides/typeset/<id>.formulas,
 // scripts/prerender-formulas.mjs); KaTeX's JS only where a slide has no such file: at its default
 // state the page then needs no KaTeX (tests/browser/slides.spec.ts checks that the build typeset
@@ -46,6 +47,11 @@ export function usesKatex(id, root = '.') {
   return false;
 }
 
+/** Whether a slide's demo builds a 3-D panel (orbited: it fetches three's OrbitControls when it opens). */
+export function orbits(id, root = '.') {
+  return /kind:\s*'3d'/.test(readFileSync(join(root, `src/slides/${id}.mount.ts`), 'utf8'));
+}
+
 /**
  * Whether a slide that typesets shows any formula: its recorded files list one. A slide that imports
  * the formula module only for `num()` (curves-summary, arc-length-table) builds no formula, so it
@@ -86,8 +92,13 @@ export function measure(dist = 'dist', root = '.') {
   };
   const typeset = (id) => `src/slides/typeset/${id}.formulas`;
   const more = (id) => `src/slides/typeset/${id}.more.formulas`;
+  // only the reflowing layout (a phone, a narrow course frame) fetches it, after .more (prerender-formulas.mjs)
+  const reflow = (id) => `src/slides/typeset/${id}.reflow.formulas`;
+  // three's OrbitControls, a chunk of its own that a 3-D panel fetches when it is built (scene/orbit.ts)
+  const orbitKey = Object.keys(manifest).find((k) => /OrbitControls\.js$/.test(k));
   const demo = (id, files) => {
     closure(`src/slides/${id}.mount.ts`, files);
+    if (orbitKey && orbits(id, root)) closure(orbitKey, files);
     if (!usesKatex(id, root)) return files;
     if (!manifest[typeset(id)]) return withKatex(files);
     closure(typeset(id), files);
@@ -96,7 +107,8 @@ export function measure(dist = 'dist', root = '.') {
   const katexOf = (id) => (!usesKatex(id, root) ? false : !manifest[typeset(id)] ? 'js' : showsFormulas(id, root) ? 'css' : false);
   const slides = slideOrder(root).map((id) => {
     const opening = demo(id, new Set(entry));
-    const later = manifest[more(id)] && usesKatex(id, root) ? closure(more(id), new Set(opening)) : opening;
+    const later = new Set(opening);
+    if (usesKatex(id, root)) for (const f of [more(id), reflow(id)]) if (manifest[f]) closure(f, later);
     return {
       id,
       /** what the embed fetches when it opens */

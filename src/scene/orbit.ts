@@ -1,4 +1,4 @@
-import { PerspectiveCamera } from 'three';
+import { PerspectiveCamera, Vector3 } from 'three';
 import type { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
 /** A 3-D panel's camera and, once its module has arrived, the orbit controls that turn it. */
@@ -6,6 +6,10 @@ export interface Orbit {
   readonly camera: PerspectiveCamera;
   /** null until three's OrbitControls module has loaded (a few ms after the panel is built). */
   readonly controls: OrbitControls | null;
+  /** What the camera turns round: the controls' own target once they are attached (the same vector). */
+  readonly target: Vector3;
+  /** Aim the camera at the target after moving it, and tell the panel (the controls' update once attached). */
+  update(): void;
   /** Resolves once the controls are attached (or the orbit was disposed first). */
   readonly ready: Promise<void>;
   dispose(): void;
@@ -42,7 +46,8 @@ export function orbitCamera(
     camera.position.set(eye[0], eye[1], eye[2]);
   }
   const t = opts.target ?? [0, 0, 0];
-  camera.lookAt(t[0], t[1], t[2]);
+  const target = new Vector3(t[0], t[1], t[2]);
+  camera.lookAt(target);
   camera.updateMatrixWorld();
 
   // Pointers pressed on the panel while the module loads, by id (two fingers: a pinch).
@@ -66,7 +71,8 @@ export function orbitCamera(
       stopListening();
       if (disposed) return;
       controls = new m.OrbitControls(camera, view);
-      controls.target.set(t[0], t[1], t[2]);
+      // the vector the slide already holds (scene/sphere-fit.ts moves the camera round it)
+      controls.target = target;
       controls.enableDamping = false;
       controls.enablePan = false;
       controls.addEventListener('change', changed);
@@ -85,6 +91,13 @@ export function orbitCamera(
     camera,
     get controls() {
       return controls;
+    },
+    target,
+    update() {
+      if (controls) return void controls.update();
+      camera.lookAt(target);
+      camera.updateMatrixWorld();
+      changed();
     },
     ready,
     dispose() {

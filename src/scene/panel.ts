@@ -25,8 +25,8 @@ export class Panel {
   readonly camera: OrthographicCamera | PerspectiveCamera;
   readonly kind: '2d' | '3d';
   readonly flat: boolean;
-  /** A 3-D panel's orbit: its controls arrive a moment after the panel (orbit.ts loads them on demand). */
-  private readonly orbit: Orbit | null = null;
+  /** A 3-D panel's orbit: its target and update() at once, its controls a moment later (orbit.ts loads them on demand). */
+  readonly orbit: Orbit | null = null;
   get controls(): OrbitControls | null {
     return this.orbit?.controls ?? null;
   }

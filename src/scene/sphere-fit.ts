@@ -34,7 +34,8 @@ const reflowed = (): boolean => document.documentElement.classList.contains('lay
  */
 export function fitToSphere(panel: Panel, radius: () => number, active: () => boolean = reflowed): { refit(): void } {
   const camera = panel.camera as PerspectiveCamera;
-  const controls = panel.controls;
+  // the orbit's target and update(), there before its controls have loaded (scene/orbit.ts)
+  const controls = panel.orbit;
   if (!controls || !('fov' in camera)) return { refit() {} };
   const given = camera.position.distanceTo(controls.target);
   let fitted = false;
