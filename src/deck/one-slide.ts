@@ -8,7 +8,7 @@ import './one-slide.css';
  * (`.reveal > .slides > section.present`, fragments `fragment visible current-fragment`) and
  * dispatches the same events on `.reveal`, so the deck's stylesheets, the slides and the tests
  * cannot tell the two apart. What an embed does not have (other slides, the overview, the black
- * screen, fullscreen, jump to slide) it does not offer either, and its help (?) lists only its keys.
+ * screen, jump to slide) it does not offer either, and its help (?) lists only its keys.
  */
 
 interface Options {
@@ -203,8 +203,15 @@ export class OneSlide implements DeckRuntime {
     else if (code === 32 && e.shiftKey) this.prev();
     else if (code === 32) this.next();
     else if (isHelpKey && c.help) this.openHelp();
+    else if (code === 70) this.toggleFullscreen();
     else done = [37, 38, 39, 40].includes(code); // Shift+arrow: the first or last slide, which is this one
     if (done) e.preventDefault();
+  }
+
+  /** F: the frame's slide fullscreen (the course page's iframe must allow it: allow="fullscreen"). */
+  private toggleFullscreen(): void {
+    if (document.fullscreenElement) void document.exitFullscreen().catch(() => undefined);
+    else void this.el.requestFullscreen?.().catch(() => undefined);
   }
 
   private openHelp(): void {

@@ -1,3 +1,4 @@
+import { readFileSync } from 'node:fs';
 import { expect, expectClean, open, params, section, test } from './fixtures';
 
 /** Predict, then reveal (kit/predict.ts): the student answers first, the answer comes on Reveal or →. */
@@ -96,6 +97,15 @@ test('an embed steps without reveal.js: → ← Space PageDown PageUp and Back/N
   expect(keys.join(' , ')).not.toMatch(/\bO\b|Home|\bG\b|\bS\b/);
   await expect(help.locator('.help-study a')).toHaveAttribute('href', /\?view=study#\/bezier-composite$/);
   await expect(help.getByRole('button', { name: 'Close (Esc)' })).toBeFocused();
+  await page.evaluate(readFileSync('node_modules/axe-core/axe.min.js', 'utf8'));
+  const violations = await page.evaluate(async () => {
+    const r = await (window as unknown as { axe: { run(c: unknown, o: unknown): Promise<{ violations: { id: string }[] }> } }).axe.run(
+      { include: [['.r-overlay-help']] },
+      { resultTypes: ['violations'] },
+    );
+    return r.violations.map((v) => v.id);
+  });
+  expect(violations, 'axe on the help').toEqual([]);
   await page.keyboard.press('ArrowRight'); // keys go to the help while it is open
   await shown(false);
   await page.keyboard.press('Escape');
