@@ -7,6 +7,14 @@ test('the deck loads at #/title with no console error, page error or CSP violati
   await expect(page.locator('.title-main')).toHaveText('Keyframing by Interpolation');
   expect(await currentSlide(page)).toBe('title');
   expect(await drawsInside(page, section(page, 'title').locator('.panel-view'))).toBe(true);
+  // reveal.js is a chunk of its own (deck/reveal-runtime.ts); its stylesheet is first in the
+  // cascade, before the deck's, which win ties over it as when the entry imported it
+  const sheets = await page.evaluate(() =>
+    [...document.querySelectorAll('head link[rel="stylesheet"], head style')].map((e) => (e.matches('style[data-reveal-css]') ? 'reveal' : e.tagName)),
+  );
+  expect(sheets[0]).toBe('reveal');
+  expect(sheets.filter((s) => s === 'reveal')).toHaveLength(1);
+  expect(sheets).toContain('LINK');
   expectClean(problems);
 });
 

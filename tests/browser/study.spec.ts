@@ -154,8 +154,13 @@ test('a deep link lands on its section with its state; the address follows the r
   await expect(page.locator('.unknown-slide')).toHaveText(
     "No slide named 'hermit'. Did you mean 'hermite'? Showing the whole lecture from the start.×",
   );
+  const fetched: string[] = [];
+  page.on('request', (r) => fetched.push(r.url()));
   await page.goto('./?view=study#/hermite?component=y');
   await page.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
+  // one page, no slides to turn: neither reveal.js nor its stylesheet (deck/runtime.ts)
+  expect(fetched.filter((u) => /reveal/i.test(u)), 'reveal fetched by the study view').toEqual([]);
+  expect(await page.locator('style[data-reveal-css]').count()).toBe(0);
   const hermite = page.locator('section[data-slide="hermite"]');
   const top = (await hermite.boundingBox())!.y;
   expect(Math.abs(top), 'the section is at the top of the window').toBeLessThan(40);
