@@ -33,6 +33,16 @@ export function projectorScale(width: number, height: number, margin: number): n
 }
 
 /**
+ * reveal's scale of a `width` x `height` slide in a `vw` x `vh` viewport with `margin` around it:
+ * the fit, clamped to [minScale, maxScale], rounded to hundredths (reveal's layout(); the embed's
+ * one-slide runtime lays the slide out with it exactly as reveal did).
+ */
+export function revealScale(vw: number, vh: number, o: { width: number; height: number; margin: number; minScale: number; maxScale: number }): number {
+  const fit = Math.min((vw * (1 - o.margin)) / o.width, (vh * (1 - o.margin)) / o.height);
+  return Math.round(Math.min(Math.max(fit, o.minScale), o.maxScale) * 100) / 100;
+}
+
+/**
  * The layout for a window (or an embed's frame) of `width` x `height` CSS px in `mode`. Reflow when
  * the scaled slide's smallest text would be under 14 px, or the window is far from 16:9. The speaker
  * view and print always show the projector slide (the speaker sees what the room sees; a page is a

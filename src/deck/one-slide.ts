@@ -1,3 +1,4 @@
+import { revealScale } from './layout-mode';
 import type { DeckRuntime } from './runtime';
 import { helpOverlay } from './one-slide-help';
 import './one-slide.css';
@@ -142,7 +143,7 @@ export class OneSlide implements DeckRuntime {
   layout(): void {
     const slides = this.slides;
     if (!slides) return;
-    const { width, height, margin } = this.config;
+    const { width, height } = this.config;
     const vw = this.el.offsetWidth;
     const vh = this.el.offsetHeight;
     const old = this.scale;
@@ -150,8 +151,7 @@ export class OneSlide implements DeckRuntime {
       for (const p of ['width', 'height', 'left', 'top', 'bottom', 'right', 'transform', 'zoom'] as const) slides.style[p] = '';
       this.scale = 1;
     } else {
-      const s = Math.min((vw * (1 - margin)) / width, (vh * (1 - margin)) / height);
-      this.scale = Math.round(Math.min(Math.max(s, this.config.minScale), this.config.maxScale) * 100) / 100;
+      this.scale = revealScale(vw, vh, this.config);
       slides.style.width = `${width}px`;
       slides.style.height = `${height}px`;
       slides.style.zoom = '';

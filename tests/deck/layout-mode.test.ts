@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { layoutMode, MIN_PROJECTOR_SCALE, projectorScale } from '../../src/deck/layout-mode';
+import { layoutMode, MIN_PROJECTOR_SCALE, projectorScale, revealScale } from '../../src/deck/layout-mode';
 
 describe('projectorScale', () => {
   it('is 1 less the margin for the design size, and the smaller of the two fits', () => {
@@ -54,6 +54,32 @@ describe('layoutMode', () => {
         if (expected === 'projector') expect(s).toBeGreaterThanOrEqual(MIN_PROJECTOR_SCALE);
       }),
       { seed: 20261221, numRuns: 2000 },
+    );
+  });
+});
+
+describe('revealScale (the one-slide runtime lays an embed out with it, as reveal did)', () => {
+  const embed = { width: 1920, height: 1080, margin: 0.02, minScale: 0.05, maxScale: 4 };
+  it('is reveal\'s fit rounded to hundredths: the figures of embeds reveal laid out', () => {
+    // measured under reveal.js 6.0.2 before the runtime replaced it: --slide-scale 0.65 at 1280x720
+    expect(revealScale(1280, 720, embed)).toBe(0.65);
+    expect(revealScale(1920, 1080 / 0.98, { ...embed, margin: 0 })).toBe(1);
+    expect(revealScale(1960, 1102, embed)).toBe(1); // 1960 * 0.98 = 1920.8: a fit of 1.0004 rounds to 1
+    expect(revealScale(960, 540, embed)).toBe(0.49);
+  });
+  it('is clamped to [minScale, maxScale]', () => {
+    expect(revealScale(10, 10, embed)).toBe(0.05);
+    expect(revealScale(100000, 100000, embed)).toBe(4);
+  });
+  it('is the unrounded projector scale to within half a hundredth, in range', () => {
+    fc.assert(
+      fc.property(fc.integer({ min: 200, max: 5000 }), fc.integer({ min: 200, max: 3000 }), (w, h) => {
+        const exact = projectorScale(w, h, 0.02);
+        const s = revealScale(w, h, embed);
+        expect(Math.abs(s - exact)).toBeLessThanOrEqual(0.005 + 1e-12);
+        expect(Math.round(s * 100)).toBeCloseTo(s * 100, 9);
+      }),
+      { seed: 20261221, numRuns: 1000 },
     );
   });
 });
