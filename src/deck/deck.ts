@@ -127,7 +127,7 @@ export async function startDeck(): Promise<void> {
   });
   const thumbnails = new OverviewPictures({ slides: deckSlides, bodies, shared, current: () => current.mounted });
   const nextPicture = speaker ? new NextSlidePicture(speaker, thumbnails, (id) => bodies.get(id)) : null;
-  installProbe({ shared, current: () => current.mounted, ids: () => deckSlides.map((s) => s.id), goTo: (id) => goTo(id) });
+  installProbe({ shared, current: () => current.mounted, ids: () => deckSlides.map((s) => s.id), goTo: (id) => goTo(id), stepTo: deckStepTo });
 
   /** The slide last asked for, mounted (what `goTo` waits for). */
   let shown: Promise<unknown> = Promise.resolve();
@@ -149,7 +149,13 @@ export async function startDeck(): Promise<void> {
   const notice = new UnknownSlideSlot(
     host,
     allSlides.map((s) => s.id),
-    mode === 'embed' ? { follow: (id) => location.replace(formatHash(id, '')) } : {},
+    {
+      relayout: () => {
+        deck.layout();
+        height?.update();
+      },
+      ...(mode === 'embed' ? { follow: (id: string) => location.replace(formatHash(id, '')) } : {}),
+    },
   );
   /** The first slide has been shown: later slide changes are history entries. */
   let started = false;
