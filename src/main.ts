@@ -21,7 +21,16 @@ const flag = window as unknown as { __keyframingStarted?: boolean };
 if (!flag.__keyframingStarted) {
   flag.__keyframingStarted = true;
   if (opensStudy(location.search, modeFromSearch(location.search), screen)) void import('./deck/study').then((m) => m.startStudy());
-  else void startDeck();
+  else
+    startDeck().catch(() => {
+      // reveal.js is a chunk fetched when the deck starts (deck/runtime.ts): a network that drops it
+      // (twice) leaves no slide to show, so say so rather than stay blank.
+      const deck = document.getElementById('deck') ?? document.body;
+      const p = document.createElement('p');
+      p.setAttribute('role', 'alert');
+      p.textContent = 'The slides could not be loaded (a network error?). Reload the page to try again.';
+      deck.replaceChildren(p);
+    });
 }
 
 // Offline after one visit (http(s) only; a file:// page has no service worker).

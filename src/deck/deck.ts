@@ -50,7 +50,7 @@ export async function startDeck(): Promise<void> {
   const indexOf = (id: string | null): number => deckSlides.findIndex((s) => s.id === id);
   void deckSlides[indexOf(first.id)]?.load().catch(() => undefined);
   // Nothing on the page until the runtime is here: no slide shows unlaid-out meanwhile.
-  const Runtime = await runtime;
+  const Runtime = await runtime.catch(() => loadRuntime(mode)); // a dropped chunk is asked for once more
 
   const host = document.getElementById('deck') ?? document.body;
   const { reveal, bodies } = buildSections(deckSlides);

@@ -19,6 +19,17 @@ test('the deck loads at #/title with no console error, page error or CSP violati
   expectClean(problems);
 });
 
+test('if the reveal.js chunk cannot be fetched (twice), the page says so instead of staying blank', async ({ page }) => {
+  let asked = 0;
+  await page.route(/reveal-runtime-[^/]*\.js$/, (r) => {
+    asked++;
+    return r.abort();
+  });
+  await page.goto('./#/title');
+  await expect(page.getByRole('alert')).toHaveText('The slides could not be loaded (a network error?). Reload the page to try again.');
+  expect(asked).toBeGreaterThanOrEqual(1);
+});
+
 test('a deep link opens its slide, and reload keeps it', async ({ page, problems }) => {
   await open(page, '#/keyframing');
   expect(await currentSlide(page)).toBe('keyframing');
