@@ -1,6 +1,7 @@
 import { revealScale } from './layout-mode';
 import type { DeckRuntime } from './runtime';
 import { helpOverlay } from './one-slide-help';
+import { bindSwipe } from './one-slide-swipe';
 import './one-slide.css';
 
 /**
@@ -21,13 +22,15 @@ interface Options {
   /** The reflowing layout: the slide at native CSS size, neither sized nor scaled here. */
   disableLayout: boolean;
   help: boolean;
+  /** Swipes step the slide (one-slide-swipe.ts). */
+  touch: boolean;
   /** false: the key is not the deck's (a focused control's, or the frame has no focus). */
   keyboardCondition?: (e: KeyboardEvent) => boolean;
   /** keyCode → an action, or null: the key is taken and does nothing. */
   keyboard?: Record<number, ((e: KeyboardEvent) => void) | null>;
 }
 
-const DEFAULTS: Options = { width: 1920, height: 1080, margin: 0.04, minScale: 0.2, maxScale: 2, disableLayout: false, help: true };
+const DEFAULTS: Options = { width: 1920, height: 1080, margin: 0.04, minScale: 0.2, maxScale: 2, disableLayout: false, help: true, touch: true };
 
 /** Keys that keep their meaning with Shift (Shift+Space: back; Shift+/: ?), as in reveal. */
 const SHIFT_KEYS = new Set([32, 37, 38, 39, 40, 63, 78, 80, 191]);
@@ -69,6 +72,7 @@ export class OneSlide implements DeckRuntime {
     this.layout();
     window.addEventListener('resize', () => this.layout());
     document.addEventListener('keydown', (e) => this.onKey(e));
+    if (this.config.touch) bindSwipe(el, (by) => (this.help ? undefined : by > 0 ? this.next() : this.prev()));
     el.classList.add('ready');
     this.dispatch('ready');
     return Promise.resolve();

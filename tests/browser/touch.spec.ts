@@ -37,6 +37,26 @@ test('a swipe turns the slide, except when it starts on a demo canvas or a handl
   expectClean(problems);
 });
 
+test('in an embed (no reveal.js) a swipe steps the slide, except on a demo panel', async ({ page, problems }) => {
+  await open(page, '#/bezier-composite', '?embed');
+  const cdp = await page.context().newCDPSession(page);
+  const s = section(page, 'bezier-composite');
+  const where = page.locator('.step-where');
+  const view = (await s.locator('.panel-view').first().boundingBox())!;
+  await swipe(page, cdp, { x: view.x + view.width * 0.8, y: view.y + view.height * 0.5 }, -300);
+  await expect(where).toHaveText('step 1 of 2');
+  const title = (await s.locator('h2').boundingBox())!;
+  const on = { x: title.x + Math.min(200, title.width / 2), y: title.y + title.height / 2 };
+  await swipe(page, cdp, on, -300);
+  await expect(where).toHaveText('step 2 of 2');
+  await expect(s.locator('.predict-answer')).toBeVisible();
+  await swipe(page, cdp, on, 300);
+  await expect(where).toHaveText('step 1 of 2');
+  await swipe(page, cdp, on, 20, 300); // mostly down: a scroll, not a step
+  await expect(where).toHaveText('step 1 of 2');
+  expectClean(problems);
+});
+
 test.describe('on a phone', () => {
   test.use({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true });
 
