@@ -27,7 +27,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   choices(side, ctx, 'component', 'Component', { x: 'x', y: 'y' });
   const given = new Formula(side, '', true, 'hermite-eqs');
   para(side, 'Solution:', 'hermite-solution-label');
-  const solved = new Formula(side, '', true, 'hermite-eqs');
+  const solved = new Formula(side, '', true, 'hermite-eqs formula-wide');
+  // a narrow column: a and b break after their first term, the value on the second line
+  const solvedNarrow = new Formula(side, '', true, 'hermite-eqs formula-narrow');
   const ticks = equalUTicks(panel, ctx, 'ticks', { parent: side, maxSegments: 1 });
 
   const update = (): void => {
@@ -46,6 +48,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     );
     solved.set(
       `\\begin{aligned}a${s} &= 2(P${s}(0) - P${s}(1)) + P'${s}(0) + P'${s}(1) = ${num(a!)}\\\\ b${s} &= 3(P${s}(1) - P${s}(0)) - 2P'${s}(0) - P'${s}(1) = ${num(b!)}\\\\ c${s} &= P'${s}(0) = ${num(c!)}\\\\ d${s} &= P${s}(0) = ${num(dd!)}\\end{aligned}`,
+    );
+    solvedNarrow.set(
+      `\\begin{aligned}a${s} &= 2(P${s}(0) - P${s}(1))\\\\ &\\quad + P'${s}(0) + P'${s}(1) = ${num(a!)}\\\\ b${s} &= 3(P${s}(1) - P${s}(0))\\\\ &\\quad - 2P'${s}(0) - P'${s}(1) = ${num(b!)}\\\\ c${s} &= P'${s}(0) = ${num(c!)}\\\\ d${s} &= P${s}(0) = ${num(dd!)}\\end{aligned}`,
     );
     const f = (v: readonly number[]): string => `(${v.map((x) => x.toFixed(2)).join(', ')})`;
     panel.describe(

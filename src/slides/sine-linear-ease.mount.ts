@@ -24,6 +24,16 @@ k_1 \le t \le k_2:&\;\; s(t) = \frac{1}{f}\left(k_1\frac{2}{\pi} + t - k_1\right
 k_2 \le t:&\;\; s(t) = \frac{1}{f}\Big(k_1\frac{2}{\pi} + k_2 - k_1 \\
 &\qquad\quad + (1 - k_2)\frac{2}{\pi}\sin\left(\frac{t - k_2}{1 - k_2}\frac{\pi}{2}\right)\Big)
 \end{aligned}`;
+/** The same three pieces for a narrow column: each condition on a line of its own above its piece. */
+const FORMULA_NARROW = String.raw`\begin{aligned}
+&t \le k_1: \\
+&\quad s(t) = \frac{1}{f}\,k_1\frac{2}{\pi}\left(\sin\left(\frac{t}{k_1}\frac{\pi}{2} - \frac{\pi}{2}\right) + 1\right) \\
+&k_1 \le t \le k_2: \\
+&\quad s(t) = \frac{1}{f}\left(k_1\frac{2}{\pi} + t - k_1\right) \\
+&k_2 \le t: \\
+&\quad s(t) = \frac{1}{f}\Big(k_1\frac{2}{\pi} + k_2 - k_1 \\
+&\qquad + (1 - k_2)\frac{2}{\pi}\sin\left(\frac{t - k_2}{1 - k_2}\frac{\pi}{2}\right)\Big)
+\end{aligned}`;
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root, 'wide');
@@ -43,7 +53,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   // Where the pieces meet, a(t) passes through 0 without a step: marked, so the absence is seen.
   const joins = [new WorldLabel(accel.plot.panel, 'k1'), new WorldLabel(accel.plot.panel, 'k2')];
 
-  new Formula(side, FORMULA, true, 'ease-formula');
+  new Formula(side, FORMULA, true, 'ease-formula formula-wide');
+  new Formula(side, FORMULA_NARROW, true, 'ease-formula formula-narrow');
   const norm = new Formula(side, '');
   // k1 and k2 are dragged on v(t) (also ↑ ↓ ← → on a focused knot): a pair of sliders too would
   // push the formula out of the column.
