@@ -1,4 +1,4 @@
-import type { PerspectiveCamera } from 'three';
+import { PerspectiveCamera, Vector3 } from 'three';
 import type { Panel } from './panel';
 
 /**
@@ -26,24 +26,33 @@ export function farthest(points: Iterable<readonly number[]>, centre: readonly n
 const reflowed = (): boolean => document.documentElement.classList.contains('layout-reflow');
 
 /**
- * Fit a 3-D panel's camera to a sphere round its orbit target while `active()` (by default: in the
- * reflowing layout, where a panel takes the column's shape and the eye chosen for the projector
- * leaves the scene small). The camera keeps its direction, so an orbit is kept; only its distance
- * changes, when the panel's size or the layout changes or on `refit()`. Elsewhere the camera
- * stays exactly where the slide put it (or goes back there after a fit).
+ * Fit a 3-D panel's camera to a sphere round its orbit target (`target`, as given to the panel)
+ * while `active()` (by default: in the reflowing layout, where a panel takes the column's shape and
+ * the eye chosen for the projector leaves the scene small). The camera keeps its direction, so an
+ * orbit is kept; only its distance changes, when the panel's size or the layout changes or on
+ * `refit()`. Elsewhere the camera stays exactly where the slide put it (or goes back there).
+ * The orbit controls may arrive after the panel (scene/orbit.ts): they take the camera as it is.
  */
-export function fitToSphere(panel: Panel, radius: () => number, active: () => boolean = reflowed): { refit(): void } {
-  const camera = panel.camera as PerspectiveCamera;
-  const controls = panel.controls;
-  if (!controls || !('fov' in camera)) return { refit() {} };
-  const given = camera.position.distanceTo(controls.target);
+export function fitToSphere(
+  panel: Panel,
+  radius: () => number,
+  { target = [0, 0, 0], active = reflowed }: { target?: readonly number[]; active?: () => boolean } = {},
+): { refit(): void } {
+  const camera = panel.camera;
+  if (!(camera instanceof PerspectiveCamera)) return { refit() {} };
+  const centre = new Vector3(target[0] ?? 0, target[1] ?? 0, target[2] ?? 0);
+  const given = camera.position.distanceTo(centre);
   let fitted = false;
   let seen = '';
   const place = (d: number): void => {
-    const offset = camera.position.clone().sub(controls.target);
+    const offset = camera.position.clone().sub(centre);
     if (Math.abs(offset.length() - d) < 1e-9) return;
-    camera.position.copy(controls.target).add(offset.setLength(d));
-    controls.update(); // tells the panel (overlay, redraw) through the orbit's change event
+    camera.position.copy(centre).add(offset.setLength(d));
+    camera.lookAt(centre);
+    camera.updateMatrixWorld();
+    // the controls' change event tells the panel (overlay, redraw); before they attach, the panel's own fit
+    if (panel.controls) panel.controls.update();
+    else panel.fit();
   };
   const refit = (): void => {
     const { width, height } = panel.layoutSize();
