@@ -64,12 +64,16 @@ export function startStudy(): void {
     {
       follow: (id) => location.replace(formatHash(id, '')),
       instead: 'Showing the whole lecture from the start.',
-      // In the column, never over it: before the section being read (the first on arrival), and
-      // scrolled to, so the section follows just below it.
+      // In the column, never over it: on arrival at the top of the page, above the lecture's
+      // title (the contents can push the first section below the window); later before the
+      // section being read, scrolled to, so that section follows just below it.
       place: (el) => {
-        const at = page.sections.get(reading ?? '') ?? page.sections.values().next().value ?? null;
-        main.insertBefore(el, at);
-        if (reading) el.scrollIntoView({ block: 'start' });
+        const at = reading ? page.sections.get(reading) : null;
+        const title = document.querySelector('.study-title');
+        if (at) main.insertBefore(el, at);
+        else if (title) title.before(el);
+        else main.prepend(el);
+        if (at) el.scrollIntoView({ block: 'start' });
       },
     },
   );

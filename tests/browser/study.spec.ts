@@ -194,6 +194,9 @@ test('a deep link lands on its section with its state; the address follows the r
   await expect(page.locator('.unknown-slide')).toHaveText(
     "No slide named 'hermit'. Did you mean 'hermite'? Showing the whole lecture from the start.×",
   );
+  // At the top of the page, above the lecture's title, in the flow: seen at once, covering nothing.
+  await expect(page.locator('.unknown-slide')).toBeInViewport();
+  expect(await noticeProblems(page, '.study-title')).toEqual([]);
   await page.goto('./?view=study#/hermite?component=y');
   await page.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
   const hermite = page.locator('section[data-slide="hermite"]');
