@@ -78,6 +78,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   // each segment runs over an equal share of u: the ticks show how fast each one is traversed
   const ticks = equalUTicks(panel, ctx, 'ticks', { parent: side, maxSegments: SEGS });
 
+  // In a phone's column a world unit is a few dozen pixels: "segment 3" would lie over its joint's
+  // tag and its neighbour's name. There the number alone names a segment (the caption counts them).
+  const narrow = (): boolean => panel.view.clientWidth < 700; // layout px: a phone's column is about 560, the projector's panel 1060
   const update = (): void => {
     const p = ctx.params;
     const scheme = p.scheme as Scheme & SchemeId;
@@ -98,7 +101,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       // kept inside the panel (a label is about 0.8 wide in world units), so "segment 5" is never cut off
       const lx = Math.max(-1.85, Math.min(1.85, at[0]! + (d[1]! / len) * off));
       const ly = Math.max(-0.95, Math.min(1.1, at[1]! - (d[0]! / len) * off));
-      segLabels[i]!.set([lx, ly], `segment ${i + 1}`);
+      segLabels[i]!.set([lx, ly], narrow() ? `${i + 1}` : `segment ${i + 1}`);
       segLabels[i]!.el.style.color = c;
     });
     const orders = jointLabels.map((lab, j) => {
@@ -134,5 +137,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     return curveItems(BUILD[scheme](pts), scheme === 'catmullRom' ? { points: pts, tension: 0.5 } : undefined);
   });
   ctx.onParams(update);
+  // A layout switch or a turn of the device changes the panel's width, and with it the names.
+  let wasNarrow = narrow();
+  panel.onLayout(() => {
+    if (narrow() !== wasNarrow) {
+      wasNarrow = narrow();
+      update();
+    }
+  });
   update();
 }
