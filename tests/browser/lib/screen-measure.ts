@@ -112,6 +112,10 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
   const unit = reflow ? 'px' : 'slide px';
   if (minBody.px < bodyMin - 0.05) problems.push(`${at}: body text ${minBody.where} at ${minBody.px.toFixed(1)} ${unit} < ${bodyMin}`);
   if (minSmall.px < smallMin - 0.05) problems.push(`${at}: text ${minSmall.where} at ${minSmall.px.toFixed(1)} ${unit} < ${smallMin}`);
+  // A table reads across: reflowed, it fits the column (fewer digits, narrower cells, stacked rows), never scrolls sideways.
+  if (reflow)
+    for (const t of section.querySelectorAll('table'))
+      if (t.scrollWidth > t.clientWidth + 1) problems.push(`${at}: ${describe(t)} scrolls sideways (${t.scrollWidth} > ${t.clientWidth} layout px)`);
 
   lap();
   // ---- interactive boxes
