@@ -15,7 +15,8 @@ export function moduleFor(
   cut: Parameters<typeof prerenderFormulas>[0],
   formula: string,
   more?: string | null,
+  reflow?: string | null,
 ): string;
 
-/** The file fetched when a formula is not in `id`: .formulas → .more.formulas → .reflow.formulas, the missing skipped. */
-export function nextFile(id: string, exists?: (path: string) => boolean): string | null;
+/** The files an opening `<id>.formulas` points at: `.more.formulas` (projector frames), `.reflow.formulas` (stretched ones), null where missing. */
+export function restOf(id: string, exists?: (path: string) => boolean): { more: string | null; reflow: string | null };

@@ -23,21 +23,24 @@ export function prerenderFormulas(cut) {
     load(id) {
       if (!id.endsWith('.formulas')) return null;
       this.addWatchFile(id);
-      return moduleFor(readFileSync(id, 'utf8'), id, cut, formula, nextFile(id));
+      const rest = restOf(id);
+      return moduleFor(readFileSync(id, 'utf8'), id, cut, formula, rest.more, rest.reflow);
     },
   };
 }
 
 /**
- * The file fetched when a formula is not in this one: `<id>.formulas` (what the slide shows when it
- * opens) → `<id>.more.formulas` (its other steps and states) → `<id>.reflow.formulas` (the frames only
- * the reflowing layout typesets: stretched matrix rows in a phone's or a course page's narrow frame,
- * kept apart so the projector's steps do not fetch them); a file that is not there is skipped.
+ * The files `<id>.formulas` (what the slide shows when it opens) points at, each fetched only when a
+ * formula is not among those already typeset: `<id>.more.formulas` (its other steps and states) for a
+ * frame of the projector's layout, `<id>.reflow.formulas` for a stretched one (matrix rows in a phone's
+ * or a course page's narrow frame), so neither layout fetches the other's frames; a file not there is
+ * null, and the rest files point at nothing further.
  */
-export function nextFile(id, exists = existsSync) {
-  const base = id.replace(/(\.more|\.reflow)?\.formulas$/, '');
-  const chain = [`${base}.formulas`, `${base}.more.formulas`, `${base}.reflow.formulas`];
-  return chain.slice(chain.indexOf(id) + 1).find((f) => exists(f)) ?? null;
+export function restOf(id, exists = existsSync) {
+  if (/\.(more|reflow)\.formulas$/.test(id)) return { more: null, reflow: null };
+  const base = id.replace(/\.formulas$/, '');
+  const at = (f) => (exists(f) ? f : null);
+  return { more: at(`${base}.more.formulas`), reflow: at(`${base}.reflow.formulas`) };
 }
 
 /**
@@ -45,7 +48,7 @@ export function nextFile(id, exists = existsSync) {
  * `more`, the slide's `.more.formulas` (its other steps and states), is fetched only when a formula
  * is not among these.
  */
-export function moduleFor(text, id, cut, formula, more = null) {
+export function moduleFor(text, id, cut, formula, more = null, reflow = null) {
   let list;
   try {
     list = JSON.parse(text);
@@ -66,6 +69,7 @@ export function moduleFor(text, id, cut, formula, more = null) {
     const html = katex.renderToString(cut.markedTex(frame, values), { ...cut.options, displayMode: display, macros });
     entries.set(key, [key, html, values]);
   }
-  const rest = more ? `, () => import(${JSON.stringify(more)})` : '';
+  const load = (f) => (f ? `() => import(${JSON.stringify(f)})` : 'undefined');
+  const rest = more || reflow ? `, ${load(more)}${reflow ? `, ${load(reflow)}` : ''}` : '';
   return `import { addTypeset } from ${JSON.stringify(formula)};\naddTypeset(${JSON.stringify([...entries.values()])}${rest});\n`;
 }

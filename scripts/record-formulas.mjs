@@ -24,7 +24,10 @@ import { serve } from './serve.mjs';
 const PORT = Number(process.env.DECK_PORT ?? 4179);
 const RANDOM_STATES = 16;
 
-/** A seeded generator (mulberry32): the same states on every run, so the files change only with the slides. */
+/**
+ * A seeded generator (mulberry32), seeded by the slide's place in the lecture: the same states on
+ * every run, of all slides or of some, so the files change only with the slides.
+ */
 function random(seed) {
   let a = seed >>> 0;
   return () => {
@@ -145,7 +148,7 @@ try {
     await open(`${server.url}#/${id}`, WIDE);
     add(opening, await logOf(page));
     const steps = await page.evaluate(() => window.__deck.steps());
-    const queries = openingOnly ? [] : states(await page.evaluate(() => window.__deck.spec()), random(ids.indexOf(id) + 1));
+    const queries = openingOnly ? [] : states(await page.evaluate(() => window.__deck.spec()), random(slideOrder().indexOf(id) + 1));
     if (!openingOnly) {
       await walk(page, id, [], steps);
       add(rest, await logOf(page));

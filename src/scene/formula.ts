@@ -25,16 +25,21 @@ let loadingCss: Promise<void> | null = null;
 let loadingKatex: Promise<void> | null = null;
 let inFlight: Promise<void> | null = null;
 
-/** Where the rest of a slide's typeset formulas are (other steps and states), not fetched yet. */
-const more: (() => Promise<unknown>)[] = [];
+/**
+ * Where the rest of a slide's typeset formulas are, not fetched yet: its other steps and states
+ * (`.more`), and the frames only the reflowing layout typesets there (`.reflow`: stretched matrix rows).
+ */
+const more: { load: () => Promise<unknown>; stretched: boolean }[] = [];
 
 /**
  * Formulas a slide's demo will show, typeset at build time: registered when its demo is fetched,
- * with the way to the rest of them, fetched when a formula is not among these.
+ * with the ways to the rest of them, fetched when a formula is not among these: `rest` for a frame
+ * of the projector's layout, `reflowRest` for a stretched one (a phone or a narrow frame).
  */
-export function addTypeset(entries: readonly TypesetEntry[], rest?: () => Promise<unknown>): void {
+export function addTypeset(entries: readonly TypesetEntry[], rest?: () => Promise<unknown>, reflowRest?: () => Promise<unknown>): void {
   for (const [key, html, values] of entries) if (!typeset.has(key)) typeset.set(key, { html, values });
-  if (rest) more.push(rest);
+  if (rest) more.push({ load: rest, stretched: false });
+  if (reflowRest) more.push({ load: reflowRest, stretched: true });
 }
 
 /** What this page typeset, for the recorder and the tests: each frame once, and whether it came prerendered. */
@@ -71,13 +76,17 @@ function needCss(): void {
 }
 let moreLoading = 0;
 /**
- * Fetch the rest of every registered slide's typeset formulas; false if there is none left to
- * fetch or on its way (then only KaTeX can typeset it).
+ * Fetch the rest of every registered slide's typeset formulas, first the kind the missing frame is
+ * (stretched or not: a narrow embed's product steps need not fetch the projector's), then any other
+ * left; false if there is none left to fetch or on its way (then only KaTeX can typeset it).
  */
-function needMore(): boolean {
+function needMore(stretched: boolean): boolean {
   if (more.length === 0) return moreLoading > 0;
+  const kind = more.filter((m) => m.stretched === stretched);
+  const now = kind.length > 0 ? kind : more.slice();
+  for (const m of now) more.splice(more.indexOf(m), 1);
   moreLoading++;
-  const load = Promise.all(more.splice(0).map((f) => f())).finally(() => moreLoading--);
+  const load = Promise.all(now.map((m) => m.load())).finally(() => moreLoading--);
   // if that fails (offline, a new build), what waits is typeset by KaTeX instead
   track(load.then(() => undefined), flush);
   return true;
@@ -176,7 +185,7 @@ export class Formula {
       if (!this.el.firstChild) this.el.textContent = ' ';
       waiting.add(this);
       if (pre) needCss();
-      else if (!needMore()) needKatex();
+      else if (!needMore(this.stretch !== 1)) needKatex();
       return;
     }
     if (!shown.has(key)) shown.set(key, { tex: this.tex, display: this.display, stretch: this.stretch, prerendered: !!pre });

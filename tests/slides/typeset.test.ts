@@ -1,6 +1,6 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { moduleFor, nextFile } from '../../scripts/prerender-formulas.mjs';
+import { moduleFor, restOf } from '../../scripts/prerender-formulas.mjs';
 import { frameKey, KATEX_OPTIONS, liveNumbers, markedTex } from '../../src/scene/live-numbers';
 import { ORDER } from '../../src/slides/index';
 
@@ -42,17 +42,21 @@ describe('the formulas typeset at build time (src/slides/typeset)', () => {
     expect(moduleFor(text, 'a.more.formulas', cut, '/f.ts')).toMatch(/\]\]\);\n$/);
   });
 
-  it('chains a slide\'s files: opening, then other steps and states, then the reflowed layout\'s, skipping a missing one', () => {
+  it('points a slide\'s opening file at its other steps\' file and at its reflowed layout\'s, each fetched for its own kind of frame', () => {
     const all = (): boolean => true;
-    expect(nextFile('/x/b.formulas', all)).toBe('/x/b.more.formulas');
-    expect(nextFile('/x/b.more.formulas', all)).toBe('/x/b.reflow.formulas');
-    expect(nextFile('/x/b.reflow.formulas', all)).toBeNull();
-    expect(nextFile('/x/b.formulas', (f: string) => f.endsWith('.reflow.formulas'))).toBe('/x/b.reflow.formulas');
-    expect(nextFile('/x/b.formulas', () => false)).toBeNull();
-    // the committed files: the reflowed layout's frames only where the projector's steps do not show them
-    for (const f of files.filter((f) => f.endsWith('.reflow.formulas'))) {
-      expect(entries(f).every(([key]) => /^[\d.]+\|/.test(key)), f).toBe(true);
-    }
+    expect(restOf('/x/b.formulas', all)).toEqual({ more: '/x/b.more.formulas', reflow: '/x/b.reflow.formulas' });
+    expect(restOf('/x/b.more.formulas', all)).toEqual({ more: null, reflow: null });
+    expect(restOf('/x/b.reflow.formulas', all)).toEqual({ more: null, reflow: null });
+    expect(restOf('/x/b.formulas', (f: string) => f.endsWith('.reflow.formulas'))).toEqual({ more: null, reflow: '/x/b.reflow.formulas' });
+    expect(restOf('/x/b.formulas', () => false)).toEqual({ more: null, reflow: null });
+    const text = '[[true, "a = 1.25"]]';
+    expect(moduleFor(text, 'a.formulas', cut, '/f.ts', null, '/x/a.reflow.formulas')).toContain(', undefined, () => import("/x/a.reflow.formulas"));');
+    expect(moduleFor(text, 'a.formulas', cut, '/f.ts', '/x/a.more.formulas', '/x/a.reflow.formulas')).toContain(
+      ', () => import("/x/a.more.formulas"), () => import("/x/a.reflow.formulas"));',
+    );
+    // the committed files: the reflowed layout's frames are all stretched, the other steps' none
+    for (const f of files.filter((f) => f.endsWith('.reflow.formulas'))) expect(entries(f).every(([key]) => /^[\d.]+\|/.test(key)), f).toBe(true);
+    for (const f of files.filter((f) => f.endsWith('.more.formulas'))) expect(entries(f).some(([key]) => /^[\d.]+\|/.test(key)), f).toBe(false);
   });
 
   it('typesets a stretched entry with KaTeX\'s \\arraystretch, under its own key', () => {
