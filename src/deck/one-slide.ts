@@ -1,5 +1,7 @@
+import { revealScale } from './layout-mode';
 import type { DeckRuntime } from './runtime';
 import { helpOverlay } from './one-slide-help';
+import { bindSwipe } from './one-slide-swipe';
 import './one-slide.css';
 
 /**
@@ -8,7 +10,7 @@ import './one-slide.css';
  * (`.reveal > .slides > section.present`, fragments `fragment visible current-fragment`) and
  * dispatches the same events on `.reveal`, so the deck's stylesheets, the slides and the tests
  * cannot tell the two apart. What an embed does not have (other slides, the overview, the black
- * screen, fullscreen, jump to slide) it does not offer either, and its help (?) lists only its keys.
+ * screen, jump to slide) it does not offer either, and its help (?) lists only its keys.
  */
 
 interface Options {
@@ -20,13 +22,15 @@ interface Options {
   /** The reflowing layout: the slide at native CSS size, neither sized nor scaled here. */
   disableLayout: boolean;
   help: boolean;
+  /** Swipes step the slide (one-slide-swipe.ts). */
+  touch: boolean;
   /** false: the key is not the deck's (a focused control's, or the frame has no focus). */
   keyboardCondition?: (e: KeyboardEvent) => boolean;
   /** keyCode → an action, or null: the key is taken and does nothing. */
   keyboard?: Record<number, ((e: KeyboardEvent) => void) | null>;
 }
 
-const DEFAULTS: Options = { width: 1920, height: 1080, margin: 0.04, minScale: 0.2, maxScale: 2, disableLayout: false, help: true };
+const DEFAULTS: Options = { width: 1920, height: 1080, margin: 0.04, minScale: 0.2, maxScale: 2, disableLayout: false, help: true, touch: true };
 
 /** Keys that keep their meaning with Shift (Shift+Space: back; Shift+/: ?), as in reveal. */
 const SHIFT_KEYS = new Set([32, 37, 38, 39, 40, 63, 78, 80, 191]);
@@ -68,6 +72,7 @@ export class OneSlide implements DeckRuntime {
     this.layout();
     window.addEventListener('resize', () => this.layout());
     document.addEventListener('keydown', (e) => this.onKey(e));
+    if (this.config.touch) bindSwipe(el, (by) => (this.help ? undefined : by > 0 ? this.next() : this.prev()));
     el.classList.add('ready');
     this.dispatch('ready');
     return Promise.resolve();
@@ -142,7 +147,7 @@ export class OneSlide implements DeckRuntime {
   layout(): void {
     const slides = this.slides;
     if (!slides) return;
-    const { width, height, margin } = this.config;
+    const { width, height } = this.config;
     const vw = this.el.offsetWidth;
     const vh = this.el.offsetHeight;
     const old = this.scale;
@@ -150,8 +155,7 @@ export class OneSlide implements DeckRuntime {
       for (const p of ['width', 'height', 'left', 'top', 'bottom', 'right', 'transform', 'zoom'] as const) slides.style[p] = '';
       this.scale = 1;
     } else {
-      const s = Math.min((vw * (1 - margin)) / width, (vh * (1 - margin)) / height);
-      this.scale = Math.round(Math.min(Math.max(s, this.config.minScale), this.config.maxScale) * 100) / 100;
+      this.scale = revealScale(vw, vh, this.config);
       slides.style.width = `${width}px`;
       slides.style.height = `${height}px`;
       slides.style.zoom = '';
@@ -203,8 +207,15 @@ export class OneSlide implements DeckRuntime {
     else if (code === 32 && e.shiftKey) this.prev();
     else if (code === 32) this.next();
     else if (isHelpKey && c.help) this.openHelp();
+    else if (code === 70) this.toggleFullscreen();
     else done = [37, 38, 39, 40].includes(code); // Shift+arrow: the first or last slide, which is this one
     if (done) e.preventDefault();
+  }
+
+  /** F: the frame's slide fullscreen (the course page's iframe must allow it: allow="fullscreen"). */
+  private toggleFullscreen(): void {
+    if (document.fullscreenElement) void document.exitFullscreen().catch(() => undefined);
+    else void this.el.requestFullscreen?.().catch(() => undefined);
   }
 
   private openHelp(): void {

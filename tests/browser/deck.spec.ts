@@ -8,7 +8,26 @@ test('the deck loads at #/title with no console error, page error or CSP violati
   await expect(page.locator('.title-main')).toHaveText('Keyframing by Interpolation');
   expect(await currentSlide(page)).toBe('title');
   expect(await drawsInside(page, section(page, 'title').locator('.panel-view'))).toBe(true);
+  // reveal.js is a chunk of its own (deck/reveal-runtime.ts); its stylesheet is first in the
+  // cascade, before the deck's, which win ties over it as when the entry imported it
+  const sheets = await page.evaluate(() =>
+    [...document.querySelectorAll('head link[rel="stylesheet"], head style')].map((e) => (e.matches('style[data-reveal-css]') ? 'reveal' : e.tagName)),
+  );
+  expect(sheets[0]).toBe('reveal');
+  expect(sheets.filter((s) => s === 'reveal')).toHaveLength(1);
+  expect(sheets).toContain('LINK');
   expectClean(problems);
+});
+
+test('if the reveal.js chunk cannot be fetched (twice), the page says so instead of staying blank', async ({ page }) => {
+  let asked = 0;
+  await page.route(/reveal-runtime-[^/]*\.js$/, (r) => {
+    asked++;
+    return r.abort();
+  });
+  await page.goto('./#/title');
+  await expect(page.getByRole('alert')).toHaveText('The slides could not be loaded (a network error?). Reload the page to try again.');
+  expect(asked).toBeGreaterThanOrEqual(1);
 });
 
 test('a deep link opens its slide, and reload keeps it', async ({ page, problems }) => {
