@@ -5,7 +5,7 @@ import { attemptParams } from './exercises/params';
 export default defineSlide({
   id: 'hermite',
   title: 'Hermite Curve Formation',
-  notes: `A Hermite curve is one cubic per coordinate, P_x(u) = a_x u³ + b_x u² + c_x u + d_x, fixed by four conditions: the two end points P(0), P(1) and the two end tangents P′(0), P′(1). Four equations, four unknowns.
+  notes: `A Hermite curve is one cubic per coordinate, Pₓ(u) = aₓu³ + bₓu² + cₓu + dₓ, fixed by four conditions: the two end points P(0), P(1) and the two end tangents P′(0), P′(1). Four equations, four unknowns.
 
 Drag p1 and p2, and the arrow tips P′(0) and P′(1) (arrows drawn at a third of their length). On the right each condition is filled with the current numbers, and below it the lecture's solution for a, b, c, d. Switch between the x and y components: the same formulas, applied to each coordinate separately.
 
