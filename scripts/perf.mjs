@@ -222,7 +222,7 @@ for (const r of rows) {
   lines.push(`| ${r.id} | ${f(r.p50)} | ${f(r.p95)} | ${f(r.p99)} | ${f(r.blankP95)} | ${f(r.ratio, 2)} | ${TRACE ? f(r.cpuP95, 2) : '-'} | ${f(r.workP95, 2)} | ${r.long} (${r.longDuringDrag}) | ${ok(pass)} |`);
 }
 lines.push('');
-lines.push(`- Initial JS + CSS, gzip: deck ${(deckBytes / 1024).toFixed(1)} KiB (budget 300 KiB: ${ok(deckBytes < 300 * 1024)}); bare three.js scene built the same way ${(blankBytes / 1024).toFixed(1)} KiB.`);
+lines.push(`- Initial JS + CSS, gzip (index.html's files; the deck then fetches the reveal.js chunk at once, counted in \`node scripts/budget.mjs\`'s first view): deck ${(deckBytes / 1024).toFixed(1)} KiB (budget 300 KiB: ${ok(deckBytes < 300 * 1024)}); bare three.js scene built the same way ${(blankBytes / 1024).toFixed(1)} KiB.`);
 lines.push(`- First drawn frame of \`title\`: ${f(firstFrameMs, 0)} ms after navigation start.`);
 lines.push(`- After ${CHANGES} slide changes: JS heap ${f((heap1 - heap0) / 1048576, 2)} MiB from baseline (budget 2 MiB: ${ok(heap1 - heap0 < 2 * 1048576)}); renderer geometries ${mem1.geometries} vs ${mem0.geometries}, textures ${mem1.textures} vs ${mem0.textures} (${ok(mem1.geometries <= mem0.geometries && mem1.textures <= mem0.textures)}); canvases in the window: ${contexts}.`);
 lines.push(...phoneLines);
