@@ -17,17 +17,18 @@ function formatter(key: string, make: (locale: string) => Intl.NumberFormat): In
 
 /**
  * `x` with exactly `digits` decimals (like `toFixed`), grouped only from five digits on (10,000),
- * with a true minus sign (−) when `minus` is set. Not finite → "–".
+ * or always (1,000) with `group`; a true minus sign (−) with `minus`. Not finite → "–".
  */
-export function num(x: number, digits = 0, opts: { minus?: boolean } = {}): string {
+export function num(x: number, digits = 0, opts: { minus?: boolean; group?: boolean } = {}): string {
   if (!Number.isFinite(x)) return '–';
+  const grouping = opts.group ? 'always' : 'min2';
   const f = formatter(
-    `n${digits}`,
+    `n${digits}${grouping}`,
     (locale) =>
       new Intl.NumberFormat(locale, {
         minimumFractionDigits: digits,
         maximumFractionDigits: digits,
-        useGrouping: 'min2',
+        useGrouping: grouping,
       }),
   );
   const s = f.format(x);

@@ -90,6 +90,7 @@ describe('numbers in prose', () => {
     expect(num(0.5, 2)).toBe('0.50');
     expect(num(1024)).toBe('1024');
     expect(num(12345)).toBe('12,345');
+    expect(num(1234, 0, { group: true })).toBe('1,234');
     expect(num(-0.25, 2, { minus: true })).toBe('\u22120.25');
     expect(num(Number.NaN)).toBe('–');
     expect(percent(0.013, 1)).toBe('1.3%');

@@ -1,0 +1,38 @@
+import { num, type Translation } from '../../i18n';
+import type en from './demo-text';
+
+export default {
+  orders: ['不連續', 'C0', 'C1', 'C2'],
+  allContinuous: 'C2：P、P′、P″ 全部連續',
+  jumps: (order, what, by) => `${order}：${what} 跳了 ${num(by, 2)}`,
+  verdictOnly: (order) => `兩段圓弧現在只有 ${order}：按 C1 回到題目。`,
+  verdictC1: '只有 C1：κ 圖在接點處跳一階，所以 P″ 會跳。',
+  verdictC2: 'C2：κ 在接點處連續。',
+  rightC1: '正確：只有 C1。κ 在接點處跳一階。',
+  rightC2: '正確：C2，κ 沒有跳階。',
+  wrongC1: '不完全對：眼睛看起來平滑，但 κ 跳了一階：只有 C1。',
+  wrongC2: '不完全對：這裡 κ 沒有跳階：是 C2。',
+  arcsCaption: '兩段圓弧及其曲率梳',
+  cubicsCaption: '兩段三次曲線及其曲率梳',
+  kappaCubics: '三次曲線的 κ(u)',
+  kappaArcs: '圓弧的 κ(u)',
+  tex: { position: '位置', direction: '方向', tangent: '切線', curvature: '曲率' },
+  combNote: '梳齒：κ；跳一階就是曲率的跳動。',
+  theta: '圓弧 2 的切線 θ',
+  kappa: '圓弧 2 的曲率 κ（圓弧 1：1）',
+  arcs: '圓弧：',
+  cubics: '三次曲線：',
+  question: '接點處的切線相同：是 C1 還是 C2？',
+  prediction: '你的預測',
+  guesses: { C1: '只有 C1', C2: 'C2：看起來很平滑' },
+  arc2Start: '圓弧 2 的起點',
+  segment1: 'κ(u)，第 1 段',
+  segment2: 'κ(u)，第 2 段',
+  stepC1: 'κ 跳階：C1',
+  noStepC2: '沒有跳階：C2',
+  theArcs: '兩段圓弧',
+  theCubics: '兩段三次曲線',
+  describeStep: (what, order, from, to) =>
+    `${what}以 ${order} 相接。曲率梳和 κ(u) 圖在接點處從 ${num(from, 2)} 跳到 ${num(to, 2)}。`,
+  describeNoStep: (what, order) => `${what}以 ${order} 相接。曲率梳和 κ(u) 圖在接點處沒有跳階。`,
+} satisfies Translation<typeof en>;
