@@ -14,8 +14,10 @@ export default {
   finish: '完成',
   restart: '重新開始',
   search: (s, n, sh) => `搜尋 s* = ${s}：它介於第 0 列（s = 0）和第 ${n} 列（s = ${sh}）之間。`,
-  below: (k, mid, sm, s, lo, hi) => `第 ${k} 步：第 ${mid} 列的 s 是 ${sm} < s* = ${s}：保留第 ${lo} 到第 ${hi} 列。`,
-  above: (k, mid, sm, s, lo, hi) => `第 ${k} 步：第 ${mid} 列的 s 是 ${sm} ≥ s* = ${s}：保留第 ${lo} 到第 ${hi} 列。`,
+  below: (k, mid, sm, s, lo, hi) =>
+    `第 ${k} 步：第 ${mid} 列的 s 是 ${sm} < s* = ${s}：保留第 ${lo} 到第 ${hi} 列。`,
+  above: (k, mid, sm, s, lo, hi) =>
+    `第 ${k} 步：第 ${mid} 列的 s 是 ${sm} ≥ s* = ${s}：保留第 ${lo} 到第 ${hi} 列。`,
   bracket: (lo, hi) => `找到搜尋區間：第 ${lo} 列和第 ${hi} 列`,
   interpolate: (part, whole) => `；在兩列之間的 ${whole} 中內插 ${part}。`,
   takeNearer: '；取較近的一列。',
@@ -26,6 +28,7 @@ export default {
   errNewton: (iterations, off) => `牛頓法：從線性內插的 u 迭代 ${iterations} 次，沿曲線偏差 ${off}`,
   describeDone: (s, rows, lo, hi, mode, u, exact) =>
     `在 ${rows} 列的表格中查 s* = ${s}：搜尋結束於第 ${lo} 列和第 ${hi} 列之間；${mode}得到 u = ${u}，精確答案是 ${exact}。`,
-  describeSearching: (s, rows, k, lo, hi) => `在 ${rows} 列的表格中查 s* = ${s}：${k} 步之後，答案介於第 ${lo} 列和第 ${hi} 列之間。`,
+  describeSearching: (s, rows, k, lo, hi) =>
+    `在 ${rows} 列的表格中查 s* = ${s}：${k} 步之後，答案介於第 ${lo} 列和第 ${hi} 列之間。`,
   yourU: '你的 u：',
 } satisfies Translation<typeof en>;

@@ -19,7 +19,8 @@ export default messages('slides/arc-length-problem/demo-text', {
     `Between u1 = ${a} and u2 = ${b} the curve is ${exact} long; the straight chord is ${chord}, the uniform guess (u2 − u1)·L is ${guess}.`,
   clamped: ' (the curve ends first: clamped to u = 1)',
   preciseU2: (u: string, len: string, past: string) => `Precise u₂ = ${u}: arclength(u₁, u₂) = ${len}${past}`,
-  naive: (u: string, len: string, off: string) => `Naive u₁ + s/L = ${u}: its arc length is ${len}, off by ${off}`,
+  naive: (u: string, len: string, off: string) =>
+    `Naive u₁ + s/L = ${u}: its arc length is ${len}, off by ${off}`,
   naiveBox: (L: string) => `L = ${L}: the naive guess is the box of height L over [u₁, u₁ + s/L]`,
   describeInverse: (u1: string, s: string, u2: string, naive: string, len: string) =>
     `From u1 = ${u1}, an arc length of ${s} ends at u2 = ${u2}; the naive u1 + s/L = ${naive} covers ${len} instead.`,

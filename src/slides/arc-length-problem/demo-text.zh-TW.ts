@@ -2,7 +2,11 @@ import type { Translation } from '../../i18n';
 import type en from './demo-text';
 
 export default {
-  bullets: ['給定 u₁ 和 u₂，求 arclength(u₁, u₂)', '給定弧長 s 和 u₁，求 u₂ 使得 arclength(u₁, u₂) = s', '對大多數曲線無法解析求解，例如 B 樣條'],
+  bullets: [
+    '給定 u₁ 和 u₂，求 arclength(u₁, u₂)',
+    '給定弧長 s 和 u₁，求 u₂ 使得 arclength(u₁, u₂) = s',
+    '對大多數曲線無法解析求解，例如 B 樣條',
+  ],
   problem: '問題',
   problems: { length: '求弧長', inverse: '求 u₂' },
   arcLength: '弧長 s',

@@ -16,9 +16,12 @@ export default messages('slides/bezier-composite/demo-text', {
   },
   verdicts: {
     none: 'The answer:',
-    anywhere: 'Not quite: the curve always meets at p4 (C0), but with p3 and p5 anywhere its slope jumps there.',
-    collinear: 'Right for the slope: on one line the tangents agree in direction (G1). The speed still jumps unless the spacing is equal too.',
-    mirrored: 'Right, and the strongest answer: equal spacing on one line makes the tangents equal (C1); one line alone already removes the kink (G1).',
+    anywhere:
+      'Not quite: the curve always meets at p4 (C0), but with p3 and p5 anywhere its slope jumps there.',
+    collinear:
+      'Right for the slope: on one line the tangents agree in direction (G1). The speed still jumps unless the spacing is equal too.',
+    mirrored:
+      'Right, and the strongest answer: equal spacing on one line makes the tangents equal (C1); one line alone already removes the kink (G1).',
   },
   caption: (tangentNote: string) => `Segment 1: p1..p4, segment 2: p4..p7; ${tangentNote}`,
   bullets: ['Control points at consecutive segments need be collinear to avoid a discontinuity of slope'],

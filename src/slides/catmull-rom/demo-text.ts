@@ -9,12 +9,19 @@ export default messages('slides/catmull-rom/demo-text', {
   },
   verdicts: {
     none: 'The tangents s(p_{i+1} − p_{i−1}) are 0: straight pieces, and the curve stops at every point.',
-    smooth: 'Not quite: with s = 0 every tangent is 0, so the pieces are straight and the curve stops at each point.',
-    corners: 'Half right: straight pieces with corners, but not at full speed: the tangents are 0, so it stops at each point.',
-    stops: 'Right: every tangent s(p_{i+1} − p_{i−1}) is 0, so each piece is straight and starts and ends at rest.',
+    smooth:
+      'Not quite: with s = 0 every tangent is 0, so the pieces are straight and the curve stops at each point.',
+    corners:
+      'Half right: straight pieces with corners, but not at full speed: the tangents are 0, so it stops at each point.',
+    stops:
+      'Right: every tangent s(p_{i+1} − p_{i−1}) is 0, so each piece is straight and starts and ends at rest.',
   },
-  caption: (tangentNote: string) => `Catmull-Rom spline; rings: the four points of the chosen segment; ${tangentNote}`,
-  bullets: ['An interpolating cubic spline with built-in C1 continuity', 'Fewer control points than Hermite/Bézier, but less freedom'],
+  caption: (tangentNote: string) =>
+    `Catmull-Rom spline; rings: the four points of the chosen segment; ${tangentNote}`,
+  bullets: [
+    'An interpolating cubic spline with built-in C1 continuity',
+    'Fewer control points than Hermite/Bézier, but less freedom',
+  ],
   segment: 'Segment',
   segmentValue: (i: number) => `p${i} → p${i + 1}, shaped by p${i - 1}…p${i + 2}`,
   tension: 'Tension s: a larger s is looser',

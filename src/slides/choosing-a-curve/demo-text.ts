@@ -44,5 +44,6 @@ export default messages('slides/choosing-a-curve/demo-text', {
   before: (name: string) => `${name} before your drag (faint)`,
   answer: (lagrange: number, catmullRom: number) =>
     `Lifting p4 by 0.3 moves ${lagrange}% of Lagrange, all but its knots (global), and ${catmullRom}% of Catmull-Rom, p2 to p6 (local).`,
-  describe: (aspect: string, facts: readonly string[]) => `${aspect} on the same 7 points. ${facts.join('. ')}.`,
+  describe: (aspect: string, facts: readonly string[]) =>
+    `${aspect} on the same 7 points. ${facts.join('. ')}.`,
 });

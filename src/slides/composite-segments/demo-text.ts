@@ -19,9 +19,11 @@ export default messages('slides/composite-segments/demo-text', {
   moved: (segments: readonly number[], total: number) =>
     `segment${segments.length > 1 ? 's' : ''} ${segments.join(', ')} of ${total} (faint: before)`,
   nothingYet: 'nothing yet: drag a point',
-  global: 'Global: the natural spline keeps curvature (C2) at every joint, and pays for it: a drag moves every segment.',
+  global:
+    'Global: the natural spline keeps curvature (C2) at every joint, and pays for it: a drag moves every segment.',
   local: (most: number) => `Local: a drag moves only the segments next to the point (at most ${most}).`,
-  captionOf: (name: string, segments: number, joints: readonly string[]) => `${name}: ${segments} segments, joints ${joints.join(', ')}`,
+  captionOf: (name: string, segments: number, joints: readonly string[]) =>
+    `${name}: ${segments} segments, joints ${joints.join(', ')}`,
   describe: (name: string, segments: number, points: number, joints: readonly string[]) =>
     `${name} curve of ${segments} segments through ${points} points. The joints between segments are ${joints.map((k, j) => `${k} at p${j + 2}`).join(', ')}.`,
 });

@@ -15,7 +15,8 @@ export default messages('slides/constant-speed/demo-text', {
   no: 'No: ',
   answer:
     'v jumps from 0 to 1 in no time: an infinite acceleration, a jolt at the start and again at the stop. This is why the lecture calls it too simple.',
-  unitsValue: (L: string) => `v = 1 path per unit t; with s in m and t in s, 1 m/s: this ${L} m path takes ${L} s`,
+  unitsValue: (L: string) =>
+    `v = 1 path per unit t; with s in m and t in s, 1 m/s: this ${L} m path takes ${L} s`,
   stepValue: (n: number, ds: string, m: string) => `Δs = 1/${n} = ${ds} of the path (${m} m) every frame`,
   jumpValue: (v: string) => `0 → ${v} instantly: an abrupt start and stop`,
   describe: (L: string, n: number, m: string) =>

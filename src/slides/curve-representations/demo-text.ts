@@ -4,9 +4,15 @@ import { messages, num } from '../../i18n';
 export default messages('slides/curve-representations/demo-text', {
   /** Words in the formulas above the panels (TeX text). */
   tex: { explicit: 'Explicit: ', implicit: 'Implicit: ', parametric: 'Parametric: ' },
-  explicitPros: ['Good for generating points', 'For each input a unique output: the circle needs two functions'],
+  explicitPros: [
+    'Good for generating points',
+    'For each input a unique output: the circle needs two functions',
+  ],
   implicitPros: ['Good for testing if a point is on the curve', 'Bad for generating a sequence of points'],
-  parametricPros: ['Good for generating a sequence of points', 'Can be multi-valued in x: the whole circle in one form'],
+  parametricPros: [
+    'Good for generating a sequence of points',
+    'Can be multi-valued in x: the whole circle in one form',
+  ],
   good: 'good:',
   bad: 'bad:',
   upper: '+√ upper half',

@@ -18,10 +18,12 @@ export default {
   exNone: '無（|x| > 1）',
   exOne: '只有 0，斜率 ∞',
   exTwo: (a, b) => `+${num(a, 2)} 或 ${num(b, 2)}：兩個輸出`,
-  describeExplicit: (x, text) => `以上半圓和下半圓兩個顯式函數表示的圓。在 x = ${num(x, 2)} 時，y 為${text}。`,
+  describeExplicit: (x, text) =>
+    `以上半圓和下半圓兩個顯式函數表示的圓。在 x = ${num(x, 2)} 時，y 為${text}。`,
   on: 'f ≈ 0：探測點在圓「上」',
   inside: 'f < 0：在圓「內」',
   outside: 'f > 0：在圓「外」',
   where: { on: '上', inside: '內', outside: '外' },
-  describeImplicit: (x, y, f, where) => `探測點位於 (${num(x, 2)}, ${num(y, 2)})：f = ${num(f, 2)}，所以它在圓${where}。`,
+  describeImplicit: (x, y, f, where) =>
+    `探測點位於 (${num(x, 2)}, ${num(y, 2)})：f = ${num(f, 2)}，所以它在圓${where}。`,
 } satisfies Translation<typeof en>;

@@ -16,5 +16,6 @@ export default {
   allSolved: '全部解出了。',
   hintFor: (title, hint) => `「${title}」的提示：${hint}`,
   summary: (solved, total) => `這次瀏覽中已解出 ${total} 個練習中的 ${solved} 個。`,
-  describe: (total, solved, at) => `一列 ${total} 個點，依課程順序每個練習一個；${solved} 個實心（已解出）；練習 ${at} 被圈起來。`,
+  describe: (total, solved, at) =>
+    `一列 ${total} 個點，依課程順序每個練習一個；${solved} 個實心（已解出）；練習 ${at} 被圈起來。`,
 } satisfies Translation<typeof en>;

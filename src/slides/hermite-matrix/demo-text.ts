@@ -9,6 +9,7 @@ export default messages('slides/hermite-matrix/demo-text', {
   describe: (k: number, u: number, x: string, y: string) =>
     `Two Hermite segments through p1, p2, p3 sharing the tangent at p2. Segment ${k}, from p${k} to p${k + 1}, is highlighted; at u = ${num(u, 2)} it is at (${x}, ${y}).`,
   rowOfM: (weight: string, row: number) => ` × ${weight} (row ${row} of M)`,
-  mEntry: (row: number, column: number, value: string, term: string) => `M row ${row}, column ${column}: ${value}, multiplies ${term}`,
+  mEntry: (row: number, column: number, value: string, term: string) =>
+    `M row ${row}, column ${column}: ${value}, multiplies ${term}`,
   bEntry: (row: number, term: string, axis: string) => `B row ${row} (${term}), ${axis}`,
 });

@@ -12,10 +12,12 @@ export default messages('slides/interpolation-problem/demo-text', {
   key: (n: number) => `key ${n}`,
   badCaptionLinear: 'undesired result: linear (kinks at every key)',
   badCaptionLagrange: 'undesired result: Lagrange polynomial (overshoots)',
-  readout: (good: number, linear: boolean, bad: number) => `Catmull-Rom ${num(good, 2)}, ${linear ? 'linear' : 'Lagrange'} ${num(bad, 2)}`,
+  readout: (good: number, linear: boolean, bad: number) =>
+    `Catmull-Rom ${num(good, 2)}, ${linear ? 'linear' : 'Lagrange'} ${num(bad, 2)}`,
   describeGood: (over: number) =>
     `A smooth Catmull-Rom path through the six keys; it goes at most ${num(over, 2)} above the highest key or below the lowest.`,
-  describeLinear: 'Straight lines between the six keys: the path kinks at every key, so the object turns abruptly there.',
+  describeLinear:
+    'Straight lines between the six keys: the path kinks at every key, so the object turns abruptly there.',
   describeLagrange: (over: number) =>
     `One degree-5 polynomial through the six keys: between them it goes ${num(over, 2)} beyond the highest or lowest key.`,
 });

@@ -12,8 +12,10 @@ export default messages('slides/keyframing/demo-text', {
   caption: 'Five keys and the in-betweens between them',
   clock: 'playhead',
   goToKey: (n: number) => `go to key ${n}`,
-  frameKey: (frame: number, frames: number, key: number) => `${frame} of ${frames}: key ${key}, set by the animator`,
-  frameInbetween: (frame: number, frames: number) => `${frame} of ${frames}: an in-between, made by the computer`,
+  frameKey: (frame: number, frames: number, key: number) =>
+    `${frame} of ${frames}: key ${key}, set by the animator`,
+  frameInbetween: (frame: number, frames: number) =>
+    `${frame} of ${frames}: an in-between, made by the computer`,
   describe: (keys: number, inbetweens: number, onion: boolean) =>
     `${keys} keys joined by a smooth path; ${inbetweens} in-betweens between each pair of keys${onion ? ', all shown as faint copies' : ''}.`,
   key: (n: number) => `key ${n}`,

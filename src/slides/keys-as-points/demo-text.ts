@@ -4,7 +4,10 @@ import { messages } from '../../i18n';
 export default messages('slides/keys-as-points/demo-text', {
   rigCaption: 'The rig: 5 avars',
   spaceCaption: 'Parameter space (3 of 5 avars)',
-  bullets: ['Each key is a set of parameters: a point in a high-dimensional space', 'In-betweens interpolate these points'],
+  bullets: [
+    'Each key is a set of parameters: a point in a high-dimensional space',
+    'In-betweens interpolate these points',
+  ],
   axes: 'Axes:',
   axisAria: (axis: string) => `avar on the ${axis} axis`,
   pose: 'Pose',

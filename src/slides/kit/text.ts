@@ -78,8 +78,10 @@ export default messages('slides/kit/text', {
     copied: (what: string) => `Copied: ${what}.`,
     goodFit: 'a good fit',
     roughFit: 'a rough fit',
-    linear: (of: string, stops: number, error: string) => `CSS linear() easing${of}: ${stops} stops, distance error ≤ ${error}`,
-    cubicBezier: (of: string, fit: string, error: string) => `CSS cubic-bezier()${of}: ${fit}, largest distance error ${error}`,
+    linear: (of: string, stops: number, error: string) =>
+      `CSS linear() easing${of}: ${stops} stops, distance error ≤ ${error}`,
+    cubicBezier: (of: string, fit: string, error: string) =>
+      `CSS cubic-bezier()${of}: ${fit}, largest distance error ${error}`,
     svg: (pre: string) => `${pre}SVG path d (cubic Béziers, y flipped for SVG)`,
     threeBezier: (pre: string) => `${pre}three.js: CurvePath of CubicBezierCurve3`,
     threeCatmullRom: (pre: string, tension: number) => `${pre}three.js: CatmullRomCurve3, tension ${tension}`,

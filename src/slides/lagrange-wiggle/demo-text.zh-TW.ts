@@ -29,6 +29,7 @@ export default {
   describeSmall: (n, e, x) => `鐘形上的 P${n}：最大誤差 ${num(e, 2)}，在 x = ±${num(x, 2)} 附近。`,
   describeSmallHidden: (n) => `P${n}，揭曉答案前隱藏。`,
   describeLeft: (knots, answer) => `鐘形 1/(1+25x²) 上的 ${knots} 個等間隔節點。${answer}`,
-  describeLeftHidden: (knots, n) => `鐘形 1/(1+25x²) 上的 ${knots} 個等間隔節點；多項式 P${n} 在你預測之前隱藏。`,
+  describeLeftHidden: (knots, n) =>
+    `鐘形 1/(1+25x²) 上的 ${knots} 個等間隔節點；多項式 P${n} 在你預測之前隱藏。`,
   describeRight: (knots, e) => `通過同樣 ${knots} 個節點的自然三次樣條，與鐘形的差距不超過 ${num(e, 2)}。`,
 } satisfies Translation<typeof en>;

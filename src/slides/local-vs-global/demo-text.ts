@@ -26,9 +26,11 @@ export default messages('slides/local-vs-global/demo-text', {
   threshold: 'Highlight where the curve moved more than',
   bullets: ['Faint: the curve before the drag', 'Thick: the part that moved'],
   nothingYet: 'nothing yet: drag a point',
-  movedValue: (percent: number, max: number) => `${percent}% of the curve (equal steps of u), by up to ${num(max, 2)}`,
+  movedValue: (percent: number, max: number) =>
+    `${percent}% of the curve (equal steps of u), by up to ${num(max, 2)}`,
   describeSide: (name: string, text: string) => `${name} through 7 points. Since the last drag ${text}.`,
-  weightCaption: (lagrange: boolean, k: number) => `${lagrange ? 'Lagrange' : 'Catmull-Rom'}: weight of p${k} (thick)`,
+  weightCaption: (lagrange: boolean, k: number) =>
+    `${lagrange ? 'Lagrange' : 'Catmull-Rom'}: weight of p${k} (thick)`,
   revealFirst: 'Weights over u: reveal first',
   describeWeights: (lagrange: boolean, k: number, a: number, b: number) =>
     `The weight of each of the 7 points over u; p${k}'s is highlighted and is non-zero for u from ${num(a, 2)} to ${num(b, 2)}${lagrange ? ', zero only at the other knots' : ', exactly zero elsewhere'}.`,

@@ -10,7 +10,8 @@ export default messages('slides/non-uniform-parameterization/demo-text', {
   byS: 'Uniform arc length: s = L·t',
   plotCaption: 'Speed along the curve per unit of u',
   average: 'average L',
-  step: (dt: string, u: number, s: number) => `In this step Δt = ${dt}, uniform u covers ${u} %, uniform s ${s} % of the path`,
+  step: (dt: string, u: number, s: number) =>
+    `In this step Δt = ${dt}, uniform u covers ${u} %, uniform s ${s} % of the path`,
   tag: (u: string, percent: number) => `u = ${u}, ${percent} % of the path`,
   describe: (t: string, speed: string, average: string, u: number, s: number) =>
     `At t = ${t}: the uniform-u object is at u = ${t} where the speed |P′(u)| is ${speed} (average ${average}); in this time step it covers ${u} % of the path, the uniform arc-length object ${s} %.`,

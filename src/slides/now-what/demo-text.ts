@@ -13,6 +13,7 @@ export default messages('slides/now-what/demo-text', {
   marks: 'Dots at equal steps Δt',
   tag: (rule: string, percent: number) => `${rule}: ${percent} % of the path`,
   covered: (name: string, percent: number) => `${name} has covered ${percent} %`,
-  describe: (t: string, said: readonly string[]) => `At t = ${t} on the same curve: ${said.join('; ')} of the path.`,
+  describe: (t: string, said: readonly string[]) =>
+    `At t = ${t} on the same curve: ${said.join('; ')} of the path.`,
   scrub: (name: string) => `${name} object: drag along the path to set t`,
 });

@@ -16,6 +16,13 @@ export default messages('slides/pros-cons/demo-text', {
   keysByHand: 'keys to set by hand',
   /** Words under the formula's braces (TeX text). */
   tex: { blades: 'blades', people: 'people', avars: 'avars', keysPerAvar: 'keys per avar' },
-  describe: (grass: boolean, objects: number, avars: number, seconds: number, perAvar: number, total: string) =>
+  describe: (
+    grass: boolean,
+    objects: number,
+    avars: number,
+    seconds: number,
+    perAvar: number,
+    total: string,
+  ) =>
     `${objects} ${grass ? 'blades swaying in the wind' : 'people walking about'}. With ${avars} avars each and a key every 4 frames for ${seconds} s (${perAvar} keys per avar), an animator would set ${total} keys by hand.`,
 });

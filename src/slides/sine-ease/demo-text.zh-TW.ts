@@ -13,7 +13,8 @@ export default {
   peaks: '峰值',
   question: '先畫出 v(t) = ds/dt 的草圖：在 v 圖上拖曳五個點。',
   untouched: '未改動（v = 1，等速）：',
-  rms: (untouched, rms, percent, grade) => `${untouched}均方根誤差 ${rms} = 峰值 π/2 的 ${percent} %：${grade}。`,
+  rms: (untouched, rms, percent, grade) =>
+    `${untouched}均方根誤差 ${rms} = 峰值 π/2 的 ${percent} %：${grade}。`,
   note: 'a(t) 是 v 的斜率，在 t = 0 從 0 跳到 π²/2 ≈ 4.93。',
   vOverSketch: 'v(t) 疊在你的草圖（灰色）上',
   describeSketch: (values, shown) =>

@@ -10,7 +10,8 @@ export default messages('slides/sine-vs-parabolic/demo-text', {
   vJumps: '∞ (v jumps)',
   topSpeed: (which: string) => `top speed: ${which}`,
   peakA: (which: string) => `peak |a|: ${which}`,
-  jumpsOfA: (which: string, sine: string, parabolic: string) => `jumps of a: ${which} (largest ${sine} vs ${parabolic})`,
+  jumpsOfA: (which: string, sine: string, parabolic: string) =>
+    `jumps of a: ${which} (largest ${sine} vs ${parabolic})`,
   caption: 'One path, one clock: sine (top) and parabolic (bottom) in lockstep',
   sine: 'sine',
   parabolic: 'parabolic',
@@ -28,8 +29,11 @@ export default messages('slides/sine-vs-parabolic/demo-text', {
   largestGap: 'Largest gap',
   gapRevealed: 'Δs: sine − parabolic',
   gapHidden: 'Δs: predict first',
-  ahead: (sine: boolean, by: string, m: string, t: string) => `${sine ? 'sine' : 'parabolic'} ahead by ${by} of the path (${m} m) at t = ${t}`,
-  describe: (t1: string, t2: string, words: readonly string[]) => `Sine and parabolic ease with t1 = ${t1}, t2 = ${t2}. ${words.join('. ')}.`,
-  describeGap: (by: string, t: string) => `The sine ease's distance minus the parabolic ease's: at most ${by} of the path, at t = ${t}.`,
+  ahead: (sine: boolean, by: string, m: string, t: string) =>
+    `${sine ? 'sine' : 'parabolic'} ahead by ${by} of the path (${m} m) at t = ${t}`,
+  describe: (t1: string, t2: string, words: readonly string[]) =>
+    `Sine and parabolic ease with t1 = ${t1}, t2 = ${t2}. ${words.join('. ')}.`,
+  describeGap: (by: string, t: string) =>
+    `The sine ease's distance minus the parabolic ease's: at most ${by} of the path, at t = ${t}.`,
   gentlestFirst: 'Gentlest first',
 });

@@ -17,9 +17,11 @@ export default messages('slides/spatial-keyframing/demo-text', {
   pose: 'Pose',
   overshootNote: (theta1: number, keyHi: number) =>
     `The blend is exact at A–D but overshoots the keys between and beyond them: in the box the markers span, θ1 reaches ${theta1}° though no key exceeds ${keyHi}°. A radial-basis blend is one smooth function through all four keys, and a smooth fit swings past its data, as Lagrange's polynomial did.`,
-  beyondKey: (angle: string, value: string, lo: number, hi: number) => `${angle} = ${value} is beyond every key (${lo}° to ${hi}°)`,
+  beyondKey: (angle: string, value: string, lo: number, hi: number) =>
+    `${angle} = ${value} is beyond every key (${lo}° to ${hi}°)`,
   overshootHere: (items: readonly string[]) => `Overshoot here: ${items.join('; ')}.`,
-  describePose: (at: string, angles: string) => `The arm blends the four key poses for the cursor at (${at}): joint angles ${angles}.`,
+  describePose: (at: string, angles: string) =>
+    `The arm blends the four key poses for the cursor at (${at}): joint angles ${angles}.`,
   cursor: 'cursor',
   recordedValue: (n: number, max: number, recording: boolean) =>
     `${n} of ${max} points${recording ? ' (recording: drag the cursor)' : ''}`,

@@ -37,13 +37,15 @@ export default messages('slides/speed-curve-designer/demo-text', {
   raceOut: 'Race',
   point: (n: number) => `point ${n}`,
   pointAt: (n: number, t: string, s: string) => `point ${n} at t = ${t}, s = ${s}`,
-  raceValue: (t: string, mine: string, sine: string, parabolic: string) => `at t = ${t}: yours s = ${mine}, sine ${sine}, parabolic ${parabolic}`,
+  raceValue: (t: string, mine: string, sine: string, parabolic: string) =>
+    `at t = ${t}: yours s = ${mine}, sine ${sine}, parabolic ${parabolic}`,
   kinks: (points: number, n: number, largest: string) =>
     `The cubic pieces meet with equal slope but not equal curvature: v has a corner at each of your ${points} points, so a jumps there ${n} time${n > 1 ? 's' : ''} (largest ${largest}).`,
   noKinks: 'No inner points: one cubic piece, no corner in v.',
   describeAccel: (jumps: number, n: number, peak: string) =>
     `Acceleration of your curve: ${jumps} jumps, ${n} of them at your points where the cubic pieces meet. Peak |a| ${peak}.`,
-  peaksValue: (v: string, a: string, v0: string, v1: string) => `v = ${v}, |a| = ${a}; v(0) = ${v0}, v(1) = ${v1}`,
+  peaksValue: (v: string, a: string, v0: string, v1: string) =>
+    `v = ${v}, |a| = ${a}; v(0) = ${v0}, v(1) = ${v1}`,
   describe: (list: string, peak: string, atRest: boolean) =>
     `A monotone speed curve from (0, 0) to (1, 1)${list ? ` through ${list}` : ', a straight line'}. Peak velocity ${peak}${atRest ? '; it starts at rest' : ''}.`,
   /** The runners' objects, as sliders of the clock. */

@@ -40,7 +40,8 @@ export default {
   kinks: (points, n, largest) =>
     `三次曲線段以相同的斜率、但不同的曲率相接：v 在你的 ${points} 個點上各有一個尖角，所以 a 在那裡跳了 ${n} 次（最大 ${largest}）。`,
   noKinks: '沒有內部的點：只有一段三次曲線，v 沒有尖角。',
-  describeAccel: (jumps, n, peak) => `你的曲線的加速度：${jumps} 次跳動，其中 ${n} 次在三次曲線段相接的點上。|a| 峰值 ${peak}。`,
+  describeAccel: (jumps, n, peak) =>
+    `你的曲線的加速度：${jumps} 次跳動，其中 ${n} 次在三次曲線段相接的點上。|a| 峰值 ${peak}。`,
   peaksValue: (v, a, v0, v1) => `v = ${v}，|a| = ${a}；v(0) = ${v0}，v(1) = ${v1}`,
   describe: (list, peak, atRest) =>
     `一條從 (0, 0) 到 (1, 1) 的單調速度曲線${list ? `，通過 ${list}` : '，一條直線'}。峰值速度 ${peak}${atRest ? '；它從靜止開始' : ''}。`,

@@ -14,7 +14,11 @@ export default messages('slides/summary/demo-text', {
   frames: 'In-betweens (frames)',
   references: 'References',
   /** A reference: the authors, the title (kept in its own language), where. */
-  parent: { before: 'R. Parent, ', title: 'Computer Animation: Algorithms and Techniques', after: ', ch. 3 and app. B.' },
+  parent: {
+    before: 'R. Parent, ',
+    title: 'Computer Animation: Algorithms and Techniques',
+    after: ', ch. 3 and app. B.',
+  },
   igarashi: {
     before: 'T. Igarashi, T. Moscovich, J. F. Hughes, “',
     title: 'Spatial Keyframing for Performance-driven Animation',

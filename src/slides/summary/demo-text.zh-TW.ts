@@ -13,7 +13,11 @@ export default {
   eases: { sine: '正弦', parabolic: '拋物線', constant: '等速' },
   frames: '中間影格（影格數）',
   references: '參考文獻',
-  parent: { before: 'R. Parent，《', title: 'Computer Animation: Algorithms and Techniques', after: '》，第 3 章與附錄 B。' },
+  parent: {
+    before: 'R. Parent，《',
+    title: 'Computer Animation: Algorithms and Techniques',
+    after: '》，第 3 章與附錄 B。',
+  },
   igarashi: {
     before: 'T. Igarashi、T. Moscovich、J. F. Hughes，〈',
     title: 'Spatial Keyframing for Performance-driven Animation',
