@@ -1,8 +1,11 @@
 import js from '@eslint/js';
+import { importX } from 'eslint-plugin-import-x';
 import globals from 'globals';
 import tseslint from 'typescript-eslint';
 
 // Layers import one way: deck -> slides -> scene -> math. The rules below make that a check.
+/** The deck's controllers that only deck.ts imports (src/deck/<name>/). */
+const DECK_CONTROLLERS = ['embed', 'channel', 'study', 'speaker', 'print', 'probe'];
 const DOM_GLOBALS = ['window', 'document', 'navigator', 'location', 'localStorage', 'requestAnimationFrame', 'HTMLElement'];
 
 export default tseslint.config(
@@ -17,8 +20,12 @@ export default tseslint.config(
       'no-restricted-syntax': ['error', { selector: "CallExpression[callee.name='eval']", message: 'No eval: the CSP forbids it.' }],
     },
   },
-  {
-    files: ['src/math/**/*.ts'],
+  // src/math is pure: its top-level files and its topic folders may import only src/math.
+  ...[
+    ['src/math/*.ts', '../*'],
+    ['src/math/*/*.ts', '../../*'],
+  ].map(([files, outside]) => ({
+    files: [files],
     languageOptions: { globals: { ...globals.es2022 } },
     rules: {
       'no-restricted-imports': [
@@ -26,13 +33,13 @@ export default tseslint.config(
         {
           patterns: [
             { group: ['three', 'three/*'], message: 'src/math is pure: no three.js here.' },
-            { group: ['**/scene/**', '**/slides/**', '**/deck/**', '../*/**'], message: 'src/math imports only src/math.' },
+            { group: ['**/scene/**', '**/slides/**', '**/deck/**', outside], message: 'src/math imports only src/math.' },
           ],
         },
       ],
       'no-restricted-globals': ['error', ...DOM_GLOBALS.map((name) => ({ name, message: 'src/math has no DOM.' }))],
     },
-  },
+  })),
   {
     files: ['src/scene/**/*.ts'],
     rules: {
@@ -41,6 +48,38 @@ export default tseslint.config(
         { patterns: [{ group: ['**/slides/**', '**/deck/**'], message: 'src/scene may import only math and three.' }] },
       ],
     },
+  },
+  // The deck's controllers: the base folders point one way (state <- url <- layout <- present), and
+  // the controllers above them (embed, channel, study, speaker, print, probe) are wired by deck.ts
+  // alone: none imports another.
+  ...Object.entries({
+    state: ['url', 'layout', 'present', ...DECK_CONTROLLERS],
+    url: ['layout', 'present', ...DECK_CONTROLLERS],
+    layout: ['present', ...DECK_CONTROLLERS],
+    present: DECK_CONTROLLERS,
+    ...Object.fromEntries(DECK_CONTROLLERS.map((c) => [c, DECK_CONTROLLERS.filter((o) => o !== c)])),
+  }).map(([folder, above]) => ({
+    files: [`src/deck/${folder}/**/*.ts`],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            {
+              group: above.map((f) => `../${f}/*`),
+              message: `src/deck/${folder} may not import ${above.join(', ')}: deck.ts wires the controllers (docs/architecture.md).`,
+            },
+          ],
+        },
+      ],
+    },
+  })),
+  // No import circles anywhere in src/: an interface file both sides import, the choice made by the caller.
+  {
+    files: ['src/**/*.ts'],
+    plugins: { 'import-x': importX },
+    settings: { 'import-x/resolver': { node: { extensions: ['.ts', '.js'] } }, 'import-x/extensions': ['.ts'] },
+    rules: { 'import-x/no-cycle': ['error', { ignoreExternal: true }] },
   },
   {
     files: ['src/slides/**/*.ts'],

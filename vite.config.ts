@@ -2,9 +2,9 @@ import { defineConfig } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 import { fileProtocolBuild } from './scripts/file-build.mjs';
 import { prerenderFormulas } from './scripts/prerender-formulas.mjs';
-import { frameKey, KATEX_OPTIONS, liveNumbers, markedTex } from './src/scene/live-numbers.ts';
+import { frameKey, KATEX_OPTIONS, liveNumbers, markedTex } from './src/scene/formula/live-numbers.ts';
 
-// The slides' formulas typeset at build time (src/slides/typeset/*.formulas), for the deck and the file:// build.
+// The slides' formulas typeset at build time (src/slides/*/typeset.formulas), for the deck and the file:// build.
 const formulas = prerenderFormulas({ liveNumbers, markedTex, frameKey, options: KATEX_OPTIONS });
 
 // base './': the static build works from any folder of any web server (and from a file share).

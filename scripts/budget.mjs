@@ -1,14 +1,14 @@
 // The download budget, read off a build: what an embed of one slide and the full deck's first view
 // fetch, JS + CSS, gzipped (zlib level 6, what web servers commonly send), from dist/.vite/manifest.json.
 // An embed's figure "in all" is what it fetches when it opens plus what it can fetch later: the
-// formulas its other steps and states show (src/slides/typeset/<id>.more.formulas, fetched the first
+// formulas its other steps and states show (src/slides/<id>/typeset.more.formulas, fetched the first
 // time one is not in the opening file, and <id>.reflow.formulas, the reflowed layout's, after it). A 3-D
 // slide's figures include three's OrbitControls, fetched when its panel is built. KaTeX's CSS counts where a slide typesets formulas, with the
-// slide's formulas typeset at build time (src/slides/typeset/<id>.formulas,
+// slide's formulas typeset at build time (src/slides/<id>/typeset.formulas,
 // scripts/prerender-formulas.mjs); KaTeX's JS only where a slide has no such file: at its default
 // state the page then needs no KaTeX (tests/browser/slides.spec.ts checks that the build typeset
-// every formula a slide shows there). An embed runs without reveal.js (src/deck/one-slide.ts); the
-// deck fetches reveal.js and its stylesheet at once, as a chunk (src/deck/reveal-runtime.ts), which
+// every formula a slide shows there). An embed runs without reveal.js (src/deck/embed/one-slide.ts); the
+// deck fetches reveal.js and its stylesheet at once, as a chunk (src/deck/present/reveal-runtime.ts), which
 // its first view counts. Fonts and images are not counted (the browser fetches a KaTeX font only
 // for glyphs on screen).
 // Run: npx vite build && node scripts/budget.mjs
@@ -27,12 +27,12 @@ export function slideOrder(root = '.') {
 }
 
 /**
- * Whether a slide's demo typesets formulas: its source imports reach src/scene/formula.ts, which
+ * Whether a slide's demo typesets formulas: its source imports reach src/scene/formula/formula.ts, which
  * fetches KaTeX (JS and CSS, one dynamic chunk each) when the first formula is built.
  */
 export function usesKatex(id, root = '.') {
   const seen = new Set();
-  const todo = [resolve(root, `src/slides/${id}.mount.ts`)];
+  const todo = [resolve(root, `src/slides/${id}/mount.ts`)];
   while (todo.length) {
     const file = todo.pop();
     if (seen.has(file)) continue;
@@ -49,7 +49,7 @@ export function usesKatex(id, root = '.') {
 
 /** Whether a slide's demo builds a 3-D panel (orbited: it fetches three's OrbitControls when it opens). */
 export function orbits(id, root = '.') {
-  return /kind:\s*'3d'/.test(readFileSync(join(root, `src/slides/${id}.mount.ts`), 'utf8'));
+  return /kind:\s*'3d'/.test(readFileSync(join(root, `src/slides/${id}/mount.ts`), 'utf8'));
 }
 
 /**
@@ -58,9 +58,9 @@ export function orbits(id, root = '.') {
  * fetches neither KaTeX nor its stylesheet (slides.spec.ts checks that in the browser).
  */
 export function showsFormulas(id, root = '.') {
-  const file = join(root, `src/slides/typeset/${id}.formulas`);
+  const file = join(root, `src/slides/${id}/typeset.formulas`);
   if (!existsSync(file)) return true;
-  return JSON.parse(readFileSync(file, 'utf8')).length > 0 || existsSync(join(root, `src/slides/typeset/${id}.more.formulas`));
+  return JSON.parse(readFileSync(file, 'utf8')).length > 0 || existsSync(join(root, `src/slides/${id}/typeset.more.formulas`));
 }
 
 /** Sizes of what each slide's embed and the deck's first view download. */
@@ -90,14 +90,14 @@ export function measure(dist = 'dist', root = '.') {
     if (katexCss) files.add(manifest[katexCss].file);
     return files;
   };
-  const typeset = (id) => `src/slides/typeset/${id}.formulas`;
-  const more = (id) => `src/slides/typeset/${id}.more.formulas`;
+  const typeset = (id) => `src/slides/${id}/typeset.formulas`;
+  const more = (id) => `src/slides/${id}/typeset.more.formulas`;
   // only the reflowing layout (a phone, a narrow course frame) fetches it, after .more (prerender-formulas.mjs)
-  const reflow = (id) => `src/slides/typeset/${id}.reflow.formulas`;
-  // three's OrbitControls, a chunk of its own that a 3-D panel fetches when it is built (scene/orbit.ts)
+  const reflow = (id) => `src/slides/${id}/typeset.reflow.formulas`;
+  // three's OrbitControls, a chunk of its own that a 3-D panel fetches when it is built (scene/panel/orbit.ts)
   const orbitKey = Object.keys(manifest).find((k) => /OrbitControls\.js$/.test(k));
   const demo = (id, files) => {
-    closure(`src/slides/${id}.mount.ts`, files);
+    closure(`src/slides/${id}/mount.ts`, files);
     if (orbitKey && orbits(id, root)) closure(orbitKey, files);
     if (!usesKatex(id, root)) return files;
     if (!manifest[typeset(id)]) return withKatex(files);
@@ -121,8 +121,8 @@ export function measure(dist = 'dist', root = '.') {
   // the deck opens on the title, fetches reveal.js (its own chunk, at once) and its neighbour's demo
   // ahead (a fetched demo builds no formula yet)
   const [first, second] = slideOrder(root);
-  const deckFiles = closure(`src/slides/${second}.mount.ts`, demo(first, new Set(entry)));
-  if (manifest['src/deck/reveal-runtime.ts']) closure('src/deck/reveal-runtime.ts', deckFiles);
+  const deckFiles = closure(`src/slides/${second}/mount.ts`, demo(first, new Set(entry)));
+  if (manifest['src/deck/present/reveal-runtime.ts']) closure('src/deck/present/reveal-runtime.ts', deckFiles);
   const katex = katexKey ? total(withKatex(new Set())) : 0;
   return { entry: total(entry), entryFiles: [...entry], deck: total(deckFiles), katex, slides };
 }

@@ -83,7 +83,7 @@ const pct = (xs, p) => {
 };
 
 // Script time per frame, two ways. Wall: measured in the page around the stage's frame and its
-// pointer handlers (scene/stats.ts). CPU: from a Chromium trace of the same window, the thread
+// pointer handlers (scene/render/stats.ts). CPU: from a Chromium trace of the same window, the thread
 // time of every script task on the page's main thread (animation frames, input events, timers,
 // messages), summed per frame. The budget is on the CPU figure: with two cores shared by the GPU
 // process's SwiftShader threads and the compositor, the main thread is often descheduled inside

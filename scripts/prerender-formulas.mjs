@@ -1,11 +1,11 @@
-// Formulas typeset at build time. src/slides/typeset/<id>.formulas lists, as JSON, the formulas a
+// Formulas typeset at build time. src/slides/<id>/typeset.formulas lists, as JSON, the formulas a
 // slide's demo shows (`[display, tex]` pairs, recorded from the running deck by
 // `npm run formulas`; <id>.more.formulas, what other steps and states show; <id>.reflow.formulas, what
 // only the reflowing layout shows there); this plugin turns each file into a module that hands KaTeX's HTML of every
-// formula's frame to src/scene/formula.ts. A slide whose formulas are all listed then needs only
+// formula's frame to src/scene/formula/formula.ts. A slide whose formulas are all listed then needs only
 // KaTeX's stylesheet at run time, not KaTeX (a third of the deck's script); any formula not listed
 // still loads KaTeX and is typeset as before. The frame cutting (liveNumbers, markedTex) comes in
-// from src/scene/live-numbers.ts through vite.config.ts, so the build and the runtime cut alike.
+// from src/scene/formula/live-numbers.ts through vite.config.ts, so the build and the runtime cut alike.
 import { existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import katex from 'katex';
@@ -16,7 +16,7 @@ import katex from 'katex';
  *   frameKey: (frame: string, display: boolean) => string; options: object }} cut
  */
 export function prerenderFormulas(cut) {
-  const formula = resolve('src/scene/formula.ts');
+  const formula = resolve('src/scene/formula/formula.ts');
   return {
     name: 'keyframing:prerender-formulas',
     enforce: 'pre',
@@ -64,7 +64,7 @@ export function moduleFor(text, id, cut, formula, more = null, reflow = null) {
     const { frame, values } = cut.liveNumbers(tex);
     const key = cut.frameKey(frame, display, stretch);
     if (entries.has(key)) continue;
-    // matrix rows stretched as the reflowing layout asks (scene/formula.ts, rowStretch)
+    // matrix rows stretched as the reflowing layout asks (scene/formula/formula.ts, rowStretch)
     const macros = stretch === 1 ? {} : { '\\arraystretch': String(stretch) };
     const html = katex.renderToString(cut.markedTex(frame, values), { ...cut.options, displayMode: display, macros });
     entries.set(key, [key, html, values]);

@@ -1,5 +1,5 @@
 // Records the formulas each slide's demo shows (all slides, or the ids given as arguments), for the build to typeset (scripts/prerender-formulas.mjs):
-// src/slides/typeset/<id>.formulas, what it shows when it opens (fetched with the demo), and
+// src/slides/<id>/typeset.formulas, what it shows when it opens (fetched with the demo), and
 // <id>.more.formulas, what other steps and states show (fetched when the first of them is asked for), and
 // <id>.reflow.formulas, the frames of those only the reflowing layout shows (stretched matrix rows; fetched after
 // .more, so the projector's steps do not download them). Run after changing a slide's TeX: `npm run formulas` (it builds first).
@@ -116,7 +116,7 @@ const add = (into, log) => {
   for (const f of log) if (!into.has(f.key)) into.set(f.key, f.stretch === 1 ? [f.display, f.tex] : [f.display, f.tex, f.stretch]);
 };
 /** A slide's file: when it opens (''), other steps and states ('.more'), the reflowed layout's other frames ('.reflow'). */
-const file = (id, part = '') => `src/slides/typeset/${id}${part}.formulas`;
+const file = (id, part = '') => `src/slides/${id}/typeset${part}.formulas`;
 const read = (path) => (existsSync(path) ? JSON.parse(readFileSync(path, 'utf8')) : []);
 const write = (path, entries) => {
   if (entries.length === 0 && !/\/[a-z0-9-]+\.formulas$/.test(path)) return existsSync(path) && rmSync(path);

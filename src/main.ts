@@ -1,16 +1,16 @@
 // First, where reveal.css was: the embed's runtime and its few rules of reveal.css (one-slide.css),
 // which the deck's stylesheets below win ties over. reveal.js and reveal.css themselves are a chunk
-// the deck, the speaker view and print fetch when they start (deck/runtime.ts); an embed needs neither.
-import './deck/one-slide';
+// the deck, the speaker view and print fetch when they start (deck/present/runtime.ts); an embed needs neither.
+import './deck/embed/one-slide';
 import './styles/tokens.css';
 import './styles/deck.css';
-import './styles/embed.css';
-import './styles/speaker.css';
-import './styles/print.css';
+import './deck/embed/embed.css';
+import './deck/speaker/speaker.css';
+import './deck/print/print.css';
 import { startDeck } from './deck/deck';
-import { modeFromSearch } from './deck/mode';
+import { modeFromSearch } from './deck/url/mode';
 import { registerOffline } from './deck/offline';
-import { opensStudy } from './deck/study-route';
+import { opensStudy } from './deck/url/study-route';
 
 // The study view when asked for (?view=study), and on a phone unless the slides are asked for; a
 // chunk of its own, so that the deck's first download and every embed carry none of it.
@@ -20,10 +20,10 @@ const screen = { width: window.innerWidth, height: window.innerHeight, coarse: w
 const flag = window as unknown as { __keyframingStarted?: boolean };
 if (!flag.__keyframingStarted) {
   flag.__keyframingStarted = true;
-  if (opensStudy(location.search, modeFromSearch(location.search), screen)) void import('./deck/study').then((m) => m.startStudy());
+  if (opensStudy(location.search, modeFromSearch(location.search), screen)) void import('./deck/study/study').then((m) => m.startStudy());
   else
     startDeck().catch(() => {
-      // reveal.js is a chunk fetched when the deck starts (deck/runtime.ts): a network that drops it
+      // reveal.js is a chunk fetched when the deck starts (deck/present/runtime.ts): a network that drops it
       // (twice) leaves no slide to show, so say so rather than stay blank.
       const deck = document.getElementById('deck') ?? document.body;
       const p = document.createElement('p');

@@ -2,30 +2,41 @@ import { sharedRenderer, type SharedRenderer } from '../scene/host';
 import type { ParamSpec } from '../slides/kit/schema';
 import { slides as allSlides } from '../slides/index';
 import type { Slide } from '../slides/types';
-import { formatHash, parseParams } from './codec';
-import { CurrentSlide } from './current';
-import { fillHelp } from './help';
-import { bindDeckKeys, DECK_KEYS } from './keyboard';
-import { bindLayoutMode } from './reflow';
-import { reflowNav } from './reflow-nav';
-import { postEmbedHeight } from './embed-height';
-import { loadRuntime } from './runtime';
-import { parseResizeOrigin } from './resize-origin';
-import { Location, type Place } from './location';
-import { modeFromSearch } from './mode';
-import { OverviewPictures } from './overview';
-import { printAll, printWithNotes } from './print';
-import { isPortrait, marginFor, revealOptions, slideSize } from './reveal-options';
-import { announcer, buildSections } from './sections';
-import { RemoteWindow } from './remote';
-import { mountSpeakerView, NextSlidePicture } from './speaker-layout';
-import { newPairKey, pairKeyFromSearch, storedPairKey, storePairKey } from './sync';
-import { UnknownSlideSlot } from './unknown-slide';
-import { installProbe } from './probe';
-import { installReporter } from './report';
-import { initialTheme, applyTheme, toggleTheme } from './theme';
-import { viewLink } from './study-route';
-import { defaults } from './values';
+import { formatHash, parseParams } from './url/codec';
+import { CurrentSlide } from './present/current';
+import { fillHelp } from './present/help';
+import { bindDeckKeys, DECK_KEYS } from './present/keyboard';
+import { bindLayoutMode } from './layout/reflow';
+import { reflowNav } from './layout/reflow-nav';
+import { postEmbedHeight } from './embed/height';
+import type { RuntimeClass } from './present/runtime';
+import { OneSlide } from './embed/one-slide';
+import { parseResizeOrigin } from './embed/resize-origin';
+import { Location, type Place } from './url/location';
+import { modeFromSearch, type Mode } from './url/mode';
+import { OverviewPictures } from './present/overview';
+import { printAll, printWithNotes } from './print/print';
+import { revealOptions } from './present/reveal-options';
+import { marginFor } from './layout/layout-mode';
+import { announcer, buildSections } from './present/sections';
+import { RemoteWindow } from './channel/remote';
+import { mountSpeakerView, NextSlidePicture } from './speaker/layout';
+import { newPairKey, pairKeyFromSearch, storedPairKey, storePairKey } from './channel/sync';
+import { UnknownSlideSlot } from './url/unknown-slide';
+import { installProbe } from './probe/probe';
+import { installReporter } from './embed/report';
+import { initialTheme, applyTheme, toggleTheme } from './present/theme';
+import { viewLink } from './url/study-route';
+import { defaults } from './state/values';
+
+/**
+ * The runtime for a mode: an embed's one slide, or reveal.js with its stylesheet, a chunk of its own
+ * fetched at once when the deck starts (every mode but the embed).
+ */
+function loadRuntime(mode: Mode): Promise<RuntimeClass> {
+  if (mode === 'embed') return Promise.resolve(OneSlide);
+  return import('./present/reveal-runtime').then((m) => m.default);
+}
 
 /** Start the lecture in the mode the URL asks for: wires the deck's controllers together. */
 export async function startDeck(): Promise<void> {
@@ -66,7 +77,6 @@ export async function startDeck(): Promise<void> {
     shared = null;
   }
 
-  html.classList.toggle('portrait', mode !== 'print' && isPortrait());
   // Only the speaker view and the window that opened it mirror each other: this window makes the
   // pair's key when S opens the speaker view and hands it over in its URL (sync.ts). An embed, a
   // print and a second tab have no key and join no channel.
@@ -236,12 +246,6 @@ export async function startDeck(): Promise<void> {
     html.classList.remove('overview');
     thumbnails.hide();
     current.mounted?.stage.invalidate();
-  });
-  window.addEventListener('resize', () => {
-    const p = mode !== 'print' && isPortrait();
-    if (p === html.classList.contains('portrait')) return;
-    html.classList.toggle('portrait', p);
-    deck.configure(slideSize(p));
   });
   bindDeckKeys({
     undo: () => current.mounted?.state.undo() ?? false,

@@ -3,10 +3,10 @@
  * the first-draw and frame-work probes, and KaTeX's readiness for print. The deck imports the
  * scene only through this file.
  */
-export { sharedRenderer, type SharedRenderer } from './renderer';
-export { Stage } from './stage';
-export type { Clock } from './clock';
-export { firstDrawAt, takeFrameWork } from './stats';
-export { katexReady, typesetLog } from './formula';
+export { sharedRenderer, type SharedRenderer } from './render/renderer';
+export { Stage } from './render/stage';
+export type { Clock } from './render/clock';
+export { firstDrawAt, takeFrameWork } from './render/stats';
+export { katexReady, typesetLog } from './formula/formula';
 export type { ThemeName } from './theme';
-export { StageGroup } from './stage-group';
+export { StageGroup } from './render/stage-group';

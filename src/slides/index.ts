@@ -3,8 +3,8 @@ import type { Mount, Slide, SlideMeta } from './types';
 
 /**
  * The lecture in order. Ids are fixed by the issues and deep-linked from course pages: never
- * rename one. Slide `<id>` is `src/slides/<id>.ts` (its metadata, loaded with the deck) and
- * `src/slides/<id>.mount.ts` (its demo, a chunk of its own, loaded when it is shown).
+ * rename one. Slide `<id>` is the folder `src/slides/<id>/`: `slide.ts` (its metadata, loaded with
+ * the deck) and `mount.ts` (its demo, a chunk of its own, loaded when it is shown).
  */
 export const ORDER = [
   'title',
@@ -51,14 +51,11 @@ export const ORDER = [
   'exercises',
 ] as const;
 
-const metas = import.meta.glob<SlideMeta<ParamSpec>>(['./*.ts', '!./*.mount.ts', '!./index.ts', '!./types.ts'], {
-  eager: true,
-  import: 'default',
-});
-const mounts = import.meta.glob<Mount<ParamSpec>>('./*.mount.ts', { import: 'default' });
+const metas = import.meta.glob<SlideMeta<ParamSpec>>('./*/slide.ts', { eager: true, import: 'default' });
+const mounts = import.meta.glob<Mount<ParamSpec>>('./*/mount.ts', { import: 'default' });
 // The formulas a demo shows, typeset at build time (scripts/prerender-formulas.mjs): fetched with
 // the demo and registered by importing, so an embed needs KaTeX's stylesheet and not KaTeX.
-const typeset = import.meta.glob('./typeset/*.formulas');
+const typeset = import.meta.glob('./*/typeset.formulas');
 
 /** A slide of the registry: `load` fetches its demo once and keeps the promise. */
 function withDemo(meta: SlideMeta<ParamSpec>, fetch: () => Promise<Mount<ParamSpec>>): Slide<ParamSpec> {
@@ -77,9 +74,9 @@ function withDemo(meta: SlideMeta<ParamSpec>, fetch: () => Promise<Mount<ParamSp
 
 /** The slides that exist, in lecture order. */
 export const slides: readonly Slide<ParamSpec>[] = ORDER.flatMap((id) => {
-  const meta = metas[`./${id}.ts`];
-  const mount = mounts[`./${id}.mount.ts`];
-  const formulas = typeset[`./typeset/${id}.formulas`];
+  const meta = metas[`./${id}/slide.ts`];
+  const mount = mounts[`./${id}/mount.ts`];
+  const formulas = typeset[`./${id}/typeset.formulas`];
   const demo = mount && formulas ? (): Promise<Mount<ParamSpec>> => Promise.all([mount(), formulas()]).then(([m]) => m) : mount;
   return meta && demo ? [withDemo(meta, demo)] : [];
 });

@@ -1,4 +1,4 @@
-import type { Stage } from '../scene/stage';
+import type { Stage } from '../scene/render/stage';
 import { checkSpec, type ParamSpec, type ParamValues } from './kit/schema';
 
 /** What a mounted slide gets from the deck. */

@@ -8,7 +8,7 @@ test('the deck loads at #/title with no console error, page error or CSP violati
   await expect(page.locator('.title-main')).toHaveText('Keyframing by Interpolation');
   expect(await currentSlide(page)).toBe('title');
   expect(await drawsInside(page, section(page, 'title').locator('.panel-view'))).toBe(true);
-  // reveal.js is a chunk of its own (deck/reveal-runtime.ts); its stylesheet is first in the
+  // reveal.js is a chunk of its own (deck/present/reveal-runtime.ts); its stylesheet is first in the
   // cascade, before the deck's, which win ties over it as when the entry imported it
   const sheets = await page.evaluate(() =>
     [...document.querySelectorAll('head link[rel="stylesheet"], head style')].map((e) => (e.matches('style[data-reveal-css]') ? 'reveal' : e.tagName)),
@@ -211,7 +211,7 @@ test('50 slide changes leave one WebGL context', async ({ page, problems }) => {
 test('on a portrait phone the slide is shown (not reveal\'s scroll view), panels stacked, and it draws', async ({ page, problems }) => {
   await page.setViewportSize({ width: 390, height: 844 });
   await open(page, '#/keyframing');
-  await expect(page.locator('html')).toHaveClass(/portrait/);
+  await expect(page.locator('html')).toHaveClass(/layout-reflow/);
   await expect(section(page, 'keyframing')).toHaveClass(/present/);
   expect(await currentSlide(page)).toBe('keyframing');
   expect(await drawsInside(page, section(page, 'keyframing').locator('.panel-view').first())).toBe(true);

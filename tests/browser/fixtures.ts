@@ -5,7 +5,7 @@ import { readFileSync, existsSync } from 'node:fs';
 export function slideIds(): string[] {
   const src = readFileSync('src/slides/index.ts', 'utf8');
   const order = src.slice(src.indexOf('ORDER = ['), src.indexOf('] as const'));
-  return [...order.matchAll(/'([a-z0-9-]+)'/g)].map((m) => m[1]!).filter((id) => existsSync(`src/slides/${id}.ts`));
+  return [...order.matchAll(/'([a-z0-9-]+)'/g)].map((m) => m[1]!).filter((id) => existsSync(`src/slides/${id}/slide.ts`));
 }
 
 export interface Problems {
@@ -99,7 +99,7 @@ export function expectClean(problems: Problems): void {
 
 /**
  * Open the speaker view the way a lecturer does, by pressing S in the lecture window: the pair's
- * key travels in the popup's URL (src/deck/sync.ts). Resolves with the speaker view, ready.
+ * key travels in the popup's URL (src/deck/channel/sync.ts). Resolves with the speaker view, ready.
  */
 export async function openSpeaker(audience: Page): Promise<Page> {
   const [speaker] = await Promise.all([audience.waitForEvent('popup'), audience.keyboard.press('s')]);

@@ -1,6 +1,6 @@
 import { expect, expectClean, open, section, test } from './fixtures';
 
-// Live formulas rewrite their numbers in place while only the numbers change (scene/formula.ts).
+// Live formulas rewrite their numbers in place while only the numbers change (scene/formula/formula.ts).
 // The independent reference is KaTeX itself: the same state typeset from scratch must read the same.
 test('a drag rewrites a live formula in place, and it reads as a fresh typeset of the same state', async ({ page, problems }) => {
   await open(page, '#/hermite');
@@ -31,7 +31,7 @@ test('a drag rewrites a live formula in place, and it reads as a fresh typeset o
   expect(await eqs.innerText()).toBe(patched);
   expect(patched).toContain('−'); // a true minus sign, as KaTeX typesets it
   // Every formula came typeset by the build (the component's other frame from the slide's rest of
-  // them, src/slides/typeset/hermite.more.formulas): KaTeX's script was never fetched.
+  // them, src/slides/hermite/typeset.more.formulas): KaTeX's script was never fetched.
   const scripts = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => e.name.replace(/.*\//, '')));
   expect(scripts.filter((n) => /^katex-.*\.js$/.test(n))).toEqual([]);
   expectClean(problems);

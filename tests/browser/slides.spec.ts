@@ -40,7 +40,7 @@ for (const [n, id] of slideIds().entries()) {
       await frames();
       return { js, step: d.step(), css: fetched(/\/katex-[^/]*\.css$/), formulas: document.querySelectorAll('section.present .formula').length };
     });
-    expect(katex.js, 'KaTeX loaded at the default state, by reveal step: rerun npm run formulas (src/slides/typeset/)').toEqual(katex.js.map(() => 0));
+    expect(katex.js, 'KaTeX loaded at the default state, by reveal step: rerun npm run formulas (src/slides/<id>/typeset*.formulas)').toEqual(katex.js.map(() => 0));
     expect(katex.step, 'back at the first step').toBe(0);
     // budget.mjs counts no KaTeX stylesheet for a slide whose recorded files list no formula (showsFormulas)
     if (!showsFormulas(id)) expect({ formulas: katex.formulas, css: katex.css }, 'no formula shown, no KaTeX stylesheet fetched').toEqual({ formulas: 0, css: 0 });

@@ -3,7 +3,7 @@ import type { Page } from '@playwright/test';
 import { drawsInside, expect, expectClean, glContexts, slideIds, test } from './fixtures';
 import { noticeProblems } from './lib/notice-place';
 
-// The study view (?view=study, deck/study.ts) in two page loads: a phone scrolled from top to
+// The study view (?view=study, deck/study/study.ts) in two page loads: a phone scrolled from top to
 // bottom and back, and a deep link on a laptop screen.
 
 interface StudyProbe {
@@ -201,7 +201,7 @@ test('a deep link lands on its section with its state; the address follows the r
   page.on('request', (r) => fetched.push(r.url()));
   await page.goto('./?view=study#/hermite?component=y');
   await page.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
-  // one page, no slides to turn: neither reveal.js nor its stylesheet (deck/runtime.ts)
+  // one page, no slides to turn: neither reveal.js nor its stylesheet (deck/present/runtime.ts)
   expect(fetched.filter((u) => /reveal/i.test(u)), 'reveal fetched by the study view').toEqual([]);
   expect(await page.locator('style[data-reveal-css]').count()).toBe(0);
   const hermite = page.locator('section[data-slide="hermite"]');

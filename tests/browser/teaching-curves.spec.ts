@@ -34,7 +34,7 @@ test('teaching pictures: frames, moved segments, fixed depth, weights, small mul
   await drag(page, 'composite-segments', 'p4', 0, 60);
   await expect(cs.locator('.readout-line', { hasText: 'Last drag moved' })).toContainText('segments 1, 2, 3, 4, 5 of 5');
 
-  // Three's OrbitControls arrive on demand (scene/orbit.ts): held back here until the student has
+  // Three's OrbitControls arrive on demand (scene/panel/orbit.ts): held back here until the student has
   // pressed on the 3-D panel, to show a drag begun before they attach still turns the view.
   let release = (): void => {};
   const held = new Promise<void>((r) => (release = r));

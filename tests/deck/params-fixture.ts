@@ -2,7 +2,7 @@ import { expect } from 'vitest';
 import { isDeepStrictEqual } from 'node:util';
 import fc from 'fast-check';
 import { bool, choice, int, num, points, type ParamField, type ParamSpec, type ParamValues } from '../../src/slides/kit/schema';
-import { clampParams, defaults } from '../../src/deck/values';
+import { clampParams, defaults } from '../../src/deck/state/values';
 import { ON_GRID } from '../math/tolerances';
 
 /** A spec with every kind and the awkward cases, and seeded arbitraries over it (values and codec tests). */

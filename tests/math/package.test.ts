@@ -19,7 +19,7 @@ describe('keyframing-math, built', () => {
     expect(pkg.type).toBe('module');
     expect(pkg.exports).toMatchObject({ '.': { types: './dist/index.d.ts', default: './dist/index.js' } });
     expect(pkg.dependencies).toBeUndefined();
-    expect(readFileSync('packages/math/dist/index.d.ts', 'utf8')).toMatch(/export \* from '\.\/curves\.js'/);
+    expect(readFileSync('packages/math/dist/index.d.ts', 'utf8')).toMatch(/export \* from '\.\/curves\/curves\.js'/);
   });
 
   it('loads in plain Node by its name, and every name the README lists exists', () => {

@@ -1,23 +1,25 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { moduleFor, restOf } from '../../scripts/prerender-formulas.mjs';
-import { frameKey, KATEX_OPTIONS, liveNumbers, markedTex } from '../../src/scene/live-numbers';
+import { frameKey, KATEX_OPTIONS, liveNumbers, markedTex } from '../../src/scene/formula/live-numbers';
 import { ORDER } from '../../src/slides/index';
 
 const cut = { liveNumbers, markedTex, frameKey, options: KATEX_OPTIONS };
-const dir = 'src/slides/typeset';
-const files = readdirSync(dir).filter((f) => f.endsWith('.formulas'));
+/** Every slide folder's typeset files, as `<id>/typeset(.more|.reflow)?.formulas`. */
+const files = readdirSync('src/slides', { recursive: true })
+  .map(String)
+  .filter((f) => /^[a-z0-9-]+\/typeset(\.more|\.reflow)?\.formulas$/.test(f));
 
 /** The entries a `.formulas` module registers: `addTypeset([...])` parsed back. */
 function entries(file: string): [string, string, string[]][] {
-  const code = moduleFor(readFileSync(`${dir}/${file}`, 'utf8'), file, cut, '/formula.ts');
+  const code = moduleFor(readFileSync(`src/slides/${file}`, 'utf8'), file, cut, '/formula.ts');
   return JSON.parse(code.slice(code.indexOf('addTypeset(') + 'addTypeset('.length, code.lastIndexOf(')'))) as [string, string, string[]][];
 }
 
-describe('the formulas typeset at build time (src/slides/typeset)', () => {
+describe('the formulas typeset at build time (src/slides/<id>/typeset*.formulas)', () => {
   it('belong to slides that exist', () => {
     expect(files.length).toBeGreaterThan(20);
-    for (const f of files) expect(ORDER as readonly string[], f).toContain(f.replace(/(\.more|\.reflow)?\.formulas$/, ''));
+    for (const f of files) expect(ORDER as readonly string[], f).toContain(f.split('/')[0]);
   });
 
   it.each(files)('%s: every formula typesets without an error, each live number in a marked group', (file) => {

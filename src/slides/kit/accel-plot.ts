@@ -1,6 +1,6 @@
 import { accelerationAtRest, accelerationJumps, jumpSize, stepSamples, type AccelerationJump, type SpeedProfile } from '../../math';
-import type { Plot } from '../../scene/plot';
-import type { Stage } from '../../scene/stage';
+import type { Plot } from '../../scene/plot/plot';
+import type { Stage } from '../../scene/render/stage';
 import { fmt, quantityPlot } from './ease-views';
 import { WorldLabel } from './world-label';
 import './accel-plot.css';

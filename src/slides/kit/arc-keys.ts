@@ -1,10 +1,10 @@
 import { catmullRomSpline, type CatmullRomSpline } from '../../math';
 import { pointHandles } from './point-handles';
-import type { Panel } from '../../scene/panel';
+import type { Panel } from '../../scene/panel/panel';
 import { color } from '../../scene/theme';
 import type { KeysOfKind, ParamSpec } from './schema';
 import type { SlideContext } from '../types';
-import '../../scene/panel.css';
+import '../../scene/panel/panel.css';
 import './arc-keys.css';
 
 /** World rectangle of the path panels (the keys stay inside it). */

@@ -1,5 +1,5 @@
 import type { ArcLengthTable } from '../../math';
-import { num } from '../../scene/formula';
+import { num } from '../../scene/formula/formula';
 import { el } from './layout';
 import './arc-table-view.css';
 

@@ -1,5 +1,5 @@
 import type { Point } from '../../math';
-import type { Phase } from '../../scene/handle';
+import type { Phase } from '../../scene/marks/handle';
 import type { KeysOfKind, ParamSpec } from './schema';
 import type { SlideContext } from '../types';
 

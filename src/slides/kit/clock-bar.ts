@@ -1,4 +1,4 @@
-import { type Clock, SPEEDS } from '../../scene/clock';
+import { type Clock, SPEEDS } from '../../scene/render/clock';
 import { el } from './layout';
 import './clock-bar.css';
 

@@ -1,5 +1,5 @@
-import type { Clock } from '../../scene/clock';
-import type { Panel } from '../../scene/panel';
+import type { Clock } from '../../scene/render/clock';
+import type { Panel } from '../../scene/panel/panel';
 
 /**
  * Keep a panel's text alternative current without flooding a screen reader: a text that names the

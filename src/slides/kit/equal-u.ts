@@ -1,6 +1,6 @@
 import { equalUCount, equalUTicksInto, type Curve } from '../../math';
-import { CrossMarks } from '../../scene/cross-marks';
-import type { Panel } from '../../scene/panel';
+import { CrossMarks } from '../../scene/marks/cross-marks';
+import type { Panel } from '../../scene/panel/panel';
 import { surface } from '../../scene/theme';
 import { toggle } from './controls';
 import type { KeysOfKind, ParamSpec } from './schema';
@@ -26,7 +26,7 @@ export interface EqualUOptions {
 
 /**
  * Equal-u tick marks on a parametric curve, shown while the bool param `key` is on: a mark across
- * the curve at each u = k/n (src/math/equal-u.ts), so that parametric speed is visible as spacing.
+ * the curve at each u = k/n (src/math/arc-length/equal-u.ts), so that parametric speed is visible as spacing.
  * Call `set(curve)` from the slide's update; the toggle (if `parent`) binds to the param.
  */
 export function equalUTicks<S extends ParamSpec>(

@@ -1,5 +1,5 @@
-import { Handle } from '../../scene/handle';
-import type { Plot } from '../../scene/plot';
+import { Handle } from '../../scene/marks/handle';
+import type { Plot } from '../../scene/plot/plot';
 import type { KeysOfKind, NumberField, ParamSpec, ParamValues } from './schema';
 import type { SlideContext } from '../types';
 

@@ -11,7 +11,7 @@ export function split(root: HTMLElement, side: 'narrow' | 'wide' = 'narrow'): { 
   return { main, side: aside };
 }
 
-/** Panels side by side (stacked on a portrait phone by CSS). */
+/** Panels side by side (stacked when the slide reflows, by reflow.css). */
 export function row(parent: HTMLElement, className = ''): HTMLElement {
   return el('div', `panel-row${className ? ' ' + className : ''}`, parent);
 }

@@ -1,4 +1,4 @@
-import { bmatrix, katexReady, num } from '../../scene/formula';
+import { bmatrix, katexReady, num } from '../../scene/formula/formula';
 import './matrix-entries.css';
 
 /**

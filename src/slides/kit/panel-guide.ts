@@ -1,5 +1,5 @@
-import { worldToBoxInto } from '../../scene/mapping';
-import type { Panel } from '../../scene/panel';
+import { worldToBoxInto } from '../../scene/panel/mapping';
+import type { Panel } from '../../scene/panel/panel';
 import './panel-guide.css';
 
 /** A stop of the guide: a world point on one of the panels, and the name written beside it ('' none). */

@@ -1,6 +1,6 @@
 import type { Point } from '../../math';
-import { Handle, type HandleOptions, type Phase } from '../../scene/handle';
-import type { Panel } from '../../scene/panel';
+import { Handle, type HandleOptions, type Phase } from '../../scene/marks/handle';
+import type { Panel } from '../../scene/panel/panel';
 import type { KeysOfKind, ParamSpec, ParamValues } from './schema';
 import type { SlideContext } from '../types';
 

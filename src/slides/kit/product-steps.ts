@@ -1,5 +1,5 @@
 import type { Matrix4 } from '../../math';
-import { num } from '../../scene/formula';
+import { num } from '../../scene/formula/formula';
 import { button } from './controls';
 import { el } from './layout';
 import { taggedMatrix } from './matrix-entries';

@@ -1,6 +1,6 @@
 import { clampToRanges, clampToRangesInto, forwardKinematics, forwardKinematicsInto, rangeToUnit, unitToRange, unitToRangeInto } from '../../math';
-import { Dots } from '../../scene/dots';
-import { Polyline } from '../../scene/polyline';
+import { Dots } from '../../scene/marks/dots';
+import { Polyline } from '../../scene/marks/polyline';
 import { AVARS } from './avars';
 import { el } from './layout';
 import './rig.css';

@@ -1,7 +1,7 @@
 /**
  * A slide's state, declared once: one field per value, with its default and its range. The deck
- * keeps the values (deck/state.ts), writes them into the permalink and reads them back
- * (deck/codec.ts), mirrors them to the speaker view and resets them; slides only declare the
+ * keeps the values (deck/state/state.ts), writes them into the permalink and reads them back
+ * (deck/url/codec.ts), mirrors them to the speaker view and resets them; slides only declare the
  * fields here and bind controls to them by key (kit/controls.ts, kit/point-handles.ts).
  *
  * Quantisation (applied by the deck to every value it stores): `number` with a step → nearest

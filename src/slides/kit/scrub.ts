@@ -1,8 +1,8 @@
 import { invertMonotone, nearestT, type PositionInto } from '../../math';
-import type { Clock } from '../../scene/clock';
-import { worldToBoxInto } from '../../scene/mapping';
-import type { Panel } from '../../scene/panel';
-import type { Plot } from '../../scene/plot';
+import type { Clock } from '../../scene/render/clock';
+import { worldToBoxInto } from '../../scene/panel/mapping';
+import type { Panel } from '../../scene/panel/panel';
+import type { Plot } from '../../scene/plot/plot';
 import './scrub.css';
 
 /**
@@ -10,7 +10,7 @@ import './scrub.css';
  * the slide's one clock. Dragging one pauses the clock and seeks it (Clock.seek, which the speaker
  * view mirrors like the clock bar's own scrub); releasing leaves it paused there. Each is focusable
  * (role slider, aria-valuenow = t): ←/→ step t by 0.01 (Shift ×10), Home/End go to 0/1. The deck
- * leaves those keys to a focused slider and turns the slide otherwise (deck/keyboard.ts).
+ * leaves those keys to a focused slider and turns the slide otherwise (deck/present/keyboard.ts).
  */
 export interface Scrubber {
   readonly el: HTMLElement;
@@ -122,7 +122,7 @@ class TimeSlider implements Scrubber {
     const move = (ev: PointerEvent): void => {
       ev.preventDefault();
       next = [ev.clientX, ev.clientY];
-      this.panel.defer(this, flush); // once a frame, at its start (scene/stage.ts)
+      this.panel.defer(this, flush); // once a frame, at its start (scene/render/stage.ts)
     };
     const up = (ev: PointerEvent): void => {
       flush();
@@ -175,7 +175,7 @@ export interface ScrubPathOptions {
 
 /**
  * The moving object as a slider of t: drag it along its path (the pointer projected onto the path,
- * the nearest t of the current motion: src/math/nearest-t.ts).
+ * the nearest t of the current motion: src/math/easing/nearest-t.ts).
  */
 export function scrubPath(panel: Panel, clock: Clock, opts: ScrubPathOptions): Scrubber {
   const p = new Float64Array(3);

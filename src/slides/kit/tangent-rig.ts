@@ -1,6 +1,6 @@
-import { Arrow } from '../../scene/arrow';
-import { Handle } from '../../scene/handle';
-import type { Bounds2, Panel } from '../../scene/panel';
+import { Arrow } from '../../scene/marks/arrow';
+import { Handle } from '../../scene/marks/handle';
+import type { Bounds2, Panel } from '../../scene/panel/panel';
 import { color } from '../../scene/theme';
 import type { KeysOfKind, ParamSpec, ParamValues } from './schema';
 import type { SlideContext } from '../types';

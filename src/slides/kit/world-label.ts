@@ -1,5 +1,5 @@
-import type { Panel } from '../../scene/panel';
-import '../../scene/panel.css';
+import type { Panel } from '../../scene/panel/panel';
+import '../../scene/panel/panel.css';
 import './world-label.css';
 
 /**

@@ -1,7 +1,7 @@
 import type { Frame, Page } from '@playwright/test';
 
 /**
- * Where the "No slide named …" notice (deck/unknown-slide.ts) sits, as read in the page: what it
+ * Where the "No slide named …" notice (deck/url/unknown-slide.ts) sits, as read in the page: what it
  * covers and how large its link and its dismiss button are. `content` is the first thing it must
  * not cover (the slide on screen, or the study view's section after it). Returns what is wrong.
  */

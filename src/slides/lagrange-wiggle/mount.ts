@@ -1,0 +1,143 @@
+import { equallySpaced, lagrange, naturalSplineGraph, runge, rungeFit, type RungeFit } from '../../math';
+import { Dots } from '../../scene/marks/dots';
+import { Plot } from '../../scene/plot/plot';
+import { Polyline } from '../../scene/marks/polyline';
+import { tex } from '../../scene/formula/formula';
+import { color } from '../../scene/theme';
+import { slider } from '../kit/controls';
+import { el, para, row, split } from '../kit/layout';
+import { predict } from '../kit/predict';
+import { WorldLabel } from '../kit/world-label';
+import type slide from './slide';
+import type { SlideContext, SlideInstance } from '../types';
+import { lagrangeDegree } from './exercise';
+import { exercise } from '../kit/exercise/panel';
+import './style.css';
+
+const SAMPLES = 400;
+const Y: readonly [number, number] = [-1.5, 2];
+const xsDense = Array.from({ length: SAMPLES + 1 }, (_, i) => -1 + (2 * i) / SAMPLES);
+/** Inside the chart: an error bar never runs off it (at n = 12 it would read as an asymptote). */
+const clampY = (v: number): number => Math.max(Y[0], Math.min(Y[1], v));
+/** The lecture's figure: P2, P4, P6, P8 side by side. */
+const MULTIPLES = [2, 4, 6, 8] as const;
+const fmt = (v: number): string => v.toFixed(2);
+
+const GUESSES = { ends: 'near the ends, in the flat region', peak: 'at the peak, x = 0', flank: "on the bell's sides" };
+const WHERE = { ends: 'near the ends, in the flat region', peak: 'at the peak', flank: "on the bell's sides, between the knots" };
+
+/** The answer at degree n, in words, from rungeFit: where P_n's worst error is, and how it compares. */
+export function wiggleAnswer(f: RungeFit): string {
+  const at = f.region === 'peak' ? 'x = 0' : `x = ±${Math.abs(f.lagrange.x).toFixed(2)}`;
+  const head = `P${f.n} goes wrong ${WHERE[f.region]} (${at}): error ${fmt(f.lagrange.error)}.`;
+  return f.ratio < 1.3
+    ? `${head} That is about the spline's error (${fmt(f.spline.error)}): with ${f.n + 1} knots neither follows the bell; no wiggle yet.`
+    : `${head} ${Math.round(f.ratio)}× the spline's error (${fmt(f.spline.error)}): the wiggle.`;
+}
+
+export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
+  const { main, side } = split(ctx.root);
+  const panels = row(main);
+  const smalls = row(main, 'wiggle-multiples');
+  const opts = { x: [-1, 1] as const, y: Y, xLabel: 'x', yLabel: 'y', yTicks: [-1, 0, 1, 2], xTicks: [-1, -0.5, 0, 0.5, 1] };
+  const left = new Plot(ctx.stage, panels, { ...opts, caption: 'Lagrange polynomial' });
+  const right = new Plot(ctx.stage, panels, { ...opts, caption: 'Natural cubic spline' });
+  const cLag = color('lagrange');
+  const cNat = color('natural');
+  const cErr = color('hermite'); // the error marks: not the original's near-black
+  for (const p of [left, right]) p.fn('original 1/(1+25x²)', color('original'), runge, SAMPLES, 3);
+  left.data('Lagrange Pₙ', cLag, [], []);
+  right.data('natural spline', cNat, [], []);
+
+  // Knots as dots; the largest error as a bar from f(x*) to the interpolant, both ± (symmetric), labelled.
+  const mk = (plot: Plot) => ({
+    dots: new Dots({ capacity: 13, size: 14, color: color('key') }),
+    bars: [0, 1].map(() => new Polyline({ capacity: 2, width: 5, color: cErr, onTop: true })) as [Polyline, Polyline],
+    at: new Dots({ capacity: 2, size: 22, color: cErr, ring: 4 }),
+    label: new WorldLabel(plot.panel, '', cErr),
+  });
+  const marks = [mk(left), mk(right)];
+  [left, right].forEach((p, i) => p.panel.add(marks[i]!.dots, ...marks[i]!.bars, marks[i]!.at));
+
+  // The small multiples: each degree's polynomial over the bell, its error in the caption.
+  const multiples = MULTIPLES.map((n) => {
+    const plot = new Plot(ctx.stage, smalls, { x: [-1, 1], y: Y, xLabel: 'x', yLabel: '', yTicks: [0, 1], xTicks: [-1, 0, 1], legend: false, caption: `P${n}` });
+    plot.fn('f', color('original'), runge, 200, 2);
+    const knots = equallySpaced(n);
+    const P = lagrange(knots, knots.map((k) => [runge(k)]));
+    const ys = Float64Array.from(xsDense, (x) => clampY(P(x)[0]!));
+    return { n, plot, ys, fit: rungeFit(n) };
+  });
+
+  // one line (text-style fraction): the side column holds the answer and the exercise at 1920×1080
+  el('p', 'wiggle-fn', side).append(tex(side, 'f(x) = 1/(1 + 25x^2)'));
+  slider(side, ctx, 'degree', { label: 'Degree n (n + 1 equally spaced knots)', format: (v) => `P${v}` });
+  // two lines in the side column: with the answer shown, the exercise under it still fits at 1920×1080
+  const question = 'Pₙ passes through the same knots. Where does it go wrong?';
+  const { answer } = predict(side, ctx, {
+    question,
+    guess: { key: 'guess', legend: 'Your prediction', labels: GUESSES },
+    verdict: (p) => {
+      const f = rungeFit(p.degree);
+      return p.guess === '' ? 'The answer:' : p.guess === f.region ? `Right, at n = ${p.degree}.` : `Not at n = ${p.degree}: see below.`;
+    },
+  });
+  const lagOut = para(answer, '');
+  const closing = para(answer, '', 'wiggle-verdict');
+  const ys = new Float64Array(SAMPLES + 1);
+
+  const place = (i: number, plot: Plot, g: (x: number) => number, e: { x: number; error: number }, show: boolean): void => {
+    const m = marks[i]!;
+    const xs = [Math.abs(e.x), -Math.abs(e.x)];
+    xs.forEach((x, k) => {
+      const [wx, wf] = plot.world(x, runge(x));
+      const [, wg] = plot.world(x, clampY(g(x)));
+      m.bars[k]!.setPoints(show ? [wx, wf, 0, wx, wg, 0] : [], show ? 2 : 0);
+    });
+    m.at.setPoints(show ? xs.flatMap((x) => plot.world(x, clampY(g(x))).concat(0)) : [], show ? 2 : 0);
+    // the label beside the right-hand bar, halfway up it, pulled inside the chart near x = 1
+    const x = Math.min(Math.abs(e.x), 0.72);
+    m.label.set(plot.world(x, (runge(Math.abs(e.x)) + clampY(g(Math.abs(e.x)))) / 2 + 0.25), `error ${fmt(e.error)}${g(e.x) > Y[1] ? ' ↑ off the chart' : g(e.x) < Y[0] ? ' ↓ off the chart' : ''}`);
+    m.label.setVisible(show);
+  };
+
+  const update = (): void => {
+    const n = ctx.params.degree;
+    const knots = equallySpaced(n);
+    const vals = knots.map(runge);
+    const P = lagrange(knots, vals.map((v) => [v]));
+    const lag = (x: number): number => P(x)[0]!;
+    const nat = naturalSplineGraph(knots, vals);
+    const fit = rungeFit(n);
+    const revealed = ctx.print || ctx.step >= 1;
+    for (let i = 0; i <= SAMPLES; i++) ys[i] = clampY(lag(xsDense[i]!));
+    left.data('Lagrange Pₙ', cLag, revealed ? xsDense : [], revealed ? ys : []);
+    for (let i = 0; i <= SAMPLES; i++) ys[i] = nat(xsDense[i]!);
+    right.data('natural spline', cNat, xsDense, ys);
+    for (const m of marks) m.dots.setPoints(knots.flatMap((x, i) => [x, vals[i]!, 0]));
+    place(0, left, lag, fit.lagrange, revealed);
+    place(1, right, nat, fit.spline, true);
+    left.panel.setCaption(revealed ? `Lagrange P${n}: error ${fmt(fit.lagrange.error)}` : `Lagrange P${n}: ?`);
+    right.panel.setCaption(`Natural spline: error ${fmt(fit.spline.error)}`);
+    lagOut.textContent = wiggleAnswer(fit);
+    closing.textContent =
+      fit.ratio < 1.3
+        ? 'Not wiggly yet, but already nonlocal: every knot moves the whole polynomial.'
+        : 'Too wiggly, and nonlocal: every knot moves the whole polynomial. This method is poor.';
+    for (const m of multiples) {
+      m.plot.data(`P${m.n}`, cLag, revealed ? xsDense : [], revealed ? m.ys : [], 3);
+      m.plot.panel.setCaption(revealed ? `P${m.n}: error ${fmt(m.fit.lagrange.error)}` : `P${m.n}: ?`);
+      m.plot.panel.describe(revealed ? `P${m.n} on the bell: largest error ${fmt(m.fit.lagrange.error)} near x = ±${Math.abs(m.fit.lagrange.x).toFixed(2)}.` : `P${m.n}, hidden until the answer is revealed.`);
+    }
+    left.panel.describe(
+      revealed
+        ? `${n + 1} equally spaced knots on the bell 1/(1+25x²). ${wiggleAnswer(fit)}`
+        : `${n + 1} equally spaced knots on the bell 1/(1+25x²); the polynomial P${n} is hidden until you predict.`,
+    );
+    right.panel.describe(`The natural cubic spline through the same ${n + 1} knots stays within ${fmt(fit.spline.error)} of the bell.`);
+  };
+  exercise(side, ctx, lagrangeDegree);
+  ctx.onParams(update);
+  ctx.onStep(update);
+  update();
+}
