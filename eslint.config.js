@@ -6,10 +6,27 @@ import tseslint from 'typescript-eslint';
 // Layers import one way: deck -> slides -> scene -> math. The rules below make that a check.
 /** The deck's controllers that only deck.ts imports (src/deck/<name>/). */
 const DECK_CONTROLLERS = ['embed', 'channel', 'study', 'speaker', 'print', 'probe'];
-const DOM_GLOBALS = ['window', 'document', 'navigator', 'location', 'localStorage', 'requestAnimationFrame', 'HTMLElement'];
+const DOM_GLOBALS = [
+  'window',
+  'document',
+  'navigator',
+  'location',
+  'localStorage',
+  'requestAnimationFrame',
+  'HTMLElement',
+];
 
 export default tseslint.config(
-  { ignores: ['dist/**', 'packages/math/dist/**', 'dist-perf/**', 'node_modules/**', 'test-results/**', 'playwright-report/**'] },
+  {
+    ignores: [
+      'dist/**',
+      'packages/math/dist/**',
+      'dist-perf/**',
+      'node_modules/**',
+      'test-results/**',
+      'playwright-report/**',
+    ],
+  },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {
@@ -17,7 +34,10 @@ export default tseslint.config(
     rules: {
       '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
       '@typescript-eslint/no-non-null-assertion': 'off',
-      'no-restricted-syntax': ['error', { selector: "CallExpression[callee.name='eval']", message: 'No eval: the CSP forbids it.' }],
+      'no-restricted-syntax': [
+        'error',
+        { selector: "CallExpression[callee.name='eval']", message: 'No eval: the CSP forbids it.' },
+      ],
     },
   },
   // src/math is pure: its top-level files and its topic folders may import only src/math.
@@ -33,11 +53,17 @@ export default tseslint.config(
         {
           patterns: [
             { group: ['three', 'three/*'], message: 'src/math is pure: no three.js here.' },
-            { group: ['**/scene/**', '**/slides/**', '**/deck/**', outside], message: 'src/math imports only src/math.' },
+            {
+              group: ['**/scene/**', '**/slides/**', '**/deck/**', outside],
+              message: 'src/math imports only src/math.',
+            },
           ],
         },
       ],
-      'no-restricted-globals': ['error', ...DOM_GLOBALS.map((name) => ({ name, message: 'src/math has no DOM.' }))],
+      'no-restricted-globals': [
+        'error',
+        ...DOM_GLOBALS.map((name) => ({ name, message: 'src/math has no DOM.' })),
+      ],
     },
   })),
   {
@@ -45,7 +71,11 @@ export default tseslint.config(
     rules: {
       'no-restricted-imports': [
         'error',
-        { patterns: [{ group: ['**/slides/**', '**/deck/**'], message: 'src/scene may import only math and three.' }] },
+        {
+          patterns: [
+            { group: ['**/slides/**', '**/deck/**'], message: 'src/scene may import only math and three.' },
+          ],
+        },
       ],
     },
   },
@@ -78,20 +108,28 @@ export default tseslint.config(
   {
     files: ['src/**/*.ts'],
     plugins: { 'import-x': importX },
-    settings: { 'import-x/resolver': { node: { extensions: ['.ts', '.js'] } }, 'import-x/extensions': ['.ts'] },
+    settings: {
+      'import-x/resolver': { node: { extensions: ['.ts', '.js'] } },
+      'import-x/extensions': ['.ts'],
+    },
     rules: { 'import-x/no-cycle': ['error', { ignoreExternal: true }] },
   },
   {
     files: ['src/slides/**/*.ts'],
     rules: {
-      'no-restricted-imports': ['error', { patterns: [{ group: ['**/deck/**'], message: 'Slides may not import the deck.' }] }],
+      'no-restricted-imports': [
+        'error',
+        { patterns: [{ group: ['**/deck/**'], message: 'Slides may not import the deck.' }] },
+      ],
       'no-restricted-syntax': [
         'error',
         { selector: "CallExpression[callee.name='eval']", message: 'No eval: the CSP forbids it.' },
         {
           // reveal.js takes a slide holding a <section> for a vertical stack and turns its pointer events off
-          selector: "CallExpression[arguments.0.value='section'][callee.name='el'], CallExpression[arguments.0.value='section'][callee.property.name='createElement']",
-          message: 'No <section> inside a slide (reveal.js makes the slide a stack): a div, with role="region" and a label if it is one.',
+          selector:
+            "CallExpression[arguments.0.value='section'][callee.name='el'], CallExpression[arguments.0.value='section'][callee.property.name='createElement']",
+          message:
+            'No <section> inside a slide (reveal.js makes the slide a stack): a div, with role="region" and a label if it is one.',
         },
       ],
     },

@@ -33,7 +33,8 @@ export default defineConfig({
       manifest: {
         name: 'Keyframing by Interpolation',
         short_name: 'Keyframing',
-        description: 'An interactive lecture on keyframing by interpolation: splines, arc length and ease-in/ease-out.',
+        description:
+          'An interactive lecture on keyframing by interpolation: splines, arc length and ease-in/ease-out.',
         start_url: './',
         scope: './',
         display: 'standalone',

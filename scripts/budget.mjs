@@ -38,7 +38,9 @@ export function usesKatex(id, root = '.') {
     if (seen.has(file)) continue;
     seen.add(file);
     if (file.endsWith('/src/scene/formula.ts')) return true;
-    for (const m of readFileSync(file, 'utf8').matchAll(/^import\s+(?!type\b)[^'"]*?['"](\.{1,2}\/[^'"]+)['"]/gm)) {
+    for (const m of readFileSync(file, 'utf8').matchAll(
+      /^import\s+(?!type\b)[^'"]*?['"](\.{1,2}\/[^'"]+)['"]/gm,
+    )) {
       const base = resolve(dirname(file), m[1]);
       const next = [`${base}.ts`, base].find((f) => f.endsWith('.ts') && existsSync(f));
       if (next) todo.push(next);
@@ -60,7 +62,10 @@ export function orbits(id, root = '.') {
 export function showsFormulas(id, root = '.') {
   const file = join(root, `src/slides/${id}/typeset.formulas`);
   if (!existsSync(file)) return true;
-  return JSON.parse(readFileSync(file, 'utf8')).length > 0 || existsSync(join(root, `src/slides/${id}/typeset.more.formulas`));
+  return (
+    JSON.parse(readFileSync(file, 'utf8')).length > 0 ||
+    existsSync(join(root, `src/slides/${id}/typeset.more.formulas`))
+  );
 }
 
 /** Sizes of what each slide's embed and the deck's first view download. */
@@ -84,7 +89,9 @@ export function measure(dist = 'dist', root = '.') {
   const total = (files) => [...files].reduce((s, f) => s + size(f), 0);
   const entry = closure('index.html');
   const katexKey = Object.keys(manifest).find((k) => /node_modules\/katex\/dist\/katex\.m?js$/.test(k));
-  const katexCss = Object.keys(manifest).find((k) => /node_modules\/katex\/dist\/katex(\.min)?\.css$/.test(k));
+  const katexCss = Object.keys(manifest).find((k) =>
+    /node_modules\/katex\/dist\/katex(\.min)?\.css$/.test(k),
+  );
   const withKatex = (files, js = true) => {
     if (katexKey && js) closure(katexKey, files);
     if (katexCss) files.add(manifest[katexCss].file);
@@ -104,7 +111,8 @@ export function measure(dist = 'dist', root = '.') {
     closure(typeset(id), files);
     return showsFormulas(id, root) ? withKatex(files, false) : files;
   };
-  const katexOf = (id) => (!usesKatex(id, root) ? false : !manifest[typeset(id)] ? 'js' : showsFormulas(id, root) ? 'css' : false);
+  const katexOf = (id) =>
+    !usesKatex(id, root) ? false : !manifest[typeset(id)] ? 'js' : showsFormulas(id, root) ? 'css' : false;
   const slides = slideOrder(root).map((id) => {
     const opening = demo(id, new Set(entry));
     const later = new Set(opening);
@@ -122,7 +130,8 @@ export function measure(dist = 'dist', root = '.') {
   // ahead (a fetched demo builds no formula yet)
   const [first, second] = slideOrder(root);
   const deckFiles = closure(`src/slides/${second}/mount.ts`, demo(first, new Set(entry)));
-  if (manifest['src/deck/present/reveal-runtime.ts']) closure('src/deck/present/reveal-runtime.ts', deckFiles);
+  if (manifest['src/deck/present/reveal-runtime.ts'])
+    closure('src/deck/present/reveal-runtime.ts', deckFiles);
   const katex = katexKey ? total(withKatex(new Set())) : 0;
   return { entry: total(entry), entryFiles: [...entry], deck: total(deckFiles), katex, slides };
 }
@@ -131,12 +140,21 @@ if (import.meta.url === `file://${process.argv[1]}`) {
   const r = measure();
   const kib = (b) => `${(b / 1024).toFixed(1)} KiB`;
   console.log(`entry (index.html and its imports): ${kib(r.entry)}; KaTeX JS + CSS: ${kib(r.katex)}`);
-  console.log(`deck, first view (title + reveal.js + keyframing prefetched): ${kib(r.deck)} of ${kib(DECK_BUDGET)}`);
+  console.log(
+    `deck, first view (title + reveal.js + keyframing prefetched): ${kib(r.deck)} of ${kib(DECK_BUDGET)}`,
+  );
   const by = (k) => [...r.slides].sort((a, b) => b[k] - a[k]);
-  for (const [k, what] of [['open', 'when it opens'], ['all', 'in all']])
-    console.log(`embeds ${what}: largest ${by(k)[0].id} ${kib(by(k)[0][k])}, smallest ${by(k).at(-1).id} ${kib(by(k).at(-1)[k])}, budget ${kib(EMBED_BUDGET)}`);
+  for (const [k, what] of [
+    ['open', 'when it opens'],
+    ['all', 'in all'],
+  ])
+    console.log(
+      `embeds ${what}: largest ${by(k)[0].id} ${kib(by(k)[0][k])}, smallest ${by(k).at(-1).id} ${kib(by(k).at(-1)[k])}, budget ${kib(EMBED_BUDGET)}`,
+    );
   const note = { js: '  (KaTeX)', css: '  (KaTeX CSS, formulas typeset at build time)' };
   console.log(`  ${'slide'.padEnd(30)} ${'opens'.padStart(10)} ${'in all'.padStart(10)}`);
   for (const s of r.slides)
-    console.log(`  ${s.id.padEnd(30)} ${kib(s.open).padStart(10)} ${kib(s.all).padStart(10)}${s.katex ? note[s.katex] : ''}`);
+    console.log(
+      `  ${s.id.padEnd(30)} ${kib(s.open).padStart(10)} ${kib(s.all).padStart(10)}${s.katex ? note[s.katex] : ''}`,
+    );
 }

@@ -13,7 +13,11 @@ const pkg = join(root, 'packages/math');
 const out = join(pkg, 'dist');
 
 rmSync(out, { recursive: true, force: true });
-execFileSync(process.execPath, [join(root, 'node_modules/typescript/bin/tsc'), '-p', join(pkg, 'tsconfig.json')], { stdio: 'inherit' });
+execFileSync(
+  process.execPath,
+  [join(root, 'node_modules/typescript/bin/tsc'), '-p', join(pkg, 'tsconfig.json')],
+  { stdio: 'inherit' },
+);
 
 // import/export … from '…', import('…'), and import '…' (side-effect form)
 const SPECIFIER = /(\bfrom\s*|\bimport\s*\(\s*|\bimport\s+)(['"])([^'"]+)\2/g;
@@ -26,15 +30,26 @@ for (const name of readdirSync(out, { recursive: true })) {
   const text = readFileSync(file, 'utf8');
   const next = text.replace(SPECIFIER, (all, head, q, spec) => {
     if (!spec.startsWith('./') && !spec.startsWith('../')) {
-      throw new Error(`build-lib: ${relative(root, file)} imports "${spec}": the package has no runtime dependencies`);
+      throw new Error(
+        `build-lib: ${relative(root, file)} imports "${spec}": the package has no runtime dependencies`,
+      );
     }
     if (/\.js$/.test(spec)) return all;
     const base = resolve(dirname(file), spec);
-    const target = existsSync(`${base}.js`) ? `${spec}.js` : existsSync(join(base, 'index.js')) ? `${spec}/index.js` : null;
-    if (!target) throw new Error(`build-lib: ${relative(root, file)} imports "${spec}", which names no file of the output`);
+    const target = existsSync(`${base}.js`)
+      ? `${spec}.js`
+      : existsSync(join(base, 'index.js'))
+        ? `${spec}/index.js`
+        : null;
+    if (!target)
+      throw new Error(
+        `build-lib: ${relative(root, file)} imports "${spec}", which names no file of the output`,
+      );
     rewritten++;
     return `${head}${q}${target}${q}`;
   });
   if (next !== text) writeFileSync(file, next);
 }
-console.log(`build-lib: ${files} files in ${relative(root, out)}, ${rewritten} relative imports given their extension`);
+console.log(
+  `build-lib: ${files} files in ${relative(root, out)}, ${rewritten} relative imports given their extension`,
+);

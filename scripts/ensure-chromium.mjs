@@ -13,12 +13,14 @@ const isMain = process.argv[1] && import.meta.url.endsWith(process.argv[1].split
 if (isMain) {
   let found = findChromium();
   if (!found && process.env.CHROMIUM_PATH) {
-    console.error(`CHROMIUM_PATH=${process.env.CHROMIUM_PATH} does not exist; unset it or point it at a Chromium binary.`);
+    console.error(
+      `CHROMIUM_PATH=${process.env.CHROMIUM_PATH} does not exist; unset it or point it at a Chromium binary.`,
+    );
     process.exit(1);
   }
   const root = typeof process.getuid === 'function' && process.getuid() === 0;
   if (!found && root && existsSync('/usr/bin/apt-get')) {
-    console.log('No Chromium found: installing Debian\'s chromium package (apt-get)...');
+    console.log("No Chromium found: installing Debian's chromium package (apt-get)...");
     try {
       execSync('apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium', {
         stdio: 'inherit',
@@ -30,7 +32,9 @@ if (isMain) {
     found = findChromium();
   }
   if (!found) {
-    console.error('No Chromium found: install it (Debian: sudo apt-get install chromium) or set CHROMIUM_PATH to its binary.');
+    console.error(
+      'No Chromium found: install it (Debian: sudo apt-get install chromium) or set CHROMIUM_PATH to its binary.',
+    );
     process.exit(1);
   }
   console.log(`Chromium: ${found}`);

@@ -43,7 +43,13 @@ export function fileProtocolBuild(plugins = []) {
           chunkSizeWarningLimit: 4000,
           assetsInlineLimit: 1e9, // fonts inside the stylesheet: nothing else to fetch from disk
           cssCodeSplit: false,
-          lib: { entry: 'src/main.ts', formats: ['iife'], name: 'KeyframingDeck', fileName: () => 'deck.js', cssFileName: 'deck' },
+          lib: {
+            entry: 'src/main.ts',
+            formats: ['iife'],
+            name: 'KeyframingDeck',
+            fileName: () => 'deck.js',
+            cssFileName: 'deck',
+          },
         },
       });
     },

@@ -15,7 +15,11 @@ const server = await serve('dist', 4390 + Math.floor(Math.random() * 100));
 const software = process.env.PERF_COMPOSITING !== 'swiftshader';
 const browser = await chromium.launch({
   executablePath: findChromium(),
-  args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', ...(software ? ['--disable-gpu-compositing'] : [])],
+  args: [
+    '--use-angle=swiftshader',
+    '--enable-unsafe-swiftshader',
+    ...(software ? ['--disable-gpu-compositing'] : []),
+  ],
 });
 
 /** CPU milliseconds so far of every Chromium thread, by thread name (digits folded). */
@@ -77,7 +81,9 @@ for (const tweak of ['', ...tweaks]) {
     .sort((a, b) => b[1] - a[1])
     .map(([k, v]) => `${k} ${v.toFixed(1)}`)
     .join(', ');
-  console.log(`${tweak || '(as is)'}\n  ${(frames / 3).toFixed(0)} frames/s, ${((c1.total - c0.total) / frames).toFixed(1)} ms CPU per frame: ${per}`);
+  console.log(
+    `${tweak || '(as is)'}\n  ${(frames / 3).toFixed(0)} frames/s, ${((c1.total - c0.total) / frames).toFixed(1)} ms CPU per frame: ${per}`,
+  );
   await context.close();
 }
 await browser.close();

@@ -8,7 +8,15 @@ import { serve } from './serve.mjs';
 
 const [out = '/tmp/layout.txt', w = '1920', h = '1080'] = process.argv.slice(2);
 const server = await serve(process.env.OUT_DIR ?? 'dist', 4590 + Math.floor(Math.random() * 100));
-const browser = await chromium.launch({ executablePath: findChromium(), args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--no-first-run'] });
+const browser = await chromium.launch({
+  executablePath: findChromium(),
+  args: [
+    '--use-angle=swiftshader',
+    '--enable-unsafe-swiftshader',
+    '--disable-background-networking',
+    '--no-first-run',
+  ],
+});
 const page = await browser.newPage({ viewport: { width: Number(w), height: Number(h) } });
 await page.goto(`${server.url}${process.env.QUERY ?? ''}#/title`);
 await page.waitForSelector('html[data-ready="1"]');
@@ -24,7 +32,11 @@ for (const id of ids) {
       .filter((e) => !e.closest('.katex-mathml'))
       .map((e) => {
         const b = e.getBoundingClientRect();
-        const own = [...e.childNodes].filter((n) => n.nodeType === 3).map((n) => n.textContent.trim()).join(' ').slice(0, 60);
+        const own = [...e.childNodes]
+          .filter((n) => n.nodeType === 3)
+          .map((n) => n.textContent.trim())
+          .join(' ')
+          .slice(0, 60);
         return `${e.tagName.toLowerCase()}.${[...e.classList].sort().join('.')} ${r(b.x)},${r(b.y)} ${r(b.width)}x${r(b.height)} ${own}`;
       });
   });

@@ -21,7 +21,8 @@ const scrollThrough = (page, px, maxMs) =>
           if (last) out.push(now - last);
           last = now;
           const end = window.scrollY + window.innerHeight >= document.documentElement.scrollHeight - 1;
-          if (end || now - start > maxMs) resolve({ out, y: window.scrollY, end, mounts: window.__study.log().mounts });
+          if (end || now - start > maxMs)
+            resolve({ out, y: window.scrollY, end, mounts: window.__study.log().mounts });
           else {
             window.scrollBy(0, px);
             requestAnimationFrame(f);
@@ -60,7 +61,11 @@ export async function measurePhone(browser, { deckUrl, blankUrl, intervals, pct,
   await page.waitForTimeout(500);
   const s = await scrollThrough(page, SCROLL_PX_PER_FRAME, SCROLL_MAX_MS);
   const sb = await base();
-  rows.push({ what: `study view scrolled ${s.end ? 'top to bottom' : `to y = ${Math.round(s.y)}`} (${Math.round(s.y)} px, ${s.mounts} demo mounts)`, all: s.out, base: sb });
+  rows.push({
+    what: `study view scrolled ${s.end ? 'top to bottom' : `to y = ${Math.round(s.y)}`} (${Math.round(s.y)} px, ${s.mounts} demo mounts)`,
+    all: s.out,
+    base: sb,
+  });
 
   // A reflowed embed: the frame a phone-width course page gives it; its clock plays, a handle is dragged.
   await page.bringToFront();
@@ -70,10 +75,20 @@ export async function measurePhone(browser, { deckUrl, blankUrl, intervals, pct,
   await page.evaluate(() => window.__deck.play());
   const play = await intervals(page, 3000);
   await page.evaluate(() => window.__deck.pause());
-  const drag = await dragRound(page, page.locator('section[data-slide="hermite"] .handle:visible'), { ms: dragMs, rx: 30, ry: 20, intervals, scroll: true });
+  const drag = await dragRound(page, page.locator('section[data-slide="hermite"] .handle:visible'), {
+    ms: dragMs,
+    rx: 30,
+    ry: 20,
+    intervals,
+    scroll: true,
+  });
   const reflowed = await page.evaluate(() => document.documentElement.classList.contains('layout-reflow'));
   const eb = await base();
-  rows.push({ what: `embed \`?embed#/hermite\`${reflowed ? ', reflowed' : ' (not reflowed)'}: 3 s playing + ${dragMs / 1000} s drag`, all: [...play, ...drag], base: eb });
+  rows.push({
+    what: `embed \`?embed#/hermite\`${reflowed ? ', reflowed' : ' (not reflowed)'}: 3 s playing + ${dragMs / 1000} s drag`,
+    all: [...play, ...drag],
+    base: eb,
+  });
   await ctx.close();
 
   const f = (x, d = 1) => x.toFixed(d);

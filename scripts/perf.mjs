@@ -27,7 +27,9 @@ const PORT = Number(process.env.PERF_PORT ?? 4280);
 // realistic load, reported beside the first in BENCHMARKS.md.
 const COMPOSITING = process.env.PERF_COMPOSITING === 'swiftshader' ? 'swiftshader' : 'software';
 
-execSync('npx vite build perf --outDir ../dist-perf --emptyOutDir --base ./ --logLevel error', { stdio: 'inherit' });
+execSync('npx vite build perf --outDir ../dist-perf --emptyOutDir --base ./ --logLevel error', {
+  stdio: 'inherit',
+});
 
 const servers = [await serve('dist', PORT), await serve('dist-perf', PORT + 1)];
 
@@ -92,15 +94,27 @@ const pct = (xs, p) => {
 const TRACE = process.env.PERF_TRACE !== '0';
 const TRACE_CATEGORIES = ['devtools.timeline', 'disabled-by-default-devtools.timeline.frame'];
 // The script tasks of the traced categories (v8.* events are in a category not traced).
-const SCRIPT_TASKS = new Set(['FireAnimationFrame', 'EventDispatch', 'TimerFire', 'FunctionCall', 'FireIdleCallback', 'EvaluateScript']);
+const SCRIPT_TASKS = new Set([
+  'FireAnimationFrame',
+  'EventDispatch',
+  'TimerFire',
+  'FunctionCall',
+  'FireIdleCallback',
+  'EvaluateScript',
+]);
 function scriptCpuPerFrame(events) {
   // The page's main thread: the renderer main thread that fired the most animation frames.
   const count = new Map();
-  for (const e of events) if (e.name === 'FireAnimationFrame') count.set(`${e.pid}:${e.tid}`, (count.get(`${e.pid}:${e.tid}`) ?? 0) + 1);
+  for (const e of events)
+    if (e.name === 'FireAnimationFrame')
+      count.set(`${e.pid}:${e.tid}`, (count.get(`${e.pid}:${e.tid}`) ?? 0) + 1);
   const main = [...count].sort((a, b) => b[1] - a[1])[0]?.[0];
   if (!main) return [];
   const mine = events.filter((e) => `${e.pid}:${e.tid}` === main);
-  const frames = mine.filter((e) => e.name === 'BeginMainThreadFrame').map((e) => e.ts).sort((a, b) => a - b);
+  const frames = mine
+    .filter((e) => e.name === 'BeginMainThreadFrame')
+    .map((e) => e.ts)
+    .sort((a, b) => a - b);
   const frameOf = (ts) => {
     let lo = 0;
     let hi = frames.length - 1;
@@ -115,11 +129,14 @@ function scriptCpuPerFrame(events) {
   const per = new Array(Math.max(0, frames.length - 1)).fill(0);
   const deckRan = new Array(per.length).fill(false);
   // Top-level script tasks only: a FunctionCall inside an EventDispatch is counted once.
-  const tasks = mine.filter((e) => e.ph === 'X' && SCRIPT_TASKS.has(e.name) && typeof e.tdur === 'number').sort((a, b) => a.ts - b.ts || b.dur - a.dur);
+  const tasks = mine
+    .filter((e) => e.ph === 'X' && SCRIPT_TASKS.has(e.name) && typeof e.tdur === 'number')
+    .sort((a, b) => a.ts - b.ts || b.dur - a.dur);
   let end = -Infinity;
   for (const t of tasks) {
     const k = frameOf(t.ts);
-    if (k >= 0 && t.name === 'FunctionCall' && String(t.args?.data?.url ?? '').includes('/assets/')) deckRan[k] = true;
+    if (k >= 0 && t.name === 'FunctionCall' && String(t.args?.data?.url ?? '').includes('/assets/'))
+      deckRan[k] = true;
     if (t.ts < end) continue; // nested in the task before
     end = t.ts + t.dur;
     if (k >= 0) per[k] += t.tdur / 1000;
@@ -137,15 +154,23 @@ for (const id of ids.filter((i) => !only || only.includes(i))) {
   await deck.evaluate((hide) => {
     // PERF_PROBE=hide-dom: the slide DOM hidden, to see what the canvas alone costs.
     if (hide === 'hide-dom') document.querySelector('.reveal').style.visibility = 'hidden';
-    if (hide === 'hide-clock') document.querySelectorAll('.clock-bar').forEach((e) => (e.style.visibility = 'hidden'));
+    if (hide === 'hide-clock')
+      document.querySelectorAll('.clock-bar').forEach((e) => (e.style.visibility = 'hidden'));
     window.__deck.frameWork();
     window.__deck.play();
   }, process.env.PERF_PROBE ?? '');
   if (TRACE) await browser.startTracing(deck, { categories: TRACE_CATEGORIES });
   const play = await intervals(deck, PLAY_MS);
   await deck.evaluate(() => window.__deck.pause());
-  const drag = await dragRound(deck, deck.locator(`section[data-slide="${id}"] .handle:visible`), { ms: DRAG_MS, rx: 40, ry: 30, intervals });
-  const cpu = TRACE ? scriptCpuPerFrame(JSON.parse((await browser.stopTracing()).toString()).traceEvents) : [];
+  const drag = await dragRound(deck, deck.locator(`section[data-slide="${id}"] .handle:visible`), {
+    ms: DRAG_MS,
+    rx: 40,
+    ry: 30,
+    intervals,
+  });
+  const cpu = TRACE
+    ? scriptCpuPerFrame(JSON.parse((await browser.stopTracing()).toString()).traceEvents)
+    : [];
   const work = await deck.evaluate(() => window.__deck.frameWork());
   // The blank page runs only while it is measured: left running, it would compete with the deck.
   await blank.bringToFront();
@@ -184,7 +209,8 @@ await deck.evaluate(() => window.__deck.goTo('title'));
 await deck.waitForTimeout(400);
 const heap0 = await heap();
 const mem0 = await deck.evaluate(() => window.__deck.memory());
-for (let i = 0; i < CHANGES; i++) await deck.evaluate((id) => window.__deck.goTo(id), ids[(i + 1) % ids.length]);
+for (let i = 0; i < CHANGES; i++)
+  await deck.evaluate((id) => window.__deck.goTo(id), ids[(i + 1) % ids.length]);
 await deck.evaluate(() => window.__deck.goTo('title'));
 await deck.waitForTimeout(400);
 const heap1 = await heap();
@@ -204,7 +230,13 @@ const blankBytes = initialBytes('dist-perf');
 const phoneLines =
   process.env.PERF_PHONE === '0'
     ? []
-    : await measurePhone(browser, { deckUrl: `http://127.0.0.1:${PORT}/`, blankUrl: `http://127.0.0.1:${PORT + 1}/`, intervals, pct, dragMs: DRAG_MS });
+    : await measurePhone(browser, {
+        deckUrl: `http://127.0.0.1:${PORT}/`,
+        blankUrl: `http://127.0.0.1:${PORT + 1}/`,
+        intervals,
+        pct,
+        dragMs: DRAG_MS,
+      });
 
 await browser.close();
 for (const s of servers) s.stop();
@@ -212,19 +244,29 @@ for (const s of servers) s.stop();
 const f = (x, d = 1) => x.toFixed(d);
 const ok = (b) => (b ? 'ok' : '**over**');
 const lines = [];
-lines.push(`Run: ${new Date().toISOString().slice(0, 10)}, ${W}x${H}, devicePixelRatio 1, headless Chromium, WebGL on SwiftShader, ${COMPOSITING === 'software' ? 'software compositing (as without a GPU)' : 'compositing on SwiftShader too'}, ${PLAY_MS / 1000} s playing + ${DRAG_MS / 1000} s drag per slide, ${Math.round((Date.now() - t0) / 1000)} s in all.`);
+lines.push(
+  `Run: ${new Date().toISOString().slice(0, 10)}, ${W}x${H}, devicePixelRatio 1, headless Chromium, WebGL on SwiftShader, ${COMPOSITING === 'software' ? 'software compositing (as without a GPU)' : 'compositing on SwiftShader too'}, ${PLAY_MS / 1000} s playing + ${DRAG_MS / 1000} s drag per slide, ${Math.round((Date.now() - t0) / 1000)} s in all.`,
+);
 lines.push('');
-lines.push('| slide | p50 ms | p95 ms | p99 ms | blank p95 ms | p95 / blank | script p95 ms, CPU | script p95 ms, wall | long frames (drag) | budget |');
+lines.push(
+  '| slide | p50 ms | p95 ms | p99 ms | blank p95 ms | p95 / blank | script p95 ms, CPU | script p95 ms, wall | long frames (drag) | budget |',
+);
 lines.push('|---|---|---|---|---|---|---|---|---|---|');
 for (const r of rows) {
   const script = TRACE ? r.cpuP95 : r.workP95;
   const pass = r.ratio <= 1.1 && script < 4 && r.longDuringDrag === 0;
-  lines.push(`| ${r.id} | ${f(r.p50)} | ${f(r.p95)} | ${f(r.p99)} | ${f(r.blankP95)} | ${f(r.ratio, 2)} | ${TRACE ? f(r.cpuP95, 2) : '-'} | ${f(r.workP95, 2)} | ${r.long} (${r.longDuringDrag}) | ${ok(pass)} |`);
+  lines.push(
+    `| ${r.id} | ${f(r.p50)} | ${f(r.p95)} | ${f(r.p99)} | ${f(r.blankP95)} | ${f(r.ratio, 2)} | ${TRACE ? f(r.cpuP95, 2) : '-'} | ${f(r.workP95, 2)} | ${r.long} (${r.longDuringDrag}) | ${ok(pass)} |`,
+  );
 }
 lines.push('');
-lines.push(`- Initial JS + CSS, gzip (index.html's files; the deck then fetches the reveal.js chunk at once, counted in \`node scripts/budget.mjs\`'s first view): deck ${(deckBytes / 1024).toFixed(1)} KiB (budget 300 KiB: ${ok(deckBytes < 300 * 1024)}); bare three.js scene built the same way ${(blankBytes / 1024).toFixed(1)} KiB.`);
+lines.push(
+  `- Initial JS + CSS, gzip (index.html's files; the deck then fetches the reveal.js chunk at once, counted in \`node scripts/budget.mjs\`'s first view): deck ${(deckBytes / 1024).toFixed(1)} KiB (budget 300 KiB: ${ok(deckBytes < 300 * 1024)}); bare three.js scene built the same way ${(blankBytes / 1024).toFixed(1)} KiB.`,
+);
 lines.push(`- First drawn frame of \`title\`: ${f(firstFrameMs, 0)} ms after navigation start.`);
-lines.push(`- After ${CHANGES} slide changes: JS heap ${f((heap1 - heap0) / 1048576, 2)} MiB from baseline (budget 2 MiB: ${ok(heap1 - heap0 < 2 * 1048576)}); renderer geometries ${mem1.geometries} vs ${mem0.geometries}, textures ${mem1.textures} vs ${mem0.textures} (${ok(mem1.geometries <= mem0.geometries && mem1.textures <= mem0.textures)}); canvases in the window: ${contexts}.`);
+lines.push(
+  `- After ${CHANGES} slide changes: JS heap ${f((heap1 - heap0) / 1048576, 2)} MiB from baseline (budget 2 MiB: ${ok(heap1 - heap0 < 2 * 1048576)}); renderer geometries ${mem1.geometries} vs ${mem0.geometries}, textures ${mem1.textures} vs ${mem0.textures} (${ok(mem1.geometries <= mem0.geometries && mem1.textures <= mem0.textures)}); canvases in the window: ${contexts}.`,
+);
 lines.push(...phoneLines);
 if (errors.length) lines.push(`- Page errors: ${errors.length}: ${errors.slice(0, 3).join(' | ')}`);
 const out = lines.join('\n');

@@ -19,4 +19,7 @@ export function moduleFor(
 ): string;
 
 /** The files an opening `<id>.formulas` points at: `.more.formulas` (projector frames), `.reflow.formulas` (stretched ones), null where missing. */
-export function restOf(id: string, exists?: (path: string) => boolean): { more: string | null; reflow: string | null };
+export function restOf(
+  id: string,
+  exists?: (path: string) => boolean,
+): { more: string | null; reflow: string | null };

@@ -56,9 +56,14 @@ export function moduleFor(text, id, cut, formula, more = null, reflow = null) {
     throw new Error(`${id}: not JSON (${err.message})`, { cause: err });
   }
   const ok = (e) =>
-    Array.isArray(e) && (e.length === 2 || (e.length === 3 && typeof e[2] === 'number' && e[2] > 0)) && typeof e[0] === 'boolean' && typeof e[1] === 'string';
+    Array.isArray(e) &&
+    (e.length === 2 || (e.length === 3 && typeof e[2] === 'number' && e[2] > 0)) &&
+    typeof e[0] === 'boolean' &&
+    typeof e[1] === 'string';
   if (!Array.isArray(list) || !list.every(ok))
-    throw new Error(`${id}: expected a JSON array of [display (boolean), tex (string), stretch (number, optional)] entries`);
+    throw new Error(
+      `${id}: expected a JSON array of [display (boolean), tex (string), stretch (number, optional)] entries`,
+    );
   const entries = new Map();
   for (const [display, tex, stretch = 1] of list) {
     const { frame, values } = cut.liveNumbers(tex);
@@ -66,7 +71,11 @@ export function moduleFor(text, id, cut, formula, more = null, reflow = null) {
     if (entries.has(key)) continue;
     // matrix rows stretched as the reflowing layout asks (scene/formula/formula.ts, rowStretch)
     const macros = stretch === 1 ? {} : { '\\arraystretch': String(stretch) };
-    const html = katex.renderToString(cut.markedTex(frame, values), { ...cut.options, displayMode: display, macros });
+    const html = katex.renderToString(cut.markedTex(frame, values), {
+      ...cut.options,
+      displayMode: display,
+      macros,
+    });
     entries.set(key, [key, html, values]);
   }
   const load = (f) => (f ? `() => import(${JSON.stringify(f)})` : 'undefined');

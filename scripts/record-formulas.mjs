@@ -53,7 +53,9 @@ function states(spec, rnd) {
       case 'number':
         return String(f.min + rnd() * (f.max - f.min));
       case 'points':
-        return f.default.map((p) => p.map(() => (f.min + rnd() * (f.max - f.min)).toFixed(3)).join(',')).join(';');
+        return f.default
+          .map((p) => p.map(() => (f.min + rnd() * (f.max - f.min)).toFixed(3)).join(','))
+          .join(';');
     }
   };
   for (const [key, f] of Object.entries(spec)) {
@@ -69,14 +71,23 @@ function states(spec, rnd) {
               : [];
     for (const v of values) out.push(`${key}=${v}`);
   }
-  for (let i = 0; i < RANDOM_STATES; i++) out.push(Object.entries(spec).map(([k, f]) => `${k}=${pick(f)}`).join('&'));
+  for (let i = 0; i < RANDOM_STATES; i++)
+    out.push(
+      Object.entries(spec)
+        .map(([k, f]) => `${k}=${pick(f)}`)
+        .join('&'),
+    );
   // a state reached twice (a field's default among its values, two equal random picks) is visited once
   return [...new Set(out)];
 }
 
 const settle = (page) =>
   page
-    .waitForFunction(() => !document.querySelector('.formula:empty') && !!window.__deck && window.__deck.slide() !== null, null, { timeout: 15_000 })
+    .waitForFunction(
+      () => !document.querySelector('.formula:empty') && !!window.__deck && window.__deck.slide() !== null,
+      null,
+      { timeout: 15_000 },
+    )
     .then(() => page.waitForTimeout(150))
     // every formula typeset, by the build's files or by KaTeX (a stretched matrix re-typesets late)
     .then(() => page.evaluate(() => window.__deck.typeset()));
@@ -110,10 +121,20 @@ const walk = (page, id, queries, steps) =>
   );
 
 const server = await serve('dist', PORT);
-const browser = await chromium.launch({ executablePath: findChromium() ?? '/usr/bin/chromium', args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--no-first-run'] });
+const browser = await chromium.launch({
+  executablePath: findChromium() ?? '/usr/bin/chromium',
+  args: [
+    '--use-angle=swiftshader',
+    '--enable-unsafe-swiftshader',
+    '--disable-background-networking',
+    '--no-first-run',
+  ],
+});
 /** Entries of a log not seen yet, by frame key, first seen wins (the opening state first). */
 const add = (into, log) => {
-  for (const f of log) if (!into.has(f.key)) into.set(f.key, f.stretch === 1 ? [f.display, f.tex] : [f.display, f.tex, f.stretch]);
+  for (const f of log)
+    if (!into.has(f.key))
+      into.set(f.key, f.stretch === 1 ? [f.display, f.tex] : [f.display, f.tex, f.stretch]);
 };
 /** A slide's file: when it opens (''), other steps and states ('.more'), the reflowed layout's other frames ('.reflow'). */
 const file = (id, part = '') => `src/slides/${id}/typeset${part}.formulas`;
@@ -148,7 +169,9 @@ try {
     await open(`${server.url}#/${id}`, WIDE);
     add(opening, await logOf(page));
     const steps = await page.evaluate(() => window.__deck.steps());
-    const queries = openingOnly ? [] : states(await page.evaluate(() => window.__deck.spec()), random(slideOrder().indexOf(id) + 1));
+    const queries = openingOnly
+      ? []
+      : states(await page.evaluate(() => window.__deck.spec()), random(slideOrder().indexOf(id) + 1));
     if (!openingOnly) {
       await walk(page, id, [], steps);
       add(rest, await logOf(page));
@@ -174,18 +197,26 @@ try {
     if (openingOnly) {
       const at = (e) => `${e[0]}:${e[2] ?? 1}:${e[1]}`;
       const shown = new Set([...opening.values()].map(at));
-      for (const e of [...read(file(id)), ...read(file(id, '.more')), ...read(file(id, '.reflow'))]) if (!shown.has(at(e))) rest.set(`kept:${at(e)}`, e);
+      for (const e of [...read(file(id)), ...read(file(id, '.more')), ...read(file(id, '.reflow'))])
+        if (!shown.has(at(e))) rest.set(`kept:${at(e)}`, e);
     }
     for (const k of opening.keys()) rest.delete(k);
     write(file(id), [...opening.values()]);
     // a stretched frame apart: the projector's steps then do not fetch what only a narrow frame shows
     const stretched = (e) => e.length === 3;
-    write(file(id, '.more'), [...rest.values()].filter((e) => !stretched(e)));
+    write(
+      file(id, '.more'),
+      [...rest.values()].filter((e) => !stretched(e)),
+    );
     write(file(id, '.reflow'), [...rest.values()].filter(stretched));
     const narrow = [...rest.values()].filter(stretched).length;
-    process.stdout.write(`${id}: ${opening.size} frames when it opens, ${rest.size - narrow} more, ${narrow} in the reflowed layout (${queries.length} states, ${steps} steps)\n`);
+    process.stdout.write(
+      `${id}: ${opening.size} frames when it opens, ${rest.size - narrow} more, ${narrow} in the reflowed layout (${queries.length} states, ${steps} steps)\n`,
+    );
   }
-  process.stdout.write(`recorded ${ids.length} slides in ${((Date.now() - started) / 60_000).toFixed(1)} min\n`);
+  process.stdout.write(
+    `recorded ${ids.length} slides in ${((Date.now() - started) / 60_000).toFixed(1)} min\n`,
+  );
 } finally {
   await browser.close();
   try {

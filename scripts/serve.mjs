@@ -4,10 +4,24 @@ import { spawn } from 'node:child_process';
 
 /** Serve `dir` on `port` (127.0.0.1); resolves once it answers. */
 export async function serve(dir, port) {
-  const child = spawn('node_modules/.bin/vite', ['preview', '--bypass-lock', '--outDir', dir, '--port', String(port), '--strictPort', '--host', '127.0.0.1'], {
-    stdio: 'ignore',
-    detached: true,
-  });
+  const child = spawn(
+    'node_modules/.bin/vite',
+    [
+      'preview',
+      '--bypass-lock',
+      '--outDir',
+      dir,
+      '--port',
+      String(port),
+      '--strictPort',
+      '--host',
+      '127.0.0.1',
+    ],
+    {
+      stdio: 'ignore',
+      detached: true,
+    },
+  );
   const url = `http://127.0.0.1:${port}/`;
   for (let i = 0; i < 200; i++) {
     try {

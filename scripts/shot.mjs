@@ -8,7 +8,13 @@ const [hash = '#/title', out = '/tmp/shot.png', w = '1280', h = '720', query = '
 const server = await serve(process.env.OUT_DIR ?? 'dist', 4190 + Math.floor(Math.random() * 100));
 const browser = await chromium.launch({
   executablePath: findChromium(),
-  args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--no-first-run'],
+  args: [
+    '--use-angle=swiftshader',
+    '--enable-unsafe-swiftshader',
+    '--disable-background-networking',
+    '--disable-component-update',
+    '--no-first-run',
+  ],
 });
 const page = await browser.newPage({ viewport: { width: Number(w), height: Number(h) } });
 page.on('console', (m) => console.log('console:', m.type(), m.text()));

@@ -7,8 +7,18 @@ import { serve } from './serve.mjs';
 const [dir = '/tmp/shots', only = ''] = process.argv.slice(2);
 mkdirSync(dir, { recursive: true });
 const server = await serve(process.env.OUT_DIR ?? 'dist', 4490 + Math.floor(Math.random() * 100));
-const browser = await chromium.launch({ executablePath: findChromium(), args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--no-first-run'] });
-const page = await browser.newPage({ viewport: { width: Number(process.env.W ?? 1280), height: Number(process.env.H ?? 720) } });
+const browser = await chromium.launch({
+  executablePath: findChromium(),
+  args: [
+    '--use-angle=swiftshader',
+    '--enable-unsafe-swiftshader',
+    '--disable-background-networking',
+    '--no-first-run',
+  ],
+});
+const page = await browser.newPage({
+  viewport: { width: Number(process.env.W ?? 1280), height: Number(process.env.H ?? 720) },
+});
 page.on('pageerror', (e) => console.log('pageerror:', e.message));
 page.on('console', (m) => m.type() === 'error' && console.log('console:', m.text()));
 await page.goto(`${server.url}#/title`);

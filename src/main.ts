@@ -14,13 +14,18 @@ import { opensStudy } from './deck/url/study-route';
 
 // The study view when asked for (?view=study), and on a phone unless the slides are asked for; a
 // chunk of its own, so that the deck's first download and every embed carry none of it.
-const screen = { width: window.innerWidth, height: window.innerHeight, coarse: window.matchMedia?.('(pointer: coarse)').matches ?? false };
+const screen = {
+  width: window.innerWidth,
+  height: window.innerHeight,
+  coarse: window.matchMedia?.('(pointer: coarse)').matches ?? false,
+};
 // Started once: from disk, a browser that does run module scripts there (Firefox, for files of
 // one folder) would otherwise also start the classic build that public/file-boot.js loads.
 const flag = window as unknown as { __keyframingStarted?: boolean };
 if (!flag.__keyframingStarted) {
   flag.__keyframingStarted = true;
-  if (opensStudy(location.search, modeFromSearch(location.search), screen)) void import('./deck/study/study').then((m) => m.startStudy());
+  if (opensStudy(location.search, modeFromSearch(location.search), screen))
+    void import('./deck/study/study').then((m) => m.startStudy());
   else
     startDeck().catch(() => {
       // reveal.js is a chunk fetched when the deck starts (deck/present/runtime.ts): a network that drops it

@@ -51,7 +51,8 @@ export async function startDeck(): Promise<void> {
 
   const loc: Location = new Location({
     replaceOnly: mode === 'embed',
-    current: (): { id: string; query: string } | null => (current.id ? { id: current.id, query: current.query() } : null),
+    current: (): { id: string; query: string } | null =>
+      current.id ? { id: current.id, query: current.query() } : null,
     onNavigate: (p) => navigate(p),
   });
   const first = loc.read();
@@ -65,7 +66,8 @@ export async function startDeck(): Promise<void> {
 
   const host = document.getElementById('deck') ?? document.body;
   const { reveal, bodies } = buildSections(deckSlides);
-  const speaker = mode === 'speaker' ? mountSpeakerView(host, reveal, !!pairKeyFromSearch(location.search)) : null;
+  const speaker =
+    mode === 'speaker' ? mountSpeakerView(host, reveal, !!pairKeyFromSearch(location.search)) : null;
   if (!speaker) host.append(reveal);
   const nav = mode === 'deck' ? reflowNav(host, deckSlides.length) : null;
   const announce = announcer(host);
@@ -80,7 +82,8 @@ export async function startDeck(): Promise<void> {
   // Only the speaker view and the window that opened it mirror each other: this window makes the
   // pair's key when S opens the speaker view and hands it over in its URL (sync.ts). An embed, a
   // print and a second tab have no key and join no channel.
-  const pairKey = mode === 'speaker' ? pairKeyFromSearch(location.search) : mode === 'deck' ? storedPairKey() : null;
+  const pairKey =
+    mode === 'speaker' ? pairKeyFromSearch(location.search) : mode === 'deck' ? storedPairKey() : null;
   // Reflowing (phones, narrow frames) or the scaled projector slide; re-decided on every resize.
   const layout = bindLayoutMode(mode, () => {
     current.mounted?.stage.invalidate();
@@ -90,17 +93,27 @@ export async function startDeck(): Promise<void> {
     const key = storedPairKey() ?? newPairKey();
     storePairKey(key);
     sync.pair(key);
-    window.open(`${location.pathname}?speaker&pair=${key}${location.hash}`, 'keyframing-speaker', 'popup,width=1400,height=820');
+    window.open(
+      `${location.pathname}?speaker&pair=${key}${location.hash}`,
+      'keyframing-speaker',
+      'popup,width=1400,height=820',
+    );
   };
   const deck = new Runtime(reveal, revealOptions(mode, openSpeaker, layout.current() === 'reflow'));
   layout.attach(deck);
   nav?.bind(deck);
   const resizeOrigin = mode === 'embed' ? parseResizeOrigin(location.search) : null;
   const height = resizeOrigin
-    ? postEmbedHeight(resizeOrigin, { reflowing: () => layout.current() === 'reflow', margin: marginFor(mode) })
+    ? postEmbedHeight(resizeOrigin, {
+        reflowing: () => layout.current() === 'reflow',
+        margin: marginFor(mode),
+      })
     : null;
   // A reflowed slide scrolls: the panels move on the page and the canvas behind them must follow.
-  document.addEventListener('scroll', () => current.mounted?.stage.invalidate(), { capture: true, passive: true });
+  document.addEventListener('scroll', () => current.mounted?.stage.invalidate(), {
+    capture: true,
+    passive: true,
+  });
   const stepOfDeck = (): number => {
     const f = deck.getIndices().f;
     return typeof f === 'number' ? f + 1 : 0;
@@ -135,9 +148,20 @@ export async function startDeck(): Promise<void> {
       if (committed) loc.schedule();
     },
   });
-  const thumbnails = new OverviewPictures({ slides: deckSlides, bodies, shared, current: () => current.mounted });
+  const thumbnails = new OverviewPictures({
+    slides: deckSlides,
+    bodies,
+    shared,
+    current: () => current.mounted,
+  });
   const nextPicture = speaker ? new NextSlidePicture(speaker, thumbnails, (id) => bodies.get(id)) : null;
-  installProbe({ shared, current: () => current.mounted, ids: () => deckSlides.map((s) => s.id), goTo: (id) => goTo(id), stepTo: deckStepTo });
+  installProbe({
+    shared,
+    current: () => current.mounted,
+    ids: () => deckSlides.map((s) => s.id),
+    goTo: (id) => goTo(id),
+    stepTo: deckStepTo,
+  });
 
   /** The slide last asked for, mounted (what `goTo` waits for). */
   let shown: Promise<unknown> = Promise.resolve();
@@ -237,7 +261,9 @@ export async function startDeck(): Promise<void> {
   deck.on('fragmenthidden', onStepChanged);
   deck.on('resize', () => current.mounted?.stage.invalidate());
   // Reveal's help (?) lists the keys; under them, the way to the study view at this slide.
-  deck.on('showhelp', () => fillHelp(mode, () => viewLink(location.href, 'study', current.id ?? allSlides[0]!.id, current.query())));
+  deck.on('showhelp', () =>
+    fillHelp(mode, () => viewLink(location.href, 'study', current.id ?? allSlides[0]!.id, current.query())),
+  );
   deck.on('overviewshown', () => {
     html.classList.add('overview');
     void thumbnails.show();
@@ -280,7 +306,9 @@ export async function startDeck(): Promise<void> {
     // reveal's vi-style navigation: here they drive the clock.
     for (const k of DECK_KEYS) deck.addKeyBinding(k, () => undefined);
     if (mode === 'print') {
-      void printAll(deckSlides, bodies, shared, printWithNotes(location.search)).then(() => (html.dataset.printReady = '1'));
+      void printAll(deckSlides, bodies, shared, printWithNotes(location.search)).then(
+        () => (html.dataset.printReady = '1'),
+      );
       return;
     }
     const start = Math.max(0, indexOf(first.id));

@@ -55,7 +55,8 @@ export function checkUnitInterval(fn: string, values: Record<string, unknown>): 
 
 /** Throws unless `a <= b` (named as in the lecture, e.g. k1 <= k2). */
 export function checkOrdered(fn: string, aName: string, a: number, bName: string, b: number): void {
-  if (a > b) throw new RangeError(`${fn}: ${aName} must be <= ${bName}, got ${aName} = ${a} > ${bName} = ${b}`);
+  if (a > b)
+    throw new RangeError(`${fn}: ${aName} must be <= ${bName}, got ${aName} = ${a} > ${bName} = ${b}`);
 }
 
 /** Throws unless `n` is an integer >= min. */

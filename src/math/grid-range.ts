@@ -14,10 +14,18 @@ export interface GridRange {
  * where the extremes sit on the grid. Used to say how far an interpolation leaves the values it was
  * given (spatial keyframing's blend overshoots its key poses).
  */
-export function gridRange(f: (x: readonly number[]) => readonly number[], lo: readonly number[], hi: readonly number[], steps: number): GridRange {
+export function gridRange(
+  f: (x: readonly number[]) => readonly number[],
+  lo: readonly number[],
+  hi: readonly number[],
+  steps: number,
+): GridRange {
   const fn = 'gridRange';
   checkInteger(fn, 'steps', steps, 1);
-  if (lo.length !== hi.length || lo.length === 0) throw new RangeError(`${fn}: lo and hi need the same, non-zero dimension, got ${lo.length} and ${hi.length}`);
+  if (lo.length !== hi.length || lo.length === 0)
+    throw new RangeError(
+      `${fn}: lo and hi need the same, non-zero dimension, got ${lo.length} and ${hi.length}`,
+    );
   lo.forEach((v, d) => (checkFinite(fn, `lo[${d}]`, v), checkFinite(fn, `hi[${d}]`, hi[d])));
   const dim = lo.length;
   const idx = new Array<number>(dim).fill(0);

@@ -30,7 +30,8 @@ export function multiply4(a: Matrix4, b: Matrix4): Matrix4 {
  * exactly as multiply4 computes it: the terms a step-through of the product shows, one entry at a time.
  */
 export function productTerms(a: Matrix4, b: Matrix4, r: number, c: number): [number, number, number, number] {
-  if (![r, c].every((i) => Number.isInteger(i) && i >= 0 && i < 4)) throw new RangeError(`productTerms: r and c must be 0..3, got ${r}, ${c}`);
+  if (![r, c].every((i) => Number.isInteger(i) && i >= 0 && i < 4))
+    throw new RangeError(`productTerms: r and c must be 0..3, got ${r}, ${c}`);
   return [0, 1, 2, 3].map((k) => a[r]![k]! * b[k]![c]!) as [number, number, number, number];
 }
 

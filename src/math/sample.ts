@@ -15,7 +15,12 @@ const scratch: number[] = [];
  * Fills `out` with n + 1 samples at u = i/n, `stride` numbers per sample: the first min(dimension, stride)
  * coordinates, missing ones 0 (a 2-D curve into an xyz vertex buffer). No allocation; returns `out`.
  */
-export function sampleInto<T extends Float32Array | Float64Array>(curve: Curve, n: number, out: T, stride = 3): T {
+export function sampleInto<T extends Float32Array | Float64Array>(
+  curve: Curve,
+  n: number,
+  out: T,
+  stride = 3,
+): T {
   checkInteger('sampleInto', 'n', n, 1);
   checkInteger('sampleInto', 'stride', stride, 1);
   if (out.length < (n + 1) * stride) {

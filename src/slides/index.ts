@@ -77,6 +77,9 @@ export const slides: readonly Slide<ParamSpec>[] = ORDER.flatMap((id) => {
   const meta = metas[`./${id}/slide.ts`];
   const mount = mounts[`./${id}/mount.ts`];
   const formulas = typeset[`./${id}/typeset.formulas`];
-  const demo = mount && formulas ? (): Promise<Mount<ParamSpec>> => Promise.all([mount(), formulas()]).then(([m]) => m) : mount;
+  const demo =
+    mount && formulas
+      ? (): Promise<Mount<ParamSpec>> => Promise.all([mount(), formulas()]).then(([m]) => m)
+      : mount;
   return meta && demo ? [withDemo(meta, demo)] : [];
 });

@@ -7,15 +7,24 @@ import { axe } from './lib/axe';
 
 test.describe('with prefers-reduced-motion', () => {
   test.use({ reducedMotion: 'reduce' });
-  test('no slide moves by itself, every slide can still be stepped, and axe finds no violation', async ({ page, problems }) => {
+  test('no slide moves by itself, every slide can still be stepped, and axe finds no violation', async ({
+    page,
+    problems,
+  }) => {
     test.setTimeout(300_000);
     await open(page, '#/title');
     const moving: string[] = [];
     for (const id of slideIds()) {
-      await page.evaluate((id) => (window as unknown as { __deck: { goTo(id: string): void } }).__deck.goTo(id), id);
+      await page.evaluate(
+        (id) => (window as unknown as { __deck: { goTo(id: string): void } }).__deck.goTo(id),
+        id,
+      );
       await page.evaluate(() => document.fonts.ready);
       await page.waitForTimeout(500);
-      expect(await page.evaluate(() => (window as unknown as { __deck: { playing(): boolean } }).__deck.playing()), id).toBe(false);
+      expect(
+        await page.evaluate(() => (window as unknown as { __deck: { playing(): boolean } }).__deck.playing()),
+        id,
+      ).toBe(false);
       // Still means: two pictures 0.5 s apart are equal, given a moment to settle (a late font or
       // a formula typeset after KaTeX arrives is not motion). Motion keeps changing the picture.
       const s = section(page, id);
@@ -32,7 +41,9 @@ test.describe('with prefers-reduced-motion', () => {
     }
     expect(moving, 'slides whose picture changed with nobody touching them').toEqual([]);
     // Stepping still works: the clock steps with L.
-    await page.evaluate(() => (window as unknown as { __deck: { goTo(id: string): void } }).__deck.goTo('title'));
+    await page.evaluate(() =>
+      (window as unknown as { __deck: { goTo(id: string): void } }).__deck.goTo('title'),
+    );
     const bar = section(page, 'title').locator('.clock-value');
     const t0 = await bar.textContent();
     await page.keyboard.press('l');

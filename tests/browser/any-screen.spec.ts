@@ -22,7 +22,10 @@ const SCREENS = [
 ] as const;
 
 /** A new page of `browser` the size of the screen, its console errors collected. */
-async function screenPage(browser: Browser, s: { width: number; height: number; dpr: number; touch: boolean }): Promise<{ page: Page; errors: string[] }> {
+async function screenPage(
+  browser: Browser,
+  s: { width: number; height: number; dpr: number; touch: boolean },
+): Promise<{ page: Page; errors: string[] }> {
   const context = await browser.newContext({
     viewport: { width: s.width, height: s.height },
     deviceScaleFactor: s.dpr,
@@ -45,7 +48,10 @@ function report(all: SlideMeasure[]): string {
 }
 
 for (const s of SCREENS) {
-  test(`every slide at ${s.size}: readable, nothing covered, every control reachable, demos draw`, async ({ browser, baseURL }) => {
+  test(`every slide at ${s.size}: readable, nothing covered, every control reachable, demos draw`, async ({
+    browser,
+    baseURL,
+  }) => {
     test.setTimeout(240_000);
     const { page, errors } = await screenPage(browser, s);
     // The slides, also on the phone (whose default is the study view, tested on its own).
@@ -53,10 +59,14 @@ for (const s of SCREENS) {
     await page.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
     const all: SlideMeasure[] = [];
     for (const id of ids) {
-      await page.evaluate((id) => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo(id), id);
+      await page.evaluate(
+        (id) => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo(id),
+        id,
+      );
       const t0 = Date.now();
       const m = await page.evaluate(measureSlide, { size: s.size, touch: s.touch });
-      if (process.env.SWEEP_TIMES) console.log(`${s.size} ${id}: ${Date.now() - t0} ms ${m.times?.join(' ')}`);
+      if (process.env.SWEEP_TIMES)
+        console.log(`${s.size} ${id}: ${Date.now() - t0} ms ${m.times?.join(' ')}`);
       expect(m.id, `${s.size}: slide shown`).toBe(id);
       expect(m.layout, `${s.size} ${id}: layout`).toBe(s.layout);
       all.push(m);
@@ -98,7 +108,10 @@ async function deckFrame(page: Page): Promise<Frame> {
  * measured; then the course page narrows the frame to 360x640, a phone, and it is measured again:
  * the layout is decided afresh on a resize.
  */
-test('every slide embedded in a course page of another origin, 760x428 then 360x640: reflows and reads', async ({ browser, baseURL }) => {
+test('every slide embedded in a course page of another origin, 760x428 then 360x640: reflows and reads', async ({
+  browser,
+  baseURL,
+}) => {
   test.setTimeout(600_000);
   const { page, errors } = await screenPage(browser, { width: 800, height: 680, dpr: 1, touch: false });
   const all: SlideMeasure[] = [];
@@ -111,18 +124,25 @@ test('every slide embedded in a course page of another origin, 760x428 then 360x
       { size: 'embed 760x428', width: 760, height: 428 },
       { size: 'embed 360x640', width: 360, height: 640 },
     ]) {
-      await page.evaluate(([w, h]) => {
-        const f = document.getElementById('f') as HTMLIFrameElement;
-        f.width = String(w);
-        f.height = String(h);
-      }, [e.width, e.height] as const);
-      await frame.waitForFunction(([w, h]) => innerWidth === w && innerHeight === h, [e.width, e.height] as const);
+      await page.evaluate(
+        ([w, h]) => {
+          const f = document.getElementById('f') as HTMLIFrameElement;
+          f.width = String(w);
+          f.height = String(h);
+        },
+        [e.width, e.height] as const,
+      );
+      await frame.waitForFunction(([w, h]) => innerWidth === w && innerHeight === h, [
+        e.width,
+        e.height,
+      ] as const);
       const m = await frame.evaluate(measureSlide, { size: e.size, touch: false });
       expect(m.id, `${e.size}: slide shown`).toBe(id);
       expect(m.layout, `${e.size} ${id}: layout`).toBe('reflow');
       all.push(m);
     }
-    if (process.env.SWEEP_TIMES) console.log(`embed ${id}: load ${t1 - t0} ms, measure ${Date.now() - t1} ms`);
+    if (process.env.SWEEP_TIMES)
+      console.log(`embed ${id}: load ${t1 - t0} ms, measure ${Date.now() - t1} ms`);
   }
   console.log(`embeds: ${report(all)}`);
   expect(all.flatMap((m) => m.problems)).toEqual([]);
@@ -130,15 +150,25 @@ test('every slide embedded in a course page of another origin, 760x428 then 360x
   await page.context().close();
 });
 
-test('?embed&resize=<origin> posts the column height to exactly that origin, and to no other', async ({ page, baseURL, problems }) => {
+test('?embed&resize=<origin> posts the column height to exactly that origin, and to no other', async ({
+  page,
+  baseURL,
+  problems,
+}) => {
   const host = `http://localhost:${(server.address() as AddressInfo).port}`;
   const deckOrigin = new URL(baseURL!).origin;
   // A stepped slide: revealing its answer makes the column taller, and the page hears it.
-  await page.goto(hostUrl(`${baseURL}?embed&resize=${encodeURIComponent(host)}#/interpolation-problem`, 760, 428));
+  await page.goto(
+    hostUrl(`${baseURL}?embed&resize=${encodeURIComponent(host)}#/interpolation-problem`, 760, 428),
+  );
   const frame = await deckFrame(page);
-  const heights = (): Promise<[string, number][]> => page.evaluate(() => (window as unknown as { heights: [string, number][] }).heights);
+  const heights = (): Promise<[string, number][]> =>
+    page.evaluate(() => (window as unknown as { heights: [string, number][] }).heights);
   await expect.poll(async () => (await heights()).length).toBeGreaterThan(0);
-  const column = (): Promise<number> => frame.evaluate(() => Math.ceil(document.querySelector('.reveal .slides > section.present')!.getBoundingClientRect().height));
+  const column = (): Promise<number> =>
+    frame.evaluate(() =>
+      Math.ceil(document.querySelector('.reveal .slides > section.present')!.getBoundingClientRect().height),
+    );
   await expect.poll(async () => (await heights()).at(-1)?.[1]).toBe(await column());
   expect((await heights()).every(([o]) => o === deckOrigin)).toBe(true);
   expect(await column()).toBeGreaterThan(428); // the reflowed column is taller than the 16:9 frame
@@ -150,7 +180,13 @@ test('?embed&resize=<origin> posts the column height to exactly that origin, and
   await expect.poll(async () => (await heights()).at(-1)?.[1]).toBe(before);
 
   // The same frame told to report to another origin: the course page hears nothing.
-  await page.goto(hostUrl(`${baseURL}?embed&resize=${encodeURIComponent('https://elsewhere.example')}#/interpolation-problem`, 760, 428));
+  await page.goto(
+    hostUrl(
+      `${baseURL}?embed&resize=${encodeURIComponent('https://elsewhere.example')}#/interpolation-problem`,
+      760,
+      428,
+    ),
+  );
   await deckFrame(page);
   await page.waitForTimeout(500);
   expect(await heights()).toEqual([]);

@@ -22,12 +22,16 @@ test('budget: the deck’s first view and every one-slide embed, opened and in a
   const kib = (b: number): string => `${(b / 1024).toFixed(1)} KiB`;
   expect(r.deck, `deck first view ${kib(r.deck)}`).toBeLessThanOrEqual(DECK_BUDGET);
   expect(r.slides.length).toBeGreaterThan(40);
-  const past = (k: 'open' | 'all'): string[] => r.slides.filter((s) => s[k] > EMBED_BUDGET).map((s) => `${s.id} ${kib(s[k])}`);
+  const past = (k: 'open' | 'all'): string[] =>
+    r.slides.filter((s) => s[k] > EMBED_BUDGET).map((s) => `${s.id} ${kib(s[k])}`);
   expect(past('open'), `embeds past ${kib(EMBED_BUDGET)} when they open`).toEqual([]);
   expect(past('all'), `embeds past ${kib(EMBED_BUDGET)} in all (with their .more formulas)`).toEqual([]);
   for (const s of r.slides) expect(s.all, s.id).toBeGreaterThanOrEqual(s.open);
   // every slide with formulas has them typeset at build time: none downloads KaTeX's script to open
-  expect(r.slides.filter((s) => s.katex === 'js').map((s) => s.id), 'slides without src/slides/<id>/typeset.formulas').toEqual([]);
+  expect(
+    r.slides.filter((s) => s.katex === 'js').map((s) => s.id),
+    'slides without src/slides/<id>/typeset.formulas',
+  ).toEqual([]);
   // an embed runs without reveal.js: neither its script (a config key only reveal has) nor its
   // stylesheet (its arrows) is in what every page loads
   const entry = r.entryFiles.map((f) => readFileSync(`dist/${f}`, 'utf8')).join('\n');

@@ -1,9 +1,22 @@
-import { currentSlide, drawsInside, expect, expectClean, glContexts, open, section, slideIds, test } from './fixtures';
+import {
+  currentSlide,
+  drawsInside,
+  expect,
+  expectClean,
+  glContexts,
+  open,
+  section,
+  slideIds,
+  test,
+} from './fixtures';
 import { noticeProblems } from './lib/notice-place';
 
 const ids = slideIds();
 
-test('the deck loads at #/title with no console error, page error or CSP violation', async ({ page, problems }) => {
+test('the deck loads at #/title with no console error, page error or CSP violation', async ({
+  page,
+  problems,
+}) => {
   await open(page, '#/title');
   await expect(page.locator('.title-main')).toHaveText('Keyframing by Interpolation');
   expect(await currentSlide(page)).toBe('title');
@@ -11,7 +24,9 @@ test('the deck loads at #/title with no console error, page error or CSP violati
   // reveal.js is a chunk of its own (deck/present/reveal-runtime.ts); its stylesheet is first in the
   // cascade, before the deck's, which win ties over it as when the entry imported it
   const sheets = await page.evaluate(() =>
-    [...document.querySelectorAll('head link[rel="stylesheet"], head style')].map((e) => (e.matches('style[data-reveal-css]') ? 'reveal' : e.tagName)),
+    [...document.querySelectorAll('head link[rel="stylesheet"], head style')].map((e) =>
+      e.matches('style[data-reveal-css]') ? 'reveal' : e.tagName,
+    ),
   );
   expect(sheets[0]).toBe('reveal');
   expect(sheets.filter((s) => s === 'reveal')).toHaveLength(1);
@@ -19,14 +34,18 @@ test('the deck loads at #/title with no console error, page error or CSP violati
   expectClean(problems);
 });
 
-test('if the reveal.js chunk cannot be fetched (twice), the page says so instead of staying blank', async ({ page }) => {
+test('if the reveal.js chunk cannot be fetched (twice), the page says so instead of staying blank', async ({
+  page,
+}) => {
   let asked = 0;
   await page.route(/reveal-runtime-[^/]*\.js$/, (r) => {
     asked++;
     return r.abort();
   });
   await page.goto('./#/title');
-  await expect(page.getByRole('alert')).toHaveText('The slides could not be loaded (a network error?). Reload the page to try again.');
+  await expect(page.getByRole('alert')).toHaveText(
+    'The slides could not be loaded (a network error?). Reload the page to try again.',
+  );
   expect(asked).toBeGreaterThanOrEqual(1);
 });
 
@@ -61,7 +80,10 @@ test('the keyboard turns slides and updates the hash; back and forward work', as
   expectClean(problems);
 });
 
-test('an unknown or malformed hash shows the first slide and says so, never silently', async ({ page, problems }) => {
+test('an unknown or malformed hash shows the first slide and says so, never silently', async ({
+  page,
+  problems,
+}) => {
   for (const [hash, asked] of [
     ['#/no-such-slide', 'no-such-slide'],
     ['#/%E0%A4%A', '%E0%A4%A'],
@@ -79,17 +101,24 @@ test('an unknown or malformed hash shows the first slide and says so, never sile
   expectClean(problems);
 });
 
-test('a mistyped id: a notice with the nearest id as a link, spoken once and not overwritten by "Slide 1 of 41"', async ({ page, problems }) => {
+test('a mistyped id: a notice with the nearest id as a link, spoken once and not overwritten by "Slide 1 of 41"', async ({
+  page,
+  problems,
+}) => {
   await open(page, '#/lagrange-wigle');
   const notice = page.locator('.unknown-slide');
-  await expect(notice).toContainText("No slide named 'lagrange-wigle'. Did you mean 'lagrange-wiggle'? Showing the first slide instead.");
+  await expect(notice).toContainText(
+    "No slide named 'lagrange-wigle'. Did you mean 'lagrange-wiggle'? Showing the first slide instead.",
+  );
   await expect(notice).toBeInViewport();
   // It covers nothing: a band above the slide, which reveal scales into the rest of the window.
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   expect(await noticeProblems(page, '.reveal .slides > section.present')).toEqual([]);
   // The live region holds the notice (with where the deck is), after the frame it was written in.
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-  await expect(page.locator('#announcer')).toHaveText(/^No slide named 'lagrange-wigle'\. Did you mean 'lagrange-wiggle'\?.*Slide 1 of \d+/);
+  await expect(page.locator('#announcer')).toHaveText(
+    /^No slide named 'lagrange-wigle'\. Did you mean 'lagrange-wiggle'\?.*Slide 1 of \d+/,
+  );
   await notice.getByRole('link', { name: "'lagrange-wiggle'" }).click();
   await expect.poll(() => currentSlide(page)).toBe('lagrange-wiggle');
   await expect(page).toHaveURL(/#\/lagrange-wiggle$/);
@@ -118,7 +147,10 @@ test('a key a focused control uses does not also turn the slide', async ({ page,
   expectClean(problems);
 });
 
-test('clicker keys always turn the slide; a pointer drag leaves no focus on a handle; help lists exactly the deck\'s keys', async ({ page, problems }) => {
+test("clicker keys always turn the slide; a pointer drag leaves no focus on a handle; help lists exactly the deck's keys", async ({
+  page,
+  problems,
+}) => {
   await open(page, '#/keyframing');
   // PageDown / PageUp from a focused slider and a focused handle (which use arrows) turn the slide.
   const slider = section(page, 'keyframing').locator('.demo-side input[type=range]').first();
@@ -128,7 +160,9 @@ test('clicker keys always turn the slide; a pointer drag leaves no focus on a ha
   await expect.poll(() => currentSlide(page)).toBe('keys-as-points');
   await page.keyboard.press('PageUp');
   await expect.poll(() => currentSlide(page)).toBe('keyframing');
-  expect(await section(page, 'keyframing').locator('.demo-side input[type=range]').first().inputValue()).toBe(value);
+  expect(await section(page, 'keyframing').locator('.demo-side input[type=range]').first().inputValue()).toBe(
+    value,
+  );
   await section(page, 'keyframing').locator('.handle').first().focus();
   await page.keyboard.press('PageDown');
   await expect.poll(() => currentSlide(page)).toBe('keys-as-points');
@@ -141,7 +175,9 @@ test('clicker keys always turn the slide; a pointer drag leaves no focus on a ha
   await page.mouse.down();
   await page.mouse.move(box.x + box.width / 2 + 30, box.y + box.height / 2 - 20, { steps: 4 });
   await page.mouse.up();
-  expect(await page.evaluate(() => document.activeElement?.classList.contains('handle') ?? false)).toBe(false);
+  expect(await page.evaluate(() => document.activeElement?.classList.contains('handle') ?? false)).toBe(
+    false,
+  );
   await page.keyboard.press('ArrowRight');
   await expect.poll(() => currentSlide(page)).toBe('keys-as-points');
   await page.keyboard.press('ArrowLeft');
@@ -155,13 +191,18 @@ test('clicker keys always turn the slide; a pointer drag leaves no focus on a ha
   await expect(rows.first()).toBeVisible();
   const keys = (await rows.locator('td:first-child').allTextContents()).flatMap((k) => k.split(/\s+,\s+/));
   expect(new Set(keys).size).toBe(keys.length);
-  expect(keys).toEqual(expect.arrayContaining(['S', 'K', 'J', 'L', 'D', 'Ctrl+Z', 'PageDown', 'PageUp', '?']));
+  expect(keys).toEqual(
+    expect.arrayContaining(['S', 'K', 'J', 'L', 'D', 'Ctrl+Z', 'PageDown', 'PageUp', '?']),
+  );
   expect(keys).not.toContain('H');
   await expect(page.locator('.r-overlay-help-content table')).toHaveCount(1);
   expectClean(problems);
 });
 
-test('embed mode shows one slide, without deck chrome, with a link to the full lecture', async ({ page, problems }) => {
+test('embed mode shows one slide, without deck chrome, with a link to the full lecture', async ({
+  page,
+  problems,
+}) => {
   await open(page, '#/keyframing', '?embed');
   await expect(page.locator('section[data-slide]')).toHaveCount(1);
   await expect(page.locator('.reveal .controls')).toBeHidden();
@@ -208,7 +249,10 @@ test('50 slide changes leave one WebGL context', async ({ page, problems }) => {
   expectClean(problems);
 });
 
-test('on a portrait phone the slide is shown (not reveal\'s scroll view), panels stacked, and it draws', async ({ page, problems }) => {
+test("on a portrait phone the slide is shown (not reveal's scroll view), panels stacked, and it draws", async ({
+  page,
+  problems,
+}) => {
   await page.setViewportSize({ width: 390, height: 844 });
   await open(page, '#/keyframing');
   await expect(page.locator('html')).toHaveClass(/layout-reflow/);

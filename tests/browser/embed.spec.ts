@@ -24,7 +24,11 @@ async function coursePage(page: import('@playwright/test').Page, src: string): P
   await page.goto(`http://localhost:${(server.address() as AddressInfo).port}/week3.html`);
 }
 
-test('the deck works in a cross-origin iframe sandboxed to allow-scripts only (no storage)', async ({ page, baseURL, problems }) => {
+test('the deck works in a cross-origin iframe sandboxed to allow-scripts only (no storage)', async ({
+  page,
+  baseURL,
+  problems,
+}) => {
   await coursePage(page, `${baseURL}?embed#/keyframing?inbetweens=5`);
   const frame = page.frameLocator('#f');
   await expect(frame.locator('section[data-slide="keyframing"]')).toBeVisible({ timeout: 30_000 });
@@ -32,14 +36,21 @@ test('the deck works in a cross-origin iframe sandboxed to allow-scripts only (n
   await expect(frame.locator('.demo-side input[type=range]').first()).toHaveValue('5');
   await expect(frame.locator('a.open-full:not(.open-study)')).toHaveText('open in the full lecture');
   // Theme switch writes to storage, which throws here: nothing may break.
-  await frame.locator('.panel-view').first().click({ position: { x: 5, y: 5 } });
+  await frame
+    .locator('.panel-view')
+    .first()
+    .click({ position: { x: 5, y: 5 } });
   await page.keyboard.press('d');
   await expect(frame.locator('html')).toHaveAttribute('data-theme', 'dark');
   await page.keyboard.press('ArrowRight'); // one slide only: nowhere to go, and no error
   expect(problems.console).toEqual([]);
 });
 
-test('messages from the parent page are ignored, and the deck posts nothing out', async ({ page, baseURL, problems }) => {
+test('messages from the parent page are ignored, and the deck posts nothing out', async ({
+  page,
+  baseURL,
+  problems,
+}) => {
   await coursePage(page, `${baseURL}?embed#/keyframing`);
   const frame = page.frameLocator('#f');
   await expect(frame.locator('html')).toHaveAttribute('data-ready', '1', { timeout: 30_000 });
@@ -64,7 +75,11 @@ test('messages from the parent page are ignored, and the deck posts nothing out'
   expect(problems.console).toEqual([]);
 });
 
-test('an embed with a mistyped or missing id says so, and never adds to the course page\'s history', async ({ page, baseURL, problems }) => {
+test("an embed with a mistyped or missing id says so, and never adds to the course page's history", async ({
+  page,
+  baseURL,
+  problems,
+}) => {
   await coursePage(page, `${baseURL}?embed#/lagrange-wigle`);
   const frame = page.frameLocator('#f');
   await expect(frame.locator('html')).toHaveAttribute('data-ready', '1', { timeout: 30_000 });
@@ -83,14 +98,19 @@ test('an embed with a mistyped or missing id says so, and never adds to the cour
   // No id at all.
   await coursePage(page, `${baseURL}?embed`);
   await expect(frame.locator('html')).toHaveAttribute('data-ready', '1', { timeout: 30_000 });
-  await expect(frame.locator('.unknown-slide')).toContainText('This address names no slide (add #/ and a slide id).');
+  await expect(frame.locator('.unknown-slide')).toContainText(
+    'This address names no slide (add #/ and a slide id).',
+  );
   const now = await page.evaluate(() => history.length);
   await page.waitForTimeout(300);
   expect(await page.evaluate(() => history.length)).toBe(now);
   expect(problems.console).toEqual([]);
 });
 
-test('a narrow embed of each matrix slide, stepped through its product and its options, never fetches KaTeX', async ({ page, problems }) => {
+test('a narrow embed of each matrix slide, stepped through its product and its options, never fetches KaTeX', async ({
+  page,
+  problems,
+}) => {
   test.setTimeout(90_000);
   // The reflowing layout stretches the tagged matrices' rows (touch-sized entries): other frames
   // than the projector's, which the recorder typesets for the course column (760 px) and a phone (360 px).
@@ -106,7 +126,11 @@ test('a narrow embed of each matrix slide, stepped through its product and its o
     const r = await page.evaluate(async (id) => {
       const d = (
         window as unknown as {
-          __deck: { typeset(): Promise<void>; formulas(): { stretch: number }[]; spec(): Record<string, { kind: string; options?: string[] }> };
+          __deck: {
+            typeset(): Promise<void>;
+            formulas(): { stretch: number }[];
+            spec(): Record<string, { kind: string; options?: string[] }>;
+          };
         }
       ).__deck;
       const settle = async (): Promise<void> => {
@@ -134,10 +158,16 @@ test('a narrow embed of each matrix slide, stepped through its product and its o
           await settle();
         }
       }
-      const katex = performance.getEntriesByType('resource').filter((e) => /\/katex-[^/]*\.js$/.test(e.name)).length;
+      const katex = performance
+        .getEntriesByType('resource')
+        .filter((e) => /\/katex-[^/]*\.js$/.test(e.name)).length;
       return { stretched, entries, katex };
     }, id);
-    expect(r, `${id} at ${width} px`).toEqual({ stretched: true, entries: id === 'hermite-matrix' ? 0 : 16, katex: 0 });
+    expect(r, `${id} at ${width} px`).toEqual({
+      stretched: true,
+      entries: id === 'hermite-matrix' ? 0 : 16,
+      katex: 0,
+    });
   }
   expect(problems.console).toEqual([]);
 });

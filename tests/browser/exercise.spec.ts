@@ -38,7 +38,9 @@ for (const mode of ['deck', 'embed'] as const) {
     await expect(verdict).toContainText('Solution: A = 4.301, D = 8.602: D/A = 2.000');
     expect(await params(page)).toMatchObject({ t1: 0.3, t2: 0.85, tries: 1 });
     // t1 and t2 are the knots on v(t) (the slide has no sliders for them): handles with role slider.
-    await expect(section(page, 'parabolic-ease').getByRole('slider', { name: 't2', exact: true })).toHaveAttribute('aria-valuenow', '0.850');
+    await expect(
+      section(page, 'parabolic-ease').getByRole('slider', { name: 't2', exact: true }),
+    ).toHaveAttribute('aria-valuenow', '0.850');
 
     // Checked again: right, the second attempt.
     await box.getByRole('button', { name: 'Check' }).click();
@@ -54,11 +56,17 @@ for (const mode of ['deck', 'embed'] as const) {
 
     if (mode === 'deck') {
       const stored = await page.evaluate(() => sessionStorage.getItem('keyframing:exercises'));
-      expect(JSON.parse(stored!)).toMatchObject({ 'decel-twice': { attempts: 2, correct: true, shown: true } });
-      await page.evaluate(() => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo('exercises'));
+      expect(JSON.parse(stored!)).toMatchObject({
+        'decel-twice': { attempts: 2, correct: true, shown: true },
+      });
+      await page.evaluate(() =>
+        (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo('exercises'),
+      );
       const item = section(page, 'exercises').locator('li[data-exercise="decel-twice"]');
       await expect(item).toContainText('solved (2 tries)');
-      await expect(section(page, 'exercises').locator('.exercises-summary')).toHaveText('1 of 13 exercises solved in this session.');
+      await expect(section(page, 'exercises').locator('.exercises-summary')).toHaveText(
+        '1 of 13 exercises solved in this session.',
+      );
       await expect(item.locator('a')).toHaveAttribute('href', /#\/parabolic-ease$/);
     }
     expectClean(problems);
@@ -84,7 +92,10 @@ addEventListener('message', (e) => {
 });
 test.afterAll(() => server.close());
 
-test('embed with report=<origin> posts each checked attempt to exactly that parent origin; nothing otherwise', async ({ page, baseURL }) => {
+test('embed with report=<origin> posts each checked attempt to exactly that parent origin; nothing otherwise', async ({
+  page,
+  baseURL,
+}) => {
   const host = `http://localhost:${(server.address() as AddressInfo).port}`;
   const src = (q: string): string => `${baseURL}?embed${q}#/parabolic-ease`;
   frames = [
@@ -92,7 +103,10 @@ test('embed with report=<origin> posts each checked attempt to exactly that pare
     ['other', '&report=https://elsewhere.example'],
     ['none', ''],
   ]
-    .map(([id, q]) => `<iframe id="${id}" src="${src(q!)}" sandbox="allow-scripts" width="960" height="540" title="${id}"></iframe>`)
+    .map(
+      ([id, q]) =>
+        `<iframe id="${id}" src="${src(q!)}" sandbox="allow-scripts" width="960" height="540" title="${id}"></iframe>`,
+    )
     .join('\n');
   await page.goto(`${host}/week5.html`);
   for (const id of ['right', 'other', 'none']) {
@@ -110,7 +124,15 @@ test('embed with report=<origin> posts each checked attempt to exactly that pare
   await expect
     .poll(() => page.evaluate(() => (window as unknown as { received: unknown[] }).received))
     .toEqual([
-      { frame: 'right', origin: 'null', data: { type: 'keyframing:result', exercise: 'decel-twice', correct: false, attempts: 1 } },
-      { frame: 'right', origin: 'null', data: { type: 'keyframing:result', exercise: 'decel-twice', correct: true, attempts: 2 } },
+      {
+        frame: 'right',
+        origin: 'null',
+        data: { type: 'keyframing:result', exercise: 'decel-twice', correct: false, attempts: 1 },
+      },
+      {
+        frame: 'right',
+        origin: 'null',
+        data: { type: 'keyframing:result', exercise: 'decel-twice', correct: true, attempts: 2 },
+      },
     ]);
 });

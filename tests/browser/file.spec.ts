@@ -7,10 +7,15 @@ import { drawsInside, expect, section, test } from './fixtures';
 // A lecturer with the deck on a USB stick and no Node: dist/index.html opened as a file:// URL.
 const fileURL = (dir: string): string => pathToFileURL(join(resolve(dir), 'index.html')).href;
 
-test('dist/index.html opened from disk (file://) runs the deck under its CSP: demos, formulas, → and a deep link', async ({ page, problems }) => {
+test('dist/index.html opened from disk (file://) runs the deck under its CSP: demos, formulas, → and a deep link', async ({
+  page,
+  problems,
+}) => {
   await page.goto(`${fileURL('dist')}#/hermite-matrix`);
   await page.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
-  expect(await page.evaluate(() => (window as unknown as { __deck: { slide(): string } }).__deck.slide())).toBe('hermite-matrix');
+  expect(
+    await page.evaluate(() => (window as unknown as { __deck: { slide(): string } }).__deck.slide()),
+  ).toBe('hermite-matrix');
   const s = section(page, 'hermite-matrix');
   await expect(s.locator('.katex').first()).toBeVisible();
   // KaTeX's fonts come inlined with the classic build: its math font is in use, not a fallback.
@@ -18,17 +23,24 @@ test('dist/index.html opened from disk (file://) runs the deck under its CSP: de
   expect(await drawsInside(page, s.locator('.panel-view').first())).toBe(true);
   // The next slide's demo is in the same script: → shows it without fetching a chunk.
   await page.keyboard.press('ArrowRight');
-  await expect.poll(() => page.evaluate(() => (window as unknown as { __deck: { slide(): string } }).__deck.slide())).not.toBe('hermite-matrix');
+  await expect
+    .poll(() => page.evaluate(() => (window as unknown as { __deck: { slide(): string } }).__deck.slide()))
+    .not.toBe('hermite-matrix');
   await expect(page).toHaveURL(/#\/[a-z0-9-]+$/);
   expect(problems.page).toEqual([]);
   expect(problems.csp).toEqual([]);
   // The only console errors are the module build's files, which Chromium refuses on file://.
-  for (const e of problems.console) expect(e).toMatch(/assets\/index-[\w-]+\.(js|css)' from origin 'null' has been blocked by CORS policy|Failed to load resource: net::ERR_FAILED/);
+  for (const e of problems.console)
+    expect(e).toMatch(
+      /assets\/index-[\w-]+\.(js|css)' from origin 'null' has been blocked by CORS policy|Failed to load resource: net::ERR_FAILED/,
+    );
   // A deck started once, not twice.
   await expect(page.locator('.reveal')).toHaveCount(1);
 });
 
-test('from disk, when the classic build cannot run either, the page says in one sentence what to do', async ({ page }) => {
+test('from disk, when the classic build cannot run either, the page says in one sentence what to do', async ({
+  page,
+}) => {
   const dir = mkdtempSync(join(tmpdir(), 'deck-file-'));
   try {
     cpSync('dist', dir, { recursive: true });

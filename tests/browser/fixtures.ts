@@ -5,7 +5,9 @@ import { readFileSync, existsSync } from 'node:fs';
 export function slideIds(): string[] {
   const src = readFileSync('src/slides/index.ts', 'utf8');
   const order = src.slice(src.indexOf('ORDER = ['), src.indexOf('] as const'));
-  return [...order.matchAll(/'([a-z0-9-]+)'/g)].map((m) => m[1]!).filter((id) => existsSync(`src/slides/${id}/slide.ts`));
+  return [...order.matchAll(/'([a-z0-9-]+)'/g)]
+    .map((m) => m[1]!)
+    .filter((id) => existsSync(`src/slides/${id}/slide.ts`));
 }
 
 export interface Problems {
@@ -29,10 +31,16 @@ export const test = base.extend<{ problems: Problems }>({
       const w = window as unknown as { __glContexts: number; __csp: string[] };
       w.__glContexts = 0;
       w.__csp = [];
-      document.addEventListener('securitypolicyviolation', (e) => w.__csp.push(`${e.violatedDirective} ${e.blockedURI}`));
+      document.addEventListener('securitypolicyviolation', (e) =>
+        w.__csp.push(`${e.violatedDirective} ${e.blockedURI}`),
+      );
       const seen = new WeakSet<object>();
       const orig = HTMLCanvasElement.prototype.getContext;
-      HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+      HTMLCanvasElement.prototype.getContext = function (
+        this: HTMLCanvasElement,
+        type: string,
+        ...rest: unknown[]
+      ) {
         const ctx = (orig as (...a: unknown[]) => unknown).call(this, type, ...rest);
         if (ctx && /webgl/.test(type) && !seen.has(ctx as object)) {
           seen.add(ctx as object);
@@ -42,7 +50,9 @@ export const test = base.extend<{ problems: Problems }>({
       } as typeof orig;
     });
     await use(problems);
-    const csp = await page.evaluate(() => (window as unknown as { __csp?: string[] }).__csp ?? []).catch(() => []);
+    const csp = await page
+      .evaluate(() => (window as unknown as { __csp?: string[] }).__csp ?? [])
+      .catch(() => []);
     problems.csp.push(...csp);
   },
 });
@@ -70,7 +80,9 @@ export async function glContexts(page: Page): Promise<number> {
 }
 
 export async function memory(page: Page): Promise<{ geometries: number; textures: number }> {
-  return page.evaluate(() => (window as unknown as { __deck: { memory(): { geometries: number; textures: number } } }).__deck.memory());
+  return page.evaluate(() =>
+    (window as unknown as { __deck: { memory(): { geometries: number; textures: number } } }).__deck.memory(),
+  );
 }
 
 /** The current slide's section. */
@@ -85,9 +97,13 @@ export function section(page: Page, id: string): Locator {
 export async function drawsInside(page: Page, el: Locator): Promise<boolean> {
   await page.waitForTimeout(100);
   const withCanvas = await el.screenshot({ animations: 'disabled' });
-  await page.evaluate(() => document.querySelector<HTMLElement>('.gl-canvas')!.style.setProperty('visibility', 'hidden'));
+  await page.evaluate(() =>
+    document.querySelector<HTMLElement>('.gl-canvas')!.style.setProperty('visibility', 'hidden'),
+  );
   const without = await el.screenshot({ animations: 'disabled' });
-  await page.evaluate(() => document.querySelector<HTMLElement>('.gl-canvas')!.style.removeProperty('visibility'));
+  await page.evaluate(() =>
+    document.querySelector<HTMLElement>('.gl-canvas')!.style.removeProperty('visibility'),
+  );
   return !withCanvas.equals(without);
 }
 

@@ -29,8 +29,12 @@ test.beforeAll(async () => {
     let rel = normalize(decodeURIComponent(url.pathname.slice('/courses/animation/keyframing/'.length)));
     if (rel === '.' || rel === '') rel = 'index.html';
     const file = join('dist', rel);
-    if (rel.startsWith('..') || !existsSync(file) || statSync(file).isDirectory()) return void res.writeHead(404).end();
-    res.writeHead(200, { 'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream', 'Content-Security-Policy': CSP });
+    if (rel.startsWith('..') || !existsSync(file) || statSync(file).isDirectory())
+      return void res.writeHead(404).end();
+    res.writeHead(200, {
+      'Content-Type': TYPES[extname(file)] ?? 'application/octet-stream',
+      'Content-Security-Policy': CSP,
+    });
     res.end(readFileSync(file));
   });
   await new Promise<void>((r) => server.listen(0, '127.0.0.1', r));
@@ -38,7 +42,10 @@ test.beforeAll(async () => {
 });
 test.afterAll(() => server.close());
 
-test('served from a sub-folder under the strict CSP: opens at #/title, → turns, ?embed shows one slide', async ({ page, problems }) => {
+test('served from a sub-folder under the strict CSP: opens at #/title, → turns, ?embed shows one slide', async ({
+  page,
+  problems,
+}) => {
   await page.goto(`${base}#/title`);
   await page.waitForSelector('html[data-ready="1"]');
   await page.keyboard.press('ArrowRight');
@@ -55,7 +62,11 @@ test('served from a sub-folder under the strict CSP: opens at #/title, → turns
 
 test.describe('offline from a sub-folder', () => {
   test.use({ serviceWorkers: 'allow' });
-  test('the service worker\'s scope and the manifest\'s start and scope are the sub-folder; the page reloads offline', async ({ context, page, problems }) => {
+  test("the service worker's scope and the manifest's start and scope are the sub-folder; the page reloads offline", async ({
+    context,
+    page,
+    problems,
+  }) => {
     test.setTimeout(90_000);
     await page.goto(`${base}#/hermite`);
     await page.waitForSelector('html[data-ready="1"]');
@@ -64,8 +75,16 @@ test.describe('offline from a sub-folder', () => {
     await page.waitForFunction(() => !!navigator.serviceWorker.controller, null, { timeout: 60_000 });
     const manifest = await page.evaluate(async () => {
       const href = new URL(document.querySelector<HTMLLinkElement>('link[rel="manifest"]')!.href);
-      const m = (await (await fetch(href)).json()) as { start_url: string; scope: string; icons: { src: string }[] };
-      return { start: new URL(m.start_url, href).href, scope: new URL(m.scope, href).href, icon: new URL(m.icons[0]!.src, href).href };
+      const m = (await (await fetch(href)).json()) as {
+        start_url: string;
+        scope: string;
+        icons: { src: string }[];
+      };
+      return {
+        start: new URL(m.start_url, href).href,
+        scope: new URL(m.scope, href).href,
+        icon: new URL(m.icons[0]!.src, href).href,
+      };
     });
     expect(manifest).toEqual({ start: base, scope: base, icon: `${base}favicon.svg` });
     await context.setOffline(true);
@@ -86,17 +105,23 @@ test('initial JS + CSS stays under 300 KiB gzip (deterministic: bytes of the bui
   expect(bytes).toBeLessThan(300 * 1024);
 });
 
-test('the build ships the licence notices of three.js, reveal.js and KaTeX, served beside the deck', async ({ request }) => {
+test('the build ships the licence notices of three.js, reveal.js and KaTeX, served beside the deck', async ({
+  request,
+}) => {
   const text = readFileSync('dist/THIRD-PARTY-NOTICES.md', 'utf8');
   for (const pkg of ['three', 'reveal.js', 'katex']) {
-    const { version } = JSON.parse(readFileSync(`node_modules/${pkg}/package.json`, 'utf8')) as { version: string };
+    const { version } = JSON.parse(readFileSync(`node_modules/${pkg}/package.json`, 'utf8')) as {
+      version: string;
+    };
     const head = `## ${pkg} - ${version} (MIT)`;
     const start = text.indexOf(head);
     expect(start, head).toBeGreaterThanOrEqual(0);
     const next = text.indexOf('\n## ', start + head.length);
     const section = text.slice(start, next < 0 ? undefined : next);
     // The package's own copyright line and the MIT permission notice, as its LICENSE file has them.
-    const copyright = readFileSync(`node_modules/${pkg}/LICENSE`, 'utf8').split('\n').find((l) => /Copyright/.test(l))!;
+    const copyright = readFileSync(`node_modules/${pkg}/LICENSE`, 'utf8')
+      .split('\n')
+      .find((l) => /Copyright/.test(l))!;
     expect(section).toContain(copyright.trim());
     expect(section).toContain('Permission is hereby granted, free of charge');
   }

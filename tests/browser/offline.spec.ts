@@ -2,13 +2,19 @@ import { currentSlide, drawsInside, expect, expectClean, open, section, test } f
 
 test.use({ serviceWorkers: 'allow' });
 
-test('after one visit the deck opens offline: the service worker serves every slide\'s demo', async ({ context, page, problems }) => {
+test("after one visit the deck opens offline: the service worker serves every slide's demo", async ({
+  context,
+  page,
+  problems,
+}) => {
   test.setTimeout(120_000);
   await open(page, '#/title');
   // The worker has precached the build and controls the page.
   await page.evaluate(() => navigator.serviceWorker.ready.then(() => undefined));
   await page.waitForFunction(() => !!navigator.serviceWorker.controller, null, { timeout: 60_000 });
-  expect(await page.evaluate(() => document.querySelector('link[rel="manifest"]')?.getAttribute('href'))).toBe('./manifest.webmanifest');
+  expect(
+    await page.evaluate(() => document.querySelector('link[rel="manifest"]')?.getAttribute('href')),
+  ).toBe('./manifest.webmanifest');
 
   await context.setOffline(true);
   // Three slides never opened online, each loaded afresh (reload) with the network down.

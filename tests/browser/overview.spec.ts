@@ -2,7 +2,7 @@ import { drawsInside, expect, expectClean, glContexts, open, section, slideIds, 
 
 const ids = slideIds();
 
-test('the overview (O) shows every slide\'s picture, drawn through the one WebGL context, and the slide is live again after', async ({
+test("the overview (O) shows every slide's picture, drawn through the one WebGL context, and the slide is live again after", async ({
   page,
   problems,
 }) => {
@@ -13,7 +13,10 @@ test('the overview (O) shows every slide\'s picture, drawn through the one WebGL
   // Every section's body gets a picture per panel: the thumbnails are drawn one a frame, nearest first.
   // A section's own body only: a demo may lay itself out with an inner .slide-body (catmull-rom-matrix).
   await page.waitForFunction(
-    (n) => [...document.querySelectorAll('section[data-slide] > .slide-body')].filter((b) => b.querySelector('img.panel-snapshot')).length === n,
+    (n) =>
+      [...document.querySelectorAll('section[data-slide] > .slide-body')].filter((b) =>
+        b.querySelector('img.panel-snapshot'),
+      ).length === n,
     ids.length,
     { timeout: 280_000, polling: 500 },
   );
@@ -31,7 +34,8 @@ test('the overview (O) shows every slide\'s picture, drawn through the one WebGL
         g.drawImage(img, 0, 0);
         const d = g.getImageData(0, 0, c.width, c.height).data;
         let differ = 0;
-        for (let i = 0; i < d.length; i += 4) if (d[i] !== d[0] || d[i + 1] !== d[1] || d[i + 2] !== d[2] || d[i + 3] !== d[3]) differ++;
+        for (let i = 0; i < d.length; i += 4)
+          if (d[i] !== d[0] || d[i + 1] !== d[1] || d[i + 2] !== d[2] || d[i + 3] !== d[3]) differ++;
         varied = Math.max(varied, differ / (d.length / 4));
       }
       if (!(varied > 0.003)) out.push(body.parentElement!.dataset.slide!);
@@ -40,7 +44,11 @@ test('the overview (O) shows every slide\'s picture, drawn through the one WebGL
   });
   expect(blank).toEqual([]);
   // A thumbnail is a picture: nothing in it takes the focus.
-  expect(await page.locator('[data-thumbnail] input, [data-thumbnail] .handle').evaluateAll((els) => els.filter((e) => !e.closest('[inert]')).length)).toBe(0);
+  expect(
+    await page
+      .locator('[data-thumbnail] input, [data-thumbnail] .handle')
+      .evaluateAll((els) => els.filter((e) => !e.closest('[inert]')).length),
+  ).toBe(0);
   expect(await glContexts(page)).toBe(1);
 
   await page.keyboard.press('Escape');

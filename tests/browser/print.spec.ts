@@ -3,7 +3,10 @@ import { pdfPages } from './lib/pdf-pages';
 
 const ids = slideIds();
 
-test('?print-pdf prints one PDF page per slide, each demo a picture at its own aspect, controls as text', async ({ page, problems }) => {
+test('?print-pdf prints one PDF page per slide, each demo a picture at its own aspect, controls as text', async ({
+  page,
+  problems,
+}) => {
   test.setTimeout(300_000);
   await page.goto('./?print-pdf#/title');
   await page.waitForSelector('html[data-print-ready="1"]', { timeout: 280_000 });
@@ -14,18 +17,25 @@ test('?print-pdf prints one PDF page per slide, each demo a picture at its own a
     const views = [...document.querySelectorAll<HTMLElement>('.panel-view')];
     return {
       panels: views.length,
-      blank: views.filter((v) => (v.querySelector<HTMLImageElement>('img.panel-snapshot')?.src.length ?? 0) < 2000).length,
+      blank: views.filter(
+        (v) => (v.querySelector<HTMLImageElement>('img.panel-snapshot')?.src.length ?? 0) < 2000,
+      ).length,
       handles: document.querySelectorAll('.slides .handle').length,
       focusableHandles: document.querySelectorAll('.slides .handle[tabindex]').length,
       controls:
         document.querySelectorAll('.slides input, .slides select, .slides textarea').length +
-        [...document.querySelectorAll<HTMLButtonElement>('.slides button')].filter((b) => b.textContent?.trim() || b.tabIndex >= 0).length,
+        [...document.querySelectorAll<HTMLButtonElement>('.slides button')].filter(
+          (b) => b.textContent?.trim() || b.tabIndex >= 0,
+        ).length,
       // The largest panel of each slide, as drawn (CSS px), in page order.
       largest: [...document.querySelectorAll<HTMLElement>('.pdf-page')].map((p) => {
-        const boxes = [...p.querySelectorAll<HTMLElement>('.panel-view')].map((v) => [v.clientWidth, v.clientHeight] as const);
+        const boxes = [...p.querySelectorAll<HTMLElement>('.panel-view')].map(
+          (v) => [v.clientWidth, v.clientHeight] as const,
+        );
         return boxes.sort((a, b) => b[0] * b[1] - a[0] * a[1])[0] ?? [0, 0];
       }),
-      sliderText: document.querySelector('section[data-slide="keyframing"] .control-slider')?.textContent ?? '',
+      sliderText:
+        document.querySelector('section[data-slide="keyframing"] .control-slider')?.textContent ?? '',
       clockText: document.querySelector('section[data-slide="now-what"] .print-value')?.textContent ?? '',
     };
   });
@@ -55,13 +65,17 @@ test('?print-pdf prints one PDF page per slide, each demo a picture at its own a
   expectClean(problems);
 });
 
-test('?print-pdf&notes puts each slide\'s notes beneath it, on a page grown to hold them', async ({ page }) => {
+test("?print-pdf&notes puts each slide's notes beneath it, on a page grown to hold them", async ({
+  page,
+}) => {
   await page.goto('./?print-pdf&notes#/title');
   await expect(page.locator('.pdf-page .print-notes')).toHaveCount(ids.length, { timeout: 60_000 });
   const layout = await page.evaluate(() => {
     const p = document.querySelector<HTMLElement>('.pdf-page:nth-child(2)')!;
     const box = (e: Element): DOMRect => e.getBoundingClientRect();
-    const rules = [...document.querySelectorAll('style')].map((s) => s.textContent ?? '').filter((t) => t.includes('@page'));
+    const rules = [...document.querySelectorAll('style')]
+      .map((s) => s.textContent ?? '')
+      .filter((t) => t.includes('@page'));
     return {
       page: box(p).toJSON() as DOMRect,
       slide: box(p.querySelector('section[data-slide]')!).toJSON() as DOMRect,

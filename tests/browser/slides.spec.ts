@@ -25,9 +25,20 @@ for (const [n, id] of slideIds().entries()) {
     // Its formulas at the default state, at every reveal step, come typeset by the build: KaTeX's
     // script is not fetched (and a slide that shows no formula fetches not even KaTeX's stylesheet).
     const katex = await page.evaluate(async () => {
-      const d = (window as unknown as { __deck: { typeset(): Promise<void>; steps(): number; stepTo(s: number): void; step(): number | null } }).__deck;
-      const fetched = (re: RegExp): number => performance.getEntriesByType('resource').filter((e) => re.test(e.name)).length;
-      const frames = (): Promise<void> => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r())));
+      const d = (
+        window as unknown as {
+          __deck: {
+            typeset(): Promise<void>;
+            steps(): number;
+            stepTo(s: number): void;
+            step(): number | null;
+          };
+        }
+      ).__deck;
+      const fetched = (re: RegExp): number =>
+        performance.getEntriesByType('resource').filter((e) => re.test(e.name)).length;
+      const frames = (): Promise<void> =>
+        new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r())));
       await d.typeset();
       const js = [fetched(/\/katex-[^/]*\.js$/)];
       for (let step = 1; step <= d.steps(); step++) {
@@ -38,12 +49,24 @@ for (const [n, id] of slideIds().entries()) {
       }
       d.stepTo(0);
       await frames();
-      return { js, step: d.step(), css: fetched(/\/katex-[^/]*\.css$/), formulas: document.querySelectorAll('section.present .formula').length };
+      return {
+        js,
+        step: d.step(),
+        css: fetched(/\/katex-[^/]*\.css$/),
+        formulas: document.querySelectorAll('section.present .formula').length,
+      };
     });
-    expect(katex.js, 'KaTeX loaded at the default state, by reveal step: rerun npm run formulas (src/slides/<id>/typeset*.formulas)').toEqual(katex.js.map(() => 0));
+    expect(
+      katex.js,
+      'KaTeX loaded at the default state, by reveal step: rerun npm run formulas (src/slides/<id>/typeset*.formulas)',
+    ).toEqual(katex.js.map(() => 0));
     expect(katex.step, 'back at the first step').toBe(0);
     // budget.mjs counts no KaTeX stylesheet for a slide whose recorded files list no formula (showsFormulas)
-    if (!showsFormulas(id)) expect({ formulas: katex.formulas, css: katex.css }, 'no formula shown, no KaTeX stylesheet fetched').toEqual({ formulas: 0, css: 0 });
+    if (!showsFormulas(id))
+      expect(
+        { formulas: katex.formulas, css: katex.css },
+        'no formula shown, no KaTeX stylesheet fetched',
+      ).toEqual({ formulas: 0, css: 0 });
     const alt = (await s.locator('.panel-alt').first().textContent()) ?? '';
     expect(alt.length, 'the drawing has a text alternative').toBeGreaterThan(8);
     expect(alt).not.toMatch(/NaN|undefined/);
@@ -70,7 +93,9 @@ for (const [n, id] of slideIds().entries()) {
     expect(await axe(page, id), 'axe, dark theme').toEqual([]);
 
     // Permalinks fuzzed through the URL.
-    const spec = (await page.evaluate(() => (window as unknown as { __deck: { spec(): unknown } }).__deck.spec())) as Record<string, Field>;
+    const spec = (await page.evaluate(() =>
+      (window as unknown as { __deck: { spec(): unknown } }).__deck.spec(),
+    )) as Record<string, Field>;
     const cases = fuzzQueries(spec, 20261214 + n, FUZZ_CASES);
     const bad = await page.evaluate(
       ({ id, cases }) => {
@@ -142,7 +167,9 @@ async function byKeyboard(page: Page, id: string): Promise<void> {
     }, `section[data-slide="${id}"]`);
   }
   expect(reached, 'Tab reaches a control of the demo').toBe(true);
-  const isToggle = await page.evaluate(() => (document.activeElement as HTMLInputElement).type === 'checkbox');
+  const isToggle = await page.evaluate(
+    () => (document.activeElement as HTMLInputElement).type === 'checkbox',
+  );
   if (isToggle) await page.keyboard.press('Space');
   else {
     await page.keyboard.press('ArrowUp');

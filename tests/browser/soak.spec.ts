@@ -27,13 +27,18 @@ test(`soak: ${SLIDE_TIME_MS / 60_000} minutes of lecture`, async ({ page, contex
   let r = 0;
   const next = (n: number): number => rand[r++ % rand.length]! % n;
   const heap = (): Promise<number> =>
-    page.evaluate(() => (performance as unknown as { memory?: { usedJSHeapSize: number } }).memory?.usedJSHeapSize ?? 0);
+    page.evaluate(
+      () => (performance as unknown as { memory?: { usedJSHeapSize: number } }).memory?.usedJSHeapSize ?? 0,
+    );
   const heap0 = await heap();
   let elapsed = 0;
   let visits = 0;
   while (elapsed < SLIDE_TIME_MS) {
     const id = ids[visits < ids.length ? visits : next(ids.length)]!;
-    await page.evaluate((id) => (window as unknown as { __deck: { goTo(id: string): void } }).__deck.goTo(id), id);
+    await page.evaluate(
+      (id) => (window as unknown as { __deck: { goTo(id: string): void } }).__deck.goTo(id),
+      id,
+    );
     const action = next(6);
     const handle = page.locator(`section[data-slide="${id}"] .handle:visible`).first();
     if (action <= 2 && (await handle.count()) > 0) {
@@ -61,7 +66,9 @@ test(`soak: ${SLIDE_TIME_MS / 60_000} minutes of lecture`, async ({ page, contex
     visits++;
   }
   await page.setViewportSize({ width: 1280, height: 720 });
-  await page.evaluate(() => (window as unknown as { __deck: { goTo(id: string): void } }).__deck.goTo('title'));
+  await page.evaluate(() =>
+    (window as unknown as { __deck: { goTo(id: string): void } }).__deck.goTo('title'),
+  );
   await page.clock.runFor(1000);
   expect(visits).toBeGreaterThanOrEqual(Math.min(ids.length, SLIDE_TIME_MS / PER_VISIT_MS));
   expect(await glContexts(page)).toBe(1);

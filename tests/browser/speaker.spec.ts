@@ -2,7 +2,10 @@ import { expect, expectClean, open, openSpeaker, section, test } from './fixture
 import type { Page } from '@playwright/test';
 
 /** What the clock bar of `id` shows: its time, whether it plays, its loop and speed. */
-async function clockShown(page: Page, id: string): Promise<{ t: string; playing: boolean; loop: boolean; speed: string }> {
+async function clockShown(
+  page: Page,
+  id: string,
+): Promise<{ t: string; playing: boolean; loop: boolean; speed: string }> {
   const bar = section(page, id).locator('.clock-bar').first();
   return {
     t: (await bar.locator('.clock-value').textContent()) ?? '',
@@ -41,7 +44,9 @@ test('the speaker view and the projector keep every clock in lockstep, both ways
   const abar = section(audience, 'now-what').locator('.clock-bar');
   await abar.locator('.clock-speed').selectOption('2');
   await abar.locator('.clock-loop input').uncheck();
-  await expect.poll(() => clockShown(speaker, 'now-what')).toMatchObject({ speed: '2', loop: false, playing: false, t: 't = 0.85' });
+  await expect
+    .poll(() => clockShown(speaker, 'now-what'))
+    .toMatchObject({ speed: '2', loop: false, playing: false, t: 't = 0.85' });
   await abar.locator('.clock-play').click();
   await expect.poll(async () => (await clockShown(speaker, 'now-what')).playing).toBe(true);
   // K pauses in the speaker view; both stop at the same t.
@@ -50,7 +55,9 @@ test('the speaker view and the projector keep every clock in lockstep, both ways
   const a = await clockShown(audience, 'now-what');
   await expect.poll(() => clockShown(speaker, 'now-what')).toEqual(a);
   // Scrubbing by the moving object (kit/scrub.ts) is the clock's seek too: End on it in the speaker view.
-  await section(speaker, 'now-what').getByRole('slider', { name: /constant speed object/i }).press('End');
+  await section(speaker, 'now-what')
+    .getByRole('slider', { name: /constant speed object/i })
+    .press('End');
   await expect.poll(() => clockShown(audience, 'now-what')).toMatchObject({ t: 't = 1.00', playing: false });
 
   // Both play for a few seconds: t agrees within one frame (16.7 ms of clock time at speed 1),
@@ -79,7 +86,12 @@ test('the speaker view and the projector keep every clock in lockstep, both ways
   const boxes = await speaker.evaluate(() => {
     const r = (s: string): DOMRect => document.querySelector(s)!.getBoundingClientRect();
     const notes = document.querySelector<HTMLElement>('.speaker-notes-box')!;
-    return { notes: r('.speaker-notes-box').toJSON() as DOMRect, next: r('.speaker-next-view').toJSON() as DOMRect, panel: r('.speaker-panel').toJSON() as DOMRect, scrolls: getComputedStyle(notes).overflowY };
+    return {
+      notes: r('.speaker-notes-box').toJSON() as DOMRect,
+      next: r('.speaker-next-view').toJSON() as DOMRect,
+      panel: r('.speaker-panel').toJSON() as DOMRect,
+      scrolls: getComputedStyle(notes).overflowY,
+    };
   });
   expect(boxes.notes.bottom).toBeLessThanOrEqual(boxes.next.top);
   expect(boxes.next.bottom).toBeLessThanOrEqual(boxes.panel.bottom + 0.5);
@@ -88,18 +100,30 @@ test('the speaker view and the projector keep every clock in lockstep, both ways
 
   // A wide slide next (catmull-rom-matrix lays its body out as a column, wider than the panel):
   // fitted whole, nothing clipped; a theme change draws the picture again in the new colours.
-  await audience.evaluate(() => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo('catmull-rom'));
+  await audience.evaluate(() =>
+    (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo('catmull-rom'),
+  );
   const frame = speaker.locator('.speaker-next-frame[data-slide="catmull-rom-matrix"]');
   await expect(frame.locator('img.panel-snapshot').first()).toBeVisible({ timeout: 30_000 });
   const fit = await speaker.evaluate(() => {
     const f = document.querySelector<HTMLElement>('.speaker-next-frame')!;
     const v = document.querySelector('.speaker-next-view')!.getBoundingClientRect();
     const r = f.getBoundingClientRect();
-    return { inside: r.left >= v.left - 0.5 && r.right <= v.right + 0.5 && r.top >= v.top - 0.5 && r.bottom <= v.bottom + 0.5, clipped: f.scrollWidth > f.offsetWidth || f.scrollHeight > f.offsetHeight, column: getComputedStyle(f.querySelector('.slide-body')!).flexDirection };
+    return {
+      inside:
+        r.left >= v.left - 0.5 &&
+        r.right <= v.right + 0.5 &&
+        r.top >= v.top - 0.5 &&
+        r.bottom <= v.bottom + 0.5,
+      clipped: f.scrollWidth > f.offsetWidth || f.scrollHeight > f.offsetHeight,
+      column: getComputedStyle(f.querySelector('.slide-body')!).flexDirection,
+    };
   });
   expect(fit).toEqual({ inside: true, clipped: false, column: 'column' });
   const before = await frame.locator('img.panel-snapshot').first().getAttribute('src');
   await speaker.locator('body').press('d');
-  await expect.poll(() => frame.locator('img.panel-snapshot').first().getAttribute('src'), { timeout: 30_000 }).not.toBe(before);
+  await expect
+    .poll(() => frame.locator('img.panel-snapshot').first().getAttribute('src'), { timeout: 30_000 })
+    .not.toBe(before);
   expectClean(problems);
 });

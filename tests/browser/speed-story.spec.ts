@@ -14,13 +14,16 @@ async function clockT(bar: Locator): Promise<number> {
   return Number(await bar.locator('.clock-scrub').inputValue());
 }
 
-async function drag(page: Page, from: readonly [number, number], to: readonly [number, number]): Promise<void> {
+async function drag(
+  page: Page,
+  from: readonly [number, number],
+  to: readonly [number, number],
+): Promise<void> {
   await page.mouse.move(from[0], from[1]);
   await page.mouse.down();
   await page.mouse.move(to[0], to[1], { steps: 12 });
   await page.mouse.up();
 }
-
 
 /**
  * The acceleration story on screen (issue 17), one page load across the speed slides: the sine ease's
@@ -29,7 +32,10 @@ async function drag(page: Page, from: readonly [number, number], to: readonly [n
  * table's position error against N; Newton–Raphson lists its steps; then scrubbing: the object and
  * plot cursors of speed-pipeline and sine-ease set t (kit/scrub.ts).
  */
-test('speed slides: labelled jumps after the reveal, an a axis that ranges itself, the designer, Newton, scrubbing', async ({ page, problems }) => {
+test('speed slides: labelled jumps after the reveal, an a axis that ranges itself, the designer, Newton, scrubbing', async ({
+  page,
+  problems,
+}) => {
   test.setTimeout(120_000);
   await open(page, '#/sine-ease');
   const sine = section(page, 'sine-ease');
@@ -40,10 +46,21 @@ test('speed slides: labelled jumps after the reveal, an a axis that ranges itsel
   const mid = sine.getByRole('slider', { name: 'your v at t = 0.5' });
   await mid.focus();
   for (let i = 0; i < 10; i++) await page.keyboard.press('ArrowUp');
-  await expect.poll(async () => ((await params(page)) as { sketch?: number[][] } | null)?.sketch?.[2]?.[1]).toBeCloseTo(1.5, 9);
+  await expect
+    .poll(async () => ((await params(page)) as { sketch?: number[][] } | null)?.sketch?.[2]?.[1])
+    .toBeCloseTo(1.5, 9);
   await sine.getByRole('button', { name: 'Reveal the answer' }).click();
   await expect(labels).toHaveText(['+π²/2', '+π²/2']);
-  const score = sketchScore([[0, 1], [0.25, 1], [0.5, 1.5], [0.75, 1], [1, 1]], (t) => sineEase.velocity(t));
+  const score = sketchScore(
+    [
+      [0, 1],
+      [0.25, 1],
+      [0.5, 1.5],
+      [0.75, 1],
+      [1, 1],
+    ],
+    (t) => sineEase.velocity(t),
+  );
   await expect(sine.locator('.predict-verdict')).toContainText(
     `RMS error ${score.rms.toFixed(2)} = ${((100 * score.rms) / (Math.PI / 2)).toFixed(0)} % of the peak π/2`,
   );
@@ -57,7 +74,9 @@ test('speed slides: labelled jumps after the reveal, an a axis that ranges itsel
   for (let i = 0; i < 25; i++) await page.keyboard.press('ArrowLeft');
   await expect.poll(async () => ((await params(page)) as { t1?: number } | null)?.t1).toBe(0.05);
   // A = v0/t1 = 24.24: the a axis grows to ±30 (a tick at 20), from the default ±10.
-  await expect(para.locator('.plot').filter({ hasText: 'a(t)' }).locator('.tick-y', { hasText: /^20$/ })).toHaveCount(1);
+  await expect(
+    para.locator('.plot').filter({ hasText: 'a(t)' }).locator('.tick-y', { hasText: /^20$/ }),
+  ).toHaveCount(1);
 
   await page.evaluate(() => (location.hash = '#/speed-curve-designer'));
   const designer = section(page, 'speed-curve-designer');
@@ -71,9 +90,18 @@ test('speed slides: labelled jumps after the reveal, an a axis that ranges itsel
   await page.evaluate(() => (location.hash = '#/arc-length-table'));
   const arcTable = section(page, 'arc-length-table');
   await expect(arcTable).toHaveClass(/present/);
-  await expect(arcTable.locator('.plot .legend li')).toContainText(['length L − L_N', 'position, linear lookup', 'position, + 1 Newton step', 'precise']);
-  await expect(arcTable.locator('.readout-line', { hasText: 'Position off by' })).toContainText('N = 10: 6.0 × 10⁻² m');
-  await expect(arcTable.locator('.readout-line', { hasText: 'After one Newton step' })).toContainText('4.0 × 10⁻³ m');
+  await expect(arcTable.locator('.plot .legend li')).toContainText([
+    'length L − L_N',
+    'position, linear lookup',
+    'position, + 1 Newton step',
+    'precise',
+  ]);
+  await expect(arcTable.locator('.readout-line', { hasText: 'Position off by' })).toContainText(
+    'N = 10: 6.0 × 10⁻² m',
+  );
+  await expect(arcTable.locator('.readout-line', { hasText: 'After one Newton step' })).toContainText(
+    '4.0 × 10⁻³ m',
+  );
 
   await page.evaluate(() => (location.hash = '#/arc-length-lookup'));
   const lookup = section(page, 'arc-length-lookup');
@@ -106,12 +134,19 @@ test('speed slides: labelled jumps after the reveal, an a axis that ranges itsel
   const k5 = await centre(pipe.getByRole('slider', { name: 'key 5' }));
   const [a, b] = [ARC_KEYS[0]!, ARC_KEYS[4]!];
   const scale = (k5[0] - k1[0]) / (b[0]! - a[0]!);
-  const screen = (p: readonly number[]): [number, number] => [k1[0] + (p[0]! - a[0]!) * scale, k1[1] - (p[1]! - a[1]!) * scale];
+  const screen = (p: readonly number[]): [number, number] => [
+    k1[0] + (p[0]! - a[0]!) * scale,
+    k1[1] - (p[1]! - a[1]!) * scale,
+  ];
   const motion = moveAlong(catmullRomSpline(ARC_KEYS), sineEase, { samples: 20 });
 
   // Start from t = 0.5, where P is clear of every key: a key's handle and its touch area lie above the
   // object (the keys are the state), so a press beside a key takes the key.
-  const clearOfKeys = Math.min(...ARC_KEYS.map((k) => Math.hypot(...([0, 1] as const).map((i) => screen(motion(0.5))[i] - screen(k)[i]))));
+  const clearOfKeys = Math.min(
+    ...ARC_KEYS.map((k) =>
+      Math.hypot(...([0, 1] as const).map((i) => screen(motion(0.5))[i] - screen(k)[i])),
+    ),
+  );
   expect(clearOfKeys).toBeGreaterThan(40);
   await bar.locator('.clock-scrub').fill('0.5'); // the clock bar's scrub pauses
   await expect(object).toHaveAttribute('aria-valuenow', '0.50');
@@ -125,7 +160,9 @@ test('speed slides: labelled jumps after the reveal, an a axis that ranges itsel
   expect(Math.hypot(ox - target[0], oy - target[1])).toBeLessThan(2);
   const p = motion(t);
   const typeset = (v: number): string => v.toFixed(2).replace('-', '−').replace('.', '\\.'); // KaTeX's minus
-  await expect(pipe.locator('.arc-chain')).toContainText(new RegExp(`\\(\\s*${typeset(p[0]!)}\\s*,\\s*${typeset(p[1]!)}\\s*\\)`));
+  await expect(pipe.locator('.arc-chain')).toContainText(
+    new RegExp(`\\(\\s*${typeset(p[0]!)}\\s*,\\s*${typeset(p[1]!)}\\s*\\)`),
+  );
 
   // A key on a slider while the clock plays pauses it, as a drag does (a drag of a moving target would
   // race the clock). Then the table's cursor: s*/L = 0.8 on its x axis (the view spans s/L from 0 to 1).
@@ -152,6 +189,8 @@ test('speed slides: labelled jumps after the reveal, an a axis that ranges itsel
   await page.keyboard.press('Shift+ArrowRight');
   expect(await clockT(sbar)).toBeCloseTo(0.13, 6);
   await expect(cursor).toHaveAttribute('aria-valuenow', '0.13');
-  expect(await page.evaluate(() => (window as unknown as { __deck: { slide(): string } }).__deck.slide())).toBe('sine-ease');
+  expect(
+    await page.evaluate(() => (window as unknown as { __deck: { slide(): string } }).__deck.slide()),
+  ).toBe('sine-ease');
   expectClean(problems);
 });

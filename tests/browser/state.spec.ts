@@ -1,4 +1,14 @@
-import { currentSlide, expect, expectClean, memory, open, openSpeaker, params, section, test } from './fixtures';
+import {
+  currentSlide,
+  expect,
+  expectClean,
+  memory,
+  open,
+  openSpeaker,
+  params,
+  section,
+  test,
+} from './fixtures';
 
 test('a mouse drag moves a key and redraws its curve; the permalink follows', async ({ page, problems }) => {
   await open(page, '#/keyframing');
@@ -16,11 +26,16 @@ test('a mouse drag moves a key and redraws its curve; the permalink follows', as
   expect(after.keys[0]![0]!).toBeGreaterThan(before.keys[0]![0]! + 0.05);
   expect(after.keys[0]![1]!).toBeGreaterThan(before.keys[0]![1]! + 0.05);
   expect((await view.screenshot()).equals(shot)).toBe(false);
-  await expect.poll(() => page.evaluate(() => location.hash), { timeout: 3000 }).toMatch(/^#\/keyframing\?keys=/);
+  await expect
+    .poll(() => page.evaluate(() => location.hash), { timeout: 3000 })
+    .toMatch(/^#\/keyframing\?keys=/);
   expectClean(problems);
 });
 
-test('the keyboard moves a handle and updates its aria-valuetext; Ctrl+Z undoes it', async ({ page, problems }) => {
+test('the keyboard moves a handle and updates its aria-valuetext; Ctrl+Z undoes it', async ({
+  page,
+  problems,
+}) => {
   await open(page, '#/keyframing');
   const handle = section(page, 'keyframing').locator('.handle').nth(1);
   await expect(handle).toHaveAttribute('aria-label', 'key 2');
@@ -64,14 +79,20 @@ test('a permalink reload restores the state exactly', async ({ page, problems })
 });
 
 test('hostile permalinks fall back to defaults field by field', async ({ page, problems }) => {
-  await open(page, `#/keyframing?inbetweens=1e309&onion=%E0%A4%A&keys=NaN,1;2&__proto__=x&${'a'.repeat(20000)}`);
+  await open(
+    page,
+    `#/keyframing?inbetweens=1e309&onion=%E0%A4%A&keys=NaN,1;2&__proto__=x&${'a'.repeat(20000)}`,
+  );
   expect(await params(page)).toMatchObject({ inbetweens: 3, onion: true });
   await open(page, '#/keyframing?inbetweens=99');
   expect(await params(page)).toMatchObject({ inbetweens: 12 });
   expectClean(problems);
 });
 
-test('two windows mirror a drag through BroadcastChannel (speaker view and projector)', async ({ context, problems }) => {
+test('two windows mirror a drag through BroadcastChannel (speaker view and projector)', async ({
+  context,
+  problems,
+}) => {
   const audience = await context.newPage();
   await open(audience, '#/keyframing');
   const speaker = await openSpeaker(audience);
@@ -81,14 +102,19 @@ test('two windows mirror a drag through BroadcastChannel (speaker view and proje
   await handle.focus();
   await speaker.keyboard.press('Shift+ArrowUp');
   const moved = (await params(speaker)) as { keys: number[][] };
-  await expect.poll(async () => ((await params(audience)) as { keys: number[][] }).keys[0]).toEqual(moved.keys[0]);
+  await expect
+    .poll(async () => ((await params(audience)) as { keys: number[][] }).keys[0])
+    .toEqual(moved.keys[0]);
   // And the slide follows the other way.
   await audience.keyboard.press('ArrowLeft');
   await expect.poll(() => currentSlide(speaker)).toBe('title');
   expectClean(problems);
 });
 
-test('a WebGL context lost: still pictures and a note meanwhile; restored: the drawing comes back without reload', async ({ page, problems }) => {
+test('a WebGL context lost: still pictures and a note meanwhile; restored: the drawing comes back without reload', async ({
+  page,
+  problems,
+}) => {
   await open(page, '#/keyframing');
   const view = section(page, 'keyframing').locator('.panel-view');
   await page.evaluate(() => {
@@ -99,15 +125,21 @@ test('a WebGL context lost: still pictures and a note meanwhile; restored: the d
   // Lost (for good, as far as anyone knows yet): a Canvas 2D picture of the same slide, and why.
   const s = section(page, 'keyframing');
   await expect(s.locator('.webgl-lost-message')).toContainText('The graphics context was lost');
-  const colours = await s.locator('canvas.fallback-2d').first().evaluate((c: HTMLCanvasElement) => {
-    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
-    const seen = new Set<number>();
-    for (let i = 0; i < d.length; i += 4 * 97) seen.add((d[i]! << 16) | (d[i + 1]! << 8) | d[i + 2]!);
-    return seen.size;
-  });
+  const colours = await s
+    .locator('canvas.fallback-2d')
+    .first()
+    .evaluate((c: HTMLCanvasElement) => {
+      const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+      const seen = new Set<number>();
+      for (let i = 0; i < d.length; i += 4 * 97) seen.add((d[i]! << 16) | (d[i + 1]! << 8) | d[i + 2]!);
+      return seen.size;
+    });
   expect(colours).toBeGreaterThan(3);
   // The note sits under the picture, not over it.
-  const [note, pic] = [await s.locator('.webgl-lost-message').first().boundingBox(), await view.first().boundingBox()];
+  const [note, pic] = [
+    await s.locator('.webgl-lost-message').first().boundingBox(),
+    await view.first().boundingBox(),
+  ];
   expect(note!.y).toBeGreaterThanOrEqual(pic!.y + pic!.height - 1);
   await page.evaluate(() => (window as unknown as { __lose: WEBGL_lose_context }).__lose.restoreContext());
   await expect(s.locator('.webgl-lost-message')).toHaveCount(0);
@@ -116,7 +148,9 @@ test('a WebGL context lost: still pictures and a note meanwhile; restored: the d
   await page.keyboard.press('l'); // step the clock: a redraw
   await page.waitForTimeout(300);
   const withCanvas = await view.screenshot();
-  await page.evaluate(() => document.querySelector<HTMLElement>('.gl-canvas')!.style.setProperty('visibility', 'hidden'));
+  await page.evaluate(() =>
+    document.querySelector<HTMLElement>('.gl-canvas')!.style.setProperty('visibility', 'hidden'),
+  );
   expect((await view.screenshot()).equals(withCanvas)).toBe(false);
   expect(problems.page).toEqual([]);
 });

@@ -32,7 +32,13 @@ async function axePage(page: Page): Promise<string[]> {
       { resultTypes: ['violations'] },
     ),
   )) as { violations: { id: string; help: string; nodes: { target: string[] }[] }[] };
-  return r.violations.map((v) => `${v.id}: ${v.help} at ${v.nodes.map((n) => n.target.join(' ')).slice(0, 3).join(', ')}`);
+  return r.violations.map(
+    (v) =>
+      `${v.id}: ${v.help} at ${v.nodes
+        .map((n) => n.target.join(' '))
+        .slice(0, 3)
+        .join(', ')}`,
+  );
 }
 
 /** Every section whose demo area is on screen has its demo mounted (the chunks load asynchronously). */
@@ -65,20 +71,27 @@ async function tableProblems(page: Page): Promise<{ seen: string[]; problems: st
     for (const t of document.querySelectorAll<HTMLTableElement>('.study-body table')) {
       const id = t.closest<HTMLElement>('.study-slide')!.dataset.slide!;
       seen.push(id);
-      if (t.scrollWidth > t.clientWidth + 1) out.push(`${id}: a table scrolls sideways (${t.scrollWidth} > ${t.clientWidth})`);
+      if (t.scrollWidth > t.clientWidth + 1)
+        out.push(`${id}: a table scrolls sideways (${t.scrollWidth} > ${t.clientWidth})`);
       if (!t.classList.contains('arc-table')) continue;
       const box = t.closest<HTMLElement>('.arc-table-box')!;
       const body = t.closest<HTMLElement>('.study-body')!;
-      if (box.scrollHeight > box.clientHeight + 1) out.push(`${id}: the table box cuts the table off (${box.scrollHeight} > ${box.clientHeight})`);
+      if (box.scrollHeight > box.clientHeight + 1)
+        out.push(`${id}: the table box cuts the table off (${box.scrollHeight} > ${box.clientHeight})`);
       const tw = t.getBoundingClientRect().width;
       const bw = body.getBoundingClientRect().width;
-      if (tw < 0.85 * bw) out.push(`${id}: the table is ${tw.toFixed(0)} px wide in a ${bw.toFixed(0)} px column`);
+      if (tw < 0.85 * bw)
+        out.push(`${id}: the table is ${tw.toFixed(0)} px wide in a ${bw.toFixed(0)} px column`);
       const bottom = box.getBoundingClientRect().bottom;
       for (const tr of t.querySelectorAll<HTMLElement>('tbody tr:not([hidden])'))
-        if (tr.getBoundingClientRect().bottom > bottom + 1) out.push(`${id}: row "${tr.textContent}" lies outside its box`);
-      if (id === 'arc-length-lookup' && t.querySelectorAll('tr.is-focus').length < 2) out.push(`${id}: the bracketing rows are not shown`);
+        if (tr.getBoundingClientRect().bottom > bottom + 1)
+          out.push(`${id}: row "${tr.textContent}" lies outside its box`);
+      if (id === 'arc-length-lookup' && t.querySelectorAll('tr.is-focus').length < 2)
+        out.push(`${id}: the bracketing rows are not shown`);
       const td = t.querySelector('td')!;
-      const px = parseFloat(getComputedStyle(td).fontSize) * ((td as HTMLElement & { currentCSSZoom?: number }).currentCSSZoom ?? 1);
+      const px =
+        parseFloat(getComputedStyle(td).fontSize) *
+        ((td as HTMLElement & { currentCSSZoom?: number }).currentCSSZoom ?? 1);
       if (px < 14) out.push(`${id}: table numbers at ${px.toFixed(1)} px`);
     }
     return { seen, problems: out };
@@ -94,7 +107,10 @@ async function heapMiB(page: Page, cdp: { send(m: string): Promise<unknown> }): 
 test.describe('on a phone', () => {
   test.use({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, hasTouch: true, isMobile: true });
 
-  test('opens as the study view; scrolling through mounts and gives back demos, one WebGL context, heap back near baseline', async ({ page, problems }) => {
+  test('opens as the study view; scrolling through mounts and gives back demos, one WebGL context, heap back near baseline', async ({
+    page,
+    problems,
+  }) => {
     test.setTimeout(240_000);
     // No view asked for: a phone gets the study view.
     await page.goto('./');
@@ -135,11 +151,16 @@ test.describe('on a phone', () => {
       const clocks = await page.evaluate(() => {
         const s = (window as unknown as { __study: StudyProbe }).__study;
         const off = (id: string): boolean => {
-          const b = document.querySelector(`section[data-slide="${id}"] .study-body`)!.getBoundingClientRect();
+          const b = document
+            .querySelector(`section[data-slide="${id}"] .study-body`)!
+            .getBoundingClientRect();
           return b.bottom <= 0 || b.top >= window.innerHeight;
         };
         const m = s.mounted();
-        return { offPlaying: m.filter((id) => off(id) && s.playing(id)), onPlaying: m.filter((id) => !off(id) && s.playing(id)) };
+        return {
+          offPlaying: m.filter((id) => off(id) && s.playing(id)),
+          onPlaying: m.filter((id) => !off(id) && s.playing(id)),
+        };
       });
       expect(clocks.offPlaying, `demos playing out of the window at y = ${y}`).toEqual([]);
       playedOnScreen += clocks.onPlaying.length;
@@ -157,7 +178,12 @@ test.describe('on a phone', () => {
       }
     }
     expect(drewHermite).toBe(true);
-    expect([...tablesSeen].sort(), 'the tables looked at').toEqual(['arc-length-lookup', 'arc-length-table', 'curves-summary', 'sine-vs-parabolic']);
+    expect([...tablesSeen].sort(), 'the tables looked at').toEqual([
+      'arc-length-lookup',
+      'arc-length-table',
+      'curves-summary',
+      'sine-vs-parabolic',
+    ]);
     expect([...tables], 'tables on a phone').toEqual([]);
     expect(playedOnScreen, 'autoplaying demos play while on screen').toBeGreaterThan(5);
     const down = await study(page, (s) => ({ log: s.log(), mounted: s.mounted(), stages: s.stages() }));
@@ -171,12 +197,18 @@ test.describe('on a phone', () => {
     // Back to the top: the far demos are given back, the GPU resources and the heap with them.
     await page.evaluate(() => window.scrollTo(0, 0));
     await settled(page);
-    await page.waitForFunction((last) => !(window as unknown as { __study: StudyProbe }).__study.mounted().includes(last), ids.at(-1)!);
+    await page.waitForFunction(
+      (last) => !(window as unknown as { __study: StudyProbe }).__study.mounted().includes(last),
+      ids.at(-1)!,
+    );
     const mem1 = await study(page, (s) => s.memory());
     expect(mem1.geometries, 'geometries back at the top').toBeLessThanOrEqual(mem0.geometries);
     expect(mem1.textures, 'textures back at the top').toBeLessThanOrEqual(mem0.textures);
     const heap1 = await heapMiB(page, cdp);
-    test.info().annotations.push({ type: 'figures', description: `heap ${heap0.toFixed(2)} → ${heap1.toFixed(2)} MiB; at most ${most} demos mounted; ${down.log.mounts} mounts, ${down.log.unmounts} unmounts on the way down` });
+    test.info().annotations.push({
+      type: 'figures',
+      description: `heap ${heap0.toFixed(2)} → ${heap1.toFixed(2)} MiB; at most ${most} demos mounted; ${down.log.mounts} mounts, ${down.log.unmounts} unmounts on the way down`,
+    });
     console.log(test.info().annotations.at(-1)!.description);
     // Within 8 MiB of the page before scrolling; the demos' code, fetched on the way, stays.
     expect(heap1 - heap0, `heap ${heap0.toFixed(1)} → ${heap1.toFixed(1)} MiB`).toBeLessThan(8);
@@ -186,7 +218,10 @@ test.describe('on a phone', () => {
   });
 });
 
-test('a deep link lands on its section with its state; the address follows the reading; answers open on a click; axe passes', async ({ page, problems }) => {
+test('a deep link lands on its section with its state; the address follows the reading; answers open on a click; axe passes', async ({
+  page,
+  problems,
+}) => {
   test.setTimeout(120_000);
   await page.setViewportSize({ width: 1366, height: 768 });
   // A mistyped id on arrival: the page says so, with the nearest id as a link (as the deck does).
@@ -202,7 +237,10 @@ test('a deep link lands on its section with its state; the address follows the r
   await page.goto('./?view=study#/hermite?component=y');
   await page.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
   // one page, no slides to turn: neither reveal.js nor its stylesheet (deck/present/runtime.ts)
-  expect(fetched.filter((u) => /reveal/i.test(u)), 'reveal fetched by the study view').toEqual([]);
+  expect(
+    fetched.filter((u) => /reveal/i.test(u)),
+    'reveal fetched by the study view',
+  ).toEqual([]);
   expect(await page.locator('style[data-reveal-css]').count()).toBe(0);
   const hermite = page.locator('section[data-slide="hermite"]');
   const top = (await hermite.boundingBox())!.y;
@@ -213,7 +251,10 @@ test('a deep link lands on its section with its state; the address follows the r
   await expect.poll(async () => (await study(page, (s) => s.params('hermite')))?.component).toBe('y');
   await expect(hermite.locator('input[type="radio"][value="y"]')).toBeChecked();
   expect(await page.evaluate(() => location.hash)).toBe('#/hermite?component=y');
-  await expect(page.locator('.study-switch')).toHaveAttribute('href', /\?view=slides#\/hermite\?component=y$/);
+  await expect(page.locator('.study-switch')).toHaveAttribute(
+    'href',
+    /\?view=slides#\/hermite\?component=y$/,
+  );
 
   // The question for the class: its answer hidden until the button is pressed (mouse, then keyboard).
   const q = hermite.locator('.study-question').first();
@@ -242,13 +283,20 @@ test('a deep link lands on its section with its state; the address follows the r
 
   // A link inside the page (the contents) to a section with a state: it goes there with that state.
   await page.evaluate(() => (location.hash = '#/hermite?component=x'));
-  await page.waitForFunction(() => (window as unknown as { __study: StudyProbe }).__study.params('hermite')?.component === 'x');
-  await expect.poll(async () => Math.abs((await hermite.boundingBox())!.y), { timeout: 10_000 }).toBeLessThan(40);
+  await page.waitForFunction(
+    () => (window as unknown as { __study: StudyProbe }).__study.params('hermite')?.component === 'x',
+  );
+  await expect
+    .poll(async () => Math.abs((await hermite.boundingBox())!.y), { timeout: 10_000 })
+    .toBeLessThan(40);
   await expect(hermite.locator('h2')).toBeFocused();
   // A change in the section being read is written back to the address, as the deck does.
   await hermite.locator('input[type="radio"][value="y"]').check();
   await page.waitForFunction(() => location.hash === '#/hermite?component=y');
-  await expect(page.locator('.study-switch')).toHaveAttribute('href', /\?view=slides#\/hermite\?component=y$/);
+  await expect(page.locator('.study-switch')).toHaveAttribute(
+    'href',
+    /\?view=slides#\/hermite\?component=y$/,
+  );
 
   // An id typed into the address bar: the notice, its link goes there without a history entry.
   await page.evaluate(() => (location.hash = '#/bezeir'));
@@ -272,6 +320,8 @@ test('a deep link lands on its section with its state; the address follows the r
   await expect(index.locator('li[data-exercise]')).toHaveCount(13);
   await index.locator('li[data-exercise="continuity-c2"] a').click();
   await expect.poll(() => study(page, (s) => s.reading())).toBe('continuity');
-  await expect(page.locator('section[data-slide="continuity"] .exercise[data-exercise="continuity-c2"]')).toHaveCount(1);
+  await expect(
+    page.locator('section[data-slide="continuity"] .exercise[data-exercise="continuity-c2"]'),
+  ).toHaveCount(1);
   expectClean(problems);
 });

@@ -26,14 +26,20 @@ test.afterAll(() => server.close());
 async function agreed(a: Page, b: Page): Promise<boolean> {
   const where = (p: Page): Promise<string> =>
     p.evaluate(() => {
-      const d = (window as unknown as { __deck: { slide(): string | null; step(): number | null; params(): unknown } }).__deck;
+      const d = (
+        window as unknown as { __deck: { slide(): string | null; step(): number | null; params(): unknown } }
+      ).__deck;
       return JSON.stringify([d.slide(), d.step(), d.params()]);
     });
   const [x, y] = await Promise.all([where(a), where(b)]);
   return x === y && !x.startsWith('[null');
 }
 
-test('only the speaker view and the window that opened it pair: a second tab, two embeds and a speaker view opened by hand stay apart', async ({ context, baseURL, problems }) => {
+test('only the speaker view and the window that opened it pair: a second tab, two embeds and a speaker view opened by hand stay apart', async ({
+  context,
+  baseURL,
+  problems,
+}) => {
   test.setTimeout(180_000);
   deckURL = baseURL!;
   const audience = await context.newPage();
@@ -46,7 +52,8 @@ test('only the speaker view and the window that opened it pair: a second tab, tw
   await course.goto(`http://localhost:${(server.address() as AddressInfo).port}/week3.html`);
   const e1 = course.frameLocator('#e1');
   const e2 = course.frameLocator('#e2');
-  for (const f of [e1, e2]) await expect(f.locator('html')).toHaveAttribute('data-ready', '1', { timeout: 30_000 });
+  for (const f of [e1, e2])
+    await expect(f.locator('html')).toHaveAttribute('data-ready', '1', { timeout: 30_000 });
 
   // The pair mirrors: → in the speaker view turns the audience window.
   await speaker.keyboard.press('ArrowRight');
@@ -63,7 +70,11 @@ test('only the speaker view and the window that opened it pair: a second tab, tw
   await expect(e1.locator('input[type=range]').first()).toHaveValue('12');
   await course.waitForTimeout(300); // would-be messages have had many frames to arrive
   await expect(e2.locator('input[type=range]').first()).toHaveValue('8');
-  expect(await e2.locator('html').evaluate(() => (window as unknown as { __deck: { slide(): string } }).__deck.slide())).toBe('lagrange-wiggle');
+  expect(
+    await e2
+      .locator('html')
+      .evaluate(() => (window as unknown as { __deck: { slide(): string } }).__deck.slide()),
+  ).toBe('lagrange-wiggle');
   expect(await currentSlide(audience)).toBe(there);
   expect(await currentSlide(other)).toBe('keyframing');
   // And the second tab's own → moves neither window of the pair.
@@ -80,7 +91,10 @@ test('only the speaker view and the window that opened it pair: a second tab, tw
   expectClean(problems);
 });
 
-test('a flood from the pair is applied at most once a frame, an unknown slide is ignored, → still works; → and ← at once converge', async ({ context, problems }) => {
+test('a flood from the pair is applied at most once a frame, an unknown slide is ignored, → still works; → and ← at once converge', async ({
+  context,
+  problems,
+}) => {
   test.setTimeout(180_000);
   const audience = await context.newPage();
   await open(audience, '#/keyframing');
@@ -91,7 +105,10 @@ test('a flood from the pair is applied at most once a frame, an unknown slide is
     w.__mounts = 0;
     w.__frames = 0;
     w.__counting = true;
-    new MutationObserver(() => w.__mounts++).observe(document.documentElement, { attributes: true, attributeFilter: ['data-slide'] });
+    new MutationObserver(() => w.__mounts++).observe(document.documentElement, {
+      attributes: true,
+      attributeFilter: ['data-slide'],
+    });
     const tick = (): void => {
       if (!w.__counting) return;
       w.__frames++;
@@ -103,7 +120,8 @@ test('a flood from the pair is applied at most once a frame, an unknown slide is
     const key = new URLSearchParams(location.search).get('pair')!;
     const ch = new BroadcastChannel(`keyframing-deck/${key}`);
     const ids = ['title', 'keyframing', 'hermite', 'bezier'];
-    for (let i = 0; i < 2000; i++) ch.postMessage({ type: 'slide', id: ids[i % 4], step: 0, sender: 'flood', key, seq: 1000 + i });
+    for (let i = 0; i < 2000; i++)
+      ch.postMessage({ type: 'slide', id: ids[i % 4], step: 0, sender: 'flood', key, seq: 1000 + i });
     ch.postMessage({ type: 'slide', id: 'hermite', step: 0, sender: 'flood', key, seq: 5000 });
     ch.postMessage({ type: 'slide', id: 'no-such-slide', step: 0, sender: 'flood', key, seq: 5001 });
     ch.close();
@@ -132,12 +150,15 @@ test('a flood from the pair is applied at most once a frame, an unknown slide is
   // → → on arrival: the second press shows a step of a slide still mounting; the other window
   // takes that step too.
   // (Pressed as soon as lagrange is mounted, while the next slide's demo is still being fetched.)
-  await audience.evaluate(() => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo('lagrange'));
+  await audience.evaluate(() =>
+    (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo('lagrange'),
+  );
   await audience.keyboard.press('ArrowRight');
   await audience.keyboard.press('ArrowRight');
   await expect.poll(() => agreed(audience, speaker), { timeout: 30_000 }).toBe(true);
-  expect(await audience.evaluate(() => (window as unknown as { __deck: { step(): number | null } }).__deck.step())).toBe(1);
+  expect(
+    await audience.evaluate(() => (window as unknown as { __deck: { step(): number | null } }).__deck.step()),
+  ).toBe(1);
   expect(await currentSlide(speaker)).toBe('lagrange-wiggle');
   expectClean(problems);
 });
-

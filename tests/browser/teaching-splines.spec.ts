@@ -2,13 +2,19 @@ import { drawsInside, expect, expectClean, open, params, section, test } from '.
 import { decodePng } from './lib/png';
 
 const goTo = (page: import('@playwright/test').Page, id: string): Promise<void> =>
-  page.evaluate((x) => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo(x), id);
+  page.evaluate(
+    (x) => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo(x),
+    id,
+  );
 
 /**
  * Issue 16's new pictures on the Hermite, Bézier, Catmull-Rom and continuity slides, on one page
  * load: each draws, reacts, and reads what src/math computes.
  */
-test('continuity κ(u), equal-u ticks, matrix entries, product step-through, hodograph', async ({ page, problems }) => {
+test('continuity κ(u), equal-u ticks, matrix entries, product step-through, hodograph', async ({
+  page,
+  problems,
+}) => {
   test.setTimeout(180_000);
   await open(page, '#/continuity');
   let s = section(page, 'continuity');
@@ -70,10 +76,14 @@ test('continuity κ(u), equal-u ticks, matrix entries, product step-through, hod
   await expect(s.locator('.world-label', { hasText: 'P′(0) × 1' })).toBeVisible();
   // every entry of the product is hit where it is shown (no KaTeX box over it), so hover reaches it
   const missed = await s.locator('[data-entry]').evaluateAll((es) =>
-    es.filter((e) => {
-      const r = e.getBoundingClientRect();
-      return document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2)?.closest('[data-entry]') !== e;
-    }).map((e) => (e as HTMLElement).dataset.entry),
+    es
+      .filter((e) => {
+        const r = e.getBoundingClientRect();
+        return (
+          document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2)?.closest('[data-entry]') !== e
+        );
+      })
+      .map((e) => (e as HTMLElement).dataset.entry),
   );
   expect(missed, 'entries covered by another box').toEqual([]);
   await s.locator('[data-entry="mb-0-0"]').hover();
@@ -95,7 +105,9 @@ async function handleGap(page: import('@playwright/test').Page, id: string): Pro
       return [r.left + r.width / 2, r.top + r.height / 2] as const;
     }),
   );
-  const hide = await page.addStyleTag({ content: '.handle, .world-label { visibility: hidden !important; }' });
+  const hide = await page.addStyleTag({
+    content: '.handle, .world-label { visibility: hidden !important; }',
+  });
   const shot = decodePng(await page.screenshot({ clip: box }));
   await hide.evaluate((s) => (s as Element).remove());
   let worst = 0;
@@ -105,14 +117,18 @@ async function handleGap(page: import('@playwright/test').Page, id: string): Pro
     for (let y = Math.max(0, Math.round(cy - 60)); y < Math.min(shot.height, cy + 60); y++)
       for (let x = Math.max(0, Math.round(cx - 60)); x < Math.min(shot.width, cx + 60); x++) {
         const o = 4 * (y * shot.width + x);
-        if (shot.rgba[o]! + shot.rgba[o + 1]! + shot.rgba[o + 2]! < 600) best = Math.min(best, Math.hypot(x - cx, y - cy));
+        if (shot.rgba[o]! + shot.rgba[o + 1]! + shot.rgba[o + 2]! < 600)
+          best = Math.min(best, Math.hypot(x - cx, y - cy));
       }
     worst = Math.max(worst, best);
   }
   return worst;
 }
 
-test('under load a fresh page draws the curve under its handles (bezier, hermite-blending, bezier-composite)', async ({ page, problems }) => {
+test('under load a fresh page draws the curve under its handles (bezier, hermite-blending, bezier-composite)', async ({
+  page,
+  problems,
+}) => {
   test.setTimeout(120_000);
   // A slow main thread: the layout settles over many frames while KaTeX, fonts and the side column arrive.
   const cdp = await page.context().newCDPSession(page);
@@ -124,7 +140,9 @@ test('under load a fresh page draws the curve under its handles (bezier, hermite
       await goTo(page, id);
     }
     // each handle's point is drawn: within 4 px of the ink (a 5 px curve through the point's centre)
-    await expect.poll(() => handleGap(page, id), { message: `${id}: handles on the picture`, timeout: 30_000 }).toBeLessThan(4);
+    await expect
+      .poll(() => handleGap(page, id), { message: `${id}: handles on the picture`, timeout: 30_000 })
+      .toBeLessThan(4);
   }
   expectClean(problems);
 });

@@ -5,17 +5,29 @@ import { currentSlide, expect, expectClean, open, params, section, test } from '
 test.use({ hasTouch: true });
 
 /** A one-finger swipe through the DevTools protocol, as a phone sends it. */
-async function swipe(page: Page, cdp: CDPSession, from: { x: number; y: number }, dx: number, dy = 0): Promise<void> {
+async function swipe(
+  page: Page,
+  cdp: CDPSession,
+  from: { x: number; y: number },
+  dx: number,
+  dy = 0,
+): Promise<void> {
   const at = (x: number, y: number) => [{ x, y, id: 1, radiusX: 4, radiusY: 4, force: 1 }];
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(from.x, from.y) });
   for (let i = 1; i <= 8; i++) {
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(from.x + (dx * i) / 8, from.y + (dy * i) / 8) });
+    await cdp.send('Input.dispatchTouchEvent', {
+      type: 'touchMove',
+      touchPoints: at(from.x + (dx * i) / 8, from.y + (dy * i) / 8),
+    });
   }
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
   await page.waitForTimeout(300);
 }
 
-test('a swipe turns the slide, except when it starts on a demo canvas or a handle', async ({ page, problems }) => {
+test('a swipe turns the slide, except when it starts on a demo canvas or a handle', async ({
+  page,
+  problems,
+}) => {
   await open(page, '#/keyframing');
   const cdp = await page.context().newCDPSession(page);
   const s = section(page, 'keyframing');
@@ -37,7 +49,10 @@ test('a swipe turns the slide, except when it starts on a demo canvas or a handl
   expectClean(problems);
 });
 
-test('in an embed (no reveal.js) a swipe steps the slide, except on a demo panel', async ({ page, problems }) => {
+test('in an embed (no reveal.js) a swipe steps the slide, except on a demo panel', async ({
+  page,
+  problems,
+}) => {
   await open(page, '#/bezier-composite', '?embed');
   const cdp = await page.context().newCDPSession(page);
   const s = section(page, 'bezier-composite');
@@ -68,11 +83,16 @@ test.describe('on a phone', () => {
         const r = h.getBoundingClientRect();
         return [r.x + r.width / 2, r.y + r.height / 2] as const;
       });
-      const labels = [...s.querySelectorAll<HTMLElement>('.panel-3d .world-label')].filter((l) => !l.hidden).map((l) => l.textContent);
+      const labels = [...s.querySelectorAll<HTMLElement>('.panel-3d .world-label')]
+        .filter((l) => !l.hidden)
+        .map((l) => l.textContent);
       return { o: { x: o.x, y: o.y, w: o.width, h: o.height }, centres, labels };
     });
 
-  test('space-curve: the 3-D view is square and fitted to the curve, handles a finger apart; on the projector the eye is the slide’s', async ({ page, problems }) => {
+  test('space-curve: the 3-D view is square and fitted to the curve, handles a finger apart; on the projector the eye is the slide’s', async ({
+    page,
+    problems,
+  }) => {
     await open(page, '#/space-curve', '?view=slides');
     await expect(page.locator('html')).toHaveClass(/\blayout-reflow\b/);
     const phone = await layout(page);
@@ -102,7 +122,14 @@ test.describe('on a phone', () => {
     camera.position.set(3.9, 2.5, 5.0);
     camera.lookAt(0, 0, 0);
     camera.updateMatrixWorld();
-    const keys = [[-0.9, -0.6, -0.5], [-0.4, 0.5, 0.6], [0.2, -0.2, 0.7], [0.6, 0.7, -0.1], [0.1, -0.2, -0.8], [0.85, -0.5, -0.3]];
+    const keys = [
+      [-0.9, -0.6, -0.5],
+      [-0.4, 0.5, 0.6],
+      [0.2, -0.2, 0.7],
+      [0.6, 0.7, -0.1],
+      [0.1, -0.2, -0.8],
+      [0.85, -0.5, -0.3],
+    ];
     for (const [i, k] of keys.entries()) {
       const v = new Vector3(k[0], k[1], k[2]).project(camera);
       const c = proj.centres[i]!;

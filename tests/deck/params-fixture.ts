@@ -1,7 +1,16 @@
 import { expect } from 'vitest';
 import { isDeepStrictEqual } from 'node:util';
 import fc from 'fast-check';
-import { bool, choice, int, num, points, type ParamField, type ParamSpec, type ParamValues } from '../../src/slides/kit/schema';
+import {
+  bool,
+  choice,
+  int,
+  num,
+  points,
+  type ParamField,
+  type ParamSpec,
+  type ParamValues,
+} from '../../src/slides/kit/schema';
 import { clampParams, defaults } from '../../src/deck/state/values';
 import { ON_GRID } from '../math/tolerances';
 
@@ -169,4 +178,3 @@ const queryFragment = fc.oneof(
   fc.string({ unit: 'binary', maxLength: 8 }),
 );
 export const queryLike = fc.array(queryFragment, { maxLength: 40 }).map((xs) => xs.join(''));
-

@@ -11,7 +11,9 @@ export function circle(c: readonly [number, number], r: number, start = 0): Curv
     const x = Math.min(1, Math.max(0, Number.isNaN(u) ? 0 : u));
     const a = start + w * x + (order * Math.PI) / 2; // each derivative turns by 90° and scales by w
     const k = R * Math.abs(w) ** order * Math.sign(w) ** order;
-    return order === 0 ? [c[0] + R * Math.cos(a), c[1] + R * Math.sin(a)] : [k * Math.cos(a), k * Math.sin(a)];
+    return order === 0
+      ? [c[0] + R * Math.cos(a), c[1] + R * Math.sin(a)]
+      : [k * Math.cos(a), k * Math.sin(a)];
   };
   const into = <T extends NumericArray>(u: number, order: number, out: T, offset = 0): T => {
     const [x, y] = value(u, order);

@@ -11,7 +11,12 @@ describe('gridRange', () => {
 
   it("shows a blend leaving its keys' range: spatial keyframing's θ1 above every key's", () => {
     // the slide's markers and key θ1 (10°, 60°, −70°, 130°)
-    const markers = [[-1, -0.6, -0.6], [1, -0.6, -0.6], [0, -0.6, 1], [0, 0.9, 0]];
+    const markers = [
+      [-1, -0.6, -0.6],
+      [1, -0.6, -0.6],
+      [0, -0.6, 1],
+      [0, 0.9, 0],
+    ];
     const blend = spatialKeyframes(markers, [[10], [60], [-70], [130]]);
     const r = gridRange((x) => blend(x), [-1.2, -0.6, -1.2], [1.2, 1.2, 1.2], 12);
     expect(r.max[0]!).toBeGreaterThan(130); // overshoot: no key is above 130°

@@ -1,6 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { BEZIER, BEZIER_TO_HERMITE, HERMITE, catmullRom, catmullRomToHermite, matrix4, multiply4, productTerms } from '../../src/math';
+import {
+  BEZIER,
+  BEZIER_TO_HERMITE,
+  HERMITE,
+  catmullRom,
+  catmullRomToHermite,
+  matrix4,
+  multiply4,
+  productTerms,
+} from '../../src/math';
 import { IDENTITY } from './tolerances';
 
 describe('productTerms', () => {

@@ -7,7 +7,8 @@ import { beforeAll, describe, expect, it } from 'vitest';
  * process: no bundler, no DOM, no Vitest resolution) imports it by its package name through
  * `exports` and runs the README's three examples.
  */
-const node = (args: string[]): string => execFileSync(process.execPath, args, { cwd: 'packages/math', encoding: 'utf8' });
+const node = (args: string[]): string =>
+  execFileSync(process.execPath, args, { cwd: 'packages/math', encoding: 'utf8' });
 
 beforeAll(() => {
   execFileSync(process.execPath, ['scripts/build-lib.mjs'], { encoding: 'utf8' });
@@ -19,13 +20,17 @@ describe('keyframing-math, built', () => {
     expect(pkg.type).toBe('module');
     expect(pkg.exports).toMatchObject({ '.': { types: './dist/index.d.ts', default: './dist/index.js' } });
     expect(pkg.dependencies).toBeUndefined();
-    expect(readFileSync('packages/math/dist/index.d.ts', 'utf8')).toMatch(/export \* from '\.\/curves\/curves\.js'/);
+    expect(readFileSync('packages/math/dist/index.d.ts', 'utf8')).toMatch(
+      /export \* from '\.\/curves\/curves\.js'/,
+    );
   });
 
   it('loads in plain Node by its name, and every name the README lists exists', () => {
     const readme = readFileSync('packages/math/README.md', 'utf8');
     const table = readme.slice(readme.indexOf('## API'), readme.indexOf('## Examples'));
-    const names = [...new Set([...table.matchAll(/`([A-Za-z_][A-Za-z0-9_]*)/g)].map((m) => m[1]!))].filter((n) => !['dist', 'motion'].includes(n));
+    const names = [...new Set([...table.matchAll(/`([A-Za-z_][A-Za-z0-9_]*)/g)].map((m) => m[1]!))].filter(
+      (n) => !['dist', 'motion'].includes(n),
+    );
     const missing = node([
       '--input-type=module',
       '-e',

@@ -46,7 +46,9 @@ export class ClockMirror {
       c.seek(s.t);
       if (s.playing) c.play();
       else c.pause();
-      c.anchorAt(s.playing && s.anchor ? { phase: s.anchor.phase, at: s.anchor.wall - performance.timeOrigin } : null);
+      c.anchorAt(
+        s.playing && s.anchor ? { phase: s.anchor.phase, at: s.anchor.wall - performance.timeOrigin } : null,
+      );
     } finally {
       this.applying = false;
     }

@@ -21,7 +21,15 @@ export type SyncMessage =
   | { type: 'slide'; id: string; step: number; sender: string; key?: string; seq?: number }
   | { type: 'params'; id: string; values: unknown; sender: string; key?: string; seq?: number }
   | { type: 'hello'; sender: string; key?: string; seq?: number }
-  | { type: 'clock'; id: string; index: number; state: ClockState; sender: string; key?: string; seq?: number };
+  | {
+      type: 'clock';
+      id: string;
+      index: number;
+      state: ClockState;
+      sender: string;
+      key?: string;
+      seq?: number;
+    };
 
 /** One clock of a slide as the other window must show it (deck/channel/clock-sync.ts). */
 export interface ClockState {
@@ -40,11 +48,25 @@ function clockState(v: unknown): ClockState | null {
   if (typeof v !== 'object' || v === null) return null;
   const c = v as Record<string, unknown>;
   const finite = (x: unknown): x is number => typeof x === 'number' && Number.isFinite(x);
-  if (!finite(c.t) || !finite(c.speed) || typeof c.playing !== 'boolean' || typeof c.loop !== 'boolean') return null;
-  const state: ClockState = { t: Math.min(1, Math.max(0, c.t)), playing: c.playing, loop: c.loop, speed: Math.min(8, Math.max(0.01, c.speed)) };
+  if (!finite(c.t) || !finite(c.speed) || typeof c.playing !== 'boolean' || typeof c.loop !== 'boolean')
+    return null;
+  const state: ClockState = {
+    t: Math.min(1, Math.max(0, c.t)),
+    playing: c.playing,
+    loop: c.loop,
+    speed: Math.min(8, Math.max(0.01, c.speed)),
+  };
   const a = c.anchor as Record<string, unknown> | undefined;
   // A phase of at most an hour, a wall time after 2001: anything else is not a clock's.
-  if (typeof a === 'object' && a !== null && finite(a.phase) && finite(a.wall) && a.phase >= 0 && a.phase <= 3600 && a.wall > 1e12)
+  if (
+    typeof a === 'object' &&
+    a !== null &&
+    finite(a.phase) &&
+    finite(a.wall) &&
+    a.phase >= 0 &&
+    a.phase <= 3600 &&
+    a.wall > 1e12
+  )
     state.anchor = { phase: a.phase, wall: a.wall };
   return state;
 }
@@ -69,14 +91,29 @@ export function parseSyncMessage(data: unknown): SyncMessage | null {
   if (typeof d.key === 'string' && KEY_RE.test(d.key)) extra.key = d.key;
   if (typeof d.seq === 'number' && Number.isSafeInteger(d.seq) && d.seq >= 0) extra.seq = d.seq;
   const idOk = typeof d.id === 'string' && SLIDE_ID.test(d.id);
-  if (d.type === 'slide' && idOk && typeof d.step === 'number' && Number.isInteger(d.step) && d.step >= 0 && d.step < 100)
+  if (
+    d.type === 'slide' &&
+    idOk &&
+    typeof d.step === 'number' &&
+    Number.isInteger(d.step) &&
+    d.step >= 0 &&
+    d.step < 100
+  )
     return { type: 'slide', id: d.id as string, step: d.step, sender: d.sender, ...extra };
   if (d.type === 'params' && idOk && typeof d.values === 'object' && d.values !== null)
     return { type: 'params', id: d.id as string, values: d.values, sender: d.sender, ...extra };
   if (d.type === 'hello') return { type: 'hello', sender: d.sender, ...extra };
-  if (d.type === 'clock' && idOk && typeof d.index === 'number' && Number.isInteger(d.index) && d.index >= 0 && d.index < 16) {
+  if (
+    d.type === 'clock' &&
+    idOk &&
+    typeof d.index === 'number' &&
+    Number.isInteger(d.index) &&
+    d.index >= 0 &&
+    d.index < 16
+  ) {
     const state = clockState(d.state);
-    if (state) return { type: 'clock', id: d.id as string, index: d.index, state, sender: d.sender, ...extra };
+    if (state)
+      return { type: 'clock', id: d.id as string, index: d.index, state, sender: d.sender, ...extra };
   }
   return null;
 }
@@ -93,7 +130,10 @@ export function pairKeyFromSearch(search: string): string | null {
 /** 128 random bits as 22 URL-safe characters. */
 export function newPairKey(): string {
   const bytes = crypto.getRandomValues(new Uint8Array(16));
-  return btoa(String.fromCharCode(...bytes)).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+  return btoa(String.fromCharCode(...bytes))
+    .replace(/\+/g, '-')
+    .replace(/\//g, '_')
+    .replace(/=+$/, '');
 }
 
 /** The key this tab handed to its speaker view before a reload, or null. */
@@ -158,7 +198,10 @@ export class Sync {
   ) {
     this.schedule =
       opts.schedule ??
-      ((run) => (typeof requestAnimationFrame === 'function' ? requestAnimationFrame(() => run()) : setTimeout(run, 16)));
+      ((run) =>
+        typeof requestAnimationFrame === 'function'
+          ? requestAnimationFrame(() => run())
+          : setTimeout(run, 16));
     this.knows = opts.knows ?? (() => true);
     if (opts.key) this.pair(opts.key);
   }
@@ -176,7 +219,8 @@ export class Sync {
     this.key = KEY_RE.test(key) ? key : null;
     if (!this.key) return;
     try {
-      this.channel = typeof BroadcastChannel === 'function' ? new BroadcastChannel(`${CHANNEL}/${this.key}`) : null;
+      this.channel =
+        typeof BroadcastChannel === 'function' ? new BroadcastChannel(`${CHANNEL}/${this.key}`) : null;
     } catch {
       this.channel = null; // opaque origins (sandboxed frames) may refuse it: no mirroring there
     }
@@ -189,7 +233,10 @@ export class Sync {
     if ('id' in m && !this.knows(m.id)) return;
     this.clock = Math.max(this.clock, m.seq);
     const kind = kindOf(m);
-    if (m.type !== 'hello' && !later({ seq: m.seq, sender: m.sender }, this.stamps.get(kind) ?? { seq: -1, sender: '' }))
+    if (
+      m.type !== 'hello' &&
+      !later({ seq: m.seq, sender: m.sender }, this.stamps.get(kind) ?? { seq: -1, sender: '' })
+    )
       return;
     this.inbox.delete(kind); // re-inserted last: kinds are handed on in the order they last arrived
     this.inbox.set(kind, m);
@@ -206,7 +253,10 @@ export class Sync {
     for (const m of due) {
       // A change made here after the message arrived is later than it: the message lost.
       const kind = kindOf(m);
-      if (m.type !== 'hello' && !later({ seq: m.seq!, sender: m.sender }, this.stamps.get(kind) ?? { seq: -1, sender: '' }))
+      if (
+        m.type !== 'hello' &&
+        !later({ seq: m.seq!, sender: m.sender }, this.stamps.get(kind) ?? { seq: -1, sender: '' })
+      )
         continue;
       const before = this.stamps.get(kind);
       if (m.type !== 'hello') this.stamps.set(kind, { seq: m.seq!, sender: m.sender });

@@ -7,14 +7,22 @@ import { SLIDE_HEIGHT, SLIDE_WIDTH } from '../layout/layout-mode';
  * the 16:9 slide at the frame's width, so the answer depends on the width alone and setting it
  * cannot make the frame switch layout back and forth. Posted when it changes by a pixel or more.
  */
-export function postEmbedHeight(origin: string, o: { reflowing: () => boolean; margin: number }): { update(): void } {
+export function postEmbedHeight(
+  origin: string,
+  o: { reflowing: () => boolean; margin: number },
+): { update(): void } {
   let sent = -1;
   let frame = 0;
   const measure = (): number => {
     if (!o.reflowing()) return Math.ceil((window.innerWidth * SLIDE_HEIGHT) / SLIDE_WIDTH / (1 - o.margin));
     const section = document.querySelector<HTMLElement>('.reveal .slides > section.present');
     // The unknown-slide notice's band above the column (deck/url/unknown-slide.ts) takes its room too.
-    const band = parseFloat(getComputedStyle(document.querySelector('.has-unknown-slide') ?? document.body).getPropertyValue('--unknown-slide-band')) || 0;
+    const band =
+      parseFloat(
+        getComputedStyle(document.querySelector('.has-unknown-slide') ?? document.body).getPropertyValue(
+          '--unknown-slide-band',
+        ),
+      ) || 0;
     return section ? Math.ceil(section.getBoundingClientRect().height + band) : 0;
   };
   const send = (): void => {

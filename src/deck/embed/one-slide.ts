@@ -30,7 +30,16 @@ interface Options {
   keyboard?: Record<number, ((e: KeyboardEvent) => void) | null>;
 }
 
-const DEFAULTS: Options = { width: 1920, height: 1080, margin: 0.04, minScale: 0.2, maxScale: 2, disableLayout: false, help: true, touch: true };
+const DEFAULTS: Options = {
+  width: 1920,
+  height: 1080,
+  margin: 0.04,
+  minScale: 0.2,
+  maxScale: 2,
+  disableLayout: false,
+  help: true,
+  touch: true,
+};
 
 /** Keys that keep their meaning with Shift (Shift+Space: back; Shift+/: ?), as in reveal. */
 const SHIFT_KEYS = new Set([32, 37, 38, 39, 40, 63, 78, 80, 191]);
@@ -72,7 +81,8 @@ export class OneSlide implements DeckRuntime {
     this.layout();
     window.addEventListener('resize', () => this.layout());
     document.addEventListener('keydown', (e) => this.onKey(e));
-    if (this.config.touch) bindSwipe(el, (by) => (this.help ? undefined : by > 0 ? this.next() : this.prev()));
+    if (this.config.touch)
+      bindSwipe(el, (by) => (this.help ? undefined : by > 0 ? this.next() : this.prev()));
     el.classList.add('ready');
     this.dispatch('ready');
     return Promise.resolve();
@@ -152,7 +162,8 @@ export class OneSlide implements DeckRuntime {
     const vh = this.el.offsetHeight;
     const old = this.scale;
     if (this.config.disableLayout) {
-      for (const p of ['width', 'height', 'left', 'top', 'bottom', 'right', 'transform', 'zoom'] as const) slides.style[p] = '';
+      for (const p of ['width', 'height', 'left', 'top', 'bottom', 'right', 'transform', 'zoom'] as const)
+        slides.style[p] = '';
       this.scale = 1;
     } else {
       this.scale = revealScale(vw, vh, this.config);
@@ -189,7 +200,11 @@ export class OneSlide implements DeckRuntime {
     const code = e.keyCode;
     // A modifier the key does not use: not ours (Ctrl+R, Alt+Tab, …); Alt+arrow stays ours, as in
     // reveal (it would skip the steps to another slide: there is none, and the frame's history stays).
-    if (!((SHIFT_KEYS.has(code) && e.shiftKey) || e.altKey) && (e.shiftKey || e.altKey || e.ctrlKey || e.metaKey)) return;
+    if (
+      !((SHIFT_KEYS.has(code) && e.shiftKey) || e.altKey) &&
+      (e.shiftKey || e.altKey || e.ctrlKey || e.metaKey)
+    )
+      return;
     const isHelpKey = (code === 191 || code === 63) && e.shiftKey;
     if (this.help) {
       if (code === 27 || isHelpKey) {

@@ -35,7 +35,11 @@ export function resultMessage(detail: unknown): ResultMessage | null {
  * In an embed with a valid `report` origin inside a frame, forward every result event to the
  * parent. Returns whether it listens (false: no parameter, a bad one, not embedded, no parent).
  */
-export function installReporter(embed: boolean, search: string, target: Window | null = window.parent): boolean {
+export function installReporter(
+  embed: boolean,
+  search: string,
+  target: Window | null = window.parent,
+): boolean {
   const origin = reportOrigin(search);
   if (!embed || !origin || !target || target === window) return false;
   document.addEventListener(RESULT_EVENT, (e) => {

@@ -11,7 +11,8 @@ export const SWIPE_THRESHOLD = 40;
 export function bindSwipe(root: HTMLElement, turn: (by: 1 | -1) => void): void {
   let start: { x: number; y: number } | null = null;
   const prevented = (t: EventTarget | null): boolean =>
-    t instanceof Element && (t.closest('[data-prevent-swipe]') !== null || t.matches('video[controls], audio[controls]'));
+    t instanceof Element &&
+    (t.closest('[data-prevent-swipe]') !== null || t.matches('video[controls], audio[controls]'));
   root.addEventListener(
     'touchstart',
     (e) => {

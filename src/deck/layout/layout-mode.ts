@@ -42,7 +42,11 @@ export function projectorScale(width: number, height: number, margin: number): n
  * the fit, clamped to [minScale, maxScale], rounded to hundredths (reveal's layout(); the embed's
  * one-slide runtime lays the slide out with it exactly as reveal did).
  */
-export function revealScale(vw: number, vh: number, o: { width: number; height: number; margin: number; minScale: number; maxScale: number }): number {
+export function revealScale(
+  vw: number,
+  vh: number,
+  o: { width: number; height: number; margin: number; minScale: number; maxScale: number },
+): number {
   const fit = Math.min((vw * (1 - o.margin)) / o.width, (vh * (1 - o.margin)) / o.height);
   return Math.round(Math.min(Math.max(fit, o.minScale), o.maxScale) * 100) / 100;
 }
@@ -55,7 +59,8 @@ export function revealScale(vw: number, vh: number, o: { width: number; height: 
  */
 export function layoutMode(width: number, height: number, mode: Mode, margin = 0.04): LayoutMode {
   if (mode === 'speaker' || mode === 'print') return 'projector';
-  if (!(width > 0) || !(height > 0) || !Number.isFinite(width) || !Number.isFinite(height)) return 'projector';
+  if (!(width > 0) || !(height > 0) || !Number.isFinite(width) || !Number.isFinite(height))
+    return 'projector';
   if (width / height < MIN_PROJECTOR_ASPECT) return 'reflow';
   return projectorScale(width, height, margin) < MIN_PROJECTOR_SCALE ? 'reflow' : 'projector';
 }

@@ -15,7 +15,10 @@ export interface Navigable {
   availableFragments(): { prev: boolean; next: boolean };
 }
 
-export function reflowNav(host: HTMLElement, total: number): { el: HTMLElement; bind(deck: Navigable): void; update(): void } {
+export function reflowNav(
+  host: HTMLElement,
+  total: number,
+): { el: HTMLElement; bind(deck: Navigable): void; update(): void } {
   const nav = document.createElement('nav');
   nav.className = 'reflow-nav';
   nav.setAttribute('aria-label', 'Slides');

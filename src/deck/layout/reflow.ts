@@ -13,7 +13,10 @@ interface Configurable {
  * `layout-reflow` on the document root while reflowing (all reflow CSS is scoped under it), and
  * switches reveal's own scaling off then (`disableLayout`). `onChange` hears each later switch.
  */
-export function bindLayoutMode(mode: Mode, onChange: (m: LayoutMode) => void): { current(): LayoutMode; attach(deck: Configurable): void } {
+export function bindLayoutMode(
+  mode: Mode,
+  onChange: (m: LayoutMode) => void,
+): { current(): LayoutMode; attach(deck: Configurable): void } {
   const html = document.documentElement;
   let now: LayoutMode = 'projector';
   let deck: Configurable | null = null;

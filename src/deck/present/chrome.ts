@@ -1,4 +1,3 @@
-
 /** The small bar under each slide: Reset, Copy link, Copy embed code (or, embedded, a way out). */
 export interface ChromeActions {
   reset(): void;
@@ -49,13 +48,21 @@ export function slideToolbar(embed: boolean, a: ChromeActions): HTMLElement {
       bar.append(study);
     }
   } else {
-    const copyLink = button('Copy link', 'Copy a link to exactly this state', () => void copy(a.link(), copyLink));
-    const copyEmbed = button('Copy embed code', 'Copy an <iframe> for a course page', () =>
-      void copy(a.embedCode(), copyEmbed),
+    const copyLink = button(
+      'Copy link',
+      'Copy a link to exactly this state',
+      () => void copy(a.link(), copyLink),
+    );
+    const copyEmbed = button(
+      'Copy embed code',
+      'Copy an <iframe> for a course page',
+      () => void copy(a.embedCode(), copyEmbed),
     );
     if (a.json) {
-      const copyJson = button('Copy state', "Copy this slide's state as JSON (the same fields and values as the link)", () =>
-        void copy(a.json!(), copyJson),
+      const copyJson = button(
+        'Copy state',
+        "Copy this slide's state as JSON (the same fields and values as the link)",
+        () => void copy(a.json!(), copyJson),
       );
     }
   }
@@ -74,12 +81,14 @@ async function copy(text: string, from: HTMLElement): Promise<void> {
   setTimeout(() => (from.textContent = label), 1500);
 }
 
-
 /**
  * An embed's Back and Next through the slide's reveal steps (question, then answer): a course page
  * has no arrows and a reader no reason to know about →.
  */
-export function stepButtons(steps: number, o: { step(): number; stepTo(step: number): void; onStep(cb: (s: number) => void): void }): HTMLElement {
+export function stepButtons(
+  steps: number,
+  o: { step(): number; stepTo(step: number): void; onStep(cb: (s: number) => void): void },
+): HTMLElement {
   const group = document.createElement('div');
   group.className = 'step-buttons';
   group.setAttribute('role', 'group');
@@ -115,6 +124,9 @@ export function studyHelpLine(href: string): HTMLElement {
   const a = document.createElement('a');
   a.href = href;
   a.textContent = 'Read the whole lecture as one page (study view)';
-  p.append(a, document.createTextNode(': every slide with its demo and notes, for reading on your own or on a phone.'));
+  p.append(
+    a,
+    document.createTextNode(': every slide with its demo and notes, for reading on your own or on a phone.'),
+  );
   return p;
 }

@@ -26,7 +26,12 @@ export class CurrentSlide {
       /** The reveal step now shown, and a way to show another. */
       step: () => number;
       stepTo: (step: number) => void;
-      onChange: (slide: Slide<ParamSpec>, values: ParamValues<ParamSpec>, source: Source, committed: boolean) => void;
+      onChange: (
+        slide: Slide<ParamSpec>,
+        values: ParamValues<ParamSpec>,
+        source: Source,
+        committed: boolean,
+      ) => void;
     },
   ) {}
 
@@ -85,7 +90,13 @@ export class CurrentSlide {
     });
     // Embedded, a stepped slide (predict, then reveal) gets Back and Next: there are no arrows.
     if (this.o.embed && (slide.steps ?? 0) > 0)
-      bar.prepend(stepButtons(slide.steps ?? 0, { step: () => m.currentStep, stepTo: this.o.stepTo, onStep: (cb) => m.onStep(cb) }));
+      bar.prepend(
+        stepButtons(slide.steps ?? 0, {
+          step: () => m.currentStep,
+          stepTo: this.o.stepTo,
+          onStep: (cb) => m.onStep(cb),
+        }),
+      );
     body.append(bar);
     document.documentElement.dataset.slide = slide.id;
     return m;
@@ -100,7 +111,7 @@ export class CurrentSlide {
 
 /** Say where the demo would be that it could not be fetched (offline, or a new build replaced the old). */
 function unavailable(body: HTMLElement, err: unknown): void {
-  console.error('a slide\'s demo could not be loaded', err);
+  console.error("a slide's demo could not be loaded", err);
   const p = document.createElement('p');
   p.className = 'mount-error';
   p.textContent = 'This demo could not be loaded. Check the connection and reload the page.';

@@ -34,7 +34,14 @@ export function helpRows(mode: Mode): [keys: string, meaning: string][] {
     ['D', 'Dark / light theme'],
     ['Ctrl+Z', 'Undo the last change to the demo'],
   ];
-  if (mode === 'embed') return [...steps, ['F', 'Fullscreen (if the course page allows it)'], ...demo, ['?', 'This help'], ['Esc', 'Close this help']];
+  if (mode === 'embed')
+    return [
+      ...steps,
+      ['F', 'Fullscreen (if the course page allows it)'],
+      ...demo,
+      ['?', 'This help'],
+      ['Esc', 'Close this help'],
+    ];
   const rows: [string, string][] = [
     ['→ , ↓ , Space , PageDown , N', 'Next step, or the next slide'],
     ['← , ↑ , Shift+Space , PageUp , P', 'Previous step, or the previous slide'],

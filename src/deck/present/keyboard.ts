@@ -14,7 +14,16 @@ export function keyBelongsToControl(e: KeyboardEvent): boolean {
     return true; // range and text inputs use arrows, Home/End, PageUp/PageDown, letters
   }
   if (tag === 'SELECT') return true;
-  if (role === 'slider' || role === 'spinbutton') return e.key.startsWith('Arrow') || e.key === 'Home' || e.key === 'End' || e.key === 'PageUp' || e.key === 'PageDown' || e.key === 'Delete' || e.key === 'Backspace';
+  if (role === 'slider' || role === 'spinbutton')
+    return (
+      e.key.startsWith('Arrow') ||
+      e.key === 'Home' ||
+      e.key === 'End' ||
+      e.key === 'PageUp' ||
+      e.key === 'PageDown' ||
+      e.key === 'Delete' ||
+      e.key === 'Backspace'
+    );
   if (tag === 'BUTTON' || tag === 'A' || tag === 'SUMMARY' || role === 'button' || role === 'tab')
     return e.key === ' ' || e.key === 'Enter';
   return false;
@@ -51,7 +60,14 @@ export interface DeckKeyActions {
  */
 export function bindDeckKeys(a: DeckKeyActions): () => void {
   const onKey = (e: KeyboardEvent): void => {
-    if ((e.key === 'PageDown' || e.key === 'PageUp') && a.turn && !e.ctrlKey && !e.metaKey && !e.altKey && !e.shiftKey) {
+    if (
+      (e.key === 'PageDown' || e.key === 'PageUp') &&
+      a.turn &&
+      !e.ctrlKey &&
+      !e.metaKey &&
+      !e.altKey &&
+      !e.shiftKey
+    ) {
       if (!a.active()) return;
       e.preventDefault();
       e.stopPropagation();

@@ -34,7 +34,10 @@ export class OverviewPictures {
     const run = ++this.run;
     this.pictureCurrent();
     await katexReady();
-    const here = Math.max(0, this.o.slides.findIndex((s) => s.id === this.o.current()?.slide.id));
+    const here = Math.max(
+      0,
+      this.o.slides.findIndex((s) => s.id === this.o.current()?.slide.id),
+    );
     const order = [...this.o.slides].sort(
       (a, b) => Math.abs(this.o.slides.indexOf(a) - here) - Math.abs(this.o.slides.indexOf(b) - here),
     );
@@ -81,7 +84,10 @@ export class OverviewPictures {
     this.open = false;
     this.run++;
     for (const body of this.o.bodies.values()) if (holdsThumbnail(body)) body.replaceChildren();
-    this.o.current()?.body.querySelectorAll('img.panel-snapshot').forEach((img) => img.remove());
+    this.o
+      .current()
+      ?.body.querySelectorAll('img.panel-snapshot')
+      .forEach((img) => img.remove());
   }
 
   /** Forget every picture (the theme changed its colours). */

@@ -5,7 +5,10 @@ import type { Slide } from '../../slides/types';
  * The reveal.js DOM of the deck: one `<section>` per slide with its title and an empty body the
  * slide mounts into when shown, and one hidden fragment per reveal step (question, then answer).
  */
-export function buildSections(slides: readonly Slide<ParamSpec>[]): { reveal: HTMLElement; bodies: Map<string, HTMLElement> } {
+export function buildSections(slides: readonly Slide<ParamSpec>[]): {
+  reveal: HTMLElement;
+  bodies: Map<string, HTMLElement>;
+} {
   const reveal = document.createElement('div');
   reveal.className = 'reveal';
   const slidesEl = document.createElement('div');

@@ -43,7 +43,8 @@ export function panelColours(stage: Stage, shared: SharedRenderer | null): numbe
       if (y < 0 || y >= canvas.height) continue;
       gl.readPixels(x0, y, x1 - x0, 1, gl.RGBA, gl.UNSIGNED_BYTE, row);
       // Every pixel of the row: a thin curve or a small dot crosses a row, not a grid of points.
-      for (let k = 0; k < row.length; k += 4) colours.add(row[k]! | (row[k + 1]! << 8) | (row[k + 2]! << 16) | (row[k + 3]! * 0x1000000));
+      for (let k = 0; k < row.length; k += 4)
+        colours.add(row[k]! | (row[k + 1]! << 8) | (row[k + 2]! << 16) | (row[k + 3]! * 0x1000000));
     }
     return colours.size;
   }

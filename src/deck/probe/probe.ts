@@ -40,7 +40,15 @@ export function installProbe(src: {
       /** The first clock's phase (s into its cycle), the wall time (ms) of the frame it was computed for, its cycle (s). */
       clock: () => {
         const c = clocks()[0];
-        return c ? { phase: c.phase, wall: performance.timeOrigin + c.frameAt, cycle: c.duration + (c.loop ? c.hold : 0), speed: c.speed, playing: c.playing } : null;
+        return c
+          ? {
+              phase: c.phase,
+              wall: performance.timeOrigin + c.frameAt,
+              cycle: c.duration + (c.loop ? c.hold : 0),
+              speed: c.speed,
+              playing: c.playing,
+            }
+          : null;
       },
       goTo: (id: string) => src.goTo(id).then(() => undefined),
       /** Colours each panel of the slide shows, drawn now (1 or 0: blank). */

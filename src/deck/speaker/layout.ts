@@ -53,7 +53,11 @@ export class NextSlidePicture {
       () =>
         void this.pictures.still(upcoming).then((still) => {
           const body = this.bodyOf(upcoming.id);
-          this.speaker.nextPicture(upcoming.id, still, body && { className: body.className, style: body.style.cssText });
+          this.speaker.nextPicture(
+            upcoming.id,
+            still,
+            body && { className: body.className, style: body.style.cssText },
+          );
         }),
       SETTLE_MS,
     );

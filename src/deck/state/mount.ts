@@ -37,7 +37,11 @@ export class Mounted {
   ) {
     const state = new SlideState(slide.params, opts.initial);
     this.state = state;
-    this.stage = new Stage(opts.shared, { reducedMotion: opts.reducedMotion, print: opts.print, group: opts.group });
+    this.stage = new Stage(opts.shared, {
+      reducedMotion: opts.reducedMotion,
+      print: opts.print,
+      group: opts.group,
+    });
     this.step = opts.step;
     if (opts.onChange) state.listen(opts.onChange);
     const currentStep = (): number => this.step;

@@ -1,4 +1,11 @@
-import type { IntField, NumberField, ParamField, ParamSpec, ParamValues, PointsField } from '../../slides/kit/schema';
+import type {
+  IntField,
+  NumberField,
+  ParamField,
+  ParamSpec,
+  ParamValues,
+  PointsField,
+} from '../../slides/kit/schema';
 
 /**
  * The value rules of a slide's state: quantise, clamp, defaults, equality, and the one cross-field
@@ -42,7 +49,8 @@ function quantise(field: NumberField | IntField, x: number): number {
   return clamp(q, min, max) + 0; // + 0 turns -0 into 0
 }
 
-const coord = (field: PointsField, c: number): number => clamp(toGrid(clamp(c, field.min, field.max)), field.min, field.max) + 0;
+const coord = (field: PointsField, c: number): number =>
+  clamp(toGrid(clamp(c, field.min, field.max)), field.min, field.max) + 0;
 
 /**
  * Each coordinate like an unstepped number; a list exactly equal to the default stays the default.
@@ -51,7 +59,11 @@ const coord = (field: PointsField, c: number): number => clamp(toGrid(clamp(c, f
  */
 function quantisePoints(field: PointsField, raw: readonly (readonly number[])[]): number[][] {
   if (valueEqual(field, raw, field.default)) return raw.map((p) => p.map((c) => c + 0));
-  return raw.map((p) => (p.every((c) => coord(field, c) === c && !Object.is(c, -0)) ? (p as number[]) : p.map((c) => coord(field, c))));
+  return raw.map((p) =>
+    p.every((c) => coord(field, c) === c && !Object.is(c, -0))
+      ? (p as number[])
+      : p.map((c) => coord(field, c)),
+  );
 }
 
 function copyDefault(field: ParamField): AnyValue {
@@ -59,7 +71,10 @@ function copyDefault(field: ParamField): AnyValue {
 }
 
 /** Values built field by field; a field `value` leaves undefined gets (a copy of) its default. */
-export function valuesFrom<S extends ParamSpec>(spec: S, value: (key: string, field: ParamField) => AnyValue | undefined): ParamValues<S> {
+export function valuesFrom<S extends ParamSpec>(
+  spec: S,
+  value: (key: string, field: ParamField) => AnyValue | undefined,
+): ParamValues<S> {
   // Object.fromEntries defines own data properties: even a spec key "__proto__" cannot touch a prototype.
   return Object.fromEntries(
     Object.keys(spec).map((key) => {
@@ -125,7 +140,9 @@ export function clampParams<S extends ParamSpec>(spec: S, input: unknown): Param
   }
   const values = valuesFrom(spec, (key, field) => {
     try {
-      return !Object.hasOwn(input, key) ? undefined : clampValue(field, (input as Record<string, unknown>)[key]);
+      return !Object.hasOwn(input, key)
+        ? undefined
+        : clampValue(field, (input as Record<string, unknown>)[key]);
     } catch {
       return undefined;
     }
@@ -138,7 +155,11 @@ export function clampParams<S extends ParamSpec>(spec: S, input: unknown): Param
  * same arrays), then `atLeast` pairs put in order, the field just moved pushing the other along.
  * A key the spec does not have is ignored.
  */
-export function applyPatch<S extends ParamSpec>(spec: S, current: ParamValues<S>, patch: Partial<ParamValues<S>>): ParamValues<S> {
+export function applyPatch<S extends ParamSpec>(
+  spec: S,
+  current: ParamValues<S>,
+  patch: Partial<ParamValues<S>>,
+): ParamValues<S> {
   const next = { ...current } as Record<string, AnyValue>;
   const moved = new Set<string>();
   for (const key of Object.keys(patch)) {
@@ -180,7 +201,11 @@ function wellFormed(field: ParamField, v: AnyValue): boolean {
  * pushed up to it; otherwise lo comes down to hi), so a slider never fights the hand and a URL with
  * the two crossed opens at hi, hi.
  */
-export function inOrder<S extends ParamSpec>(spec: S, values: ParamValues<S>, moved: ReadonlySet<string>): ParamValues<S> {
+export function inOrder<S extends ParamSpec>(
+  spec: S,
+  values: ParamValues<S>,
+  moved: ReadonlySet<string>,
+): ParamValues<S> {
   const v = values as Record<string, AnyValue>;
   for (const [hi, field] of Object.entries(spec)) {
     if (field.kind !== 'number' || field.atLeast === undefined) continue;

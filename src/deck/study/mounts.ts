@@ -42,7 +42,12 @@ export class StudyMounts {
       announce: (text: string) => void;
       /** A link to `id` in state `query` (Copy link). */
       link: (id: string, query: string) => string;
-      onChange: (slide: Slide<ParamSpec>, values: ParamValues<ParamSpec>, source: Source, committed: boolean) => void;
+      onChange: (
+        slide: Slide<ParamSpec>,
+        values: ParamValues<ParamSpec>,
+        source: Source,
+        committed: boolean,
+      ) => void;
     },
   ) {
     for (const s of o.slides) this.byBody.set(o.bodies.get(s.id)!, s);
@@ -134,7 +139,7 @@ export class StudyMounts {
     try {
       mount = await slide.load();
     } catch (err) {
-      console.error('a slide\'s demo could not be loaded', err);
+      console.error("a slide's demo could not be loaded", err);
       const p = document.createElement('p');
       p.className = 'mount-error';
       p.textContent = 'This demo could not be loaded. Check the connection and reload the page.';

@@ -39,7 +39,10 @@ function closing(text: string, open: number): number {
 
 /** "and: where is …" → "Where is …": a question read on its own. */
 function asQuestion(s: string): string {
-  const t = s.trim().replace(/^(?:and|then)\s*:\s*/i, '').replace(/^and\s+/i, '');
+  const t = s
+    .trim()
+    .replace(/^(?:and|then)\s*:\s*/i, '')
+    .replace(/^and\s+/i, '');
   return t.charAt(0).toUpperCase() + t.slice(1);
 }
 
@@ -60,7 +63,10 @@ function questionsOf(text: string): { questions: Question[]; after: string } {
       const open = q + paren[0].length;
       const close = closing(text, open);
       if (close < 0) break;
-      questions.push({ question: asQuestion(text.slice(from, q + 1)), answer: text.slice(open + 1, close).trim() });
+      questions.push({
+        question: asQuestion(text.slice(from, q + 1)),
+        answer: text.slice(open + 1, close).trim(),
+      });
       from = close + 1;
       if (text[from] === '.') from++;
       q = text.indexOf('?', from);
@@ -69,7 +75,10 @@ function questionsOf(text: string): { questions: Question[]; after: string } {
     const reveal = THEN_REVEAL.exec(rest);
     if (reveal) {
       const answer = rest.slice(reveal[0].length).trim();
-      questions.push({ question: asQuestion(text.slice(from, q + 1)), answer: answer.charAt(0).toUpperCase() + answer.slice(1) });
+      questions.push({
+        question: asQuestion(text.slice(from, q + 1)),
+        answer: answer.charAt(0).toUpperCase() + answer.slice(1),
+      });
       return { questions, after: '' };
     }
     q = text.indexOf('?', q + 1);

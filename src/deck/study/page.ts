@@ -17,7 +17,11 @@ export interface StudyPage {
   tocLinks: Map<string, HTMLAnchorElement>;
 }
 
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, cls?: string, text?: string): HTMLElementTagNameMap[K] {
+function el<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  cls?: string,
+  text?: string,
+): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);
   if (cls) e.className = cls;
   if (text !== undefined) e.textContent = text;
@@ -80,7 +84,11 @@ export function buildStudyPage(slides: readonly Slide<ParamSpec>[], main: HTMLEl
     h2.tabIndex = -1;
     // The number is part of the name: two slides share a title ("Speed Control"), sections must not.
     const num = el('span', 'study-slide-number');
-    num.append(el('span', 'sr-only', 'Slide '), document.createTextNode(`${i + 1}`), el('span', 'sr-only', ': '));
+    num.append(
+      el('span', 'sr-only', 'Slide '),
+      document.createTextNode(`${i + 1}`),
+      el('span', 'sr-only', ': '),
+    );
     h2.append(num, document.createTextNode(s.title));
     const body = el('div', 'slide-body study-body');
     body.setAttribute('data-prevent-swipe', '');

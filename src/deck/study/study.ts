@@ -137,7 +137,8 @@ export function startStudy(): void {
   let lastMove = 0;
   let pinStart = 0;
   const letGo = (): void => void (pinned = null);
-  for (const t of ['wheel', 'touchstart', 'keydown', 'pointerdown'] as const) window.addEventListener(t, letGo, { passive: true });
+  for (const t of ['wheel', 'touchstart', 'keydown', 'pointerdown'] as const)
+    window.addEventListener(t, letGo, { passive: true });
   const pin = (section: HTMLElement): void => {
     section.scrollIntoView({ block: 'start' });
     const first = !pinned;
@@ -188,7 +189,12 @@ async function whenMounted(mounts: StudyMounts, id: string | null): Promise<void
 }
 
 /** `window.__study`, read-only, for the browser tests and `npm run perf`. */
-function installStudyProbe(mounts: StudyMounts, group: StageGroup, shared: SharedRenderer | null, reading: () => string | null): void {
+function installStudyProbe(
+  mounts: StudyMounts,
+  group: StageGroup,
+  shared: SharedRenderer | null,
+  reading: () => string | null,
+): void {
   const copy = <T>(v: T): T => JSON.parse(JSON.stringify(v)) as T;
   Object.defineProperty(window, '__study', {
     value: Object.freeze({

@@ -1,5 +1,13 @@
 import type { ParamField, ParamSpec, ParamValues } from '../../slides/kit/schema';
-import { clampParams, defaults, inOrder, quantiseParsed, valueEqual, valuesFrom, type AnyValue } from '../state/values';
+import {
+  clampParams,
+  defaults,
+  inOrder,
+  quantiseParsed,
+  valueEqual,
+  valuesFrom,
+  type AnyValue,
+} from '../state/values';
 
 /**
  * The URL's text: the permalink `#/<slide-id>?<params>` (the hash is ours; the query before it
@@ -173,7 +181,11 @@ export function parseParams<S extends ParamSpec>(spec: S, query: string): ParamV
     const value = text === null ? undefined : parseValue(field, text);
     if (value !== undefined) found.set(key, value);
   }
-  return inOrder(spec, valuesFrom(spec, (key) => found.get(key)), new Set());
+  return inOrder(
+    spec,
+    valuesFrom(spec, (key) => found.get(key)),
+    new Set(),
+  );
 }
 
 function formatValue(field: ParamField, v: AnyValue): string {
@@ -199,7 +211,8 @@ export function serializeParams<S extends ParamSpec>(spec: S, values: ParamValue
   const parts: string[] = [];
   for (const key of Object.keys(spec)) {
     const field = spec[key] as ParamField;
-    if (!valueEqual(field, v[key], field.default)) parts.push(`${encodeURIComponent(key)}=${formatValue(field, v[key]!)}`);
+    if (!valueEqual(field, v[key], field.default))
+      parts.push(`${encodeURIComponent(key)}=${formatValue(field, v[key]!)}`);
   }
   return parts.join('&');
 }

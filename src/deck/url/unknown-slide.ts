@@ -44,7 +44,9 @@ export function showUnknownSlide(
   el.className = 'unknown-slide';
   el.setAttribute('data-prevent-swipe', '');
   const p = document.createElement('p');
-  p.append(o.asked === '' ? 'This address names no slide (add #/ and a slide id).' : `No slide named '${o.asked}'.`);
+  p.append(
+    o.asked === '' ? 'This address names no slide (add #/ and a slide id).' : `No slide named '${o.asked}'.`,
+  );
   if (suggestion) {
     const a = document.createElement('a');
     a.href = formatHash(suggestion, '');

@@ -77,7 +77,10 @@ export function arcLengthInverse(table: ArcLengthTable, mode: LookupMode = 'line
  * Hermite's derivative (0 where it is clamped). 'nearest' is a staircase: 0. s is clamped to
  * [0, length]; a zero-length table gives 0.
  */
-export function arcLengthInverseSlope(table: ArcLengthTable, mode: LookupMode = 'linear'): (s: number, side?: 'left' | 'right') => number {
+export function arcLengthInverseSlope(
+  table: ArcLengthTable,
+  mode: LookupMode = 'linear',
+): (s: number, side?: 'left' | 'right') => number {
   const ss = table.s;
   const L = table.length;
   const last = ss.length - 1;

@@ -94,7 +94,15 @@ interface Limits {
   budget: number;
 }
 
-function adaptive(ev: Evaluator, a: number, b: number, whole: number, tol: number, depth: number, lim: Limits): number {
+function adaptive(
+  ev: Evaluator,
+  a: number,
+  b: number,
+  whole: number,
+  tol: number,
+  depth: number,
+  lim: Limits,
+): number {
   const f = (x: number): number => ev.speed(x, 'right');
   const m = (a + b) / 2;
   const l = gaussLegendre(f, a, m, 8);

@@ -29,7 +29,8 @@ export function equalUTicksInto(curve: Curve, perSegment: number, out: NumericAr
   const fn = 'equalUTicksInto';
   const count = equalUCount(curve, perSegment);
   checkInteger(fn, 'stride', stride, 2);
-  if (out.length < 2 * count * stride) throw new RangeError(`${fn}: out needs at least ${2 * count * stride} numbers, got ${out.length}`);
+  if (out.length < 2 * count * stride)
+    throw new RangeError(`${fn}: out needs at least ${2 * count * stride} numbers, got ${out.length}`);
   const n = count - 1;
   for (let k = 0; k <= n; k++) {
     const u = k / n;

@@ -58,7 +58,9 @@ export function positionErrors(curve: Curve, ns: readonly number[], times = 100)
   const L = exact.length;
   const dim = curve.dimension;
   const ts = Array.from({ length: times + 1 }, (_, k) => k / times);
-  const truth = ts.map((t) => curve.at(L > 0 ? newtonArcLengthInverse(curve, t * L, { length: L, arcLengthTo: exact.to }).u : 0));
+  const truth = ts.map((t) =>
+    curve.at(L > 0 ? newtonArcLengthInverse(curve, t * L, { length: L, arcLengthTo: exact.to }).u : 0),
+  );
   const p = new Float64Array(dim);
   const gap = (u: number, k: number): number => {
     curve.atInto(u, p);
@@ -77,7 +79,12 @@ export function positionErrors(curve: Curve, ns: readonly number[], times = 100)
       const uL = t === 1 ? 1 : inverse(t * table.length);
       worstL = Math.max(worstL, gap(uL, k));
       if (L > 0) {
-        const step = newtonArcLengthInverse(curve, t * L, { length: L, arcLengthTo: exact.to, start: uL, maxIterations: 1 });
+        const step = newtonArcLengthInverse(curve, t * L, {
+          length: L,
+          arcLengthTo: exact.to,
+          start: uL,
+          maxIterations: 1,
+        });
         worstN = Math.max(worstN, gap(step.u, k));
       }
     });

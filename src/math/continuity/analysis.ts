@@ -30,7 +30,11 @@ export function continuityAt(curve: Curve, u: number, tolerance = 1e-9): Continu
   const uc = clamp01(checkFinite('continuityAt', 'u', u));
   const left = [0, 1, 2].map((o) => curve.derivativeSided(uc, o, 'left'));
   const right = [0, 1, 2].map((o) => curve.derivativeSided(uc, o, 'right'));
-  const jumps = [0, 1, 2].map((o) => norm(right[o]!.map((x, d) => x - left[o]![d]!))) as [number, number, number];
+  const jumps = [0, 1, 2].map((o) => norm(right[o]!.map((x, d) => x - left[o]![d]!))) as [
+    number,
+    number,
+    number,
+  ];
   const size = Math.max(norm(left[0]!), norm(right[0]!), 1);
   let k: -1 | 0 | 1 | 2 = -1;
   for (let o = 0; o < 3; o++) {

@@ -8,7 +8,8 @@ const d1 = new Float64Array(2);
 const d2 = new Float64Array(2);
 
 function checkPlane(fn: string, curve: Curve): void {
-  if (curve?.dimension !== 2) throw new RangeError(`${fn}: curve must be 2-D, got dimension ${String(curve?.dimension)}`);
+  if (curve?.dimension !== 2)
+    throw new RangeError(`${fn}: curve must be 2-D, got dimension ${String(curve?.dimension)}`);
 }
 
 /** κ from the derivatives already in d1, d2: (x′y″ − y′x″)/|P′|³, 0 where the speed is 0 (undefined there). */
@@ -61,11 +62,13 @@ export function curvatureCombInto(
   checkFinite(fn, 'scale', scale);
   const stride = checkInteger(fn, 'options.stride', options.stride ?? 3, 2);
   const layout = options.layout ?? 'pairs';
-  if (layout !== 'pairs' && layout !== 'path') throw new TypeError(`${fn}: options.layout must be 'pairs' or 'path', got ${String(layout)}`);
+  if (layout !== 'pairs' && layout !== 'path')
+    throw new TypeError(`${fn}: options.layout must be 'pairs' or 'path', got ${String(layout)}`);
   const per = layout === 'pairs' ? 2 : 3;
   const n = curve.segments;
   const count = n * teeth * per;
-  if (out.length < count * stride) throw new RangeError(`${fn}: out needs at least ${count * stride} numbers, got ${out.length}`);
+  if (out.length < count * stride)
+    throw new RangeError(`${fn}: out needs at least ${count * stride} numbers, got ${out.length}`);
   let at = 0;
   for (let i = 0; i < n; i++) {
     for (let j = 0; j < teeth; j++) {

@@ -54,12 +54,18 @@ export function c2Targets(p2: Point, p3: Point, p4: Point): { p5: number[]; p6: 
  * onto the same line ('collinear' keeps the partner's distance, 'mirrored' copies the mover's). A
  * neighbour on top of its joint has no direction, so the partner stays. End points are not joints.
  */
-export function enforceJoint(points: readonly Point[], moved: number, mode: JointMode, previous?: Point): number[][] {
+export function enforceJoint(
+  points: readonly Point[],
+  moved: number,
+  mode: JointMode,
+  previous?: Point,
+): number[][] {
   const fn = 'enforceJoint';
   checkPoints(fn, 'points', points, 4);
   if ((points.length - 1) % 3 !== 0) throw new RangeError(`${fn}: needs 3n + 1 points, got ${points.length}`);
   checkInteger(fn, 'moved', moved, 0);
-  if (moved >= points.length) throw new RangeError(`${fn}: moved must be an index below ${points.length}, got ${moved}`);
+  if (moved >= points.length)
+    throw new RangeError(`${fn}: moved must be an index below ${points.length}, got ${moved}`);
   if (mode !== 'free' && mode !== 'collinear' && mode !== 'mirrored') {
     throw new TypeError(`${fn}: mode must be 'free', 'collinear' or 'mirrored', got ${String(mode)}`);
   }

@@ -28,7 +28,8 @@ export function distanceFromPolyline(curve: Curve, vertices: readonly Point[], s
   checkPoints(fn, 'vertices', vertices, 1);
   const dim = curve.dimension;
   vertices.forEach((v, i) => {
-    if (v.length !== dim) throw new RangeError(`${fn}: vertices[${i}] has dimension ${v.length}, the curve ${dim}`);
+    if (v.length !== dim)
+      throw new RangeError(`${fn}: vertices[${i}] has dimension ${v.length}, the curve ${dim}`);
   });
   const xs = sampleAtU(curve, samples + 1);
   const p = new Array<number>(dim);
@@ -36,7 +37,8 @@ export function distanceFromPolyline(curve: Curve, vertices: readonly Point[], s
   for (let i = 0; i <= samples; i++) {
     for (let d = 0; d < dim; d++) p[d] = xs[i * dim + d]!;
     let near = vertices.length === 1 ? distanceToSegment(p, vertices[0]!, vertices[0]!) : Infinity;
-    for (let k = 0; k + 1 < vertices.length; k++) near = Math.min(near, distanceToSegment(p, vertices[k]!, vertices[k + 1]!));
+    for (let k = 0; k + 1 < vertices.length; k++)
+      near = Math.min(near, distanceToSegment(p, vertices[k]!, vertices[k + 1]!));
     if (near > worst) worst = near;
   }
   return worst;

@@ -15,7 +15,8 @@ export function missDistance(curve: Curve, points: readonly Point[], samples = 6
   checkPoints(fn, 'points', points, 0);
   const dim = curve.dimension;
   points.forEach((p, i) => {
-    if (p.length !== dim) throw new RangeError(`${fn}: points[${i}] has dimension ${p.length}, the curve ${dim}`);
+    if (p.length !== dim)
+      throw new RangeError(`${fn}: points[${i}] has dimension ${p.length}, the curve ${dim}`);
   });
   buffer = sampleAtU(curve, samples + 1, buffer);
   let worst = 0;

@@ -24,7 +24,12 @@ export interface Moved {
 export function sampleAtU(curve: Curve, samples: number, out?: Float64Array): Float64Array {
   checkInteger('sampleAtU', 'samples', samples, 2);
   const d = curve.dimension;
-  return sampleInto(curve, samples - 1, out && out.length >= samples * d ? out : new Float64Array(samples * d), d);
+  return sampleInto(
+    curve,
+    samples - 1,
+    out && out.length >= samples * d ? out : new Float64Array(samples * d),
+    d,
+  );
 }
 
 /**
@@ -45,7 +50,9 @@ export function movedSamples(
   checkFinite(fn, 'threshold', threshold);
   const need = samples * dimension;
   if (before.length < need || after.length < need) {
-    throw new RangeError(`${fn}: before and after need ${need} numbers each, got ${before.length} and ${after.length}`);
+    throw new RangeError(
+      `${fn}: before and after need ${need} numbers each, got ${before.length} and ${after.length}`,
+    );
   }
   const m = mask && mask.length >= samples ? mask : new Uint8Array(samples);
   let count = 0;
@@ -66,9 +73,17 @@ let beforeBuf: Float64Array = new Float64Array(0);
 let afterBuf: Float64Array = new Float64Array(0);
 
 /** movedSamples of two curves, each sampled at `samples` equally spaced u (sample buffers reused). */
-export function movedBetween(before: Curve, after: Curve, samples: number, threshold: number, mask?: Uint8Array): Moved {
+export function movedBetween(
+  before: Curve,
+  after: Curve,
+  samples: number,
+  threshold: number,
+  mask?: Uint8Array,
+): Moved {
   if (before.dimension !== after.dimension) {
-    throw new RangeError(`movedBetween: before and after need the same dimension, got ${before.dimension} and ${after.dimension}`);
+    throw new RangeError(
+      `movedBetween: before and after need the same dimension, got ${before.dimension} and ${after.dimension}`,
+    );
   }
   beforeBuf = sampleAtU(before, samples, beforeBuf);
   afterBuf = sampleAtU(after, samples, afterBuf);
@@ -84,7 +99,9 @@ export function segmentsMoved(before: Curve, after: Curve, samplesPerSegment = 4
   const fn = 'segmentsMoved';
   checkInteger(fn, 'samplesPerSegment', samplesPerSegment, 1);
   if (before.dimension !== after.dimension || before.segments !== after.segments) {
-    throw new RangeError(`${fn}: before and after need the same dimension and segments, got ${before.dimension}/${before.segments} and ${after.dimension}/${after.segments}`);
+    throw new RangeError(
+      `${fn}: before and after need the same dimension and segments, got ${before.dimension}/${before.segments} and ${after.dimension}/${after.segments}`,
+    );
   }
   const n = after.segments;
   const a = new Float64Array(after.dimension);

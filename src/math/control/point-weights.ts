@@ -10,5 +10,7 @@ import type { Curve, Point } from '../types';
  */
 export function pointWeights(make: (points: readonly Point[]) => Curve, count: number): Curve[] {
   checkInteger('pointWeights', 'count', count, 2);
-  return Array.from({ length: count }, (_, i) => make(Array.from({ length: count }, (_, j) => [j === i ? 1 : 0])));
+  return Array.from({ length: count }, (_, i) =>
+    make(Array.from({ length: count }, (_, j) => [j === i ? 1 : 0])),
+  );
 }

@@ -32,10 +32,12 @@ const sinc = (x: number): number => (x === 0 ? 1 : Math.sin(x) / x);
  */
 export function circularArcs(arcs: readonly CircularArc[]): ArcCurve {
   const fn = 'circularArcs';
-  if (!Array.isArray(arcs) || arcs.length === 0) throw new RangeError(`${fn}: needs at least 1 arc, got ${arcs?.length ?? 0}`);
+  if (!Array.isArray(arcs) || arcs.length === 0)
+    throw new RangeError(`${fn}: needs at least 1 arc, got ${arcs?.length ?? 0}`);
   const stored = arcs.map((a, i): Required<CircularArc> => {
     const anchor = a.anchor ?? 'start';
-    if (anchor !== 'start' && anchor !== 'end') throw new TypeError(`${fn}: arcs[${i}].anchor must be 'start' or 'end', got ${String(anchor)}`);
+    if (anchor !== 'start' && anchor !== 'end')
+      throw new TypeError(`${fn}: arcs[${i}].anchor must be 'start' or 'end', got ${String(anchor)}`);
     const length = checkFinite(fn, `arcs[${i}].length`, a.length);
     if (length < 0) throw new RangeError(`${fn}: arcs[${i}].length must be >= 0, got ${length}`);
     return {
@@ -112,5 +114,6 @@ export function circularArcs(arcs: readonly CircularArc[]): ArcCurve {
 }
 
 function checkOrder(fn: string, order: number): void {
-  if (!Number.isInteger(order) || order < 0) throw new RangeError(`${fn}: order must be an integer >= 0, got ${order}`);
+  if (!Number.isInteger(order) || order < 0)
+    throw new RangeError(`${fn}: order must be an integer >= 0, got ${order}`);
 }

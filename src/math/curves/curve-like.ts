@@ -33,13 +33,23 @@ const STENCIL_GAIN = 128 / 12;
 const FUNCTION_ULPS = 4;
 /** Function evaluations a plain function may spend per adaptive integral (at most 5 per speed()). */
 const PLAIN_EVALUATIONS = 16000;
-const CENTRAL: readonly [readonly number[], readonly number[]] = [[1, -8, 8, -1], [-2, -1, 1, 2]];
-const FORWARD: readonly [readonly number[], readonly number[]] = [[-25, 48, -36, 16, -3], [0, 1, 2, 3, 4]];
-const BACKWARD: readonly [readonly number[], readonly number[]] = [[25, -48, 36, -16, 3], [0, -1, -2, -3, -4]];
+const CENTRAL: readonly [readonly number[], readonly number[]] = [
+  [1, -8, 8, -1],
+  [-2, -1, 1, 2],
+];
+const FORWARD: readonly [readonly number[], readonly number[]] = [
+  [-25, 48, -36, 16, -3],
+  [0, 1, 2, 3, 4],
+];
+const BACKWARD: readonly [readonly number[], readonly number[]] = [
+  [25, -48, 36, -16, 3],
+  [0, -1, -2, -3, -4],
+];
 const EXACT: SpeedAccuracy = { noise: 0, resolution: 0, budget: Infinity };
 
 function asPoint(fn: string, p: Point, dim: number): Point {
-  if (p.length !== dim) throw new RangeError(`${fn}: the curve function returned dimension ${p.length}, expected ${dim}`);
+  if (p.length !== dim)
+    throw new RangeError(`${fn}: the curve function returned dimension ${p.length}, expected ${dim}`);
   return p;
 }
 

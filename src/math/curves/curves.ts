@@ -104,7 +104,10 @@ export interface CatmullRomSpline extends PiecewiseCubic {
  * ends: 'extrapolate' uses phantoms 2p1 − p2 and 2pn − p(n−1) (as three.js does), 'duplicate' repeats
  * the end points, or give the lecture's extra control points { before: p0, after: p(n+1) }.
  */
-export function catmullRomSpline(points: readonly Point[], options: CatmullRomOptions = {}): CatmullRomSpline {
+export function catmullRomSpline(
+  points: readonly Point[],
+  options: CatmullRomOptions = {},
+): CatmullRomSpline {
   const fn = 'catmullRomSpline';
   checkPoints(fn, 'points', points, 2);
   const tension = checkFinite(fn, 'tension', options.tension ?? 0.5);
@@ -125,7 +128,9 @@ export function catmullRomSpline(points: readonly Point[], options: CatmullRomOp
     before = checkPoint(fn, 'ends.before', ends.before, dim).slice();
     after = checkPoint(fn, 'ends.after', ends.after, dim).slice();
   } else {
-    throw new TypeError(`${fn}: ends must be 'extrapolate', 'duplicate' or { before, after }, got ${String(ends)}`);
+    throw new TypeError(
+      `${fn}: ends must be 'extrapolate', 'duplicate' or { before, after }, got ${String(ends)}`,
+    );
   }
   const ext = [before, ...points, after];
   const basis = catmullRom(tension);

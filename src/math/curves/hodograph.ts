@@ -37,6 +37,11 @@ export function bezierHodograph(controls: readonly Point[]): BezierHodograph {
     knots.push(q0);
   }
   knots.push(legs[3 * n - 1]!);
-  const { knots: _knots, coefficients: _coefficients, hermiteGeometry: _hermite, ...curve } = piecewiseCubic(knots, segs, 2);
+  const {
+    knots: _knots,
+    coefficients: _coefficients,
+    hermiteGeometry: _hermite,
+    ...curve
+  } = piecewiseCubic(knots, segs, 2);
   return { ...curve, controls: legs };
 }

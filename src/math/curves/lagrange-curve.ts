@@ -31,12 +31,15 @@ export function lagrangeCurve(points: readonly Point[]): LagrangeCurve {
   function nodeValues(order: number): number[][] {
     while (derivValues.length <= order) {
       const prev = derivValues[derivValues.length - 1]!;
-      derivValues.push(D.map((row) => prev[0]!.map((_, d) => row.reduce((s, dij, j) => s + dij * prev[j]![d]!, 0))));
+      derivValues.push(
+        D.map((row) => prev[0]!.map((_, d) => row.reduce((s, dij, j) => s + dij * prev[j]![d]!, 0))),
+      );
     }
     return derivValues[order]!;
   }
   function derivativeAt(u: number, order: number): number[] {
-    if (!Number.isInteger(order) || order < 0) throw new RangeError(`derivative: order must be an integer >= 0, got ${order}`);
+    if (!Number.isInteger(order) || order < 0)
+      throw new RangeError(`derivative: order must be an integer >= 0, got ${order}`);
     if (order >= m) return new Array<number>(dim).fill(0);
     return barycentricEval(knots, w, nodeValues(order), clamp01(u));
   }
@@ -54,7 +57,8 @@ export function lagrangeCurve(points: readonly Point[]): LagrangeCurve {
     derivative: (u, order = 1) => derivativeAt(u, order),
     derivativeSided: (u, order, _side: Side) => derivativeAt(u, order),
     derivativeInto<T extends NumericArray>(u: number, order: number, out: T): T {
-      if (!Number.isInteger(order) || order < 0) throw new RangeError(`derivative: order must be an integer >= 0, got ${order}`);
+      if (!Number.isInteger(order) || order < 0)
+        throw new RangeError(`derivative: order must be an integer >= 0, got ${order}`);
       if (order >= m) {
         for (let d = 0; d < dim; d++) out[d] = 0;
         return out;

@@ -9,17 +9,21 @@ export function checkKnots(fn: string, knots: readonly number[], values: readonl
   if (!Array.isArray(knots)) throw new TypeError(`${fn}: knots must be an array of numbers`);
   if (knots.length < 1) throw new RangeError(`${fn}: needs at least 1 knot, got 0`);
   knots.forEach((x, i) => {
-    if (typeof x !== 'number' || !Number.isFinite(x)) throw new RangeError(`${fn}: knots[${i}] is not finite`);
+    if (typeof x !== 'number' || !Number.isFinite(x))
+      throw new RangeError(`${fn}: knots[${i}] is not finite`);
   });
   const seen = new Map<number, number>();
   knots.forEach((x, i) => {
     const j = seen.get(x === 0 ? 0 : x);
-    if (j !== undefined) throw new RangeError(`${fn}: knots[${j}] and knots[${i}] are equal (duplicate knot ${x})`);
+    if (j !== undefined)
+      throw new RangeError(`${fn}: knots[${j}] and knots[${i}] are equal (duplicate knot ${x})`);
     seen.set(x === 0 ? 0 : x, i);
   });
   checkPoints(fn, 'values', values, 1);
   if (values.length !== knots.length) {
-    throw new RangeError(`${fn}: needs one value per knot, got ${values.length} values for ${knots.length} knots`);
+    throw new RangeError(
+      `${fn}: needs one value per knot, got ${values.length} values for ${knots.length} knots`,
+    );
   }
 }
 
@@ -35,7 +39,12 @@ export function barycentricWeights(knots: readonly number[]): number[] {
 }
 
 /** Evaluates the barycentric form at x; exact (a copy) at a knot. */
-export function barycentricEval(knots: readonly number[], w: readonly number[], values: readonly Point[], x: number): number[] {
+export function barycentricEval(
+  knots: readonly number[],
+  w: readonly number[],
+  values: readonly Point[],
+  x: number,
+): number[] {
   return barycentricEvalInto(knots, w, values, x, new Array<number>(values[0]!.length), 0);
 }
 
@@ -103,7 +112,10 @@ export interface LagrangeCoefficients {
  * Solves the slide's linear system (n equations, n unknowns) by Gaussian elimination with partial
  * pivoting. Ill-conditioned beyond about 15 knots: for evaluation use `lagrange` instead.
  */
-export function lagrangeCoefficients(knots: readonly number[], values: readonly Point[]): LagrangeCoefficients {
+export function lagrangeCoefficients(
+  knots: readonly number[],
+  values: readonly Point[],
+): LagrangeCoefficients {
   checkKnots('lagrangeCoefficients', knots, values);
   const matrix = vandermonde(knots);
   const x = solveLinear(matrix, values, 'lagrangeCoefficients');

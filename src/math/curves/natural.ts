@@ -65,16 +65,19 @@ export function naturalSpline(points: readonly Point[]): NaturalSpline {
  */
 export function naturalSplineGraph(xs: readonly number[], ys: readonly number[]): (x: number) => number {
   const fn = 'naturalSplineGraph';
-  if (!Array.isArray(xs) || !Array.isArray(ys)) throw new TypeError(`${fn}: xs and ys must be arrays of numbers`);
+  if (!Array.isArray(xs) || !Array.isArray(ys))
+    throw new TypeError(`${fn}: xs and ys must be arrays of numbers`);
   if (xs.length < 2) throw new RangeError(`${fn}: needs at least 2 xs, got ${xs.length}`);
-  if (ys.length !== xs.length) throw new RangeError(`${fn}: needs one y per x, got ${ys.length} ys for ${xs.length} xs`);
+  if (ys.length !== xs.length)
+    throw new RangeError(`${fn}: needs one y per x, got ${ys.length} ys for ${xs.length} xs`);
   const curve = naturalSpline(xs.map((x, i) => [x, ys[i]!]));
   const x0 = xs[0]!;
   const span = xs[xs.length - 1]! - x0;
   if (!(span > 0)) throw new RangeError(`${fn}: xs must increase, got x0 = ${x0} and xn = ${x0 + span}`);
   const n = xs.length - 1;
   xs.forEach((x, i) => {
-    if (Math.abs(x - (x0 + (span * i) / n)) > 1e-9 * span) throw new RangeError(`${fn}: xs must be equally spaced, xs[${i}] = ${x} is not`);
+    if (Math.abs(x - (x0 + (span * i) / n)) > 1e-9 * span)
+      throw new RangeError(`${fn}: xs must be equally spaced, xs[${i}] = ${x} is not`);
   });
   const p = [0, 0]; // reused: a plot reads hundreds of x per frame
   return (x) => curve.atInto((x - x0) / span, p)[1]!;

@@ -119,7 +119,8 @@ export function piecewiseCubic(
       if (!Number.isInteger(i) || i < 0 || i >= n) {
         throw new RangeError(`hermiteGeometry: i must be an integer in [0, ${n - 1}], got ${i}`);
       }
-      const row = (k: number): number[] => Array.from(coef.subarray((4 * i + k) * dim, (4 * i + k + 1) * dim));
+      const row = (k: number): number[] =>
+        Array.from(coef.subarray((4 * i + k) * dim, (4 * i + k + 1) * dim));
       const [a, b, c] = [row(0), row(1), row(2)];
       return [stored[i]!.slice(), stored[i + 1]!.slice(), c, c.map((cd, d) => 3 * a[d]! + 2 * b[d]! + cd)];
     },

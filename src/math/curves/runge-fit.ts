@@ -33,15 +33,25 @@ export function rungeFit(n: number): RungeFit {
   checkInteger('rungeFit', 'n', n, 1);
   const knots = equallySpaced(n);
   const values = knots.map(runge);
-  const P = lagrange(knots, values.map((v) => [v]));
+  const P = lagrange(
+    knots,
+    values.map((v) => [v]),
+  );
   const lag = largestError(runge, (x) => P(x)[0]!);
   const spline = largestError(runge, naturalSplineGraph(knots, values));
-  return { n, lagrange: lag, spline, region: bellRegion(lag.x), ratio: spline.error > 0 ? lag.error / spline.error : Infinity };
+  return {
+    n,
+    lagrange: lag,
+    spline,
+    region: bellRegion(lag.x),
+    ratio: spline.error > 0 ? lag.error / spline.error : Infinity,
+  };
 }
 
 /** The first degree in [from, to] whose P_n misses the bell by more than `limit` somewhere, or null. */
 export function firstDegreeAbove(limit: number, from = 2, to = 12): number | null {
   checkFinite('firstDegreeAbove', 'limit', limit);
-  for (let n = checkInteger('firstDegreeAbove', 'from', from, 1); n <= to; n++) if (rungeFit(n).lagrange.error > limit) return n;
+  for (let n = checkInteger('firstDegreeAbove', 'from', from, 1); n <= to; n++)
+    if (rungeFit(n).lagrange.error > limit) return n;
   return null;
 }

@@ -31,7 +31,13 @@ export interface LargestError {
  * points: fine when the wiggles are much wider than (b − a)/samples (2000 samples find the n = 10 Runge
  * maximum to about 1e-4). Of nearly equal maxima (within 1e-12, as on a symmetric bell) the first wins.
  */
-export function largestError(f: (x: number) => number, g: (x: number) => number, samples = 2000, a = -1, b = 1): LargestError {
+export function largestError(
+  f: (x: number) => number,
+  g: (x: number) => number,
+  samples = 2000,
+  a = -1,
+  b = 1,
+): LargestError {
   const fn = 'largestError';
   checkInteger(fn, 'samples', samples, 1);
   checkOrdered(fn, 'a', checkFinite(fn, 'a', a), 'b', checkFinite(fn, 'b', b));

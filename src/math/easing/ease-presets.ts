@@ -9,7 +9,13 @@ import { parabolicEase, sineEase, sineLinearEase, constantSpeed, type SpeedProfi
  */
 
 /** A polynomial ease given by its s, v, a (t clamped to [0, 1]); peaks in closed form. */
-function poly(s: (t: number) => number, v: (t: number) => number, a: (t: number) => number, peakV: number, peakA: number): SpeedProfile {
+function poly(
+  s: (t: number) => number,
+  v: (t: number) => number,
+  a: (t: number) => number,
+  peakV: number,
+  peakA: number,
+): SpeedProfile {
   return {
     distance: (t) => {
       const x = clamp01(t);
@@ -22,8 +28,20 @@ function poly(s: (t: number) => number, v: (t: number) => number, a: (t: number)
   };
 }
 
-export const easeInCubic = poly((t) => t * t * t, (t) => 3 * t * t, (t) => 6 * t, 3, 6);
-export const easeOutCubic = poly((t) => 1 - (1 - t) ** 3, (t) => 3 * (1 - t) ** 2, (t) => -6 * (1 - t), 3, 6);
+export const easeInCubic = poly(
+  (t) => t * t * t,
+  (t) => 3 * t * t,
+  (t) => 6 * t,
+  3,
+  6,
+);
+export const easeOutCubic = poly(
+  (t) => 1 - (1 - t) ** 3,
+  (t) => 3 * (1 - t) ** 2,
+  (t) => -6 * (1 - t),
+  3,
+  6,
+);
 /** 4t³ then 1 − (2 − 2t)³/2: v peaks at 3 in the middle, where a jumps from 12 to −12; a = 0 at the ends. */
 export const easeInOutCubic = poly(
   (t) => (t < 0.5 ? 4 * t * t * t : 1 - (2 - 2 * t) ** 3 / 2),
@@ -33,7 +51,13 @@ export const easeInOutCubic = poly(
   12,
 );
 /** Smoothstep 3t² − 2t³: the cubic Hermite ease, v = 6t(1 − t), a = 6 − 12t. */
-export const smoothstep = poly((t) => t * t * (3 - 2 * t), (t) => 6 * t * (1 - t), (t) => 6 - 12 * t, 1.5, 6);
+export const smoothstep = poly(
+  (t) => t * t * (3 - 2 * t),
+  (t) => 6 * t * (1 - t),
+  (t) => 6 - 12 * t,
+  1.5,
+  6,
+);
 
 export type PresetName =
   | 'constant'
@@ -60,18 +84,78 @@ export interface Preset {
 }
 
 export const PRESETS: readonly Preset[] = [
-  { name: 'constant', profile: constantSpeed, startsAtRest: false, endsAtRest: false, note: 's = t: constant speed' },
+  {
+    name: 'constant',
+    profile: constantSpeed,
+    startsAtRest: false,
+    endsAtRest: false,
+    note: 's = t: constant speed',
+  },
   { name: 'sine', profile: sineEase, startsAtRest: true, endsAtRest: true, note: 'the sine ease' },
-  { name: 'sine+linear', profile: sineLinearEase(0.25, 0.75), startsAtRest: true, endsAtRest: true, note: 'sine + linear, k1 = 0.25, k2 = 0.75' },
-  { name: 'parabolic', profile: parabolicEase(0.3, 0.7), startsAtRest: true, endsAtRest: true, note: 'parabolic, t1 = 0.3, t2 = 0.7' },
-  { name: 'easeInQuad', profile: parabolicEase(1, 1), startsAtRest: true, endsAtRest: false, note: 's = t²: parabolic with t1 = t2 = 1' },
-  { name: 'easeOutQuad', profile: parabolicEase(0, 0), startsAtRest: false, endsAtRest: true, note: 's = 1 − (1 − t)²: parabolic with t1 = t2 = 0' },
-  { name: 'easeInOutQuad', profile: parabolicEase(0.5, 0.5), startsAtRest: true, endsAtRest: true, note: 'parabolic with t1 = t2 = ½' },
-  { name: 'easeInOutSine', profile: sineEase, startsAtRest: true, endsAtRest: true, note: 'the sine ease, by its library name' },
+  {
+    name: 'sine+linear',
+    profile: sineLinearEase(0.25, 0.75),
+    startsAtRest: true,
+    endsAtRest: true,
+    note: 'sine + linear, k1 = 0.25, k2 = 0.75',
+  },
+  {
+    name: 'parabolic',
+    profile: parabolicEase(0.3, 0.7),
+    startsAtRest: true,
+    endsAtRest: true,
+    note: 'parabolic, t1 = 0.3, t2 = 0.7',
+  },
+  {
+    name: 'easeInQuad',
+    profile: parabolicEase(1, 1),
+    startsAtRest: true,
+    endsAtRest: false,
+    note: 's = t²: parabolic with t1 = t2 = 1',
+  },
+  {
+    name: 'easeOutQuad',
+    profile: parabolicEase(0, 0),
+    startsAtRest: false,
+    endsAtRest: true,
+    note: 's = 1 − (1 − t)²: parabolic with t1 = t2 = 0',
+  },
+  {
+    name: 'easeInOutQuad',
+    profile: parabolicEase(0.5, 0.5),
+    startsAtRest: true,
+    endsAtRest: true,
+    note: 'parabolic with t1 = t2 = ½',
+  },
+  {
+    name: 'easeInOutSine',
+    profile: sineEase,
+    startsAtRest: true,
+    endsAtRest: true,
+    note: 'the sine ease, by its library name',
+  },
   { name: 'easeInCubic', profile: easeInCubic, startsAtRest: true, endsAtRest: false, note: 's = t³' },
-  { name: 'easeOutCubic', profile: easeOutCubic, startsAtRest: false, endsAtRest: true, note: 's = 1 − (1 − t)³' },
-  { name: 'easeInOutCubic', profile: easeInOutCubic, startsAtRest: true, endsAtRest: true, note: '4t³, then mirrored' },
-  { name: 'smoothstep', profile: smoothstep, startsAtRest: true, endsAtRest: true, note: '3t² − 2t³ (cubic Hermite)' },
+  {
+    name: 'easeOutCubic',
+    profile: easeOutCubic,
+    startsAtRest: false,
+    endsAtRest: true,
+    note: 's = 1 − (1 − t)³',
+  },
+  {
+    name: 'easeInOutCubic',
+    profile: easeInOutCubic,
+    startsAtRest: true,
+    endsAtRest: true,
+    note: '4t³, then mirrored',
+  },
+  {
+    name: 'smoothstep',
+    profile: smoothstep,
+    startsAtRest: true,
+    endsAtRest: true,
+    note: '3t² − 2t³ (cubic Hermite)',
+  },
 ];
 
 /** The designer's points for a profile: s at `n` equally spaced inner times, rounded to 1e-4 (the permalink's grid). */

@@ -21,7 +21,8 @@ export function sketchScore(points: readonly (readonly number[])[], f: (t: numbe
   points.forEach((p, i) => {
     checkFinite(fn, `points[${i}][0]`, p[0] ?? NaN);
     checkFinite(fn, `points[${i}][1]`, p[1] ?? NaN);
-    if (i > 0 && !(p[0]! > points[i - 1]![0]!)) throw new RangeError(`${fn}: points[${i}] must lie right of points[${i - 1}] (t increasing)`);
+    if (i > 0 && !(p[0]! > points[i - 1]![0]!))
+      throw new RangeError(`${fn}: points[${i}] must lie right of points[${i - 1}] (t increasing)`);
   });
   let sum = 0;
   let max = -1;

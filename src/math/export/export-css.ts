@@ -41,7 +41,8 @@ function maxDeviation(ts: readonly number[], vs: readonly number[], f: (t: numbe
  */
 export function cssLinear(profile: SpeedProfile, tolerance = 1e-3): CssLinear {
   const fn = 'cssLinear';
-  if (!(checkFinite(fn, 'tolerance', tolerance) > 1e-5)) throw new RangeError(`${fn}: tolerance must be > 1e-5, got ${tolerance}`);
+  if (!(checkFinite(fn, 'tolerance', tolerance) > 1e-5))
+    throw new RangeError(`${fn}: tolerance must be > 1e-5, got ${tolerance}`);
   const f = (t: number): number => profile.distance(t);
   const grid = (i: number): number => i / DENSE;
   const chordOk = (a: number, b: number): boolean => {
@@ -71,7 +72,9 @@ export function cssLinear(profile: SpeedProfile, tolerance = 1e-3): CssLinear {
   }
   const ts = idx.map((i) => round(grid(i), 5));
   const vs = idx.map((i) => round(f(grid(i)), 5));
-  const parts = ts.map((t, i) => (i === 0 || i === ts.length - 1 ? num(vs[i]!, 5) : `${num(vs[i]!, 5)} ${num(100 * t, 3)}%`));
+  const parts = ts.map((t, i) =>
+    i === 0 || i === ts.length - 1 ? num(vs[i]!, 5) : `${num(vs[i]!, 5)} ${num(100 * t, 3)}%`,
+  );
   return { css: `linear(${parts.join(', ')})`, stops: ts.length, maxError: maxDeviation(ts, vs, f) };
 }
 
@@ -79,8 +82,10 @@ export function cssLinear(profile: SpeedProfile, tolerance = 1e-3): CssLinear {
 export function cubicBezierAt(x1: number, y1: number, x2: number, y2: number, x: number): number {
   if (x <= 0) return 0;
   if (x >= 1) return 1;
-  const bez = (a: number, b: number, s: number): number => 3 * a * s * (1 - s) ** 2 + 3 * b * s * s * (1 - s) + s ** 3;
-  const slope = (a: number, b: number, s: number): number => 3 * a * (1 - s) * (1 - 3 * s) + 3 * b * s * (2 - 3 * s) + 3 * s * s;
+  const bez = (a: number, b: number, s: number): number =>
+    3 * a * s * (1 - s) ** 2 + 3 * b * s * s * (1 - s) + s ** 3;
+  const slope = (a: number, b: number, s: number): number =>
+    3 * a * (1 - s) * (1 - 3 * s) + 3 * b * s * (2 - 3 * s) + 3 * s * s;
   // x(s) is monotone for x1, x2 in [0, 1]: Newton from s = x inside a shrinking bracket (bisection
   // where Newton would leave it or stall), to 1e-12
   let lo = 0;
@@ -124,21 +129,34 @@ export function cubicBezierFit(profile: SpeedProfile, samples = 100): CubicBezie
   const cost = (v: readonly number[]): number => {
     const [a, b, c, d] = clampX(v);
     let worst = 0;
-    for (let i = 0; i <= samples; i++) worst = Math.max(worst, Math.abs(cubicBezierAt(a, b, c, d, ts[i]!) - target[i]!));
+    for (let i = 0; i <= samples; i++)
+      worst = Math.max(worst, Math.abs(cubicBezierAt(a, b, c, d, ts[i]!) - target[i]!));
     return worst;
   };
   let best: number[] = [0.42, 0, 0.58, 1];
   for (let restart = 0; restart < 2; restart++) best = nelderMead(cost, best, 0.15 / (restart + 1), 250);
   const controls = clampX(best).map((x) => round(x, 4)) as unknown as [number, number, number, number];
   let maxError = 0;
-  for (let i = 0; i <= 1000; i++) maxError = Math.max(maxError, Math.abs(cubicBezierAt(...controls, i / 1000) - profile.distance(i / 1000)));
+  for (let i = 0; i <= 1000; i++)
+    maxError = Math.max(
+      maxError,
+      Math.abs(cubicBezierAt(...controls, i / 1000) - profile.distance(i / 1000)),
+    );
   return { css: `cubic-bezier(${controls.map((x) => num(x, 4)).join(', ')})`, controls, maxError };
 }
 
 /** Nelder–Mead minimisation of f from x0 with an initial simplex of size `scale`. */
-function nelderMead(f: (x: readonly number[]) => number, x0: readonly number[], scale: number, iterations: number): number[] {
+function nelderMead(
+  f: (x: readonly number[]) => number,
+  x0: readonly number[],
+  scale: number,
+  iterations: number,
+): number[] {
   const n = x0.length;
-  let simplex = [x0.slice(), ...x0.map((_, i) => x0.map((x, j) => (i === j ? x + scale : x)))].map((x) => ({ x, v: f(x) }));
+  let simplex = [x0.slice(), ...x0.map((_, i) => x0.map((x, j) => (i === j ? x + scale : x)))].map((x) => ({
+    x,
+    v: f(x),
+  }));
   for (let it = 0; it < iterations; it++) {
     simplex.sort((a, b) => a.v - b.v);
     const c = Array.from({ length: n }, (_, d) => simplex.slice(0, n).reduce((s, p) => s + p.x[d]!, 0) / n);
@@ -157,7 +175,9 @@ function nelderMead(f: (x: readonly number[]) => number, x0: readonly number[], 
       if (k.v < worst.v) simplex[n] = k;
       else {
         const b = simplex[0]!.x;
-        simplex = simplex.map((p, i) => (i === 0 ? p : { x: p.x.map((x, d) => b[d]! + 0.5 * (x - b[d]!)), v: 0 })).map((p, i) => (i === 0 ? p : { x: p.x, v: f(p.x) }));
+        simplex = simplex
+          .map((p, i) => (i === 0 ? p : { x: p.x.map((x, d) => b[d]! + 0.5 * (x - b[d]!)), v: 0 }))
+          .map((p, i) => (i === 0 ? p : { x: p.x, v: f(p.x) }));
       }
     }
   }

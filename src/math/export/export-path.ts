@@ -23,8 +23,11 @@ export const HERMITE_TO_BEZIER: Matrix4 = matrix4([
 
 /** The curve's segments as Bézier control quadruples, in segment order (exact up to rounding). */
 export function bezierSegments(curve: PiecewiseCubic): number[][][] {
-  if (curve.degree > 3) throw new RangeError(`bezierSegments: needs a curve of degree ≤ 3, got ${curve.degree}`);
-  return Array.from({ length: curve.segments }, (_, i) => matrixTimesPoints(HERMITE_TO_BEZIER, curve.hermiteGeometry(i)));
+  if (curve.degree > 3)
+    throw new RangeError(`bezierSegments: needs a curve of degree ≤ 3, got ${curve.degree}`);
+  return Array.from({ length: curve.segments }, (_, i) =>
+    matrixTimesPoints(HERMITE_TO_BEZIER, curve.hermiteGeometry(i)),
+  );
 }
 
 const fmt = (x: number, digits: number): string => String(Number(x.toFixed(digits)) + 0);
@@ -33,13 +36,19 @@ const fmt = (x: number, digits: number): string => String(Number(x.toFixed(digit
  * SVG path data `M … C …` of a 2-D curve. `flipY` (default true) negates y: SVG's y axis points down,
  * the lecture's up. Coordinates printed to `digits` decimals (default 6).
  */
-export function svgPathData(curve: PiecewiseCubic, options: { flipY?: boolean; digits?: number } = {}): string {
-  if (curve.dimension !== 2) throw new RangeError(`svgPathData: needs a 2-D curve, got dimension ${curve.dimension}`);
+export function svgPathData(
+  curve: PiecewiseCubic,
+  options: { flipY?: boolean; digits?: number } = {},
+): string {
+  if (curve.dimension !== 2)
+    throw new RangeError(`svgPathData: needs a 2-D curve, got dimension ${curve.dimension}`);
   const digits = checkInteger('svgPathData', 'options.digits', options.digits ?? 6, 0);
   const sy = options.flipY === false ? 1 : -1;
   const xy = (p: Point): string => `${fmt(p[0]!, digits)} ${fmt(sy * p[1]!, digits)}`;
   const segs = bezierSegments(curve);
-  return [`M ${xy(segs[0]![0]!)}`, ...segs.map((s) => `C ${xy(s[1]!)}, ${xy(s[2]!)}, ${xy(s[3]!)}`)].join(' ');
+  return [`M ${xy(segs[0]![0]!)}`, ...segs.map((s) => `C ${xy(s[1]!)}, ${xy(s[2]!)}, ${xy(s[3]!)}`)].join(
+    ' ',
+  );
 }
 
 const vec = (p: Point, digits: number): string =>
@@ -51,7 +60,8 @@ const vec = (p: Point, digits: number): string =>
  * P at local v. (CurvePath.getPoint(t) itself walks by arc length, not by u.)
  */
 export function threeBezierCode(curve: PiecewiseCubic, digits = 6): string {
-  if (curve.dimension > 3) throw new RangeError(`threeBezierCode: needs a 2-D or 3-D curve, got dimension ${curve.dimension}`);
+  if (curve.dimension > 3)
+    throw new RangeError(`threeBezierCode: needs a 2-D or 3-D curve, got dimension ${curve.dimension}`);
   const lines = bezierSegments(curve).map(
     (s) => `curve.add(new THREE.CubicBezierCurve3(${s.map((p) => vec(p, digits)).join(', ')}));`,
   );
@@ -66,7 +76,8 @@ export function threeBezierCode(curve: PiecewiseCubic, digits = 6): string {
  * 'extrapolate'; `getPoint(u)` is our P(u) (uniform in segments).
  */
 export function threeCatmullRomCode(points: readonly Point[], tension: number, digits = 6): string {
-  if (points.length < 2) throw new RangeError(`threeCatmullRomCode: needs at least 2 points, got ${points.length}`);
+  if (points.length < 2)
+    throw new RangeError(`threeCatmullRomCode: needs at least 2 points, got ${points.length}`);
   return [
     'const curve = new THREE.CatmullRomCurve3([',
     ...points.map((p) => `  ${vec(p, digits)},`),

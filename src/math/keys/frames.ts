@@ -20,5 +20,9 @@ export function keyframeSchedule(keys: number, perGap: number): Frame[] {
   checkInteger(fn, 'perGap', perGap, 0);
   const step = perGap + 1;
   const last = (keys - 1) * step;
-  return Array.from({ length: last + 1 }, (_, f) => ({ frame: f, u: f === last ? 1 : f / last, key: f % step === 0 }));
+  return Array.from({ length: last + 1 }, (_, f) => ({
+    frame: f,
+    u: f === last ? 1 : f / last,
+    key: f % step === 0,
+  }));
 }

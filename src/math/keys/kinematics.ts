@@ -13,11 +13,14 @@ function check(fn: string, root: Point, angles: readonly number[], bones: readon
   if (!Array.isArray(angles)) throw new TypeError(`${fn}: angles must be an array of numbers`);
   if (!Array.isArray(bones)) throw new TypeError(`${fn}: bones must be an array of numbers`);
   if (angles.length !== bones.length) {
-    throw new RangeError(`${fn}: needs one angle per bone, got ${angles.length} angles for ${bones.length} bones`);
+    throw new RangeError(
+      `${fn}: needs one angle per bone, got ${angles.length} angles for ${bones.length} bones`,
+    );
   }
   for (let j = 0; j < bones.length; j++) {
     checkFinite(fn, `angles[${j}]`, angles[j]);
-    if (checkFinite(fn, `bones[${j}]`, bones[j]) < 0) throw new RangeError(`${fn}: bones[${j}] must be >= 0, got ${bones[j]}`);
+    if (checkFinite(fn, `bones[${j}]`, bones[j]) < 0)
+      throw new RangeError(`${fn}: bones[${j}] must be >= 0, got ${bones[j]}`);
   }
 }
 
@@ -27,11 +30,13 @@ function valid(root: Point, angles: readonly number[], bones: readonly number[])
   if (!Array.isArray(angles) || !Array.isArray(bones) || angles.length !== bones.length) return false;
   const x: unknown = root[0];
   const y: unknown = root[1];
-  if (typeof x !== 'number' || typeof y !== 'number' || !Number.isFinite(x) || !Number.isFinite(y)) return false;
+  if (typeof x !== 'number' || typeof y !== 'number' || !Number.isFinite(x) || !Number.isFinite(y))
+    return false;
   for (let j = 0; j < bones.length; j++) {
     const a: unknown = angles[j];
     const b: unknown = bones[j];
-    if (typeof a !== 'number' || !Number.isFinite(a) || typeof b !== 'number' || !Number.isFinite(b) || b < 0) return false;
+    if (typeof a !== 'number' || !Number.isFinite(a) || typeof b !== 'number' || !Number.isFinite(b) || b < 0)
+      return false;
   }
   return true;
 }
@@ -70,7 +75,11 @@ export function forwardKinematicsInto<T extends NumericArray>(
 }
 
 /** The joint positions [root, joint 1, …, tip] as fresh [x, y] arrays. */
-export function forwardKinematics(root: Point, angles: readonly number[], bones: readonly number[]): number[][] {
+export function forwardKinematics(
+  root: Point,
+  angles: readonly number[],
+  bones: readonly number[],
+): number[][] {
   check('forwardKinematics', root, angles, bones);
   const flat = forwardKinematicsInto(root, angles, bones, new Array<number>(2 * bones.length + 2));
   return Array.from({ length: bones.length + 1 }, (_, k) => [flat[2 * k]!, flat[2 * k + 1]!]);

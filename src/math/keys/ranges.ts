@@ -34,13 +34,23 @@ export function clampToRanges(values: ArrayLike<number>, ranges: readonly ValueR
 }
 
 /** clampToRanges written into `out` without allocating (a mover clamps every frame); returns `out`. */
-export function clampToRangesInto<T extends number[] | Float64Array>(values: ArrayLike<number>, ranges: readonly ValueRange[], out: T): T {
+export function clampToRangesInto<T extends number[] | Float64Array>(
+  values: ArrayLike<number>,
+  ranges: readonly ValueRange[],
+  out: T,
+): T {
   return clampInto('clampToRangesInto', values, ranges, out);
 }
 
-function clampInto<T extends number[] | Float64Array>(fn: string, values: ArrayLike<number>, ranges: readonly ValueRange[], out: T): T {
+function clampInto<T extends number[] | Float64Array>(
+  fn: string,
+  values: ArrayLike<number>,
+  ranges: readonly ValueRange[],
+  out: T,
+): T {
   checkRanges(fn, ranges);
-  if (out.length < ranges.length) throw new RangeError(`${fn}: out needs at least ${ranges.length} numbers, got ${out.length}`);
+  if (out.length < ranges.length)
+    throw new RangeError(`${fn}: out needs at least ${ranges.length} numbers, got ${out.length}`);
   for (let i = 0; i < ranges.length; i++) {
     const r = ranges[i]!;
     const v = values[i] ?? 0;
@@ -59,9 +69,14 @@ export function rangeToUnit(values: ArrayLike<number>, ranges: readonly ValueRan
 }
 
 /** The inverse of rangeToUnit, written into `out` without allocating (a mover converts every frame). */
-export function unitToRangeInto<T extends number[] | Float64Array>(v: ArrayLike<number>, ranges: readonly ValueRange[], out: T): T {
+export function unitToRangeInto<T extends number[] | Float64Array>(
+  v: ArrayLike<number>,
+  ranges: readonly ValueRange[],
+  out: T,
+): T {
   checkRanges('unitToRangeInto', ranges);
-  if (out.length < ranges.length) throw new RangeError(`unitToRangeInto: out needs at least ${ranges.length} numbers, got ${out.length}`);
+  if (out.length < ranges.length)
+    throw new RangeError(`unitToRangeInto: out needs at least ${ranges.length} numbers, got ${out.length}`);
   for (let i = 0; i < ranges.length; i++) {
     const r = ranges[i]!;
     const x = ((v[i] ?? 0) + 1) / 2;

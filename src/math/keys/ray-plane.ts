@@ -5,7 +5,11 @@
  * the screen plane's x, y and swapping in the old z does not. Null when the line runs parallel to
  * the plane (seen edge-on) or meets it behind `origin` (the plane behind the eye).
  */
-export function rayAtZ(origin: readonly number[], through: readonly number[], z: number): [number, number, number] | null {
+export function rayAtZ(
+  origin: readonly number[],
+  through: readonly number[],
+  z: number,
+): [number, number, number] | null {
   const [ox = 0, oy = 0, oz = 0] = origin;
   const [dx, dy, dz] = [(through[0] ?? 0) - ox, (through[1] ?? 0) - oy, (through[2] ?? 0) - oz];
   if (![ox, oy, oz, dx, dy, dz, z].every(Number.isFinite)) return null;

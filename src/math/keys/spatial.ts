@@ -8,12 +8,17 @@ import type { Point } from '../types';
  * polynomial, exact at every marker. The polynomial uses only the directions the markers span (so 2
  * markers in 3-D still give a regular system of size n + k + 1, k = affine dimension of the markers).
  */
-export function spatialKeyframes(markers: readonly Point[], poses: readonly Point[]): (position: Point) => number[] {
+export function spatialKeyframes(
+  markers: readonly Point[],
+  poses: readonly Point[],
+): (position: Point) => number[] {
   const fn = 'spatialKeyframes';
   checkPoints(fn, 'markers', markers, 1);
   checkPoints(fn, 'poses', poses, 1);
   if (poses.length !== markers.length) {
-    throw new RangeError(`${fn}: needs one pose per marker, got ${poses.length} poses for ${markers.length} markers`);
+    throw new RangeError(
+      `${fn}: needs one pose per marker, got ${poses.length} poses for ${markers.length} markers`,
+    );
   }
   const n = markers.length;
   const dim = markers[0]!.length;
@@ -41,10 +46,15 @@ export function spatialKeyframes(markers: readonly Point[], poses: readonly Poin
     if (len > 1e-10 * scale && axes.length < dim) axes.push(v.map((x) => x / len));
   }
   const k = axes.length;
-  const poly = (x: Point): number[] => [1, ...axes.map((e) => e.reduce((s, ed, d) => s + ed * (x[d]! - origin[d]!), 0))];
+  const poly = (x: Point): number[] => [
+    1,
+    ...axes.map((e) => e.reduce((s, ed, d) => s + ed * (x[d]! - origin[d]!), 0)),
+  ];
   const size = n + k + 1;
   const A: number[][] = Array.from({ length: size }, () => new Array<number>(size).fill(0));
-  const B: number[][] = Array.from({ length: size }, (_, r) => (r < n ? ps[r]!.slice() : new Array<number>(poseDim).fill(0)));
+  const B: number[][] = Array.from({ length: size }, (_, r) =>
+    r < n ? ps[r]!.slice() : new Array<number>(poseDim).fill(0),
+  );
   for (let i = 0; i < n; i++) {
     for (let j = 0; j < n; j++) A[i]![j] = dist(ms[i]!, ms[j]!);
     poly(ms[i]!).forEach((v, c) => {

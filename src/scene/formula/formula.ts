@@ -36,14 +36,24 @@ const more: { load: () => Promise<unknown>; stretched: boolean }[] = [];
  * with the ways to the rest of them, fetched when a formula is not among these: `rest` for a frame
  * of the projector's layout, `reflowRest` for a stretched one (a phone or a narrow frame).
  */
-export function addTypeset(entries: readonly TypesetEntry[], rest?: () => Promise<unknown>, reflowRest?: () => Promise<unknown>): void {
+export function addTypeset(
+  entries: readonly TypesetEntry[],
+  rest?: () => Promise<unknown>,
+  reflowRest?: () => Promise<unknown>,
+): void {
   for (const [key, html, values] of entries) if (!typeset.has(key)) typeset.set(key, { html, values });
   if (rest) more.push({ load: rest, stretched: false });
   if (reflowRest) more.push({ load: reflowRest, stretched: true });
 }
 
 /** What this page typeset, for the recorder and the tests: each frame once, and whether it came prerendered. */
-export function typesetLog(): { key: string; tex: string; display: boolean; stretch: number; prerendered: boolean }[] {
+export function typesetLog(): {
+  key: string;
+  tex: string;
+  display: boolean;
+  stretch: number;
+  prerendered: boolean;
+}[] {
   return [...shown].map(([key, f]) => ({ key, ...f }));
 }
 
@@ -56,11 +66,15 @@ function flush(): void {
 
 /** Wait for `load`, then typeset whatever waits; katexReady() waits for every such load. */
 function track(load: Promise<void>, orElse?: () => void): void {
-  const done = load.then(flush, (err: unknown) => (orElse ? orElse() : console.error('KaTeX could not be loaded', err)));
+  const done = load.then(flush, (err: unknown) =>
+    orElse ? orElse() : console.error('KaTeX could not be loaded', err),
+  );
   const before = inFlight;
-  const all: Promise<void> = (before ? Promise.all([before, done]).then(() => undefined) : done).finally(() => {
-    if (inFlight === all) inFlight = null;
-  });
+  const all: Promise<void> = (before ? Promise.all([before, done]).then(() => undefined) : done).finally(
+    () => {
+      if (inFlight === all) inFlight = null;
+    },
+  );
   inFlight = all;
 }
 
@@ -88,7 +102,10 @@ function needMore(stretched: boolean): boolean {
   moreLoading++;
   const load = Promise.all(now.map((m) => m.load())).finally(() => moreLoading--);
   // if that fails (offline, a new build), what waits is typeset by KaTeX instead
-  track(load.then(() => undefined), flush);
+  track(
+    load.then(() => undefined),
+    flush,
+  );
   return true;
 }
 function needKatex(): void {
@@ -188,7 +205,8 @@ export class Formula {
       else if (!needMore(this.stretch !== 1)) needKatex();
       return;
     }
-    if (!shown.has(key)) shown.set(key, { tex: this.tex, display: this.display, stretch: this.stretch, prerendered: !!pre });
+    if (!shown.has(key))
+      shown.set(key, { tex: this.tex, display: this.display, stretch: this.stretch, prerendered: !!pre });
     this.typeset(pre, frame, values, key);
     if (!this.tex.includes('\\htmlData{entry=')) return;
     watchLayout(this);
@@ -230,7 +248,9 @@ export class Formula {
         this.values = values;
         this.slots = slots;
         // A prerendered frame shows the numbers it was typeset with: write in today's.
-        if (pre) for (let i = 0; i < values.length; i++) if (values[i] !== pre.values[i]) slots[i]!.textContent = shownNumber(values[i]!);
+        if (pre)
+          for (let i = 0; i < values.length; i++)
+            if (values[i] !== pre.values[i]) slots[i]!.textContent = shownNumber(values[i]!);
       } else if (pre && values.some((v, i) => v !== pre.values[i])) {
         // numbers that cannot be rewritten in place: only KaTeX can show this state
         typeset.delete(key);

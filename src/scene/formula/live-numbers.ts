@@ -12,14 +12,17 @@
  */
 export function liveNumbers(tex: string): { frame: string; values: string[] } {
   const values: string[] = [];
-  const frame = tex.replace(/\\live\{(-?\d+(?:\.\d+)?)\}|(^|[^^_\d.])(-?\d+\.\d+)/g, (_m, marked?: string, before?: string, v?: string) => {
-    if (marked !== undefined) {
-      values.push(marked);
-      return '\uE000';
-    }
-    values.push(v!);
-    return `${before}\uE000`;
-  });
+  const frame = tex.replace(
+    /\\live\{(-?\d+(?:\.\d+)?)\}|(^|[^^_\d.])(-?\d+\.\d+)/g,
+    (_m, marked?: string, before?: string, v?: string) => {
+      if (marked !== undefined) {
+        values.push(marked);
+        return '\uE000';
+      }
+      values.push(v!);
+      return `${before}\uE000`;
+    },
+  );
   return { frame, values };
 }
 

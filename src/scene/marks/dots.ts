@@ -101,7 +101,11 @@ export class Dots extends Points<BufferGeometry, ShaderMaterial> {
    * Replace the dots from a flat xyz array. `colors`, when given, is one colour per dot
    * (CSS string or number); otherwise every dot takes the base colour.
    */
-  setPoints(xyz: ArrayLike<number>, n = Math.floor(xyz.length / 3), colors?: readonly (string | number)[]): void {
+  setPoints(
+    xyz: ArrayLike<number>,
+    n = Math.floor(xyz.length / 3),
+    colors?: readonly (string | number)[],
+  ): void {
     const count = Math.min(n, this.capacity);
     for (let i = 0; i < count; i++) {
       for (let k = 0; k < 3; k++) {

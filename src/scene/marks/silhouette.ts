@@ -40,7 +40,12 @@ export class Silhouettes extends InstancedMesh<ShapeGeometry, MeshBasicMaterial>
     const shape = new Shape(outline.map(([x, y]) => new Vector2(x, y)));
     const geometry = new ShapeGeometry(shape);
     // Always in the transparent pass, so copies draw in the order they were added (onion, keys, mover).
-    const material = new MeshBasicMaterial({ color: 0xffffff, transparent: true, opacity, depthWrite: false });
+    const material = new MeshBasicMaterial({
+      color: 0xffffff,
+      transparent: true,
+      opacity,
+      depthWrite: false,
+    });
     super(geometry, material, Math.max(1, capacity));
     this.frustumCulled = false;
     this.count = 0;
@@ -90,7 +95,11 @@ export class Silhouettes extends InstancedMesh<ShapeGeometry, MeshBasicMaterial>
   private write(i: number, p: Pose2): void {
     const k = p.scale ?? 1;
     this.q.setFromAxisAngle(this.z, fin(p.angle ?? 0));
-    this.m.compose(this.v.set(fin(p.x), fin(p.y), 0), this.q, this.s.set(k * (p.sx ?? 1), k * (p.sy ?? 1), 1));
+    this.m.compose(
+      this.v.set(fin(p.x), fin(p.y), 0),
+      this.q,
+      this.s.set(k * (p.sx ?? 1), k * (p.sy ?? 1), 1),
+    );
     this.setMatrixAt(i, this.m);
   }
 

@@ -51,7 +51,12 @@ export function worldToBox(shown: Bounds2, p: readonly number[]): [number, numbe
 }
 
 /** worldToBox of the point (px, py) written into `out` (fx, fy), for drawing every frame. */
-export function worldToBoxInto<T extends { [i: number]: number }>(shown: Bounds2, px: number, py: number, out: T): T {
+export function worldToBoxInto<T extends { [i: number]: number }>(
+  shown: Bounds2,
+  px: number,
+  py: number,
+  out: T,
+): T {
   const { x, y } = shown;
   out[0] = (px - x[0]) / (x[1] - x[0]);
   out[1] = (y[1] - py) / (y[1] - y[0]);
@@ -59,7 +64,12 @@ export function worldToBoxInto<T extends { [i: number]: number }>(shown: Bounds2
 }
 
 /** Pointer position → world point: the exact inverse of worldToBox composed with the box's rect. */
-export function clientToWorld(shown: Bounds2, rect: ClientRect, clientX: number, clientY: number): [number, number] {
+export function clientToWorld(
+  shown: Bounds2,
+  rect: ClientRect,
+  clientX: number,
+  clientY: number,
+): [number, number] {
   const fx = (clientX - rect.left) / Math.max(1e-9, rect.width);
   const fy = (clientY - rect.top) / Math.max(1e-9, rect.height);
   const { x, y } = shown;

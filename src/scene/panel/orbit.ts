@@ -20,7 +20,8 @@ export interface Orbit {
  * do, so the other slides' embeds do not download it (4.3 KiB gzip in the entry otherwise).
  */
 let loading: Promise<typeof import('three/examples/jsm/controls/OrbitControls.js')> | null = null;
-const orbitModule = (): NonNullable<typeof loading> => (loading ??= import('three/examples/jsm/controls/OrbitControls.js'));
+const orbitModule = (): NonNullable<typeof loading> =>
+  (loading ??= import('three/examples/jsm/controls/OrbitControls.js'));
 
 /**
  * The camera of a 3-D panel and the orbit controls that turn it (a drag on the panel's empty

@@ -1,4 +1,12 @@
-import { Color, type Object3D, OrthographicCamera, PerspectiveCamera, Scene, Vector3, type WebGLRenderer } from 'three';
+import {
+  Color,
+  type Object3D,
+  OrthographicCamera,
+  PerspectiveCamera,
+  Scene,
+  Vector3,
+  type WebGLRenderer,
+} from 'three';
 import type { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { FrameRect } from './frame-rect';
 import { orbitCamera, type Orbit } from './orbit';
@@ -167,7 +175,14 @@ export class Panel {
     const w = Math.max(1, this.view.clientWidth);
     const h = Math.max(1, this.view.clientHeight);
     const v = this.view;
-    this.layout = { left: v.clientLeft, top: v.clientTop, outerWidth: Math.max(1, v.offsetWidth), outerHeight: Math.max(1, v.offsetHeight), width: w, height: h };
+    this.layout = {
+      left: v.clientLeft,
+      top: v.clientTop,
+      outerWidth: Math.max(1, v.offsetWidth),
+      outerHeight: Math.max(1, v.offsetHeight),
+      width: w,
+      height: h,
+    };
     if (this.camera instanceof PerspectiveCamera) {
       this.camera.aspect = w / h;
       this.camera.updateProjectionMatrix();
@@ -275,4 +290,3 @@ export class Panel {
 }
 
 const tmp = new Vector3();
-

@@ -8,7 +8,9 @@ import type { Panel } from './panel';
  */
 export function sphereDistance(radius: number, fovDeg: number, aspect: number): number {
   if (!(radius > 0) || !(fovDeg > 0 && fovDeg < 180) || !(aspect > 0)) {
-    throw new RangeError(`sphereDistance: radius (${radius}) and aspect (${aspect}) must be > 0 and fovDeg (${fovDeg}) in (0, 180)`);
+    throw new RangeError(
+      `sphereDistance: radius (${radius}) and aspect (${aspect}) must be > 0 and fovDeg (${fovDeg}) in (0, 180)`,
+    );
   }
   const halfV = (fovDeg * Math.PI) / 360;
   const halfH = Math.atan(Math.tan(halfV) * aspect);
@@ -32,7 +34,11 @@ const reflowed = (): boolean => document.documentElement.classList.contains('lay
  * changes, when the panel's size or the layout changes or on `refit()`. Elsewhere the camera
  * stays exactly where the slide put it (or goes back there after a fit).
  */
-export function fitToSphere(panel: Panel, radius: () => number, active: () => boolean = reflowed): { refit(): void } {
+export function fitToSphere(
+  panel: Panel,
+  radius: () => number,
+  active: () => boolean = reflowed,
+): { refit(): void } {
   const camera = panel.camera as PerspectiveCamera;
   // the orbit's target and update(), there before its controls have loaded (scene/panel/orbit.ts)
   const controls = panel.orbit;

@@ -10,6 +10,9 @@ export const viewportUniforms = {
 };
 
 export function setViewportUniforms(widthCss: number, heightCss: number, pixelRatio: number): void {
-  viewportUniforms.resolution.value.set(Math.max(1, widthCss * pixelRatio), Math.max(1, heightCss * pixelRatio));
+  viewportUniforms.resolution.value.set(
+    Math.max(1, widthCss * pixelRatio),
+    Math.max(1, heightCss * pixelRatio),
+  );
   viewportUniforms.pixelRatio.value = pixelRatio;
 }

@@ -78,7 +78,12 @@ export class Plot {
       className: `plot${opts.className ? ' ' + opts.className : ''}`,
       flat: opts.flat,
     });
-    this.axes = new PlotAxes(this.panel, opts, (v) => this.tx(v), (v) => this.ty(v));
+    this.axes = new PlotAxes(
+      this.panel,
+      opts,
+      (v) => this.tx(v),
+      (v) => this.ty(v),
+    );
     this.axes.build(opts);
     this.cursorMark = new PlotCursor(this.panel);
     if (opts.legend !== false) {
@@ -93,7 +98,8 @@ export class Plot {
    * redrawn; ticks given at construction are dropped for the axis that changed.
    */
   setRange(r: { x?: readonly [number, number]; y?: readonly [number, number] }): void {
-    const same = (a: readonly number[], b: readonly number[] | undefined): boolean => !b || (a[0] === b[0] && a[1] === b[1]);
+    const same = (a: readonly number[], b: readonly number[] | undefined): boolean =>
+      !b || (a[0] === b[0] && a[1] === b[1]);
     if (same(this.opts.x, r.x) && same(this.opts.y, r.y)) return;
     const o = this.opts as { -readonly [K in keyof PlotOptions]: PlotOptions[K] };
     if (r.x && !same(o.x, r.x)) {
@@ -137,7 +143,13 @@ export class Plot {
     this.redraw(s, samples);
   }
 
-  private addSeries(name: string, color: string, capacity: number, width: number, value: (x: number) => number): Series {
+  private addSeries(
+    name: string,
+    color: string,
+    capacity: number,
+    width: number,
+    value: (x: number) => number,
+  ): Series {
     const line = new Polyline({ capacity, width, color });
     this.panel.add(line);
     const s: Series = {
@@ -180,7 +192,9 @@ export class Plot {
 
   /** Add or replace a series given as data points (x ascending). */
   data(name: string, color: string, xs: ArrayLike<number>, ys: ArrayLike<number>, width = 4): void {
-    const s = this.series.find((q) => q.name === name) ?? this.addSeries(name, color, Math.max(2, xs.length, 512), width, () => NaN);
+    const s =
+      this.series.find((q) => q.name === name) ??
+      this.addSeries(name, color, Math.max(2, xs.length, 512), width, () => NaN);
     const n = Math.min(xs.length, ys.length, s.line.capacity);
     const flat = s.buf;
     if (!s.xs || !s.ys) {

@@ -34,7 +34,8 @@ export function niceTicks(lo: number, hi: number, count = 5): number[] {
 /** The powers of ten inside [lo, hi], for a logarithmic axis. */
 export function decades(r: readonly [number, number]): number[] {
   const out: number[] = [];
-  for (let e = Math.ceil(Math.log10(r[0]) - 1e-9); e <= Math.floor(Math.log10(r[1]) + 1e-9); e++) out.push(Number(`1e${e}`)); // 10 ** -4 is 0.00009999999999999999
+  for (let e = Math.ceil(Math.log10(r[0]) - 1e-9); e <= Math.floor(Math.log10(r[1]) + 1e-9); e++)
+    out.push(Number(`1e${e}`)); // 10 ** -4 is 0.00009999999999999999
   return out;
 }
 

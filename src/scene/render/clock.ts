@@ -117,7 +117,8 @@ export class Clock {
    * frames' time stamps exactly, without the cap on a slow frame's step.
    */
   anchorAt(anchor: { phase: number; at: number } | null): void {
-    this.anchor = anchor && Number.isFinite(anchor.phase) && Number.isFinite(anchor.at) ? { ...anchor } : null;
+    this.anchor =
+      anchor && Number.isFinite(anchor.phase) && Number.isFinite(anchor.at) ? { ...anchor } : null;
     if (this.anchor) this.frameAt = this.anchor.at; // t is the anchor's until the next frame
   }
 

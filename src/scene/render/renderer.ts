@@ -75,7 +75,8 @@ export function sharedRenderer(): SharedRenderer {
   let current: Box | null = null;
   let ratio = 1;
   const same = (a: Box | null, b: Box | null): boolean =>
-    a === b || (!!a && !!b && a.left === b.left && a.top === b.top && a.width === b.width && a.height === b.height);
+    a === b ||
+    (!!a && !!b && a.left === b.left && a.top === b.top && a.width === b.width && a.height === b.height);
   const api: SharedRenderer = {
     renderer,
     canvas,

@@ -89,7 +89,12 @@ export class Stage {
         this.invalidate();
       },
     );
-    if (!this.available) note(p, 'no-webgl-message', 'WebGL is off in this browser: a still picture. The controls and formulas still work.');
+    if (!this.available)
+      note(
+        p,
+        'no-webgl-message',
+        'WebGL is off in this browser: a still picture. The controls and formulas still work.',
+      );
     this.panels.push(p);
     return p;
   }
@@ -170,7 +175,13 @@ export class Stage {
     const d = this.drawn;
     for (let i = 0; i < rects.length; i++) {
       const r = rects[i]!;
-      if (r.left !== d[4 * i] || r.top !== d[4 * i + 1] || r.width !== d[4 * i + 2] || r.height !== d[4 * i + 3]) return false;
+      if (
+        r.left !== d[4 * i] ||
+        r.top !== d[4 * i + 1] ||
+        r.width !== d[4 * i + 2] ||
+        r.height !== d[4 * i + 3]
+      )
+        return false;
     }
     return true;
   }

@@ -14,7 +14,12 @@ export function note(p: Panel, className: string, text: string): void {
 
 /** A panel drawn without its lost WebGL context (`on`), or given back to it. */
 export function stillPicture(p: Panel, on: boolean): void {
-  if (on) note(p, 'webgl-lost-message', 'The graphics context was lost: a still picture until it comes back. The controls still work.');
+  if (on)
+    note(
+      p,
+      'webgl-lost-message',
+      'The graphics context was lost: a still picture until it comes back. The controls still work.',
+    );
   else {
     p.el.querySelector(':scope > .webgl-lost-message')?.remove();
     p.view.querySelector(':scope > canvas.fallback-2d')?.remove();

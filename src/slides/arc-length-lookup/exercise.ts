@@ -16,8 +16,14 @@ export const lookupHalf: ExerciseLogic<{ keys: Pts; n: number; ans: number }> = 
     const { u, half } = halfway(keys, n);
     const off = Math.abs(ans - u);
     return off <= LOOKUP_TOLERANCE
-      ? verdict(true, `u = ${fmt(ans)}: the table gives s = ${fmt(half)} (half its length) at u = ${fmt(u, 4)}, ${fmt(off, 4)} away (allowed ${LOOKUP_TOLERANCE}).`)
-      : verdict(false, `u = ${fmt(ans)} is ${fmt(off)} from where the table reaches s = ${fmt(half)} (allowed ${LOOKUP_TOLERANCE}): it lies ${ans < u ? 'further on' : 'earlier'}.`);
+      ? verdict(
+          true,
+          `u = ${fmt(ans)}: the table gives s = ${fmt(half)} (half its length) at u = ${fmt(u, 4)}, ${fmt(off, 4)} away (allowed ${LOOKUP_TOLERANCE}).`,
+        )
+      : verdict(
+          false,
+          `u = ${fmt(ans)} is ${fmt(off)} from where the table reaches s = ${fmt(half)} (allowed ${LOOKUP_TOLERANCE}): it lies ${ans < u ? 'further on' : 'earlier'}.`,
+        );
   },
   solution: ({ keys, n }) => ({ ans: Math.round(halfway(keys, n).u * 1000) / 1000 }),
 };

@@ -1,4 +1,12 @@
-import { arcLength, arcLengthTable, lookupSteps, newtonArcLengthInverse, preciseArcLengthTable, uAtArcLength, type Curve } from '../../math';
+import {
+  arcLength,
+  arcLengthTable,
+  lookupSteps,
+  newtonArcLengthInverse,
+  preciseArcLengthTable,
+  uAtArcLength,
+  type Curve,
+} from '../../math';
 import { CurveLine } from '../../scene/marks/curve-line';
 import { Dots } from '../../scene/marks/dots';
 import { Formula, num } from '../../scene/formula/formula';
@@ -24,7 +32,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   ]);
   slider(side, ctx, 'target', { label: 's* (fraction of the length)' });
   slider(side, ctx, 'n', { label: 'Table intervals N' });
-  choices(side, ctx, 'mode', 'Lookup', { nearest: 'Nearest entry', linear: 'Interpolate linearly', newton: 'Newton–Raphson' });
+  choices(side, ctx, 'mode', 'Lookup', {
+    nearest: 'Nearest entry',
+    linear: 'Interpolate linearly',
+    newton: 'Newton–Raphson',
+  });
   const formula = new Formula(side, '');
   const answer = el('div', 'arc-answer', side);
   const errNearest = para(answer, '');
@@ -33,12 +45,16 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   atStep(ctx, answer, 1);
 
   const top = row(main);
-  const path = ctx.stage.panel(top, { bounds: ARC_BOUNDS, caption: 'Rows on the curve · ring: precise s* · dot: lookup' });
+  const path = ctx.stage.panel(top, {
+    bounds: ARC_BOUNDS,
+    caption: 'Rows on the curve · ring: precise s* · dot: lookup',
+  });
   path.el.style.flex = '1.6';
   const box = el('div', 'arc-table-box arc-table-box-wide', top);
   const view = new ArcTableView(box, 12, 'Arc length table');
   const buttons = el('div', 'button-row', box);
-  const last = (): number => lookupSteps(arcLengthTable(arcCurve(ctx.params.keys), ctx.params.n), sStar()).length - 1;
+  const last = (): number =>
+    lookupSteps(arcLengthTable(arcCurve(ctx.params.keys), ctx.params.n), sStar()).length - 1;
   button(buttons, 'Step', () => ctx.set({ probe: Math.min(ctx.params.probe + 1, last()) }, { commit: true }));
   button(buttons, 'Finish', () => ctx.set({ probe: last() }, { commit: true }));
   button(buttons, 'Restart', () => ctx.set({ probe: 0 }, { commit: true }));
@@ -91,7 +107,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     foundLabel.setVisible(done);
     foundLabel.set([pf[0]!, pf[1]! + 0.08], `u = ${num(u, 3)}`);
     const [sl, sh] = [table.s[lo]!, table.s[hi]!];
-    if (k === 0) stepText.textContent = `Search for s* = ${num(s)}: it lies between row 0 (s = 0) and row ${p.n} (s = ${num(sh)}).`;
+    if (k === 0)
+      stepText.textContent = `Search for s* = ${num(s)}: it lies between row 0 (s = 0) and row ${p.n} (s = ${num(sh)}).`;
     else {
       const prev = steps[k - 1]!;
       const mid = (prev.lo + prev.hi) >> 1;

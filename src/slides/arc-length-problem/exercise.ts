@@ -13,8 +13,14 @@ export const segmentLength: ExerciseLogic<{ keys: Pts; u1: number; u2: number }>
     const s = arcLength(path(keys), Math.min(u1, u2), Math.max(u1, u2));
     const off = Math.abs(s - SEGMENT_LENGTH);
     return off <= SEGMENT_TOLERANCE
-      ? verdict(true, `arclength(${fmt(u1, 2)}, ${fmt(u2, 2)}) = ${fmt(s)}, ${fmt(off)} from ${SEGMENT_LENGTH} (allowed ${SEGMENT_TOLERANCE}).`)
-      : verdict(false, `arclength(${fmt(u1, 2)}, ${fmt(u2, 2)}) = ${fmt(s)}: ${s < SEGMENT_LENGTH ? 'too short' : 'too long'} by ${fmt(off)} (allowed ${SEGMENT_TOLERANCE}).`);
+      ? verdict(
+          true,
+          `arclength(${fmt(u1, 2)}, ${fmt(u2, 2)}) = ${fmt(s)}, ${fmt(off)} from ${SEGMENT_LENGTH} (allowed ${SEGMENT_TOLERANCE}).`,
+        )
+      : verdict(
+          false,
+          `arclength(${fmt(u1, 2)}, ${fmt(u2, 2)}) = ${fmt(s)}: ${s < SEGMENT_LENGTH ? 'too short' : 'too long'} by ${fmt(off)} (allowed ${SEGMENT_TOLERANCE}).`,
+        );
   },
   // keep u1 if an u2 on the slider's 0.01 grid fits, else the u1 (from 0) that fits best
   solution({ keys, u1 }) {

@@ -24,7 +24,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     'Given an arc length s and u₁, find u₂ such that arclength(u₁, u₂) = s',
     'Not possible analytically for most curves, e.g., B-splines',
   ]);
-  new Formula(side, '\\text{arclength}(u_1, u_2) = \\int_{u_1}^{u_2} \\lvert P\'(u) \\rvert \\, du');
+  new Formula(side, "\\text{arclength}(u_1, u_2) = \\int_{u_1}^{u_2} \\lvert P'(u) \\rvert \\, du");
   choices(side, ctx, 'problem', 'Problem', { length: 'Find the arc length', inverse: 'Find u₂' });
   slider(side, ctx, 'u1', { label: 'u₁' });
   const u2Slider = slider(side, ctx, 'u2', { label: 'u₂' }).parentElement!;
@@ -33,7 +33,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   lines[0]!.style.color = color('uniformS');
   lines[1]!.style.color = color('uniformU');
 
-  const path = ctx.stage.panel(main, { bounds: ARC_BOUNDS, caption: 'The curve P(u): arc (precise) and the naive guess' });
+  const path = ctx.stage.panel(main, {
+    bounds: ARC_BOUNDS,
+    caption: 'The curve P(u): arc (precise) and the naive guess',
+  });
   path.el.style.flex = '1.5';
   const plot = new Plot(ctx.stage, main, {
     x: [0, 1],
@@ -55,7 +58,6 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   // area is (u₂ − u₁)·L; on the curve, the stretch from u₁ that long, in the guess's red.
   const guessBox = new Polyline({ capacity: 5, width: 4, color: color('uniformU') });
   plot.panel.add(hatch, guessBox);
-
 
   let curve: Curve = arcCurve(ctx.params.keys);
   const speed = (u: number): number => Math.hypot(...curve.derivative(u));
@@ -109,11 +111,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       [a, b] = [u1, exactU];
       const [pa, pe, pn] = [P(u1), P(exactU), P(naiveU)];
       chord.setPoints([], 0);
-      ends.setPoints(
-        [pa[0]!, pa[1]!, 0, pe[0]!, pe[1]!, 0, pn[0]!, pn[1]!, 0],
-        3,
-        [color('key'), color('uniformS'), color('uniformU')],
-      );
+      ends.setPoints([pa[0]!, pa[1]!, 0, pe[0]!, pe[1]!, 0, pn[0]!, pn[1]!, 0], 3, [
+        color('key'),
+        color('uniformS'),
+        color('uniformU'),
+      ]);
       const past = s1 + p.s > L ? ' (the curve ends first: clamped to u = 1)' : '';
       lines[0]!.textContent = `Precise u₂ = ${num(exactU, 3)}: arclength(u₁, u₂) = ${num(target - s1, 3)}${past}`;
       lines[1]!.textContent = `Naive u₁ + s/L = ${num(naiveU, 3)}: its arc length is ${num(naiveLen, 3)}, off by ${num(naiveLen - (target - s1), 3)}`;

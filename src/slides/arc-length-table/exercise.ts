@@ -17,11 +17,20 @@ export const tableSamples: ExerciseLogic<{ keys: Pts; n: number }> = {
   id: 'table-samples',
   check({ keys, n }) {
     const e = tableError(keys, n);
-    if (e >= TABLE_ERROR) return verdict(false, `With N = ${n} the table's length is off by ${pct(e)}: not below 0.1 % yet.`);
+    if (e >= TABLE_ERROR)
+      return verdict(false, `With N = ${n} the table's length is off by ${pct(e)}: not below 0.1 % yet.`);
     const fewer = [...SAMPLE_STOPS].reverse().find((m) => m < n);
     if (fewer !== undefined && tableError(keys, fewer) < TABLE_ERROR)
-      return verdict(false, `N = ${n} is off by ${pct(e)}, but fewer samples do: N = ${fewer} is off by ${pct(tableError(keys, fewer))}.`);
-    return verdict(true, `N = ${n} is off by ${pct(e)} < 0.1 %${fewer === undefined ? '' : `; N = ${fewer} is off by ${pct(tableError(keys, fewer))}`}.`);
+      return verdict(
+        false,
+        `N = ${n} is off by ${pct(e)}, but fewer samples do: N = ${fewer} is off by ${pct(tableError(keys, fewer))}.`,
+      );
+    return verdict(
+      true,
+      `N = ${n} is off by ${pct(e)} < 0.1 %${fewer === undefined ? '' : `; N = ${fewer} is off by ${pct(tableError(keys, fewer))}`}.`,
+    );
   },
-  solution: ({ keys }) => ({ n: SAMPLE_STOPS.find((m) => tableError(keys, m) < TABLE_ERROR) ?? SAMPLE_STOPS[SAMPLE_STOPS.length - 1] }),
+  solution: ({ keys }) => ({
+    n: SAMPLE_STOPS.find((m) => tableError(keys, m) < TABLE_ERROR) ?? SAMPLE_STOPS[SAMPLE_STOPS.length - 1],
+  }),
 };

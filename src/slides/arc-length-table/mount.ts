@@ -1,4 +1,14 @@
-import { arcLength, arcLengthTable, constantSpeed, moveAlong, positionErrors, speedSamples, type ArcLengthTable, type Curve, type PositionErrors } from '../../math';
+import {
+  arcLength,
+  arcLengthTable,
+  constantSpeed,
+  moveAlong,
+  positionErrors,
+  speedSamples,
+  type ArcLengthTable,
+  type Curve,
+  type PositionErrors,
+} from '../../math';
 import { CurveLine } from '../../scene/marks/curve-line';
 import { Dots } from '../../scene/marks/dots';
 import { num } from '../../scene/formula/formula';
@@ -137,7 +147,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     ERR_LINES.forEach((line, i) => plot.data(line.name, color(line.scheme), SAMPLE_STOPS, lines[i]!));
     mark.setPoints([...plot.world(n, Math.max(ERR_FLOOR, err)), 0], 1);
     const k = (SAMPLE_STOPS as readonly number[]).indexOf(n);
-    const here = k >= 0 ? { linear: [errors.linear[k]!], newton: [errors.newton[k]!] } : positionErrors(curve, [n]);
+    const here =
+      k >= 0 ? { linear: [errors.linear[k]!], newton: [errors.newton[k]!] } : positionErrors(curve, [n]);
     feltOut.set(`N = ${n}: ${scientific(here.linear[0]!)} m`);
     feltNewton.set(`${scientific(here.newton[0]!)} m`);
     plot.cursor(n, `N = ${n}`);

@@ -13,13 +13,25 @@ export const bezierG1: ExerciseLogic<{ p: Pts }> = {
     const c = continuityAt(bezierSpline(p), 0.5, 1 - Math.cos((G1_DEGREES * Math.PI) / 180));
     const [l, r] = [c.left[1]!, c.right[1]!];
     const [nl, nr] = [Math.hypot(...l), Math.hypot(...r)];
-    if (nl === 0 || nr === 0) return verdict(false, 'A leg has zero length (p3 or p5 on p4): the tangent has no direction there.');
-    const deg = (Math.acos(Math.max(-1, Math.min(1, (l[0]! * r[0]! + l[1]! * r[1]!) / (nl * nr)))) * 180) / Math.PI;
+    if (nl === 0 || nr === 0)
+      return verdict(false, 'A leg has zero length (p3 or p5 on p4): the tangent has no direction there.');
+    const deg =
+      (Math.acos(Math.max(-1, Math.min(1, (l[0]! * r[0]! + l[1]! * r[1]!) / (nl * nr)))) * 180) / Math.PI;
     const ratio = nr / nl;
-    if (!c.g1) return verdict(false, `The tangents differ by ${fmt(deg, 1)}° (allowed ${G1_DEGREES}°): the joint has a corner, not even G1.`);
+    if (!c.g1)
+      return verdict(
+        false,
+        `The tangents differ by ${fmt(deg, 1)}° (allowed ${G1_DEGREES}°): the joint has a corner, not even G1.`,
+      );
     if (ratio <= SPEED_RATIO && ratio >= 1 / SPEED_RATIO)
-      return verdict(false, `Same direction (${fmt(deg, 1)}°), but the speed ratio ${fmt(ratio, 2)} is within [${fmt(1 / SPEED_RATIO, 2)}, ${SPEED_RATIO}]: that is (nearly) C1. Make one leg clearly longer.`);
-    return verdict(true, `Same direction (${fmt(deg, 1)}° apart) with speed ratio ${fmt(ratio, 2)}: G1 (geometrically smooth) but P′ jumps, so not C1.`);
+      return verdict(
+        false,
+        `Same direction (${fmt(deg, 1)}°), but the speed ratio ${fmt(ratio, 2)} is within [${fmt(1 / SPEED_RATIO, 2)}, ${SPEED_RATIO}]: that is (nearly) C1. Make one leg clearly longer.`,
+      );
+    return verdict(
+      true,
+      `Same direction (${fmt(deg, 1)}° apart) with speed ratio ${fmt(ratio, 2)}: G1 (geometrically smooth) but P′ jumps, so not C1.`,
+    );
   },
   // p5 on the ray from p3 through p4, its leg twice (or half) as long; where that leaves the panel,
   // p3 moved to half of p5's leg; where that leaves too, both placed on a short line towards the centre

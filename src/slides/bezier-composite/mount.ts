@@ -29,11 +29,20 @@ const BOUNDS = { x: [-2, 2], y: [-1.1, 1.1] } as const;
  */
 export const KINK_DEGREES = 3;
 /** The verdict at the joint in words, from continuityAt and the angle between the tangents. */
-export function jointVerdict(c: Continuity, degrees = angleBetween(c.left[1]!, c.right[1]!)): { short: string; long: string; kink: boolean } {
-  if (c.k >= 1) return { short: 'C1: smooth', long: 'C1: same direction and same speed on both sides', kink: false };
-  if (c.g1) return { short: 'G1 only', long: 'G1: same direction, but the speed jumps (not C1)', kink: false };
+export function jointVerdict(
+  c: Continuity,
+  degrees = angleBetween(c.left[1]!, c.right[1]!),
+): { short: string; long: string; kink: boolean } {
+  if (c.k >= 1)
+    return { short: 'C1: smooth', long: 'C1: same direction and same speed on both sides', kink: false };
+  if (c.g1)
+    return { short: 'G1 only', long: 'G1: same direction, but the speed jumps (not C1)', kink: false };
   if (c.k >= 0 && degrees < KINK_DEGREES)
-    return { short: '', long: `no visible kink: the tangents differ by less than ${KINK_DEGREES}°`, kink: false };
+    return {
+      short: '',
+      long: `no visible kink: the tangents differ by less than ${KINK_DEGREES}°`,
+      kink: false,
+    };
   return { short: 'kink!', long: 'a kink: the slope is discontinuous (only C0)', kink: true };
 }
 /** Angle in degrees between two vectors (0 when either is zero). */
@@ -52,14 +61,20 @@ const GUESSES = {
 };
 const VERDICTS: Record<keyof typeof GUESSES | '', string> = {
   '': 'The answer:',
-  anywhere: 'Not quite: the curve always meets at p4 (C0), but with p3 and p5 anywhere its slope jumps there.',
-  collinear: 'Right for the slope: on one line the tangents agree in direction (G1). The speed still jumps unless the spacing is equal too.',
-  mirrored: 'Right, and the strongest answer: equal spacing on one line makes the tangents equal (C1); one line alone already removes the kink (G1).',
+  anywhere:
+    'Not quite: the curve always meets at p4 (C0), but with p3 and p5 anywhere its slope jumps there.',
+  collinear:
+    'Right for the slope: on one line the tangents agree in direction (G1). The speed still jumps unless the spacing is equal too.',
+  mirrored:
+    'Right, and the strongest answer: equal spacing on one line makes the tangents equal (C1); one line alone already removes the kink (G1).',
 };
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
-  const panel = ctx.stage.panel(main, { bounds: BOUNDS, caption: `Segment 1: p1..p4, segment 2: p4..p7; ${TANGENT_NOTE}` });
+  const panel = ctx.stage.panel(main, {
+    bounds: BOUNDS,
+    caption: `Segment 1: p1..p4, segment 2: p4..p7; ${TANGENT_NOTE}`,
+  });
   bullets(side, [
     'Control points at consecutive segments need be collinear to avoid a discontinuity of slope',
   ]);

@@ -11,8 +11,14 @@ export const bezierPeak: ExerciseLogic<{ p: Pts; u: number }> = {
     const y = c.at(u)[1]!;
     const below = top.value - y;
     return below <= PEAK_TOLERANCE
-      ? verdict(true, `P(${fmt(u, 2)}) is at height ${fmt(y)}, ${fmt(below)} below the top ${fmt(top.value)} (allowed ${PEAK_TOLERANCE}).`)
-      : verdict(false, `P(${fmt(u, 2)}) is at height ${fmt(y)}, ${fmt(below)} below the curve's top (allowed ${PEAK_TOLERANCE}); y′(u) is ${c.derivative(u)[1]! > 0 ? 'positive: go on' : 'negative: go back'}.`);
+      ? verdict(
+          true,
+          `P(${fmt(u, 2)}) is at height ${fmt(y)}, ${fmt(below)} below the top ${fmt(top.value)} (allowed ${PEAK_TOLERANCE}).`,
+        )
+      : verdict(
+          false,
+          `P(${fmt(u, 2)}) is at height ${fmt(y)}, ${fmt(below)} below the curve's top (allowed ${PEAK_TOLERANCE}); y′(u) is ${c.derivative(u)[1]! > 0 ? 'positive: go on' : 'negative: go back'}.`,
+        );
   },
   solution({ p }) {
     return { u: Math.round(highestPoint(bezierSpline(p)).u * 100) / 100 };

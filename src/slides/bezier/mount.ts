@@ -83,7 +83,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const one = (tag: string, r: number, c: number): HTMLElement[] =>
       entriesOf(product.el, tag, r, 'row').filter((e) => e.dataset.entry === `${tag}-${r}-${c}`);
     const lit = at
-      ? [...entriesOf(product.el, 'h', at[0], 'row'), ...entriesOf(product.el, 'c', at[1], 'column'), ...one('mb', at[0], at[1])]
+      ? [
+          ...entriesOf(product.el, 'h', at[0], 'row'),
+          ...entriesOf(product.el, 'c', at[1], 'column'),
+          ...one('mb', at[0], at[1]),
+        ]
       : [];
     if (pointed) lit.push(...one(pointed.tag, pointed.r, pointed.c));
     // H's column c multiplies row c of C·B: the row of C that makes that Hermite term
@@ -160,14 +164,31 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     ringLabel.set([at[0]!, at[1]! - 0.26], `${name} × ${fmt(weight, 0).replace('-', '−')}`);
     panel.invalidate();
   };
-  const focusOn = (tag: EntryTag) => (e: readonly [number, number] | null): void => {
-    pointed = e ? { tag, r: e[0], c: e[1] } : null;
-    lightEntries();
-  };
+  const focusOn =
+    (tag: EntryTag) =>
+    (e: readonly [number, number] | null): void => {
+      pointed = e ? { tag, r: e[0], c: e[1] } : null;
+      lightEntries();
+    };
   const off = [
-    entryFocus(product.el, 'h', (r, c) => `H row ${r + 1}, column ${c + 1}: multiplies ${HERMITE_TERMS[c]}`, focusOn('h')),
-    entryFocus(product.el, 'c', (r, c) => `C row ${r + 1}, column ${c + 1}: multiplies p${c + 1}, into ${HERMITE_TERMS[r]}`, focusOn('c')),
-    entryFocus(product.el, 'mb', (r, c) => `M_B row ${r + 1}, column ${c + 1}: multiplies p${c + 1}`, focusOn('mb')),
+    entryFocus(
+      product.el,
+      'h',
+      (r, c) => `H row ${r + 1}, column ${c + 1}: multiplies ${HERMITE_TERMS[c]}`,
+      focusOn('h'),
+    ),
+    entryFocus(
+      product.el,
+      'c',
+      (r, c) => `C row ${r + 1}, column ${c + 1}: multiplies p${c + 1}, into ${HERMITE_TERMS[r]}`,
+      focusOn('c'),
+    ),
+    entryFocus(
+      product.el,
+      'mb',
+      (r, c) => `M_B row ${r + 1}, column ${c + 1}: multiplies p${c + 1}`,
+      focusOn('mb'),
+    ),
   ];
   ctx.onParams(showProduct);
   showProduct();

@@ -28,7 +28,12 @@ function crSegment(p: readonly Point[], s: number): ReturnType<typeof catmullRom
 }
 const G = taggedMatrix([['p_1'], ['p_2'], ['p_3'], ['p_4']], 'g');
 /** The lecture's Catmull-Rom matrix in s, entries tagged so that pointing at one lights its p_j. */
-const CR_S = [['-s', '2-s', 's-2', 's'], ['2s', 's-3', '3-2s', '-s'], ['-s', '0', 's', '0'], ['0', '1', '0', '0']];
+const CR_S = [
+  ['-s', '2-s', 's-2', 's'],
+  ['2s', 's-3', '3-2s', '-s'],
+  ['-s', '0', 's', '0'],
+  ['0', '1', '0', '0'],
+];
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const root = ctx.root;
@@ -94,22 +99,36 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const lit: HTMLElement[] = [];
     if (at) {
       lit.push(...entriesOf(product.el, 'h', at[0], 'row'), ...entriesOf(product.el, 't', at[1], 'column'));
-      lit.push(...entriesOf(product.el, 'cr', at[0], 'row').filter((e) => e.dataset.entry === `cr-${at[0]}-${at[1]}`));
+      lit.push(
+        ...entriesOf(product.el, 'cr', at[0], 'row').filter(
+          (e) => e.dataset.entry === `cr-${at[0]}-${at[1]}`,
+        ),
+      );
     }
     if (pointed) {
       const [r, c] = pointed;
       for (const root of [product.el, lecture.el])
-        for (const tag of ['cr', 'l']) lit.push(...entriesOf(root, tag, r, 'row').filter((e) => e.dataset.entry === `${tag}-${r}-${c}`));
+        for (const tag of ['cr', 'l'])
+          lit.push(...entriesOf(root, tag, r, 'row').filter((e) => e.dataset.entry === `${tag}-${r}-${c}`));
       lit.push(...entriesOf(lecture.el, 'g', c, 'row'));
     }
-    light(product.el, lit.filter((e) => product.el.contains(e)));
-    light(lecture.el, lit.filter((e) => lecture.el.contains(e)));
+    light(
+      product.el,
+      lit.filter((e) => product.el.contains(e)),
+    );
+    light(
+      lecture.el,
+      lit.filter((e) => lecture.el.contains(e)),
+    );
     ring.visible = pointed !== null;
     ringLabel.setVisible(pointed !== null);
     if (pointed) {
       const q = ctx.params.p[pointed[1]]!;
       ring.setPoints2([q]);
-      ringLabel.set([q[0]!, q[1]! - 0.3], `p${pointed[1] + 1} × (${CR_S[pointed[0]]![pointed[1]]!.replace('-', '−')})`);
+      ringLabel.set(
+        [q[0]!, q[1]! - 0.3],
+        `p${pointed[1] + 1} × (${CR_S[pointed[0]]![pointed[1]]!.replace('-', '−')})`,
+      );
     }
     panel.invalidate();
   };
@@ -118,8 +137,18 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     lightStep();
   };
   const off = [
-    entryFocus(product.el, 'cr', (r, c) => `Catmull-Rom row ${r + 1}, column ${c + 1}: multiplies p${c + 1}`, pointAt),
-    entryFocus(lecture.el, 'l', (r, c) => `Catmull-Rom row ${r + 1}, column ${c + 1}: ${CR_S[r]![c]}, multiplies p${c + 1}`, pointAt),
+    entryFocus(
+      product.el,
+      'cr',
+      (r, c) => `Catmull-Rom row ${r + 1}, column ${c + 1}: multiplies p${c + 1}`,
+      pointAt,
+    ),
+    entryFocus(
+      lecture.el,
+      'l',
+      (r, c) => `Catmull-Rom row ${r + 1}, column ${c + 1}: ${CR_S[r]![c]}, multiplies p${c + 1}`,
+      pointAt,
+    ),
   ];
 
   const update = (): void => {

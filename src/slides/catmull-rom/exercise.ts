@@ -7,20 +7,34 @@ export const TENSION_STEP = 0.05;
 type CrState = { p: Pts; s: number; ends: 'extrapolate' | 'extra points'; extra: Pts };
 const stray = (v: CrState, s: number): number =>
   distanceFromPolyline(
-    catmullRomSpline(v.p, { tension: s, ends: v.ends === 'extrapolate' ? 'extrapolate' : { before: v.extra[0]!, after: v.extra[1]! } }),
+    catmullRomSpline(v.p, {
+      tension: s,
+      ends: v.ends === 'extrapolate' ? 'extrapolate' : { before: v.extra[0]!, after: v.extra[1]! },
+    }),
     v.p,
   );
 export const catmullRomBand: ExerciseLogic<CrState> = {
   id: 'catmull-rom-band',
   check(v) {
     const d = stray(v, v.s);
-    if (d > BAND) return verdict(false, `At s = ${fmt(v.s, 2)} the curve strays ${fmt(d)} from the polygon: outside the band of ${BAND}.`);
+    if (d > BAND)
+      return verdict(
+        false,
+        `At s = ${fmt(v.s, 2)} the curve strays ${fmt(d)} from the polygon: outside the band of ${BAND}.`,
+      );
     const next = Math.round((v.s + TENSION_STEP) * 100) / 100;
     if (next <= 1) {
       const dn = stray(v, next);
-      if (dn <= BAND) return verdict(false, `At s = ${fmt(v.s, 2)} it stays inside (${fmt(d)}), but so does s = ${fmt(next, 2)} (${fmt(dn)}): a larger tension fits.`);
+      if (dn <= BAND)
+        return verdict(
+          false,
+          `At s = ${fmt(v.s, 2)} it stays inside (${fmt(d)}), but so does s = ${fmt(next, 2)} (${fmt(dn)}): a larger tension fits.`,
+        );
     }
-    return verdict(true, `At s = ${fmt(v.s, 2)} the curve strays ${fmt(d)} ≤ ${BAND}; ${next <= 1 ? `at s = ${fmt(next, 2)} it strays ${fmt(stray(v, next))}, outside.` : 'no larger tension exists.'}`);
+    return verdict(
+      true,
+      `At s = ${fmt(v.s, 2)} the curve strays ${fmt(d)} ≤ ${BAND}; ${next <= 1 ? `at s = ${fmt(next, 2)} it strays ${fmt(stray(v, next))}, outside.` : 'no larger tension exists.'}`,
+    );
   },
   solution(v) {
     let best = 0;

@@ -44,9 +44,12 @@ const GUESSES = {
 };
 const VERDICTS: Record<keyof typeof GUESSES | '', string> = {
   '': 'The tangents s(p_{i+1} − p_{i−1}) are 0: straight pieces, and the curve stops at every point.',
-  smooth: 'Not quite: with s = 0 every tangent is 0, so the pieces are straight and the curve stops at each point.',
-  corners: 'Half right: straight pieces with corners, but not at full speed: the tangents are 0, so it stops at each point.',
-  stops: 'Right: every tangent s(p_{i+1} − p_{i−1}) is 0, so each piece is straight and starts and ends at rest.',
+  smooth:
+    'Not quite: with s = 0 every tangent is 0, so the pieces are straight and the curve stops at each point.',
+  corners:
+    'Half right: straight pieces with corners, but not at full speed: the tangents are 0, so it stops at each point.',
+  stops:
+    'Right: every tangent s(p_{i+1} − p_{i−1}) is 0, so each piece is straight and starts and ends at rest.',
 };
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
@@ -60,7 +63,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     'Fewer control points than Hermite/Bézier, but less freedom',
   ]);
   new Formula(side, `p'_i = s\\,(p_{i+1} - p_{i-1})`);
-  slider(side, ctx, 'seg', { label: 'Segment', format: (i) => `p${i} → p${i + 1}, shaped by p${i - 1}…p${i + 2}` });
+  slider(side, ctx, 'seg', {
+    label: 'Segment',
+    format: (i) => `p${i} → p${i + 1}, shaped by p${i - 1}…p${i + 2}`,
+  });
   slider(side, ctx, 's', { label: 'Tension s: a larger s is looser' });
   choices(side, ctx, 'ends', 'End tangents', {
     extrapolate: 'extrapolate',
@@ -75,14 +81,23 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const rings = new Dots({ capacity: 4, size: 44, ring: 4, color: color('accent') });
   const arrows = [0, 1].map(() => new Arrow({ width: 4, color: color('hermite') }));
   panel.add(...chords, segLine, curve, phantoms, rings, ...arrows);
-  const ticks = equalUTicks(panel, ctx, 'ticks', { parent: side, maxSegments: N - 1, also: () => ctx.step >= 1 || ctx.print });
+  const ticks = equalUTicks(panel, ctx, 'ticks', {
+    parent: side,
+    maxSegments: N - 1,
+    also: () => ctx.step >= 1 || ctx.print,
+  });
   // under the panel: the panel is wider than tall, so the room below its curve is free
   const { answer } = predict(main, ctx, {
     question: 'At s = 0, what does the curve do at each point?',
     guess: { key: 'guess', legend: 'Your prediction', labels: GUESSES },
     verdict: (p) => VERDICTS[p.guess],
   });
-  const show = el('p', 'cr-answer-line', answer, 'The ticks (equal steps in u) bunch at every point: the speed is 0 there. ');
+  const show = el(
+    'p',
+    'cr-answer-line',
+    answer,
+    'The ticks (equal steps in u) bunch at every point: the speed is 0 there. ',
+  );
   button(show, 'Show s = 0', () => ctx.set({ s: 0 }, { commit: true }));
   ctx.onStep(() => ticks.refresh());
 
@@ -149,7 +164,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     visible: (p) => p.ends === 'extra points',
   });
   exercise(side, ctx, catmullRomBand);
-  copyAs(side, () => { const { p, s, ends, extra } = ctx.params; return curveItems(slideSpline(p, s, ends, extra), ends === 'extrapolate' ? { points: p, tension: s } : undefined); });
+  copyAs(side, () => {
+    const { p, s, ends, extra } = ctx.params;
+    return curveItems(
+      slideSpline(p, s, ends, extra),
+      ends === 'extrapolate' ? { points: p, tension: s } : undefined,
+    );
+  });
   ctx.onParams(update);
   update();
 }

@@ -1,4 +1,14 @@
-import { bezierSpline, catmullRomSpline, continuityAt, lagrangeCurve, linearSpline, missDistance, movedBetween, naturalSpline, type Curve } from '../../math';
+import {
+  bezierSpline,
+  catmullRomSpline,
+  continuityAt,
+  lagrangeCurve,
+  linearSpline,
+  missDistance,
+  movedBetween,
+  naturalSpline,
+  type Curve,
+} from '../../math';
 import { CurveLine } from '../../scene/marks/curve-line';
 import { Polyline } from '../../scene/marks/polyline';
 import { color, surface, type Scheme } from '../../scene/theme';
@@ -32,7 +42,11 @@ interface Shown {
 }
 const SHOWN: Record<(typeof ASPECTS)[number], Shown[]> = {
   interpolation: [
-    { name: 'Catmull-Rom: through the points (match data)', scheme: 'catmullRom', curve: (p) => catmullRomSpline(p) },
+    {
+      name: 'Catmull-Rom: through the points (match data)',
+      scheme: 'catmullRom',
+      curve: (p) => catmullRomSpline(p),
+    },
     { name: 'Bézier: pulled towards them (design)', scheme: 'bezier', curve: (p) => bezierSpline(p) },
   ],
   complexity: [
@@ -97,7 +111,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   panel.add(polygon, ...ghosts, ...lines);
 
   const last = beforeChange(ctx, 'pts');
-  pointHandles(panel, ctx, 'pts', { min: [-2.2, -1.2], max: [2.2, 1.3], color: color('key'), onPhase: last.phase });
+  pointHandles(panel, ctx, 'pts', {
+    min: [-2.2, -1.2],
+    max: [2.2, 1.3],
+    color: color('key'),
+    onPhase: last.phase,
+  });
 
   let legendSays = '';
   const update = (): void => {
@@ -150,7 +169,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     });
     // The answer, measured: how much of each curve a 0.3 lift of p4 moves (movedBetween, from math).
     const lifted = p.pts.map((q, i) => (i === 3 ? [q[0]!, q[1]! + 0.3] : q));
-    const share = (make: (q: Pts) => Curve): number => Math.round(100 * movedBetween(make(p.pts), make(lifted), 601, 1e-6).fraction);
+    const share = (make: (q: Pts) => Curve): number =>
+      Math.round(100 * movedBetween(make(p.pts), make(lifted), 601, 1e-6).fraction);
     const text = `Lifting p4 by 0.3 moves ${share(lagrangeCurve)}% of Lagrange, all but its knots (global), and ${share(catmullRomSpline)}% of Catmull-Rom, p2 to p6 (local).`;
     if (answerText.textContent !== text) answerText.textContent = text;
     polygon.setPoints2(p.aspect === 'interpolation' ? p.pts : []);

@@ -1,4 +1,11 @@
-import { catmullRomSpline, continuityAt, linearSpline, naturalSpline, segmentsMoved, type PiecewiseCubic } from '../../math';
+import {
+  catmullRomSpline,
+  continuityAt,
+  linearSpline,
+  naturalSpline,
+  segmentsMoved,
+  type PiecewiseCubic,
+} from '../../math';
 import { CurveLine } from '../../scene/marks/curve-line';
 import type { Panel } from '../../scene/panel/panel';
 import { color, surface, type Scheme } from '../../scene/theme';
@@ -20,7 +27,11 @@ const BUILD: Record<SchemeId, (p: readonly (readonly number[])[]) => PiecewiseCu
   catmullRom: (p) => catmullRomSpline(p),
   natural: naturalSpline,
 };
-const NAMES: Record<SchemeId, string> = { linear: 'Linear', catmullRom: 'Catmull-Rom', natural: 'Natural cubic' };
+const NAMES: Record<SchemeId, string> = {
+  linear: 'Linear',
+  catmullRom: 'Catmull-Rom',
+  natural: 'Natural cubic',
+};
 /** What a joint keeps, in the lecture's words. */
 const KEEPS = ['none: a gap', 'C0: position', 'C1: tangent', 'C2: curvature'] as const;
 /** The name of the continuity order k (−1..2) for a joint's tag. */
@@ -28,7 +39,10 @@ function orderName(k: -1 | 0 | 1 | 2): string {
   return k < 0 ? 'none' : `C${k}`;
 }
 /** A label at a world point of a 2-D panel, moved with set(). */
-function label(panel: Panel, className = ''): { el: HTMLElement; set(at: readonly number[], text: string): void } {
+function label(
+  panel: Panel,
+  className = '',
+): { el: HTMLElement; set(at: readonly number[], text: string): void } {
   const e = el('span', `world-label${className ? ' ' + className : ''}`, panel.overlay);
   e.setAttribute('aria-hidden', 'true');
   let at: readonly number[] = [0, 0];
@@ -115,7 +129,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const before = BUILD[p.scheme](last.before);
     ghost.setCurve(last.before === p.pts ? null : before);
     const moved = segmentsMoved(before, curve).flatMap((m, i) => (m > 1e-9 ? [i + 1] : []));
-    movedOut.set(moved.length ? `segment${moved.length > 1 ? 's' : ''} ${moved.join(', ')} of ${SEGS} (faint: before)` : 'nothing yet: drag a point');
+    movedOut.set(
+      moved.length
+        ? `segment${moved.length > 1 ? 's' : ''} ${moved.join(', ')} of ${SEGS} (faint: before)`
+        : 'nothing yet: drag a point',
+    );
     const localText =
       p.scheme === 'natural'
         ? 'Global: the natural spline keeps curvature (C2) at every joint, and pays for it: a drag moves every segment.'
@@ -123,7 +141,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     if (local.textContent !== localText) local.textContent = localText;
     const least = Math.min(...orders) as -1 | 0 | 1 | 2;
     keeps.set(KEEPS[least + 1]!);
-    panel.setCaption(`${NAMES[p.scheme]}: ${SEGS} segments, joints ${orders.map((k) => orderName(k as -1 | 0 | 1 | 2)).join(', ')}`);
+    panel.setCaption(
+      `${NAMES[p.scheme]}: ${SEGS} segments, joints ${orders.map((k) => orderName(k as -1 | 0 | 1 | 2)).join(', ')}`,
+    );
     panel.describe(
       `${NAMES[p.scheme]} curve of ${SEGS} segments through ${N} points. The joints between segments are ${orders
         .map((k, j) => `${orderName(k as -1 | 0 | 1 | 2)} at p${j + 2}`)
@@ -134,7 +154,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   copyAs(side, () => {
     const { scheme, pts } = ctx.params;
     // Catmull-Rom here extrapolates its ends as three.js does: its CatmullRomCurve3 is the same curve
-    return curveItems(BUILD[scheme](pts), scheme === 'catmullRom' ? { points: pts, tension: 0.5 } : undefined);
+    return curveItems(
+      BUILD[scheme](pts),
+      scheme === 'catmullRom' ? { points: pts, tension: 0.5 } : undefined,
+    );
   });
   ctx.onParams(update);
   // A layout switch or a turn of the device changes the panel's width, and with it the names.

@@ -44,7 +44,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const jump = readout(side, 'Velocity jump at t = 0');
   const { answer } = predict(side, ctx, {
     question: 'What does a real object feel at t = 0?',
-    guess: { key: 'guess', legend: 'Your prediction', labels: { nothing: 'Nothing: the speed is constant', jolt: 'A jolt' } },
+    guess: {
+      key: 'guess',
+      legend: 'Your prediction',
+      labels: { nothing: 'Nothing: the speed is constant', jolt: 'A jolt' },
+    },
     verdict: (p) =>
       (p.guess === 'jolt' ? 'Right: ' : p.guess === 'nothing' ? 'No: ' : '') +
       'v jumps from 0 to 1 in no time: an infinite acceleration, a jolt at the start and again at the stop. This is why the lecture calls it too simple.',
@@ -63,7 +67,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     // s is measured in whole paths: v = 1 is one path per unit of t. In the bullet's units (s in m, t in s)
     // s = t is 1 m/s, and this path of L metres then takes L seconds.
     const L = runner.length;
-    speed.set(`v = 1 path per unit t; with s in m and t in s, 1 m/s: this ${fmt(L, 2)} m path takes ${fmt(L, 2)} s`);
+    speed.set(
+      `v = 1 path per unit t; with s in m and t in s, 1 m/s: this ${fmt(L, 2)} m path takes ${fmt(L, 2)} s`,
+    );
     step.set(`Δs = 1/${n} = ${fmt(ds, 3)} of the path (${fmt(ds * L, 2)} m) every frame`);
     jump.set(`0 → ${fmt(constantSpeed.velocity(0), 0)} instantly: an abrupt start and stop`);
     runner.panel.describe(

@@ -1,4 +1,12 @@
-import { c1Partner, c2Targets, circularArcs, continuityAt, curvatureCombInto, signedCurvatureSamples, type Curve } from '../../math';
+import {
+  c1Partner,
+  c2Targets,
+  circularArcs,
+  continuityAt,
+  curvatureCombInto,
+  signedCurvatureSamples,
+  type Curve,
+} from '../../math';
 import { CurveLine } from '../../scene/marks/curve-line';
 import { Formula } from '../../scene/formula/formula';
 import { Plot } from '../../scene/plot/plot';
@@ -56,9 +64,15 @@ export function orderText(k: -1 | 0 | 1 | 2, jumps: readonly number[]): string {
 export function continuityVerdict(guess: '' | 'C1' | 'C2', k: -1 | 0 | 1 | 2): string {
   const now = k === 2 ? 'C2' : k === 1 ? 'C1' : null;
   if (!now) return `The arcs are now only ${ORDER_NAMES[k + 1]}: press C1 to get back to the question.`;
-  if (!guess) return now === 'C1' ? 'C1 only: the κ plot steps at the joint, so P″ jumps.' : 'C2: κ is continuous at the joint.';
-  if (guess === now) return now === 'C1' ? 'Right: only C1. κ steps at the joint.' : 'Right: C2, κ has no step.';
-  return now === 'C1' ? 'Not quite: smooth to the eye, but κ steps: only C1.' : 'Not quite: κ has no step here: C2.';
+  if (!guess)
+    return now === 'C1'
+      ? 'C1 only: the κ plot steps at the joint, so P″ jumps.'
+      : 'C2: κ is continuous at the joint.';
+  if (guess === now)
+    return now === 'C1' ? 'Right: only C1. κ steps at the joint.' : 'Right: C2, κ has no step.';
+  return now === 'C1'
+    ? 'Not quite: smooth to the eye, but κ steps: only C1.'
+    : 'Not quite: κ has no step here: C2.';
 }
 /** Snap b0, b1, b2 to the positions that make the joint C0, C1, C2 when they are close. */
 function snapCubic(b: Pts, i: number, q: number[]): Pts {
@@ -71,8 +85,14 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const { main, side } = split(ctx.root);
   main.classList.add('continuity-main');
   const rows = [row(main, 'continuity-row'), row(main, 'continuity-row')];
-  const arcs = ctx.stage.panel(rows[0]!, { bounds: { x: [-1.3, 1.3], y: [-0.9, 1.3] }, caption: 'Two circular arcs and their curvature comb' });
-  const cubics = ctx.stage.panel(rows[1]!, { bounds: { x: [-2.1, 2.1], y: [-1.85, 1.3] }, caption: 'Two cubic segments and their comb' });
+  const arcs = ctx.stage.panel(rows[0]!, {
+    bounds: { x: [-1.3, 1.3], y: [-0.9, 1.3] },
+    caption: 'Two circular arcs and their curvature comb',
+  });
+  const cubics = ctx.stage.panel(rows[1]!, {
+    bounds: { x: [-2.1, 2.1], y: [-1.85, 1.3] },
+    caption: 'Two cubic segments and their comb',
+  });
   const plots = rows.map(
     (r, i) =>
       new Plot(ctx.stage, r, {
@@ -98,7 +118,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const btns = el('div', 'continuity-presets', side);
   for (const k of Object.keys(PRESETS)) {
     const pr = PRESETS[k]!;
-    button(btns, k, () => ctx.set({ start: pr.start, theta: pr.theta, k2: pr.k2, b: pr.b }, { commit: true }));
+    button(btns, k, () =>
+      ctx.set({ start: pr.start, theta: pr.theta, k2: pr.k2, b: pr.b }, { commit: true }),
+    );
   }
   slider(side, ctx, 'theta', { label: 'Arc 2 tangent θ', format: (v) => `${v.toFixed(0)}°` });
   slider(side, ctx, 'k2', { label: 'Arc 2 curvature κ (arc 1: 1)' });
@@ -118,7 +140,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   ];
   const views = [arcs, cubics].map((panel, i) => {
     // one comb per segment, in the segment's colour: teeth and the line through their tips
-    const teeth = [0, 1].map((j) => new Polyline({ capacity: TEETH * 3, width: 3, color: hues[i]![j]!, opacity: 0.55 }));
+    const teeth = [0, 1].map(
+      (j) => new Polyline({ capacity: TEETH * 3, width: 3, color: hues[i]![j]!, opacity: 0.55 }),
+    );
     const tips = [0, 1].map((j) => new Polyline({ capacity: TEETH, width: 3, color: hues[i]![j]! }));
     const one = new CurveLine(150, { width: 6, color: hues[i]![0]! });
     const two = new CurveLine(150, { width: 6, color: hues[i]![1]! });
@@ -129,7 +153,18 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     zero.setPoints([...plot.world(0, 0), 0, ...plot.world(1, 0), 0]);
     plot.panel.add(zero);
     const step = new WorldLabel(plot.panel, '', s.text);
-    return { panel, plot, teeth, tips, one, two, poly, step, buf: new Float32Array(2 * TEETH * 9), tipBuf: new Float32Array(TEETH * 3) };
+    return {
+      panel,
+      plot,
+      teeth,
+      tips,
+      one,
+      two,
+      poly,
+      step,
+      buf: new Float32Array(2 * TEETH * 9),
+      tipBuf: new Float32Array(TEETH * 3),
+    };
   });
   pointHandles(arcs, ctx, 'start', {
     label: () => 'arc 2 start',
@@ -174,7 +209,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const kr = kappa[KAPPA_SAMPLES + 1]!;
     const stepped = Math.abs(kr - kl) > 1e-6 * Math.max(1, Math.abs(kl));
     v.step.setVisible(ctx.step >= 1 || ctx.print);
-    v.step.set(v.plot.world(0.5, Math.min(KAPPA_RANGE - 0.8, Math.max(kl, kr) + 0.6)), c.k < 1 ? '' : stepped ? 'κ steps: C1' : 'no step: C2');
+    v.step.set(
+      v.plot.world(0.5, Math.min(KAPPA_RANGE - 0.8, Math.max(kl, kr) + 0.6)),
+      c.k < 1 ? '' : stepped ? 'κ steps: C1' : 'no step: C2',
+    );
     v.panel.describe(
       `${what} meet with ${text}. The curvature comb and the plot of κ(u) ${stepped ? `step from ${kl.toFixed(2)} to ${kr.toFixed(2)} at the joint` : 'have no step at the joint'}.`,
     );

@@ -33,7 +33,12 @@ function explicitBranches(x: number): number[] {
   return [y, -y];
 }
 /** A column: formula on top, then the panel, then its controls. */
-function column(parent: HTMLElement, panel: (p: HTMLElement) => Panel, tex: string, pros: readonly [string, string][]): { panel: Panel; below: HTMLElement } {
+function column(
+  parent: HTMLElement,
+  panel: (p: HTMLElement) => Panel,
+  tex: string,
+  pros: readonly [string, string][],
+): { panel: Panel; below: HTMLElement } {
   const p = panel(parent);
   const f = new Formula(p.el, tex);
   p.el.insertBefore(f.el, p.view);
@@ -41,7 +46,10 @@ function column(parent: HTMLElement, panel: (p: HTMLElement) => Panel, tex: stri
   const list = el('ul', 'repr-pros');
   for (const [sign, text] of pros) {
     const li = el('li', sign === '+' ? 'repr-pro' : 'repr-con', list);
-    el('span', 'repr-sign', li, sign === '+' ? '+' : '−').setAttribute('aria-label', sign === '+' ? 'good:' : 'bad:');
+    el('span', 'repr-sign', li, sign === '+' ? '+' : '−').setAttribute(
+      'aria-label',
+      sign === '+' ? 'good:' : 'bad:',
+    );
     li.append(text);
   }
   p.el.insertBefore(list, p.view);
@@ -116,7 +124,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   im.panel.add(level, solid);
   const imOut = readout(im.below, 'f(probe) =');
   const imWhere = el('p', 'repr-verdict', im.below);
-  pointHandles(im.panel, ctx, 'probe', { label: () => 'probe', min: [-1.4, -1.4], max: [1.4, 1.4], color: color('object') });
+  pointHandles(im.panel, ctx, 'probe', {
+    label: () => 'probe',
+    min: [-1.4, -1.4],
+    max: [1.4, 1.4],
+    color: color('object'),
+  });
 
   // Parametric: the clock is u / 2π; points appear in order as u runs.
   const clock = ctx.stage.clock({ duration: 6, loop: true, autoplay: true, start: 0.4 });
@@ -206,9 +219,16 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const sq = (v: number): string => (v < 0 ? `(${v.toFixed(2)})²` : `${v.toFixed(2)}²`);
     imOut.set(`${sq(q[0]!)} + ${sq(q[1]!)} − 1 = ${f.toFixed(2)}`);
     imWhere.textContent =
-      where === 'on' ? 'f ≈ 0: the probe is ON the circle' : where === 'inside' ? 'f < 0: INSIDE the circle' : 'f > 0: OUTSIDE the circle';
-    imWhere.style.color = where === 'on' ? color('catmullRom') : where === 'inside' ? color('hermite') : color('lagrange');
-    im.panel.describe(`Probe at (${q[0]!.toFixed(2)}, ${q[1]!.toFixed(2)}): f = ${f.toFixed(2)}, so it is ${where} the circle.`);
+      where === 'on'
+        ? 'f ≈ 0: the probe is ON the circle'
+        : where === 'inside'
+          ? 'f < 0: INSIDE the circle'
+          : 'f > 0: OUTSIDE the circle';
+    imWhere.style.color =
+      where === 'on' ? color('catmullRom') : where === 'inside' ? color('hermite') : color('lagrange');
+    im.panel.describe(
+      `Probe at (${q[0]!.toFixed(2)}, ${q[1]!.toFixed(2)}): f = ${f.toFixed(2)}, so it is ${where} the circle.`,
+    );
     im.panel.invalidate();
     drawParametric(clock.t);
     describeParametric();

@@ -1,4 +1,16 @@
-import { bezierSpline, catmullRomSpline, continuityAt, hermiteSpline, lagrangeCurve, linearSpline, naturalSpline, type Curve, type PiecewiseCubic, type Point, sampleAtU } from '../../math';
+import {
+  bezierSpline,
+  catmullRomSpline,
+  continuityAt,
+  hermiteSpline,
+  lagrangeCurve,
+  linearSpline,
+  naturalSpline,
+  type Curve,
+  type PiecewiseCubic,
+  type Point,
+  sampleAtU,
+} from '../../math';
 import { CurveLine } from '../../scene/marks/curve-line';
 import { num as fmt } from '../../scene/formula/formula';
 import { Polyline } from '../../scene/marks/polyline';
@@ -233,7 +245,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   copyAs(side, () =>
     ROWS.filter((r) => ctx.params[r.key]).flatMap((r) => {
       const c = r.build(ctx.params.p);
-      return cubic(c) ? curveItems(c, r.key === 'catmullRom' ? { points: ctx.params.p, tension: 0.5 } : undefined, r.name.replace('*', '')) : [];
+      return cubic(c)
+        ? curveItems(
+            c,
+            r.key === 'catmullRom' ? { points: ctx.params.p, tension: 0.5 } : undefined,
+            r.name.replace('*', ''),
+          )
+        : [];
     }),
   );
   ctx.onParams(update);

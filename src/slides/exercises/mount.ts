@@ -19,7 +19,10 @@ export function standing(p: Progress | undefined): string {
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root, 'wide');
-  para(side, 'Each exercise checks itself: set the slide, press Check, read why. A hint comes after a wrong try.');
+  para(
+    side,
+    'Each exercise checks itself: set the slide, press Check, read why. A hint comes after a wrong try.',
+  );
   choices(side, ctx, 'show', 'Show', { all: 'all', open: 'not solved yet', solved: 'solved' });
   const summary = para(side, '', 'exercises-summary');
   slider(side, ctx, 'at', { label: 'Exercise', format: (i) => `${i}. ${EXERCISES[i - 1]?.title ?? ''}` });
@@ -61,10 +64,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       el('span', 'exercises-standing', li, ` · ${standing(p)}`);
       el('p', 'exercises-task', li, e.task);
     });
-    if (!list.children.length) el('li', 'exercises-empty', list, ctx.params.show === 'solved' ? 'None solved yet.' : 'All solved.');
+    if (!list.children.length)
+      el('li', 'exercises-empty', list, ctx.params.show === 'solved' ? 'None solved yet.' : 'All solved.');
     // the item pointed at scrolls into the list's view when the slider moves (the list is its offset parent)
     const current = list.querySelector<HTMLElement>('[aria-current="true"]');
-    if (current && ctx.params.at !== lastAt) list.scrollTop = current.offsetTop - (list.clientHeight - current.offsetHeight) / 2;
+    if (current && ctx.params.at !== lastAt)
+      list.scrollTop = current.offsetTop - (list.clientHeight - current.offsetHeight) / 2;
     lastAt = ctx.params.at;
     const at = EXERCISES[ctx.params.at - 1]!;
     ring.setPoints([ctx.params.at - 1, 0, 0], 1);
@@ -73,7 +78,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     done.setPoints(xyDone, xyDone.length / 3);
     const text = `${solved} of ${EXERCISES.length} exercises solved in this session.`;
     summary.textContent = text;
-    panel.describe(`A line of ${EXERCISES.length} dots, one per exercise in lecture order; ${solved} filled (solved); exercise ${ctx.params.at} ringed.`);
+    panel.describe(
+      `A line of ${EXERCISES.length} dots, one per exercise in lecture order; ${solved} filled (solved); exercise ${ctx.params.at} ringed.`,
+    );
     panel.invalidate();
   };
   ctx.onParams(update);

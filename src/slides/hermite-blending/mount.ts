@@ -22,11 +22,24 @@ const HUES: readonly Scheme[] = ['lagrange', 'hermite', 'catmullRom', 'bezier'];
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
-  new Formula(main, 'P(u) = \\begin{bmatrix} 2u^3 - 3u^2 + 1 & -2u^3 + 3u^2 & u^3 - 2u^2 + u & u^3 - u^2 \\end{bmatrix} \\begin{bmatrix} p_1 \\\\ p_2 \\\\ p\'_1 \\\\ p\'_2 \\end{bmatrix}', true, 'hermite-eqs formula-wide');
+  new Formula(
+    main,
+    "P(u) = \\begin{bmatrix} 2u^3 - 3u^2 + 1 & -2u^3 + 3u^2 & u^3 - 2u^2 + u & u^3 - u^2 \\end{bmatrix} \\begin{bmatrix} p_1 \\\\ p_2 \\\\ p'_1 \\\\ p'_2 \\end{bmatrix}",
+    true,
+    'hermite-eqs formula-wide',
+  );
   // a narrow column cannot hold the row of four blending functions: the same product written out as
   // its sum, which breaks after a +; each term braced so no line breaks inside its parentheses
-  new Formula(main, "P(u) = \\nobreak {(2u^3 - 3u^2 + 1)\\,p_1} + {(-2u^3 + 3u^2)\\,p_2} + {(u^3 - 2u^2 + u)\\,p'_1} + {(u^3 - u^2)\\,p'_2}", true, 'hermite-eqs formula-narrow');
-  const panel = ctx.stage.panel(main, { bounds: B, caption: `P(u) as four weighted vectors, tip to tail from O (full size); tangent ${TANGENT_NOTE}` });
+  new Formula(
+    main,
+    "P(u) = \\nobreak {(2u^3 - 3u^2 + 1)\\,p_1} + {(-2u^3 + 3u^2)\\,p_2} + {(u^3 - 2u^2 + u)\\,p'_1} + {(u^3 - u^2)\\,p'_2}",
+    true,
+    'hermite-eqs formula-narrow',
+  );
+  const panel = ctx.stage.panel(main, {
+    bounds: B,
+    caption: `P(u) as four weighted vectors, tip to tail from O (full size); tangent ${TANGENT_NOTE}`,
+  });
   slider(side, ctx, 'u', { label: 'Parameter u' });
   const plot = new Plot(ctx.stage, side, {
     x: [0, 1],
@@ -51,7 +64,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   oLabel.setAttribute('aria-hidden', 'true');
   panel.overlay.append(oLabel);
 
-  tangentRig(panel, ctx, { points: 'p', tangents: 't', bounds: B, pointLabels: ['p1', 'p2'], tangentLabels: ['p′1', 'p′2'] });
+  tangentRig(panel, ctx, {
+    points: 'p',
+    tangents: 't',
+    bounds: B,
+    pointLabels: ['p1', 'p2'],
+    tangentLabels: ['p′1', 'p′2'],
+  });
 
   const live = new Formula(side, '', true, 'hermite-eqs');
   const ticks = equalUTicks(panel, ctx, 'ticks', { parent: side, maxSegments: 1 });

@@ -18,14 +18,26 @@ const B = { x: [-2.6, 2.6] as const, y: [-1.8, 1.8] as const };
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root, 'wide');
-  const panel = ctx.stage.panel(main, { bounds: B, caption: `Composite Hermite curve sharing p′2 at the joint; ${TANGENT_NOTE}` });
+  const panel = ctx.stage.panel(main, {
+    bounds: B,
+    caption: `Composite Hermite curve sharing p′2 at the joint; ${TANGENT_NOTE}`,
+  });
   const whole = new CurveLine(300, { width: 4, color: color('hermite'), opacity: 0.35 });
   const part = new CurveLine(150, { width: 6, color: color('hermite') });
   const dot = new Dots({ capacity: 1, size: 20, color: color('object') });
   panel.add(whole, part, dot);
-  tangentRig(panel, ctx, { points: 'p', tangents: 't', bounds: B, pointLabels: ['p1', 'p2', 'p3'], tangentLabels: ['p′1', 'p′2', 'p′3'] });
+  tangentRig(panel, ctx, {
+    points: 'p',
+    tangents: 't',
+    bounds: B,
+    pointLabels: ['p1', 'p2', 'p3'],
+    tangentLabels: ['p′1', 'p′2', 'p′3'],
+  });
 
-  new Formula(side, 'P(u) = U^T M B, \\quad B = \\begin{bmatrix} p_i \\\\ p_{i+1} \\\\ p\'_i \\\\ p\'_{i+1} \\end{bmatrix}');
+  new Formula(
+    side,
+    "P(u) = U^T M B, \\quad B = \\begin{bmatrix} p_i \\\\ p_{i+1} \\\\ p'_i \\\\ p'_{i+1} \\end{bmatrix}",
+  );
   choices(side, ctx, 'seg', 'Segment i', { '1': 'i = 1: p1 → p2', '2': 'i = 2: p2 → p3' });
   slider(side, ctx, 'u', { label: 'Parameter u' });
   const uRow = new Formula(side, '', true, 'hermite-eqs');
@@ -50,7 +62,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const names = [`p_${k}`, `p_${k + 1}`, `p'_${k}`, `p'_${k + 1}`];
     // reflowed on a narrow column the product wraps between M and B (each stays with its name)
     mb.set(
-      `M = \\nobreak ${taggedMatrix(HERMITE, 'm')} \\quad \\allowbreak B = \\nobreak ${taggedMatrix(G.map((g) => [g[0]!, g[1]!]), 'b', 2)}\\begin{matrix}${names.join('\\\\')}\\end{matrix}`,
+      `M = \\nobreak ${taggedMatrix(HERMITE, 'm')} \\quad \\allowbreak B = \\nobreak ${taggedMatrix(
+        G.map((g) => [g[0]!, g[1]!]),
+        'b',
+        2,
+      )}\\begin{matrix}${names.join('\\\\')}\\end{matrix}`,
     );
     result.set(`P(${num(u)}) = U^T M B = (${num(P[0]!)},\\ ${num(P[1]!)})`);
     panel.describe(
@@ -75,7 +91,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     ringLabel.setVisible(lit !== null);
     if (!lit) return light(mb.el, []);
     const row = lit.tag === 'm' ? lit.c : lit.r;
-    const own = entriesOf(mb.el, lit.tag, lit.r, 'row').filter((e) => lit!.tag === 'b' || e.dataset.entry === `m-${lit!.r}-${lit!.c}`);
+    const own = entriesOf(mb.el, lit.tag, lit.r, 'row').filter(
+      (e) => lit!.tag === 'b' || e.dataset.entry === `m-${lit!.r}-${lit!.c}`,
+    );
     light(mb.el, [...own, ...entriesOf(mb.el, 'b', row, 'row')]);
     const i = Number(ctx.params.seg) - 1;
     const { p, t } = ctx.params;
@@ -87,14 +105,24 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     panel.invalidate();
   };
   const off = [
-    entryFocus(mb.el, 'm', (r, c) => `M row ${r + 1}, column ${c + 1}: ${HERMITE[r]![c]}, multiplies ${TERMS[c]}`, (e) => {
-      lit = e ? { tag: 'm', r: e[0], c: e[1] } : null;
-      showLit();
-    }),
-    entryFocus(mb.el, 'b', (r, c) => `B row ${r + 1} (${TERMS[r]}), ${c ? 'y' : 'x'}`, (e) => {
-      lit = e ? { tag: 'b', r: e[0], c: e[1] } : null;
-      showLit();
-    }),
+    entryFocus(
+      mb.el,
+      'm',
+      (r, c) => `M row ${r + 1}, column ${c + 1}: ${HERMITE[r]![c]}, multiplies ${TERMS[c]}`,
+      (e) => {
+        lit = e ? { tag: 'm', r: e[0], c: e[1] } : null;
+        showLit();
+      },
+    ),
+    entryFocus(
+      mb.el,
+      'b',
+      (r, c) => `B row ${r + 1} (${TERMS[r]}), ${c ? 'y' : 'x'}`,
+      (e) => {
+        lit = e ? { tag: 'b', r: e[0], c: e[1] } : null;
+        showLit();
+      },
+    ),
   ];
   copyAs(side, () => curveItems(hermiteSpline(ctx.params.p, ctx.params.t)));
   ctx.onParams(update);

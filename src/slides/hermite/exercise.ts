@@ -11,7 +11,10 @@ export const hermiteThrough: ExerciseLogic<{ p: Pts; t: Pts }> = {
     const miss = missDistance(hermiteSpline(p, t), [HERMITE_TARGET], 2000);
     return miss <= HERMITE_TOLERANCE
       ? verdict(true, `The curve passes ${fmt(miss)} from the target (allowed ${HERMITE_TOLERANCE}).`)
-      : verdict(false, `The curve's nearest point is ${fmt(miss)} from the target (allowed ${HERMITE_TOLERANCE}).`);
+      : verdict(
+          false,
+          `The curve's nearest point is ${fmt(miss)} from the target (allowed ${HERMITE_TOLERANCE}).`,
+        );
   },
   // P(½) = (p1 + p2)/2 + (P′(0) − P′(1))/8: keep the sum of the tangents, set their difference.
   solution({ p, t }) {

@@ -17,13 +17,27 @@ const B = { x: [-2.4, 2.4] as const, y: [-2, 2] as const };
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root, 'wide');
-  const panel = ctx.stage.panel(main, { bounds: B, caption: `Hermite curve; ${TANGENT_NOTE}: P′(0)/3, P′(1)/3` });
+  const panel = ctx.stage.panel(main, {
+    bounds: B,
+    caption: `Hermite curve; ${TANGENT_NOTE}: P′(0)/3, P′(1)/3`,
+  });
   const curveLine = new CurveLine(200, { width: 5, color: color('hermite') });
   panel.add(curveLine);
-  tangentRig(panel, ctx, { points: 'p', tangents: 't', bounds: B, pointLabels: ['p1 = P(0)', 'p2 = P(1)'], tangentLabels: ['P′(0)', 'P′(1)'] });
+  tangentRig(panel, ctx, {
+    points: 'p',
+    tangents: 't',
+    bounds: B,
+    pointLabels: ['p1 = P(0)', 'p2 = P(1)'],
+    tangentLabels: ['P′(0)', 'P′(1)'],
+  });
 
   // the lecture's cubic and its derivative, per coordinate, before the four conditions that fix it
-  new Formula(side, "\\begin{aligned}P_x(u) &= a_x u^3 + b_x u^2 + c_x u + d_x\\\\ P'_x(u) &= 3a_x u^2 + 2b_x u + c_x\\end{aligned}", true, 'hermite-cubic');
+  new Formula(
+    side,
+    "\\begin{aligned}P_x(u) &= a_x u^3 + b_x u^2 + c_x u + d_x\\\\ P'_x(u) &= 3a_x u^2 + 2b_x u + c_x\\end{aligned}",
+    true,
+    'hermite-cubic',
+  );
   choices(side, ctx, 'component', 'Component', { x: 'x', y: 'y' });
   const given = new Formula(side, '', true, 'hermite-eqs');
   para(side, 'Solution:', 'hermite-solution-label');

@@ -24,7 +24,7 @@ Ask: make P′(0) twice as long without turning it. What happens to the curve ne
         [1.5, 3.6],
         [2.1, -2.7],
       ],
-      { min: -20, max: 20, minLength: 2, maxLength: 2, label: "P′(0), P′(1)" },
+      { min: -20, max: 20, minLength: 2, maxLength: 2, label: 'P′(0), P′(1)' },
     ),
     component: choice('x', ['x', 'y'] as const, 'component'),
     ticks: bool(false, 'equal-u ticks'),

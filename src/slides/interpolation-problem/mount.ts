@@ -26,12 +26,21 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const root = ctx.root;
   root.classList.add('interp-problem');
   const panels = row(root);
-  const good = ctx.stage.panel(panels, { bounds: { x: [-2, 2], y: [-1.15, 1.15] }, caption: 'desired result: Catmull-Rom spline' });
-  const bad = ctx.stage.panel(panels, { bounds: { x: [-2, 2], y: [-1.15, 1.15] }, caption: 'undesired result' });
+  const good = ctx.stage.panel(panels, {
+    bounds: { x: [-2, 2], y: [-1.15, 1.15] },
+    caption: 'desired result: Catmull-Rom spline',
+  });
+  const bad = ctx.stage.panel(panels, {
+    bounds: { x: [-2, 2], y: [-1.15, 1.15] },
+    caption: 'undesired result',
+  });
   const bar = el('div', 'interp-problem-bar', root);
   const clock = ctx.stage.clock({ duration: 5, loop: true, autoplay: true, start: 0.3 });
   clockBar(bar, clock);
-  choices(bar, ctx, 'bad', 'Undesired result', { linear: 'linear (kinks)', lagrange: 'Lagrange, degree 5 (overshoots)' });
+  choices(bar, ctx, 'bad', 'Undesired result', {
+    linear: 'linear (kinks)',
+    lagrange: 'Lagrange, degree 5 (overshoots)',
+  });
   // plain words: how far the path goes above the highest key or below the lowest one
   const out = readout(root, 'Overshoot: how far above the highest key or below the lowest the path goes:');
   para(root, 'Which one would an animator want, and what goes wrong in the other?', 'interp-question');
@@ -55,7 +64,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     bad.invalidate();
   };
 
-  pointHandles([good, bad], ctx, 'keys', { label: (i) => `key ${i + 1}`, ...KEY_BOX, color: color('key'), tag: false });
+  pointHandles([good, bad], ctx, 'keys', {
+    label: (i) => `key ${i + 1}`,
+    ...KEY_BOX,
+    color: color('key'),
+    tag: false,
+  });
 
   const rebuild = (): void => {
     const { keys, bad: kind } = ctx.params;
@@ -63,10 +77,16 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     goodLine.setCurve(curves[0]);
     badLine.setCurve(curves[1]);
     badLine.setColor(color(kind));
-    bad.setCaption(kind === 'linear' ? 'undesired result: linear (kinks at every key)' : 'undesired result: Lagrange polynomial (overshoots)');
+    bad.setCaption(
+      kind === 'linear'
+        ? 'undesired result: linear (kinks at every key)'
+        : 'undesired result: Lagrange polynomial (overshoots)',
+    );
     const [og, ob] = curves.map((c) => overshoot(c, keys));
     out.set(`Catmull-Rom ${og!.toFixed(2)}, ${kind === 'linear' ? 'linear' : 'Lagrange'} ${ob!.toFixed(2)}`);
-    good.describe(`A smooth Catmull-Rom path through the six keys; it goes at most ${og!.toFixed(2)} above the highest key or below the lowest.`);
+    good.describe(
+      `A smooth Catmull-Rom path through the six keys; it goes at most ${og!.toFixed(2)} above the highest key or below the lowest.`,
+    );
     bad.describe(
       kind === 'linear'
         ? 'Straight lines between the six keys: the path kinks at every key, so the object turns abruptly there.'

@@ -29,7 +29,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   toggle(side, ctx, 'onion', 'Show in-betweens (onion skin)');
   const frameOut = readout(side, 'Frame');
 
-  const panel = ctx.stage.panel(main, { bounds: { x: [-2, 2], y: [-1.1, 1.1] }, caption: 'Five keys and the in-betweens between them' });
+  const panel = ctx.stage.panel(main, {
+    bounds: { x: [-2, 2], y: [-1.1, 1.1] },
+    caption: 'Five keys and the in-betweens between them',
+  });
   const clock = ctx.stage.clock({ duration: 4, loop: true, autoplay: true, start: 0.3 });
   const timeline = el('div', 'timeline', main);
   timeline.setAttribute('data-prevent-swipe', '');
@@ -93,7 +96,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     path.setCurve(curve);
     const { frames } = frameInfo(0, p.inbetweens);
     const poses: Pose2[] = [];
-    if (p.onion) for (let f = 0; f <= frames; f++) if (f % (p.inbetweens + 1) !== 0) poses.push(pose(f / frames));
+    if (p.onion)
+      for (let f = 0; f <= frames; f++) if (f % (p.inbetweens + 1) !== 0) poses.push(pose(f / frames));
     onion.setPoses(poses);
     keys.setPoses(p.keys.map((_, i) => pose(i / (KEYS - 1))));
     buildTrack();

@@ -5,7 +5,16 @@ import { color, surface } from '../../scene/theme';
 import { clockBar } from '../kit/clock-bar';
 import { describeWhenStill } from '../kit/describe-still';
 import { bullets, el, readout, row, split } from '../kit/layout';
-import { RigFigure, avarSliders, fk, formatAvar, fromUnit, fromUnitInto, keyPicker, toUnit } from '../kit/rig';
+import {
+  RigFigure,
+  avarSliders,
+  fk,
+  formatAvar,
+  fromUnit,
+  fromUnitInto,
+  keyPicker,
+  toUnit,
+} from '../kit/rig';
 import { AVARS } from '../kit/avars';
 import { WorldLabel } from '../kit/world-label';
 import { AXES } from './slide';
@@ -16,19 +25,43 @@ import './style.css';
 const SAMPLES = 200;
 /** The unit-cube edges as one path (some edges walked twice), to frame parameter space. */
 const CUBE: readonly (readonly number[])[] = [
-  [-1, -1, -1], [1, -1, -1], [1, 1, -1], [-1, 1, -1], [-1, -1, -1], [-1, -1, 1], [1, -1, 1], [1, 1, 1],
-  [-1, 1, 1], [-1, -1, 1], [-1, 1, 1], [-1, 1, -1], [1, 1, -1], [1, 1, 1], [1, -1, 1], [1, -1, -1],
+  [-1, -1, -1],
+  [1, -1, -1],
+  [1, 1, -1],
+  [-1, 1, -1],
+  [-1, -1, -1],
+  [-1, -1, 1],
+  [1, -1, 1],
+  [1, 1, 1],
+  [-1, 1, 1],
+  [-1, -1, 1],
+  [-1, 1, 1],
+  [-1, 1, -1],
+  [1, 1, -1],
+  [1, 1, 1],
+  [1, -1, 1],
+  [1, -1, -1],
 ];
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   const panels = row(main);
-  const rig = ctx.stage.panel(panels, { bounds: { x: [-1.5, 2.2], y: [-1.2, 1.6] }, caption: 'The rig: 5 avars' });
-  const space = ctx.stage.panel(panels, { kind: '3d', eye: [4.6, 3.2, 5.9], caption: 'Parameter space (3 of 5 avars)' });
+  const rig = ctx.stage.panel(panels, {
+    bounds: { x: [-1.5, 2.2], y: [-1.2, 1.6] },
+    caption: 'The rig: 5 avars',
+  });
+  const space = ctx.stage.panel(panels, {
+    kind: '3d',
+    eye: [4.6, 3.2, 5.9],
+    caption: 'Parameter space (3 of 5 avars)',
+  });
   const clock = ctx.stage.clock({ duration: 5, loop: true, autoplay: true, start: 0.2 });
   clockBar(main, clock);
 
-  bullets(side, ['Each key is a set of parameters: a point in a high-dimensional space', 'In-betweens interpolate these points']);
+  bullets(side, [
+    'Each key is a set of parameters: a point in a high-dimensional space',
+    'In-betweens interpolate these points',
+  ]);
   const picker = keyPicker(side, 4, (i) => {
     clock.pause();
     clock.seek(i / 3);
@@ -50,7 +83,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       const o = el('option', '', s, AVARS[i]!.short);
       o.value = a;
     });
-    s.addEventListener('change', () => ctx.set({ [key]: s.value as (typeof AXES)[number] }, { commit: true }));
+    s.addEventListener('change', () =>
+      ctx.set({ [key]: s.value as (typeof AXES)[number] }, { commit: true }),
+    );
     return s;
   });
   const poseOut = readout(side, 'Pose');
@@ -86,7 +121,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const axisMid = EDGE.map((e) => e.slice());
   const axisLabels = [0, 1, 2].map(() => new WorldLabel(space, '', s.axis));
   const rangeAt = (n: number, v: number): number[] => EDGE[n]!.map((c, d) => (d === n ? 0.6 * v : c));
-  const rangeLabels = [0, 1, 2].map(() => [new WorldLabel(space, '', s.axis), new WorldLabel(space, '', s.axis)] as const);
+  const rangeLabels = [0, 1, 2].map(
+    () => [new WorldLabel(space, '', s.axis), new WorldLabel(space, '', s.axis)] as const,
+  );
   rangeLabels.flat().forEach((l) => l.el.classList.add('keys-range-label'));
   const keyLabels = [0, 1, 2, 3].map((i) => new WorldLabel(space, `K${i + 1}`, color('key')));
 
@@ -139,7 +176,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     path.setPoints(buf, SAMPLES + 1);
     tipPath.setPoints(tipBuf, SAMPLES + 1);
     const u = p.keys.map(toUnit);
-    keyDots.setPoints(u.flatMap((k) => [k[a!]!, k[b!]!, k[c!]!]), 4);
+    keyDots.setPoints(
+      u.flatMap((k) => [k[a!]!, k[b!]!, k[c!]!]),
+      4,
+    );
     const us = u[p.sel]!;
     selRing.setPoints([us[a!]!, us[b!]!, us[c!]!], 1);
     keyLabels.forEach((l, i) => l.set([u[i]![a!]!, u[i]![b!]! + 0.12, u[i]![c!]!]));
@@ -154,7 +194,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       ? `${off.join(' and ')} ${off.length > 1 ? 'move' : 'moves'} the arm on the left, not this view: ${off.length > 1 ? 'they are' : 'it is'} not on the cube's axes (pick ${off.length > 1 ? 'them' : 'it'} under Axes).`
       : '';
     if (hidden.textContent !== hint) hidden.textContent = hint;
-    tipDots.setPoints(p.keys.flatMap((k) => [...fk(k)[3]!, 0]), 4);
+    tipDots.setPoints(
+      p.keys.flatMap((k) => [...fk(k)[3]!, 0]),
+      4,
+    );
     ghosts.forEach((g, i) => {
       g.setPose(p.keys[i]!);
       ghostLabels[i]!.set(fk(p.keys[i]!)[3]!);

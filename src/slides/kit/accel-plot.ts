@@ -1,4 +1,11 @@
-import { accelerationAtRest, accelerationJumps, jumpSize, stepSamples, type AccelerationJump, type SpeedProfile } from '../../math';
+import {
+  accelerationAtRest,
+  accelerationJumps,
+  jumpSize,
+  stepSamples,
+  type AccelerationJump,
+  type SpeedProfile,
+} from '../../math';
 import type { Plot } from '../../scene/plot/plot';
 import type { Stage } from '../../scene/render/stage';
 import { fmt, quantityPlot } from './ease-views';
@@ -116,7 +123,13 @@ export class AccelerationPlot {
         return;
       }
       // Two steps of one size close together (up at 0, down at t1) share one label "±4.76".
-      if (prev && j.impulse === 0 && prev.j.impulse === 0 && j.t - prev.j.t < MERGE && Math.abs(jumpSize(j) - jumpSize(prev.j)) < 1e-9 * (1 + jumpSize(j))) {
+      if (
+        prev &&
+        j.impulse === 0 &&
+        prev.j.impulse === 0 &&
+        j.t - prev.j.t < MERGE &&
+        Math.abs(jumpSize(j) - jumpSize(prev.j)) < 1e-9 * (1 + jumpSize(j))
+      ) {
         if (!this.opts.label) {
           const [x0, y0] = prev.l.at as [number, number];
           prev.l.el.classList.remove('jump-label-start', 'jump-label-end');

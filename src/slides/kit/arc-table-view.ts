@@ -10,7 +10,8 @@ import './arc-table-view.css';
  */
 export class ArcTableView {
   readonly el: HTMLTableElement;
-  private readonly lines: { tr: HTMLTableRowElement; u: HTMLTableCellElement; s: HTMLTableCellElement }[] = [];
+  private readonly lines: { tr: HTMLTableRowElement; u: HTMLTableCellElement; s: HTMLTableCellElement }[] =
+    [];
 
   constructor(
     parent: HTMLElement,
@@ -38,7 +39,12 @@ export class ArcTableView {
       if (k > 0 && r > shown[k - 1]! + 1) this.write(line++, '⋮', '⋮', 'is-gap');
       if (line < this.rows) {
         const u = table.u[r]!;
-        this.write(line++, u.toFixed(last > 100 ? 4 : last > 10 ? 3 : 1), num(table.s[r]!, digits), focus.includes(r) ? 'is-focus' : '');
+        this.write(
+          line++,
+          u.toFixed(last > 100 ? 4 : last > 10 ? 3 : 1),
+          num(table.s[r]!, digits),
+          focus.includes(r) ? 'is-focus' : '',
+        );
       }
     });
     for (; line < this.rows; line++) this.lines[line]!.tr.hidden = true;

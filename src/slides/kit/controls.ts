@@ -18,7 +18,7 @@ export function slider<S extends ParamSpec>(
   key: NumberKeys<S>,
   opts: { label: string; format?: (v: number) => string; step?: number },
 ): HTMLInputElement {
-  const field = (ctx.spec[key] as { kind: 'number' | 'int'; min: number; max: number; step?: number });
+  const field = ctx.spec[key] as { kind: 'number' | 'int'; min: number; max: number; step?: number };
   const wrap = el('div', 'control control-slider', parent);
   const id = nextId('s');
   const lab = el('label', '', wrap, opts.label);
@@ -28,7 +28,9 @@ export function slider<S extends ParamSpec>(
   input.id = id;
   input.min = String(field.min);
   input.max = String(field.max);
-  input.step = String(opts.step ?? (field.kind === 'int' ? 1 : (field.step ?? (field.max - field.min) / 200)));
+  input.step = String(
+    opts.step ?? (field.kind === 'int' ? 1 : (field.step ?? (field.max - field.min) / 200)),
+  );
   const out = el('output', 'control-value', wrap);
   out.htmlFor.add(id);
   const fmt = opts.format ?? ((v: number) => (field.kind === 'int' ? String(v) : v.toFixed(2)));
@@ -59,7 +61,9 @@ export function toggle<S extends ParamSpec>(
   const input = el('input', '', wrap);
   input.type = 'checkbox';
   el('span', '', wrap, label);
-  input.addEventListener('change', () => ctx.set({ [key]: input.checked } as Partial<ParamValues<S>>, { commit: true }));
+  input.addEventListener('change', () =>
+    ctx.set({ [key]: input.checked } as Partial<ParamValues<S>>, { commit: true }),
+  );
   const show = (p: ParamValues<S>): void => {
     input.checked = p[key] as boolean;
   };
@@ -101,7 +105,12 @@ export function choices<S extends ParamSpec>(
 }
 
 /** A plain button. */
-export function button(parent: HTMLElement, label: string, onClick: () => void, className = ''): HTMLButtonElement {
+export function button(
+  parent: HTMLElement,
+  label: string,
+  onClick: () => void,
+  className = '',
+): HTMLButtonElement {
   const b = el('button', `control-button${className ? ' ' + className : ''}`, parent, label);
   b.type = 'button';
   b.addEventListener('click', onClick);

@@ -32,8 +32,14 @@ export function easingItems(profile: SpeedProfile, name?: string): CopyItem[] {
   const fits = fit.maxError <= GOOD_BEZIER_FIT ? 'a good fit' : 'a rough fit';
   const of = name ? `, ${name}` : '';
   return [
-    { label: `CSS linear() easing${of}: ${lin.stops} stops, distance error ≤ ${lin.maxError.toExponential(1)}`, text: lin.css },
-    { label: `CSS cubic-bezier()${of}: ${fits}, largest distance error ${fit.maxError.toFixed(3)}`, text: fit.css },
+    {
+      label: `CSS linear() easing${of}: ${lin.stops} stops, distance error ≤ ${lin.maxError.toExponential(1)}`,
+      text: lin.css,
+    },
+    {
+      label: `CSS cubic-bezier()${of}: ${fits}, largest distance error ${fit.maxError.toFixed(3)}`,
+      text: fit.css,
+    },
   ];
 }
 
@@ -41,14 +47,34 @@ export function easingItems(profile: SpeedProfile, name?: string): CopyItem[] {
  * A curve: SVG path data (y up → down; 2-D curves only, SVG has no z), three.js Bézier segments, and
  * for Catmull-Rom its three.js curve. `name` starts each label where a slide offers several curves.
  */
-export function curveItems(curve: PiecewiseCubic, catmullRom?: { points: readonly Point[]; tension: number }, name?: string): CopyItem[] {
+export function curveItems(
+  curve: PiecewiseCubic,
+  catmullRom?: { points: readonly Point[]; tension: number },
+  name?: string,
+): CopyItem[] {
   const pre = name ? `${name}: ` : '';
   const items: CopyItem[] = [
-    ...(curve.dimension === 2 ? [{ label: `${pre}SVG path d (cubic Béziers, y flipped for SVG)`, text: svgPathData(curve), short: `${pre}SVG path d` }] : []),
-    { label: `${pre}three.js: CurvePath of CubicBezierCurve3`, text: threeBezierCode(curve), short: `${pre}three.js` },
+    ...(curve.dimension === 2
+      ? [
+          {
+            label: `${pre}SVG path d (cubic Béziers, y flipped for SVG)`,
+            text: svgPathData(curve),
+            short: `${pre}SVG path d`,
+          },
+        ]
+      : []),
+    {
+      label: `${pre}three.js: CurvePath of CubicBezierCurve3`,
+      text: threeBezierCode(curve),
+      short: `${pre}three.js`,
+    },
   ];
   if (catmullRom)
-    items.push({ label: `${pre}three.js: CatmullRomCurve3, tension ${catmullRom.tension}`, short: `${pre}three.js`, text: threeCatmullRomCode(catmullRom.points, catmullRom.tension) });
+    items.push({
+      label: `${pre}three.js: CatmullRomCurve3, tension ${catmullRom.tension}`,
+      short: `${pre}three.js`,
+      text: threeCatmullRomCode(catmullRom.points, catmullRom.tension),
+    });
   return items;
 }
 
@@ -79,7 +105,8 @@ export function copyAs(parent: HTMLElement, items: () => CopyItem[]): HTMLDetail
         const fallback = (): void => {
           shown.hidden = false;
           shown.select();
-          status.textContent = 'The clipboard is not available here: the text is selected below, copy it with Ctrl+C.';
+          status.textContent =
+            'The clipboard is not available here: the text is selected below, copy it with Ctrl+C.';
         };
         try {
           void navigator.clipboard.writeText(item.text).then(() => {

@@ -74,7 +74,10 @@ export class PathRunner {
       pathColor?: string;
     },
   ) {
-    this.panel = stage.panel(parent, { bounds: opts.bounds ?? { x: [-1.9, 1.9], y: [-0.6, 0.6] }, caption: opts.caption });
+    this.panel = stage.panel(parent, {
+      bounds: opts.bounds ?? { x: [-1.9, 1.9], y: [-0.6, 0.6] },
+      caption: opts.caption,
+    });
     this.curve = catmullRomSpline(EASE_PATH);
     const cap = (opts.maxFrames ?? 64) + 1;
     this.buf = new Float32Array(cap * 3);
@@ -94,7 +97,12 @@ export class PathRunner {
         const v = new Arrow({ width: 5, color: r.color, onTop: true });
         const a = new Arrow({ width: 5, color: surface().axis, onTop: true });
         this.panel.add(v, a);
-        this.arrows.push({ v, a, vLabel: new WorldLabel(this.panel, 'v', r.color), aLabel: new WorldLabel(this.panel, 'a', surface().axis) });
+        this.arrows.push({
+          v,
+          a,
+          vLabel: new WorldLabel(this.panel, 'v', r.color),
+          aLabel: new WorldLabel(this.panel, 'a', surface().axis),
+        });
       }
     }
   }

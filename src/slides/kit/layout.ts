@@ -3,7 +3,10 @@
 import './layout.css';
 
 /** Main demo area (panels) on the left, a side column (text, formulas, controls) on the right. */
-export function split(root: HTMLElement, side: 'narrow' | 'wide' = 'narrow'): { main: HTMLElement; side: HTMLElement } {
+export function split(
+  root: HTMLElement,
+  side: 'narrow' | 'wide' = 'narrow',
+): { main: HTMLElement; side: HTMLElement } {
   root.classList.add('split', `split-${side}`);
   const main = el('div', 'demo-main', root);
   const aside = el('div', 'demo-side', root);

@@ -9,12 +9,25 @@ import './matrix-entries.css';
  */
 
 /** A bmatrix with every entry tagged; numbers formatted with `digits` decimals. */
-export function taggedMatrix(rows: readonly (readonly (number | string)[])[], tag: string, digits = 0): string {
-  return bmatrix(rows.map((r, i) => r.map((v, j) => `\\htmlData{entry=${tag}-${i}-${j}}{${typeof v === 'number' ? num(v, digits) : v}}`)));
+export function taggedMatrix(
+  rows: readonly (readonly (number | string)[])[],
+  tag: string,
+  digits = 0,
+): string {
+  return bmatrix(
+    rows.map((r, i) =>
+      r.map((v, j) => `\\htmlData{entry=${tag}-${i}-${j}}{${typeof v === 'number' ? num(v, digits) : v}}`),
+    ),
+  );
 }
 
 /** The tagged entries of `tag` in `root` at row r (or column c when `by` is 'column'). */
-export function entriesOf(root: HTMLElement, tag: string, index: number, by: 'row' | 'column'): HTMLElement[] {
+export function entriesOf(
+  root: HTMLElement,
+  tag: string,
+  index: number,
+  by: 'row' | 'column',
+): HTMLElement[] {
   return [...root.querySelectorAll<HTMLElement>(`[data-entry^="${tag}-"]`)].filter((e) => {
     const [, r, c] = (e.dataset.entry ?? '').split('-');
     return Number(by === 'row' ? r : c) === index;

@@ -4,8 +4,10 @@ import type { Panel } from '../../scene/panel/panel';
 import type { KeysOfKind, ParamSpec, ParamValues } from './schema';
 import type { SlideContext } from '../types';
 
-export interface PointHandlesOptions<S extends ParamSpec>
-  extends Pick<HandleOptions, 'min' | 'max' | 'tag' | 'step' | 'axis' | 'describe'> {
+export interface PointHandlesOptions<S extends ParamSpec> extends Pick<
+  HandleOptions,
+  'min' | 'max' | 'tag' | 'step' | 'axis' | 'describe'
+> {
   /** One colour for all, or the colour of point i. */
   color?: string | ((i: number) => string);
   /** The name of point i as the slide says it; default p1, p2, ... (`copy`: which panel). */

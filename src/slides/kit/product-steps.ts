@@ -36,10 +36,16 @@ export function sumTex(a: Matrix4, b: Matrix4, c: Matrix4, k: number, name: stri
 }
 
 /** Buttons that move the count: back one entry, forward one, all sixteen; and where we are. */
-export function productSteps<S extends ParamSpec>(parent: HTMLElement, ctx: SlideContext<S>, key: KeysOfKind<S, 'int'>, what: string): HTMLElement {
+export function productSteps<S extends ParamSpec>(
+  parent: HTMLElement,
+  ctx: SlideContext<S>,
+  key: KeysOfKind<S, 'int'>,
+  what: string,
+): HTMLElement {
   const bar = el('div', 'product-steps', parent);
   const get = (): number => ctx.params[key] as number;
-  const put = (k: number): void => ctx.set({ [key]: Math.max(0, Math.min(16, k)) } as Partial<ParamValues<S>>, { commit: true });
+  const put = (k: number): void =>
+    ctx.set({ [key]: Math.max(0, Math.min(16, k)) } as Partial<ParamValues<S>>, { commit: true });
   button(bar, '◀ entry', () => put(get() - 1)).setAttribute('aria-label', `previous entry of ${what}`);
   button(bar, 'entry ▶', () => put(get() + 1)).setAttribute('aria-label', `next entry of ${what}`);
   button(bar, 'all', () => put(16)).setAttribute('aria-label', `all of ${what}`);

@@ -1,4 +1,12 @@
-import { clampToRanges, clampToRangesInto, forwardKinematics, forwardKinematicsInto, rangeToUnit, unitToRange, unitToRangeInto } from '../../math';
+import {
+  clampToRanges,
+  clampToRangesInto,
+  forwardKinematics,
+  forwardKinematicsInto,
+  rangeToUnit,
+  unitToRange,
+  unitToRangeInto,
+} from '../../math';
 import { Dots } from '../../scene/marks/dots';
 import { Polyline } from '../../scene/marks/polyline';
 import { AVARS } from './avars';
@@ -14,7 +22,6 @@ import './rig.css';
 /** Bone lengths, longest first, so the limb reads as upper arm, forearm, hand. */
 const BONES = [0.75, 0.6, 0.32] as const;
 
-
 /** Clamp every avar into its range (and non-finite values to its middle): a pose is always drawable. */
 const clampPose = (pose: readonly number[]): number[] => clampToRanges(pose, AVARS);
 
@@ -26,7 +33,10 @@ const DEG = Math.PI / 180;
  */
 export function fk(pose: readonly number[]): [number, number][] {
   const q = clampPose(pose);
-  return forwardKinematics([q[0]!, q[1]!], [q[2]! * DEG, q[3]! * DEG, q[4]! * DEG], BONES) as [number, number][];
+  return forwardKinematics([q[0]!, q[1]!], [q[2]! * DEG, q[3]! * DEG, q[4]! * DEG], BONES) as [
+    number,
+    number,
+  ][];
 }
 
 /** Pose → [-1, 1]^5, so that metres and degrees weigh alike in parameter space (axes, arc length). */
@@ -36,7 +46,8 @@ export const toUnit = (pose: readonly number[]): number[] => rangeToUnit(pose, A
 export const fromUnit = (v: ArrayLike<number>): number[] => unitToRange(v, AVARS);
 
 /** fromUnit written into `out` (5 numbers), for a mover converted every frame. */
-export const fromUnitInto = (v: ArrayLike<number>, out: Float64Array): Float64Array => unitToRangeInto(v, AVARS, out);
+export const fromUnitInto = (v: ArrayLike<number>, out: Float64Array): Float64Array =>
+  unitToRangeInto(v, AVARS, out);
 
 /** Scratch of RigFigure.setPose (single-threaded, used and dropped within the call). */
 const clamped = new Float64Array(AVARS.length);
@@ -59,8 +70,18 @@ export class RigFigure {
     colour: string,
     opts: { width?: number; opacity?: number; scale?: number; offset?: readonly [number, number] } = {},
   ) {
-    this.bones = new Polyline({ capacity: 4, width: opts.width ?? 7, color: colour, opacity: opts.opacity ?? 1 });
-    this.joints = new Dots({ capacity: 4, size: (opts.width ?? 7) * 2.2, color: colour, opacity: opts.opacity ?? 1 });
+    this.bones = new Polyline({
+      capacity: 4,
+      width: opts.width ?? 7,
+      color: colour,
+      opacity: opts.opacity ?? 1,
+    });
+    this.joints = new Dots({
+      capacity: 4,
+      size: (opts.width ?? 7) * 2.2,
+      color: colour,
+      opacity: opts.opacity ?? 1,
+    });
     this.scale = opts.scale ?? 1;
     this.offset = opts.offset ?? [0, 0];
   }

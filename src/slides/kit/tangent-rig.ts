@@ -36,11 +36,23 @@ export interface TangentRigOptions<S extends ParamSpec> {
  * point's tangent arrow. Moving a point carries its tangent along; moving a tip changes only the
  * tangent. Arrows and handles follow the params; the handles are disposed with the panel.
  */
-export function tangentRig<S extends ParamSpec>(panel: Panel, ctx: SlideContext<S>, o: TangentRigOptions<S>): Arrow[] {
+export function tangentRig<S extends ParamSpec>(
+  panel: Panel,
+  ctx: SlideContext<S>,
+  o: TangentRigOptions<S>,
+): Arrow[] {
   const P = (): readonly (readonly number[])[] => ctx.params[o.points] as number[][];
   const T = (): readonly (readonly number[])[] => ctx.params[o.tangents] as number[][];
-  const write = (key: string, list: readonly (readonly number[])[], i: number, q: number[], commit: boolean): void =>
-    ctx.set({ [key]: list.map((x, j) => (j === i ? q : x)) } as unknown as Partial<ParamValues<S>>, { commit });
+  const write = (
+    key: string,
+    list: readonly (readonly number[])[],
+    i: number,
+    q: number[],
+    commit: boolean,
+  ): void =>
+    ctx.set({ [key]: list.map((x, j) => (j === i ? q : x)) } as unknown as Partial<ParamValues<S>>, {
+      commit,
+    });
   const n = o.pointLabels.length;
   const pointColor = o.pointColor ?? color('key');
   const tangentColor = o.tangentColor ?? color('accent');

@@ -6,7 +6,10 @@ export const WIGGLE_LIMIT = 1.5;
 export const DEGREES = { min: 2, max: 12 } as const;
 export function wiggle(n: number): number {
   const knots = equallySpaced(n);
-  const P = lagrange(knots, knots.map((x) => [runge(x)]));
+  const P = lagrange(
+    knots,
+    knots.map((x) => [runge(x)]),
+  );
   return largestError(runge, (x) => P(x)[0]!).error;
 }
 const firstPast = (): number => {
@@ -17,12 +20,20 @@ export const lagrangeDegree: ExerciseLogic<{ degree: number }> = {
   id: 'lagrange-degree',
   check({ degree }) {
     const e = wiggle(degree);
-    if (e <= WIGGLE_LIMIT) return verdict(false, `P${degree}'s largest error is ${fmt(e)}: not above ${WIGGLE_LIMIT} yet.`);
+    if (e <= WIGGLE_LIMIT)
+      return verdict(false, `P${degree}'s largest error is ${fmt(e)}: not above ${WIGGLE_LIMIT} yet.`);
     for (let n = DEGREES.min; n < degree; n++) {
       const en = wiggle(n);
-      if (en > WIGGLE_LIMIT) return verdict(false, `P${degree} errs by ${fmt(e)}, but a lower degree already does: P${n} errs by ${fmt(en)}.`);
+      if (en > WIGGLE_LIMIT)
+        return verdict(
+          false,
+          `P${degree} errs by ${fmt(e)}, but a lower degree already does: P${n} errs by ${fmt(en)}.`,
+        );
     }
-    return verdict(true, `P${degree} errs by ${fmt(e)} > ${WIGGLE_LIMIT}, and every lower degree stays at or below ${WIGGLE_LIMIT} (P${degree - 1}: ${fmt(wiggle(degree - 1))}).`);
+    return verdict(
+      true,
+      `P${degree} errs by ${fmt(e)} > ${WIGGLE_LIMIT}, and every lower degree stays at or below ${WIGGLE_LIMIT} (P${degree - 1}: ${fmt(wiggle(degree - 1))}).`,
+    );
   },
   solution: () => ({ degree: firstPast() }),
 };

@@ -23,8 +23,16 @@ const clampY = (v: number): number => Math.max(Y[0], Math.min(Y[1], v));
 const MULTIPLES = [2, 4, 6, 8] as const;
 const fmt = (v: number): string => v.toFixed(2);
 
-const GUESSES = { ends: 'near the ends, in the flat region', peak: 'at the peak, x = 0', flank: "on the bell's sides" };
-const WHERE = { ends: 'near the ends, in the flat region', peak: 'at the peak', flank: "on the bell's sides, between the knots" };
+const GUESSES = {
+  ends: 'near the ends, in the flat region',
+  peak: 'at the peak, x = 0',
+  flank: "on the bell's sides",
+};
+const WHERE = {
+  ends: 'near the ends, in the flat region',
+  peak: 'at the peak',
+  flank: "on the bell's sides, between the knots",
+};
 
 /** The answer at degree n, in words, from rungeFit: where P_n's worst error is, and how it compares. */
 export function wiggleAnswer(f: RungeFit): string {
@@ -39,7 +47,14 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const { main, side } = split(ctx.root);
   const panels = row(main);
   const smalls = row(main, 'wiggle-multiples');
-  const opts = { x: [-1, 1] as const, y: Y, xLabel: 'x', yLabel: 'y', yTicks: [-1, 0, 1, 2], xTicks: [-1, -0.5, 0, 0.5, 1] };
+  const opts = {
+    x: [-1, 1] as const,
+    y: Y,
+    xLabel: 'x',
+    yLabel: 'y',
+    yTicks: [-1, 0, 1, 2],
+    xTicks: [-1, -0.5, 0, 0.5, 1],
+  };
   const left = new Plot(ctx.stage, panels, { ...opts, caption: 'Lagrange polynomial' });
   const right = new Plot(ctx.stage, panels, { ...opts, caption: 'Natural cubic spline' });
   const cLag = color('lagrange');
@@ -52,7 +67,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   // Knots as dots; the largest error as a bar from f(x*) to the interpolant, both ± (symmetric), labelled.
   const mk = (plot: Plot) => ({
     dots: new Dots({ capacity: 13, size: 14, color: color('key') }),
-    bars: [0, 1].map(() => new Polyline({ capacity: 2, width: 5, color: cErr, onTop: true })) as [Polyline, Polyline],
+    bars: [0, 1].map(() => new Polyline({ capacity: 2, width: 5, color: cErr, onTop: true })) as [
+      Polyline,
+      Polyline,
+    ],
     at: new Dots({ capacity: 2, size: 22, color: cErr, ring: 4 }),
     label: new WorldLabel(plot.panel, '', cErr),
   });
@@ -61,10 +79,22 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
 
   // The small multiples: each degree's polynomial over the bell, its error in the caption.
   const multiples = MULTIPLES.map((n) => {
-    const plot = new Plot(ctx.stage, smalls, { x: [-1, 1], y: Y, xLabel: 'x', yLabel: '', yTicks: [0, 1], xTicks: [-1, 0, 1], legend: false, caption: `P${n}` });
+    const plot = new Plot(ctx.stage, smalls, {
+      x: [-1, 1],
+      y: Y,
+      xLabel: 'x',
+      yLabel: '',
+      yTicks: [0, 1],
+      xTicks: [-1, 0, 1],
+      legend: false,
+      caption: `P${n}`,
+    });
     plot.fn('f', color('original'), runge, 200, 2);
     const knots = equallySpaced(n);
-    const P = lagrange(knots, knots.map((k) => [runge(k)]));
+    const P = lagrange(
+      knots,
+      knots.map((k) => [runge(k)]),
+    );
     const ys = Float64Array.from(xsDense, (x) => clampY(P(x)[0]!));
     return { n, plot, ys, fit: rungeFit(n) };
   });
@@ -79,14 +109,24 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     guess: { key: 'guess', legend: 'Your prediction', labels: GUESSES },
     verdict: (p) => {
       const f = rungeFit(p.degree);
-      return p.guess === '' ? 'The answer:' : p.guess === f.region ? `Right, at n = ${p.degree}.` : `Not at n = ${p.degree}: see below.`;
+      return p.guess === ''
+        ? 'The answer:'
+        : p.guess === f.region
+          ? `Right, at n = ${p.degree}.`
+          : `Not at n = ${p.degree}: see below.`;
     },
   });
   const lagOut = para(answer, '');
   const closing = para(answer, '', 'wiggle-verdict');
   const ys = new Float64Array(SAMPLES + 1);
 
-  const place = (i: number, plot: Plot, g: (x: number) => number, e: { x: number; error: number }, show: boolean): void => {
+  const place = (
+    i: number,
+    plot: Plot,
+    g: (x: number) => number,
+    e: { x: number; error: number },
+    show: boolean,
+  ): void => {
     const m = marks[i]!;
     const xs = [Math.abs(e.x), -Math.abs(e.x)];
     xs.forEach((x, k) => {
@@ -97,7 +137,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     m.at.setPoints(show ? xs.flatMap((x) => plot.world(x, clampY(g(x))).concat(0)) : [], show ? 2 : 0);
     // the label beside the right-hand bar, halfway up it, pulled inside the chart near x = 1
     const x = Math.min(Math.abs(e.x), 0.72);
-    m.label.set(plot.world(x, (runge(Math.abs(e.x)) + clampY(g(Math.abs(e.x)))) / 2 + 0.25), `error ${fmt(e.error)}${g(e.x) > Y[1] ? ' ↑ off the chart' : g(e.x) < Y[0] ? ' ↓ off the chart' : ''}`);
+    m.label.set(
+      plot.world(x, (runge(Math.abs(e.x)) + clampY(g(Math.abs(e.x)))) / 2 + 0.25),
+      `error ${fmt(e.error)}${g(e.x) > Y[1] ? ' ↑ off the chart' : g(e.x) < Y[0] ? ' ↓ off the chart' : ''}`,
+    );
     m.label.setVisible(show);
   };
 
@@ -105,7 +148,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const n = ctx.params.degree;
     const knots = equallySpaced(n);
     const vals = knots.map(runge);
-    const P = lagrange(knots, vals.map((v) => [v]));
+    const P = lagrange(
+      knots,
+      vals.map((v) => [v]),
+    );
     const lag = (x: number): number => P(x)[0]!;
     const nat = naturalSplineGraph(knots, vals);
     const fit = rungeFit(n);
@@ -117,7 +163,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     for (const m of marks) m.dots.setPoints(knots.flatMap((x, i) => [x, vals[i]!, 0]));
     place(0, left, lag, fit.lagrange, revealed);
     place(1, right, nat, fit.spline, true);
-    left.panel.setCaption(revealed ? `Lagrange P${n}: error ${fmt(fit.lagrange.error)}` : `Lagrange P${n}: ?`);
+    left.panel.setCaption(
+      revealed ? `Lagrange P${n}: error ${fmt(fit.lagrange.error)}` : `Lagrange P${n}: ?`,
+    );
     right.panel.setCaption(`Natural spline: error ${fmt(fit.spline.error)}`);
     lagOut.textContent = wiggleAnswer(fit);
     closing.textContent =
@@ -127,14 +175,20 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     for (const m of multiples) {
       m.plot.data(`P${m.n}`, cLag, revealed ? xsDense : [], revealed ? m.ys : [], 3);
       m.plot.panel.setCaption(revealed ? `P${m.n}: error ${fmt(m.fit.lagrange.error)}` : `P${m.n}: ?`);
-      m.plot.panel.describe(revealed ? `P${m.n} on the bell: largest error ${fmt(m.fit.lagrange.error)} near x = ±${Math.abs(m.fit.lagrange.x).toFixed(2)}.` : `P${m.n}, hidden until the answer is revealed.`);
+      m.plot.panel.describe(
+        revealed
+          ? `P${m.n} on the bell: largest error ${fmt(m.fit.lagrange.error)} near x = ±${Math.abs(m.fit.lagrange.x).toFixed(2)}.`
+          : `P${m.n}, hidden until the answer is revealed.`,
+      );
     }
     left.panel.describe(
       revealed
         ? `${n + 1} equally spaced knots on the bell 1/(1+25x²). ${wiggleAnswer(fit)}`
         : `${n + 1} equally spaced knots on the bell 1/(1+25x²); the polynomial P${n} is hidden until you predict.`,
     );
-    right.panel.describe(`The natural cubic spline through the same ${n + 1} knots stays within ${fmt(fit.spline.error)} of the bell.`);
+    right.panel.describe(
+      `The natural cubic spline through the same ${n + 1} knots stays within ${fmt(fit.spline.error)} of the bell.`,
+    );
   };
   exercise(side, ctx, lagrangeDegree);
   ctx.onParams(update);

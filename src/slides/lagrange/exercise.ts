@@ -9,10 +9,16 @@ export const lagrangeLine: ExerciseLogic<{ pts: Pts }> = {
     const u = pts.map((q) => q[0]!);
     if (Math.min(Math.abs(u[1]! - u[0]!), Math.abs(u[2]! - u[1]!), Math.abs(u[2]! - u[0]!)) < 1e-6)
       return verdict(false, 'Two points share the same u: no parabola passes through them.');
-    const { coefficients } = lagrangeCoefficients(u, pts.map((q) => [q[1]!]));
+    const { coefficients } = lagrangeCoefficients(
+      u,
+      pts.map((q) => [q[1]!]),
+    );
     const [a, b, c] = coefficients[0]! as [number, number, number];
     return Math.abs(a) <= LINE_TOLERANCE
-      ? verdict(true, `a = ${fmt(a)}: the u² term is gone (allowed |a| ≤ ${LINE_TOLERANCE}), x(u) is the line ${fmt(b)}u + ${fmt(c)}.`)
+      ? verdict(
+          true,
+          `a = ${fmt(a)}: the u² term is gone (allowed |a| ≤ ${LINE_TOLERANCE}), x(u) is the line ${fmt(b)}u + ${fmt(c)}.`,
+        )
       : verdict(false, `a = ${fmt(a)}: the parabola still bends (needs |a| ≤ ${LINE_TOLERANCE}).`);
   },
   // the middle point onto the chord of the outer two

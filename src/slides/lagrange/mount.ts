@@ -21,14 +21,22 @@ const MIN_GAP = 0.1;
 function distinctKnots(us: readonly number[], gap = MIN_GAP, lo = U[0], hi = U[1]): number[] {
   const n = us.length;
   const out = us.map((u) => Math.min(hi, Math.max(lo, u)));
-  for (let i = 0; i < n; i++) out[i] = Math.min(hi - (n - 1 - i) * gap, Math.max(out[i]!, i > 0 ? out[i - 1]! + gap : lo));
+  for (let i = 0; i < n; i++)
+    out[i] = Math.min(hi - (n - 1 - i) * gap, Math.max(out[i]!, i > 0 ? out[i - 1]! + gap : lo));
   for (let i = n - 2; i >= 0; i--) out[i] = Math.min(out[i]!, out[i + 1]! - gap);
   return out;
 }
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root, 'wide');
-  const plot = new Plot(ctx.stage, main, { x: U, y: X, xLabel: 'u', yLabel: 'x', caption: 'x(u) = au² + bu + c', legend: false });
+  const plot = new Plot(ctx.stage, main, {
+    x: U,
+    y: X,
+    xLabel: 'u',
+    yLabel: 'x',
+    caption: 'x(u) = au² + bu + c',
+    legend: false,
+  });
   const dots = new Dots({ capacity: 3, size: 12, color: color('key') });
   plot.panel.add(dots);
   let coef = [0, 0, 0];
@@ -54,7 +62,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const update = (): void => {
     const pts = safe(ctx.params.pts);
     const us = pts.map((p) => p[0]!);
-    const { coefficients, matrix } = lagrangeCoefficients(us, pts.map((p) => [p[1]!]));
+    const { coefficients, matrix } = lagrangeCoefficients(
+      us,
+      pts.map((p) => [p[1]!]),
+    );
     coef = coefficients[0]!;
     plot.setFn('x(u)', (u) => coef[0]! * u * u + coef[1]! * u + coef[2]!);
     dots.setPoints2(pts);

@@ -19,7 +19,10 @@ const B = { x: [-2.4, 2.4] as const, y: [-1.4, 1.4] as const };
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root, 'wide');
-  const panel = ctx.stage.panel(main, { bounds: B, caption: 'Linear piecewise polynomial: segment p1 → p2 highlighted' });
+  const panel = ctx.stage.panel(main, {
+    bounds: B,
+    caption: 'Linear piecewise polynomial: segment p1 → p2 highlighted',
+  });
   const whole = new CurveLine(3 * 4, { width: 4, color: color('linear'), opacity: 0.45 });
   const seg = new Polyline({ capacity: 2, width: 7, color: color('linear') });
   const dot = new Dots({ capacity: 1, size: 20, color: color('object') });
@@ -30,7 +33,15 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
 
   new Formula(side, 'P(u) = (1 - u)\\,p_1 + u\\,p_2');
   const live = new Formula(side, '', true, 'hermite-eqs');
-  const plot = new Plot(ctx.stage, side, { x: [0, 1], y: [0, 1], xLabel: 'u', yLabel: 'weight', yTicks: [0, 0.5, 1], caption: 'Two basis (blending) functions', className: 'hb-plot' });
+  const plot = new Plot(ctx.stage, side, {
+    x: [0, 1],
+    y: [0, 1],
+    xLabel: 'u',
+    yLabel: 'weight',
+    yTicks: [0, 0.5, 1],
+    caption: 'Two basis (blending) functions',
+    className: 'hb-plot',
+  });
   plot.fn('1 − u (p1)', color('lagrange'), (u) => 1 - u, 2, 4);
   plot.fn('u (p2)', color('hermite'), (u) => u, 2, 4);
   const ticks = equalUTicks(panel, ctx, 'ticks', { parent: side, maxSegments: 3 });

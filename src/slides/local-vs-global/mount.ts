@@ -1,4 +1,11 @@
-import { catmullRomSpline, lagrangeCurve, movedSamples, pointWeights, sampleAtU, type Curve } from '../../math';
+import {
+  catmullRomSpline,
+  lagrangeCurve,
+  movedSamples,
+  pointWeights,
+  sampleAtU,
+  type Curve,
+} from '../../math';
 import { CurveLine } from '../../scene/marks/curve-line';
 import { Dots } from '../../scene/marks/dots';
 import type { Panel } from '../../scene/panel/panel';
@@ -99,7 +106,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     plot.data('focus', color(scheme), [], [], 5);
     return plot;
   };
-  const weightPlots = [weightPlot('lagrange', 'Lagrange weights over u'), weightPlot('catmullRom', 'Catmull-Rom weights over u')];
+  const weightPlots = [
+    weightPlot('lagrange', 'Lagrange weights over u'),
+    weightPlot('catmullRom', 'Catmull-Rom weights over u'),
+  ];
 
   const build = (name: string, scheme: Scheme, make: Side['make']): Side => {
     const panel = ctx.stage.panel(panels, { bounds: BOX, caption: name });
@@ -172,10 +182,16 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     weightPlots.forEach((plot, i) => {
       const ws = i === 0 ? WEIGHTS.lagrange : WEIGHTS.catmullRom;
       const sc = i === 0 ? 'lagrange' : 'catmullRom';
-      ws.forEach((_, j) => plot.data(`w${j + 1}`, s.faint, shown ? US : [], shown ? WEIGHT_VALUES[sc][j]! : [], 2));
+      ws.forEach((_, j) =>
+        plot.data(`w${j + 1}`, s.faint, shown ? US : [], shown ? WEIGHT_VALUES[sc][j]! : [], 2),
+      );
       plot.data('focus', color(sc), shown ? US : [], shown ? WEIGHT_VALUES[sc][k]! : [], 5);
       const [a, b] = support(ws[k]!);
-      plot.panel.setCaption(shown ? `${i === 0 ? 'Lagrange' : 'Catmull-Rom'}: weight of p${k + 1} (thick)` : 'Weights over u: reveal first');
+      plot.panel.setCaption(
+        shown
+          ? `${i === 0 ? 'Lagrange' : 'Catmull-Rom'}: weight of p${k + 1} (thick)`
+          : 'Weights over u: reveal first',
+      );
       plot.panel.describe(
         shown
           ? `The weight of each of the 7 points over u; p${k + 1}'s is highlighted and is non-zero for u from ${a.toFixed(2)} to ${b.toFixed(2)}${i === 0 ? ', zero only at the other knots' : ', exactly zero elsewhere'}.`

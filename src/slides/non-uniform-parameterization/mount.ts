@@ -23,7 +23,9 @@ function stepAt(t: number, n: number): number {
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
-  bullets(side, ['Generally, equally spaced samples in parameter space are not equally spaced along the curve']);
+  bullets(side, [
+    'Generally, equally spaced samples in parameter space are not equally spaced along the curve',
+  ]);
   const law = new Formula(side, '');
   para(side, 's measured as a fraction of the length L, over the current time step.', 'arc-note');
   slider(side, ctx, 'steps', { label: 'Dots at equal steps Δt' });
@@ -104,7 +106,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       stepFracU[k] = L > 0 ? arcLength(curve, t1, t2) / L : 0;
       stepFracS[k] = L > 0 ? arcLength(curve, a, b) / L : 0;
     }
-    for (let j = 0; j < halfPercents.length; j++) halfPercents[j] = L > 0 ? motion.uAt((j + 0.5) / 100) : Infinity;
+    for (let j = 0; j < halfPercents.length; j++)
+      halfPercents[j] = L > 0 ? motion.uAt((j + 0.5) / 100) : Infinity;
   };
 
   const pU = new Float64Array(3);
@@ -131,7 +134,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     if (k !== shownStep) {
       shownStep = k;
       law.set(`u_2 - u_1 = ${num(t2 - t1)} \\;\\neq\\; s(u_2) - s(u_1) = ${num(fracU)}`);
-      stepOut.textContent = keepTogether(`In this step Δt = ${num(t2 - t1)}, uniform u covers ${Math.round(100 * fracU)} %, uniform s ${Math.round(100 * fracS)} % of the path`);
+      stepOut.textContent = keepTogether(
+        `In this step Δt = ${num(t2 - t1)}, uniform u covers ${Math.round(100 * fracU)} %, uniform s ${Math.round(100 * fracS)} % of the path`,
+      );
     }
     const textU = `u = ${t.toFixed(2)}, ${percentOfPath(t)} % of the path`;
     if (textU !== tagU) byU.tag.textContent = tagU = textU;
@@ -186,8 +191,14 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
 
   let plotReady = false;
   const objects = [
-    scrubPath(byU.panel, clock, { at: (t, out) => void curve.atInto(t, out), label: 'uniform-u object: drag along the path to set t' }),
-    scrubPath(byS.panel, clock, { at: (t, out) => void motion.atInto(t, out), label: 'uniform arc-length object: drag along the path to set t' }),
+    scrubPath(byU.panel, clock, {
+      at: (t, out) => void curve.atInto(t, out),
+      label: 'uniform-u object: drag along the path to set t',
+    }),
+    scrubPath(byS.panel, clock, {
+      at: (t, out) => void motion.atInto(t, out),
+      label: 'uniform arc-length object: drag along the path to set t',
+    }),
   ];
   scrubPlot(plot, clock);
   keyHandles([byU.panel, byS.panel], ctx, 'keys');

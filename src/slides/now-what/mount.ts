@@ -71,7 +71,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     }
   };
   const describe = describeWhenStill(clock, views[0]!.panel, (t) => {
-    const said = views.map((v, i) => `${v.name.toLowerCase()} has covered ${Math.round(100 * placeAt(i, t, new Float64Array(3)))} %`);
+    const said = views.map(
+      (v, i) =>
+        `${v.name.toLowerCase()} has covered ${Math.round(100 * placeAt(i, t, new Float64Array(3)))} %`,
+    );
     return `At t = ${t.toFixed(2)} on the same curve: ${said.join('; ')} of the path.`;
   });
 
@@ -98,7 +101,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       label: `${v.name.toLowerCase()} object: drag along the path to set t`,
     }),
   );
-  keyHandles(views.map((v) => v.panel), ctx, 'keys');
+  keyHandles(
+    views.map((v) => v.panel),
+    ctx,
+    'keys',
+  );
   clock.onTick(drawFrame);
   ctx.onParams(rebuild);
   rebuild();

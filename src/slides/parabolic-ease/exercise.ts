@@ -6,12 +6,19 @@ export const RATIO_TOLERANCE = 0.02;
 export const decelTwice: ExerciseLogic<{ t1: number; t2: number }> = {
   id: 'decel-twice',
   check({ t1, t2 }) {
-    if (t1 <= 0 || t2 >= 1) return verdict(false, 'With t1 = 0 or t2 = 1 one phase is instantaneous: A or D is infinite.');
+    if (t1 <= 0 || t2 >= 1)
+      return verdict(false, 'With t1 = 0 or t2 = 1 one phase is instantaneous: A or D is infinite.');
     const e = parabolicEase(t1, t2);
     const r = e.D / e.A;
     return Math.abs(r - 2) <= RATIO_TOLERANCE
-      ? verdict(true, `A = ${fmt(e.A)}, D = ${fmt(e.D)}: D/A = ${fmt(r)}, since A·t1 = D·(1 − t2) = v0 means D/A = t1/(1 − t2).`)
-      : verdict(false, `A = ${fmt(e.A)}, D = ${fmt(e.D)}: D/A = ${fmt(r)}, not 2 (allowed ±${RATIO_TOLERANCE}).`);
+      ? verdict(
+          true,
+          `A = ${fmt(e.A)}, D = ${fmt(e.D)}: D/A = ${fmt(r)}, since A·t1 = D·(1 − t2) = v0 means D/A = t1/(1 − t2).`,
+        )
+      : verdict(
+          false,
+          `A = ${fmt(e.A)}, D = ${fmt(e.D)}: D/A = ${fmt(r)}, not 2 (allowed ±${RATIO_TOLERANCE}).`,
+        );
   },
   // D/A = t1/(1 − t2) = 2: keep t1 (even hundredths, so t2 is on the slider's grid), t2 = 1 − t1/2
   solution({ t1 }) {

@@ -31,14 +31,22 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const { main, side } = split(ctx.root, 'wide');
   const c = color('parabolic');
   const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.45 });
-  const vPlot = quantityPlot(ctx.stage, main, 'v', { y: [0, 2.2], caption: 'v(t): a trapezoid of area 1; drag t1 and t2', legend: false });
+  const vPlot = quantityPlot(ctx.stage, main, 'v', {
+    y: [0, 2.2],
+    caption: 'v(t): a trapezoid of area 1; drag t1 and t2',
+    legend: false,
+  });
   const hatch = new Polyline({ capacity: HATCH * 2 + 2, width: 2, color: c, opacity: 0.35 });
   vPlot.panel.add(hatch);
   const areaLabel = el('span', 'world-label', vPlot.panel.overlay);
   clockBar(main, clock);
   const plots = row(main);
   // The a axis ranges itself: A = v0/t1 grows without bound as t1 → 0.
-  const accel = new AccelerationPlot(ctx.stage, plots, { y: [-10, 10], auto: true, caption: 'a(t): A, 0, −D: four jumps' });
+  const accel = new AccelerationPlot(ctx.stage, plots, {
+    y: [-10, 10],
+    auto: true,
+    caption: 'a(t): A, 0, −D: four jumps',
+  });
   const aPlot = accel.plot;
   const sPlot = quantityPlot(ctx.stage, plots, 's', { caption: 's(t)', legend: false });
   let ease: ParabolicEase = parabolicEase(ctx.params.t1, ctx.params.t2);
@@ -54,12 +62,19 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   // t1 and t2 are dragged on v(t) (also ← → on a focused knot); sliders too overfilled the column.
   predict(side, ctx, {
     question: 'How often does the acceleration jump?',
-    guess: { key: 'guess', legend: 'Your prediction', labels: { none: 'Never', two: 'Twice', four: 'Four times' } },
+    guess: {
+      key: 'guess',
+      legend: 'Your prediction',
+      labels: { none: 'Never', two: 'Twice', four: 'Four times' },
+    },
     verdict: (p) => {
       const n = accelerationJumps(parabolicEase(p.t1, p.t2)).length;
       const named: Record<number, string> = { 0: 'none', 2: 'two', 4: 'four' };
       const mark = p.guess === '' ? '' : p.guess === named[n] ? 'Right: ' : 'No: ';
-      const where = n === 4 ? '0 → A at 0, A → 0 at t1, 0 → −D at t2, −D → 0 at 1' : 'at 0, at t1 = t2 (A → −D at once) and at 1';
+      const where =
+        n === 4
+          ? '0 → A at 0, A → 0 at t1, 0 → −D at t2, −D → 0 at 1'
+          : 'at 0, at t1 = t2 (A → −D at once) and at 1';
       return `${mark}${n} times: ${where}. The sine jumps twice.`;
     },
   });
@@ -85,10 +100,18 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     vPlot.setFn('v', quantity(ease, 'v'));
     const jumps = accel.set('a', c, ease);
     // The count is the prediction's answer: named only once it is revealed.
-    aPlot.panel.setCaption(ctx.print || ctx.step >= 1 ? `a(t): A, 0, −D: ${jumps.length} jumps` : 'a(t): A, 0, −D');
+    aPlot.panel.setCaption(
+      ctx.print || ctx.step >= 1 ? `a(t): A, 0, −D: ${jumps.length} jumps` : 'a(t): A, 0, −D',
+    );
     aPlot.panel.describe(
       `Acceleration: ${jumps.length} jumps, ` +
-        jumps.map((j) => (j.impulse ? `the velocity jumps at t = ${fmt(j.t)}` : `at t = ${fmt(j.t)} from ${fmt(j.before)} to ${fmt(j.after)}`)).join('; ') +
+        jumps
+          .map((j) =>
+            j.impulse
+              ? `the velocity jumps at t = ${fmt(j.t)}`
+              : `at t = ${fmt(j.t)} from ${fmt(j.before)} to ${fmt(j.after)}`,
+          )
+          .join('; ') +
         '.',
     );
     sPlot.setFn('s', quantity(ease, 's'));

@@ -13,7 +13,11 @@ import type { SlideContext, SlideInstance } from '../types';
 
 type Stage = 'curve' | 'even' | 'speed';
 /** The curve parameter of each of n + 1 frames at t = i/n, for each stage of the solution. */
-function frameParams(curve: Curve, stage: Stage, n: number): { us: number[]; at: (t: number) => number; length: number } {
+function frameParams(
+  curve: Curve,
+  stage: Stage,
+  n: number,
+): { us: number[]; at: (t: number) => number; length: number } {
   if (stage === 'curve') {
     const m = moveAlong(curve, constantSpeed, { samples: 200 }); // only for its table's length
     return { us: Array.from({ length: n + 1 }, (_, i) => i / n), at: (t) => t, length: m.length };
@@ -24,7 +28,10 @@ function frameParams(curve: Curve, stage: Stage, n: number): { us: number[]; at:
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
-  const panel = ctx.stage.panel(main, { bounds: { x: [-2, 2], y: [-1.1, 1.1] }, caption: 'Path through the points; dots are frames' });
+  const panel = ctx.stage.panel(main, {
+    bounds: { x: [-2, 2], y: [-1.1, 1.1] },
+    caption: 'Path through the points; dots are frames',
+  });
   const clock = ctx.stage.clock({ duration: 4, loop: true, autoplay: true, start: 0.4 });
   clockBar(main, clock);
   para(side, 'Problem: generate a path through points at designated times with smooth motion.');
@@ -75,7 +82,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       speed: 'Ease-in/ease-out in time: frames crowd at the start and end, spread out in the middle.',
     };
     note.firstElementChild!.textContent = say[stage];
-    panel.describe(`A smooth curve through 5 points with ${frames + 1} frames marked. ${say[stage]} Gaps range from ${lo.toFixed(3)} to ${hi.toFixed(3)} along a path of length ${f.length.toFixed(2)}.`);
+    panel.describe(
+      `A smooth curve through 5 points with ${frames + 1} frames marked. ${say[stage]} Gaps range from ${lo.toFixed(3)} to ${hi.toFixed(3)} along a path of length ${f.length.toFixed(2)}.`,
+    );
     drawNow();
   };
   clock.onTick(drawNow);

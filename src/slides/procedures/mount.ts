@@ -1,4 +1,14 @@
-import { bezierSpline, catmullRomSpline, constantSpeed, hermiteSpline, linearSpline, moveAlong, sineEase, type Curve, type Motion } from '../../math';
+import {
+  bezierSpline,
+  catmullRomSpline,
+  constantSpeed,
+  hermiteSpline,
+  linearSpline,
+  moveAlong,
+  sineEase,
+  type Curve,
+  type Motion,
+} from '../../math';
 import { Dots } from '../../scene/marks/dots';
 import { Polyline } from '../../scene/marks/polyline';
 import { color } from '../../scene/theme';
@@ -22,7 +32,10 @@ export function interpolate(kind: Interp, keys: readonly (readonly number[])[]):
     case 'catmullRom':
       return catmullRomSpline(keys);
     case 'hermite': // flat tangents: the animator's "stop at every key"
-      return hermiteSpline(keys, keys.map((k) => k.map(() => 0)));
+      return hermiteSpline(
+        keys,
+        keys.map((k) => k.map(() => 0)),
+      );
     case 'bezier': // one cubic Bézier segment: K2 and K3 pull the curve, it passes through K1 and K4
       return bezierSpline(keys);
   }
@@ -30,11 +43,20 @@ export function interpolate(kind: Interp, keys: readonly (readonly number[])[]):
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root, 'wide');
-  const panel = ctx.stage.panel(main, { bounds: { x: [-2.1, 2.7], y: [-0.8, 1.5] }, caption: 'Keys (dark), in-betweens (faint), the hand’s path' });
+  const panel = ctx.stage.panel(main, {
+    bounds: { x: [-2.1, 2.7], y: [-0.8, 1.5] },
+    caption: 'Keys (dark), in-betweens (faint), the hand’s path',
+  });
   const clock = ctx.stage.clock({ duration: 4, loop: true, autoplay: true, start: 0.5 });
   clockBar(main, clock);
 
-  const picker = keyPicker(side, 4, (i) => ctx.set({ sel: i }, { commit: true }), undefined, '1. Specify the key frames: pick a key');
+  const picker = keyPicker(
+    side,
+    4,
+    (i) => ctx.set({ sel: i }, { commit: true }),
+    undefined,
+    '1. Specify the key frames: pick a key',
+  );
   const sliders = avarSliders(side, (i, v, commit) => {
     const s = ctx.params.sel;
     const keys = ctx.params.keys.map((k, j) => (j === s ? k.map((c, d) => (d === i ? v : c)) : k));
@@ -52,13 +74,22 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   choices(side, ctx, 'speed', '3. Speed profile', { constant: 'constant velocity', ease: 'ease-in/out' });
   slider(side, ctx, 'inbetweens', { label: '4. The computer generates in-betweens per interval' });
 
-  const onion = Array.from({ length: MAX_FRAMES }, () => new RigFigure(color('catmullRom'), { width: 3, opacity: 0.22 }));
+  const onion = Array.from(
+    { length: MAX_FRAMES },
+    () => new RigFigure(color('catmullRom'), { width: 3, opacity: 0.22 }),
+  );
   // Keys solid and dark whatever the interpolation's colour (linear's is a grey too); in-betweens faint.
   const keyFigs = [0, 1, 2, 3].map(() => new RigFigure(color('key'), { width: 6, opacity: 1 }));
   const path = new Polyline({ capacity: PATH_SAMPLES + 1, width: 4, color: color('catmullRom') });
   const frameDots = new Dots({ capacity: MAX_FRAMES, size: 12, color: color('catmullRom') });
   const mover = new RigFigure(color('object'));
-  panel.add(...onion.flatMap((f) => f.objects), ...keyFigs.flatMap((f) => f.objects), path, frameDots, ...mover.objects);
+  panel.add(
+    ...onion.flatMap((f) => f.objects),
+    ...keyFigs.flatMap((f) => f.objects),
+    path,
+    frameDots,
+    ...mover.objects,
+  );
   const labels = [0, 1, 2, 3].map((i) => new WorldLabel(panel, `K${i + 1}`, color('key')));
 
   let motion: Motion = moveAlong(catmullRomSpline(ctx.params.keys.map(toUnit)), constantSpeed);
@@ -118,10 +149,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       bezier: 'a Bézier curve: it passes through keys 1 and 4, keys 2 and 3 only pull it',
     };
     const notes: Record<Interp, string> = {
-      linear: 'Linear: straight lines between the keys in pose space; the hand’s path has corners at the keys.',
+      linear:
+        'Linear: straight lines between the keys in pose space; the hand’s path has corners at the keys.',
       catmullRom: 'Catmull-Rom: a smooth curve through every key.',
       hermite: 'Hermite with flat tangents: through every key, and the arm stops at each one.',
-      bezier: 'Bézier approximates, it does not interpolate: it passes through keys 1 and 4 only; keys 2 and 3 are control points that pull the curve, so the arm never takes those poses.',
+      bezier:
+        'Bézier approximates, it does not interpolate: it passes through keys 1 and 4 only; keys 2 and 3 are control points that pull the curve, so the arm never takes those poses.',
     };
     if (note.textContent !== notes[p.interp]) note.textContent = notes[p.interp];
     panel.describe(

@@ -15,7 +15,11 @@ const KEYS_PER_SECOND = 6;
 const AVARS_PER_OBJECT = { grass: 3, crowd: 30 } as const;
 /** Keys an animator would set: objects × avars × keys per avar. */
 function keyCount(objects: number, avars: number, seconds: number): number {
-  return Math.max(0, Math.round(objects)) * Math.max(0, Math.round(avars)) * Math.max(0, Math.round(seconds * KEYS_PER_SECOND));
+  return (
+    Math.max(0, Math.round(objects)) *
+    Math.max(0, Math.round(avars)) *
+    Math.max(0, Math.round(seconds * KEYS_PER_SECOND))
+  );
 }
 /** A thin blade pointing along +x from its base at the origin (Silhouettes turn it upright). */
 const BLADE: readonly (readonly [number, number])[] = [
@@ -38,7 +42,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     'Eliminates much of the labour of traditional animation, but still very labour-intensive',
     'Impractical for complex scenes: water, smoke, grass in the wind, crowds',
   ]);
-  const panel = ctx.stage.panel(main, { bounds: { x: [-2, 2], y: [-0.1, 2.8] }, caption: 'Every object keyed by hand' });
+  const panel = ctx.stage.panel(main, {
+    bounds: { x: [-2, 2], y: [-0.1, 2.8] },
+    caption: 'Every object keyed by hand',
+  });
   const clock = ctx.stage.clock({ duration: 4, loop: true, autoplay: true, hold: 0 });
   clockBar(main, clock);
   choices(side, ctx, 'scene', 'Scene', { grass: 'grass in the wind', crowd: 'a crowd' });

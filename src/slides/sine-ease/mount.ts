@@ -37,7 +37,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   // All three plots show a little rest before 0 and after 1: v is continuous there, a is not.
   const x: [number, number] = [-REST, 1 + REST];
   const sPlot = quantityPlot(ctx.stage, plots, 's', { x, caption: 's(t)', legend: false });
-  const vPlot = quantityPlot(ctx.stage, plots, 'v', { x, y: [0, 1.8], caption: 'v(t): sketch it', legend: false });
+  const vPlot = quantityPlot(ctx.stage, plots, 'v', {
+    x,
+    y: [0, 1.8],
+    caption: 'v(t): sketch it',
+    legend: false,
+  });
   // a(t) with the rest either side: the kick 0 → π²/2 at t = 0 is a step on screen.
   const accel = new AccelerationPlot(ctx.stage, plots, {
     y: [-6, 6],
@@ -51,7 +56,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const vV = vT.map(quantity(sineEase, 'v'));
   const revealed = (): boolean => ctx.print || ctx.step >= 1;
   // The student's sketch: five points at fixed t, straight lines between them.
-  const sketchLine = new Polyline({ capacity: SKETCH_T.length, width: 3, color: surface().axis, onTop: true });
+  const sketchLine = new Polyline({
+    capacity: SKETCH_T.length,
+    width: 3,
+    color: surface().axis,
+    onTop: true,
+  });
   vPlot.panel.add(sketchLine);
   const sketchBuf = new Float32Array(SKETCH_T.length * 3);
   const sketchV = (i: number): number => ctx.params.sketch[i]?.[1] ?? SKETCH_START;
@@ -70,7 +80,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   });
   accel.set('a', c, sineEase);
 
-  tex(side, 's(t) = \\frac{1}{2} \\sin\\left(t\\pi - \\frac{\\pi}{2}\\right) + \\frac{1}{2}, \\quad 0 \\leq t \\leq 1', true);
+  tex(
+    side,
+    's(t) = \\frac{1}{2} \\sin\\left(t\\pi - \\frac{\\pi}{2}\\right) + \\frac{1}{2}, \\quad 0 \\leq t \\leq 1',
+    true,
+  );
   const sinBox = el('div', 'sine-ease-piece', side);
   const sinPlot = new Plot(ctx.stage, sinBox, {
     x: [-HALF_PI, HALF_PI],
@@ -115,7 +129,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     for (const p of timePlots) p.cursor(t);
     const alpha = sineAngle(t);
     sinPlot.cursor(alpha);
-    mapping.set(`t = ${fmt(t)} → α = ${fmt(alpha)}, sin α = ${fmt(Math.sin(alpha))} → s = ${fmt(sineEase.distance(t), 3)}`);
+    mapping.set(
+      `t = ${fmt(t)} → α = ${fmt(alpha)}, sin α = ${fmt(Math.sin(alpha))} → s = ${fmt(sineEase.distance(t), 3)}`,
+    );
   };
   const update = (): void => {
     const n = ctx.params.frames;
@@ -134,7 +150,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       `Sine ease-in/ease-out with ${n} frames: marks bunch at both ends of the path. Velocity rises from 0 to π/2 ≈ 1.57 at t = 0.5 and falls back to 0; ` +
         `acceleration is largest, ±4.93, at the very start and end.`,
     );
-    sinPlot.panel.describe('The sine between −π/2 and π/2 rises from −1 to 1; the cursor shows α = tπ − π/2 for the current time.');
+    sinPlot.panel.describe(
+      'The sine between −π/2 and π/2 rises from −1 to 1; the cursor shows α = tπ − π/2 for the current time.',
+    );
     draw(clock.t);
   };
   runner.scrub(clock);

@@ -7,7 +7,11 @@ export const SKETCH_T = [0, 0.25, 0.5, 0.75, 1] as const;
 export const SKETCH_START = 1;
 /** The grades of a sketch, by its RMS error as a fraction of the peak π/2. */
 export function sketchGrade(relative: number): string {
-  return relative <= 0.1 ? 'close: that is the hump' : relative <= 0.25 ? 'the shape is there' : 'far off: look at the slope of s(t)';
+  return relative <= 0.1
+    ? 'close: that is the hump'
+    : relative <= 0.25
+      ? 'the shape is there'
+      : 'far off: look at the slope of s(t)';
 }
 
 export default defineSlide({
@@ -24,7 +28,13 @@ Ask: the velocity is continuous, but is the acceleration? (At t = 0 it jumps fro
   params: {
     sketch: points(
       SKETCH_T.map((t) => [t, SKETCH_START]),
-      { min: 0, max: 1.8, minLength: SKETCH_T.length, maxLength: SKETCH_T.length, label: 'your sketch of v(t)' },
+      {
+        min: 0,
+        max: 1.8,
+        minLength: SKETCH_T.length,
+        maxLength: SKETCH_T.length,
+        label: 'your sketch of v(t)',
+      },
     ),
     frames: int(14, 4, 40, 'frames'),
   },

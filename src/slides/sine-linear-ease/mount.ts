@@ -38,13 +38,22 @@ const FORMULA_NARROW = String.raw`\begin{aligned}
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root, 'wide');
   const c = color('sine');
-  const runner = new PathRunner(ctx.stage, main, { caption: 'Spacing chart', runners: [{ color: c }], arrows: true });
+  const runner = new PathRunner(ctx.stage, main, {
+    caption: 'Spacing chart',
+    runners: [{ color: c }],
+    arrows: true,
+  });
   const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.3 });
   clockBar(main, clock);
   const plots = row(main);
   // A little rest either side of the motion: t = 0 sits inside the plot, clear of the v axis's ticks.
   const x: [number, number] = [-REST, 1 + REST];
-  const vPlot = quantityPlot(ctx.stage, plots, 'v', { x, y: [0, 1.8], caption: 'v(t): drag k1, k2', legend: false });
+  const vPlot = quantityPlot(ctx.stage, plots, 'v', {
+    x,
+    y: [0, 1.8],
+    caption: 'v(t): drag k1, k2',
+    legend: false,
+  });
   const accel = new AccelerationPlot(ctx.stage, plots, { y: [-12, 12], caption: 'a(t): smooth at k1, k2' });
   const sPlot = quantityPlot(ctx.stage, plots, 's', { x, caption: 's(t)', legend: false });
   let ease: SineLinearEase = sineLinearEase(0.25, 0.7);
@@ -61,7 +70,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const cruise = readout(side, 'Cruise');
   predict(side, ctx, {
     question: 'Does a(t) jump at k1 and k2?',
-    guess: { key: 'guess', legend: 'Your prediction', labels: { jumps: 'Yes, a step', smooth: 'No, continuous' } },
+    guess: {
+      key: 'guess',
+      legend: 'Your prediction',
+      labels: { jumps: 'Yes, a step', smooth: 'No, continuous' },
+    },
     verdict: (p) =>
       (p.guess === 'smooth' ? 'Right: ' : p.guess === 'jumps' ? 'No: ' : '') +
       'a = 0 on both sides: each quarter sine meets the cruise flat.',
@@ -103,12 +116,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       `Acceleration of the sine–linear ease: it jumps at t = 0 and t = 1 (${jumps.map((j) => (j.impulse ? 'the velocity itself jumps' : `by ${fmt(Math.abs(j.after - j.before))}`)).join(', ')}), ` +
         `and passes through 0 without a jump at k1 = ${fmt(p.k1)} and k2 = ${fmt(p.k2)}, where the quarter sines meet the cruise.`,
     );
-    norm.set(
-      String.raw`f = k_1\frac{2}{\pi} + k_2 - k_1 + (1 - k_2)\frac{2}{\pi} = ${texNum(ease.f, 3)}`,
-    );
+    norm.set(String.raw`f = k_1\frac{2}{\pi} + k_2 - k_1 + (1 - k_2)\frac{2}{\pi} = ${texNum(ease.f, 3)}`);
     cruise.set(`v = 1/f = ${fmt(ease.peakVelocity, 3)}, peak |a| = ${fmt(ease.peakAcceleration)}`);
     runner.setProfile(0, ease, 16);
-    const eases = [p.k1 > 0 ? `eases in until t = ${fmt(p.k1)}` : 'starts abruptly (k1 = 0)', p.k2 < 1 ? `eases out from t = ${fmt(p.k2)}` : 'stops abruptly (k2 = 1)'];
+    const eases = [
+      p.k1 > 0 ? `eases in until t = ${fmt(p.k1)}` : 'starts abruptly (k1 = 0)',
+      p.k2 < 1 ? `eases out from t = ${fmt(p.k2)}` : 'stops abruptly (k2 = 1)',
+    ];
     runner.panel.describe(
       `Sine ease-in, constant velocity, sine ease-out: the object ${eases[0]}, cruises at ${fmt(1 / ease.f, 3)} between, and ${eases[1]}. ` +
         `The pieces cover f = ${fmt(ease.f, 3)}; dividing by f makes s(1) = 1.`,

@@ -12,7 +12,10 @@ const peaks = (t1: number, t2: number): Record<'s' | 'l' | 'p', number> => ({
   p: peakAcceleration(parabolicEase(t1, t2)),
 });
 const sorted = (a: Record<'s' | 'l' | 'p', number>): Order =>
-  (['s', 'l', 'p'] as const).slice().sort((x, y) => a[x] - a[y]).join('') as Order;
+  (['s', 'l', 'p'] as const)
+    .slice()
+    .sort((x, y) => a[x] - a[y])
+    .join('') as Order;
 export function orderLabel(o: string): string {
   return [...o].map((c) => NAMES[c as keyof typeof NAMES]).join(' < ');
 }
@@ -27,10 +30,15 @@ export const easeOrder: ExerciseLogic<{ t1: number; t2: number; order: Order }> 
     const bad = o.findIndex((c, i) => i > 0 && a[o[i - 1]!] > a[c] + 1e-9);
     if (bad < 0) return verdict(true, `Peak |a|: ${list}. Gentlest first: ${orderLabel(order)}.`);
     const [x, y] = [o[bad - 1]!, o[bad]!];
-    return verdict(false, `${NAMES[x]} peaks at ${fmt(a[x], 2)}, above ${NAMES[y]} at ${fmt(a[y], 2)}: it cannot come before it.`);
+    return verdict(
+      false,
+      `${NAMES[x]} peaks at ${fmt(a[x], 2)}, above ${NAMES[y]} at ${fmt(a[y], 2)}: it cannot come before it.`,
+    );
   },
   solution: ({ t1, t2 }) => ({ order: sorted(peaks(t1, t2)) }),
 };
 
 /** The options of the order question, in words. */
-export const ORDER_LABELS: Record<string, string> = Object.fromEntries(EASE_ORDERS.map((o) => [o, orderLabel(o)]));
+export const ORDER_LABELS: Record<string, string> = Object.fromEntries(
+  EASE_ORDERS.map((o) => [o, orderLabel(o)]),
+);

@@ -1,4 +1,11 @@
-import { distanceGap, easeMeasures, largestGap, parabolicEase, sineEase, type EaseMeasures } from '../../math';
+import {
+  distanceGap,
+  easeMeasures,
+  largestGap,
+  parabolicEase,
+  sineEase,
+  type EaseMeasures,
+} from '../../math';
 import { Plot } from '../../scene/plot/plot';
 import { color } from '../../scene/theme';
 import { clockBar } from '../kit/clock-bar';
@@ -30,7 +37,8 @@ function lower(sine: number, para: number, word = 'lower'): string {
  * but its acceleration jumps four times (twice as often as the sine's), and a jump is what is felt.
  */
 function verdict(s: EaseMeasures, p: EaseMeasures): string[] {
-  const largest = (m: EaseMeasures): string => (m.largestJump === Infinity ? '∞ (v jumps)' : fmt(m.largestJump));
+  const largest = (m: EaseMeasures): string =>
+    m.largestJump === Infinity ? '∞ (v jumps)' : fmt(m.largestJump);
   return [
     `top speed: ${lower(s.peakVelocity, p.peakVelocity)}`,
     `peak |a|: ${lower(s.peakAcceleration, p.peakAcceleration)}`,
@@ -51,7 +59,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     bounds: { x: [-1.9, 1.9], y: [-0.75, 0.78] },
     arrows: true,
   });
-  for (const [text, y, c] of [['sine', OFFSET, cs], ['parabolic', -OFFSET, cp]] as const) {
+  for (const [text, y, c] of [
+    ['sine', OFFSET, cs],
+    ['parabolic', -OFFSET, cp],
+  ] as const) {
     const tag = el('span', 'world-label ease-path-tag', runner.panel.overlay, text);
     tag.style.color = c;
     const [fx, fy] = runner.panel.toBox([-1.82, y + 0.28]);
@@ -63,9 +74,21 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const plots = row(main);
   const x: [number, number] = [-REST, 1 + REST];
   const vPlot = quantityPlot(ctx.stage, plots, 'v', { x, y: [0, 2.2], caption: 'v(t): drag t1, t2' });
-  const accel = new AccelerationPlot(ctx.stage, plots, { y: [-7, 7], auto: true, caption: 'a(t): the jumps', legend: true });
+  const accel = new AccelerationPlot(ctx.stage, plots, {
+    y: [-7, 7],
+    auto: true,
+    caption: 'a(t): the jumps',
+    legend: true,
+  });
   // The objects look alike: their gap, in units of the whole path, is what the eye cannot see.
-  const gapPlot = new Plot(ctx.stage, plots, { x, y: [-0.05, 0.05], xLabel: 't', yLabel: 'Δs', caption: 'gap s_sine − s_parabolic', legend: false });
+  const gapPlot = new Plot(ctx.stage, plots, {
+    x,
+    y: [-0.05, 0.05],
+    xLabel: 't',
+    yLabel: 'Δs',
+    caption: 'gap s_sine − s_parabolic',
+    legend: false,
+  });
   let parabolic = parabolicEase(ctx.params.t1, ctx.params.t2);
   vPlot.fn('sine', cs, quantity(sineEase, 'v'), 300);
   vPlot.fn('parabolic', cp, quantity(parabolic, 'v'), 400);
@@ -131,18 +154,30 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       cells[i]![2].textContent = `${e.jumps.length}`;
     });
     const words = verdict(m[0], m[1]);
-    words.forEach((w, i) => lines[i]!.textContent = w);
-    lead.set(`${g.gap > 0 ? 'sine' : 'parabolic'} ahead by ${fmt(Math.abs(g.gap), 3)} of the path (${fmt(Math.abs(g.gap) * runner.length)} m) at t = ${fmt(g.t)}`);
-    runner.panel.describe(`Sine and parabolic ease with t1 = ${fmt(t1)}, t2 = ${fmt(t2)}. ${words.join('. ')}.`);
-    if (revealed()) gapPlot.panel.describe(`The sine ease's distance minus the parabolic ease's: at most ${fmt(Math.abs(g.gap), 3)} of the path, at t = ${fmt(g.t)}.`);
+    words.forEach((w, i) => (lines[i]!.textContent = w));
+    lead.set(
+      `${g.gap > 0 ? 'sine' : 'parabolic'} ahead by ${fmt(Math.abs(g.gap), 3)} of the path (${fmt(Math.abs(g.gap) * runner.length)} m) at t = ${fmt(g.t)}`,
+    );
+    runner.panel.describe(
+      `Sine and parabolic ease with t1 = ${fmt(t1)}, t2 = ${fmt(t2)}. ${words.join('. ')}.`,
+    );
+    if (revealed())
+      gapPlot.panel.describe(
+        `The sine ease's distance minus the parabolic ease's: at most ${fmt(Math.abs(g.gap), 3)} of the path, at t = ${fmt(g.t)}.`,
+      );
     draw(clock.t);
   };
   runner.scrub(clock, ['sine', 'parabolic']);
   for (const p of charts) scrubPlot(p, clock);
   clock.onTick(draw);
   ctx.onStep(() => update());
-  exercise(side, ctx, easeOrder, { choose: { key: 'order', legend: 'Gentlest first', labels: ORDER_LABELS } });
-  copyAs(side, () => [...easingItems(sineEase, 'sine'), ...easingItems(parabolicEase(ctx.params.t1, ctx.params.t2), 'parabolic')]);
+  exercise(side, ctx, easeOrder, {
+    choose: { key: 'order', legend: 'Gentlest first', labels: ORDER_LABELS },
+  });
+  copyAs(side, () => [
+    ...easingItems(sineEase, 'sine'),
+    ...easingItems(parabolicEase(ctx.params.t1, ctx.params.t2), 'parabolic'),
+  ]);
   ctx.onParams(update);
   update();
 }

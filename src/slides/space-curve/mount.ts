@@ -21,7 +21,8 @@ const GRID = 5;
 /** Room round the fitted sphere for the dots drawn at its edge (a handle, the moving point). */
 const FIT_MARGIN = 1.06;
 /** Inside a panel's box, a little in from its edges (fractions 0..1); `top`: room above for the label. */
-const inBox = ([fx, fy]: [number, number], top = 0.03): boolean => fx >= 0.03 && fx <= 0.97 && fy >= top && fy <= 0.97;
+const inBox = ([fx, fy]: [number, number], top = 0.03): boolean =>
+  fx >= 0.03 && fx <= 0.97 && fy >= top && fy <= 0.97;
 /** A world label stands 1.3 of its height above its point (kit/world-label.css): about this many px. */
 const LABEL_RISE = 48;
 /**
@@ -29,7 +30,13 @@ const LABEL_RISE = 48;
  * the panel (a camera fitted close, on a phone) it stands at the last point of the axis still in
  * view, so the axis keeps its name; it never spills onto the next panel.
  */
-function pin(panel: Panel, text: string, from: readonly number[], at: readonly number[], colour: string): void {
+function pin(
+  panel: Panel,
+  text: string,
+  from: readonly number[],
+  at: readonly number[],
+  colour: string,
+): void {
   const label = el('span', 'world-label', panel.overlay, text);
   label.style.color = colour;
   label.setAttribute('aria-hidden', 'true');
@@ -163,7 +170,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     view.invalidate();
   };
   // 3-D: three.js code only (an SVG path has no z); the spline extrapolates its ends as three.js does
-  copyAs(side, () => curveItems(catmullRomSpline(ctx.params.keys), { points: ctx.params.keys, tension: 0.5 }));
+  copyAs(side, () =>
+    curveItems(catmullRomSpline(ctx.params.keys), { points: ctx.params.keys, tension: 0.5 }),
+  );
   ctx.onParams(update);
   update();
 }

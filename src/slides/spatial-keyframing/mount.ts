@@ -40,8 +40,16 @@ const ANGLES = ['θ1', 'θ2', 'θ3'];
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   const panels = row(main);
-  const space = ctx.stage.panel(panels, { kind: '3d', eye: [3.4, 2.9, 5.6], target: [0, -0.1, 0], caption: 'Markers in 3-D and the cursor' });
-  const posePanel = ctx.stage.panel(panels, { bounds: { x: [-1.9, 1.9], y: [-2.1, 2.1] }, caption: 'Blended pose' });
+  const space = ctx.stage.panel(panels, {
+    kind: '3d',
+    eye: [3.4, 2.9, 5.6],
+    target: [0, -0.1, 0],
+    caption: 'Markers in 3-D and the cursor',
+  });
+  const posePanel = ctx.stage.panel(panels, {
+    bounds: { x: [-1.9, 1.9], y: [-2.1, 2.1] },
+    caption: 'Blended pose',
+  });
   const clock = ctx.stage.clock({ duration: 6, loop: false, autoplay: false });
   clockBar(main, clock, 'playback');
   bullets(side, ['Associate a key pose with a 3D position', 'Interpolate in pose space']);
@@ -90,18 +98,35 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const markerDots = new Dots({ capacity: 4, size: 20, color: color('key') });
   markerDots.setPoints(MARKERS.flat(), 4);
   const floor = new Polyline({ capacity: 5, width: 2, color: s.faint });
-  floor.setPoints2([[-1.2, -0.6, -1.2], [1.2, -0.6, -1.2], [1.2, -0.6, 1.2], [-1.2, -0.6, 1.2], [-1.2, -0.6, -1.2]]);
+  floor.setPoints2([
+    [-1.2, -0.6, -1.2],
+    [1.2, -0.6, -1.2],
+    [1.2, -0.6, 1.2],
+    [-1.2, -0.6, 1.2],
+    [-1.2, -0.6, -1.2],
+  ]);
   const pathLine = new Polyline({ capacity: MAX_PATH, width: 4, color: color('accent') });
   const drop = new Polyline({ capacity: 2, width: 2, color: s.axis, opacity: 0.7 }); // cursor's shadow line to the floor
   space.add(floor, markerDots, pathLine, drop);
-  MARKERS.forEach((m, i) => new WorldLabel(space, `${String.fromCharCode(65 + i)}: ${NAMES[i]}`, color('key')).set([m[0]!, m[1]! + 0.18, m[2]!]));
+  MARKERS.forEach((m, i) =>
+    new WorldLabel(space, `${String.fromCharCode(65 + i)}: ${NAMES[i]}`, color('key')).set([
+      m[0]!,
+      m[1]! + 0.18,
+      m[2]!,
+    ]),
+  );
 
   // Key-pose thumbnails big and solid enough to read from the back of the room (not hairlines).
-  const thumbs = POSES.map((_, i) => new RigFigure(color('key'), { width: 5, scale: 0.55, offset: THUMBS[i], opacity: 0.85 }));
+  const thumbs = POSES.map(
+    (_, i) => new RigFigure(color('key'), { width: 5, scale: 0.55, offset: THUMBS[i], opacity: 0.85 }),
+  );
   thumbs.forEach((t, i) => {
     t.setPose(POSES[i]!);
     // above the thumbnail's root, kept off the panel's left edge (A's root is at x = −1.75, the edge at −1.9)
-    new WorldLabel(posePanel, `${String.fromCharCode(65 + i)}`, color('key')).set([Math.max(-1.68, THUMBS[i]![0] - 0.12), THUMBS[i]![1] + 0.3]);
+    new WorldLabel(posePanel, `${String.fromCharCode(65 + i)}`, color('key')).set([
+      Math.max(-1.68, THUMBS[i]![0] - 0.12),
+      THUMBS[i]![1] + 0.3,
+    ]);
   });
   const figure = new RigFigure(color('object'));
   posePanel.add(...thumbs.flatMap((t) => t.objects), ...figure.objects);
@@ -121,13 +146,17 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     for (let i = 2; i < pose.length; i++) angles += (i > 2 ? ', ' : '') + formatAvar(i, pose[i]!);
     poseOut.set(`θ = (${angles})`);
     const out = [2, 3, 4].flatMap((i, k) =>
-      pose[i]! > keyHi[k]! + 0.5 || pose[i]! < keyLo[k]! - 0.5 ? [`${ANGLES[k]} = ${formatAvar(i, pose[i]!)} is beyond every key (${keyLo[k]}° to ${keyHi[k]}°)`] : [],
+      pose[i]! > keyHi[k]! + 0.5 || pose[i]! < keyLo[k]! - 0.5
+        ? [`${ANGLES[k]} = ${formatAvar(i, pose[i]!)} is beyond every key (${keyLo[k]}° to ${keyHi[k]}°)`]
+        : [],
     );
     const text = out.length ? `Overshoot here: ${out.join('; ')}.` : '';
     if (beyond.textContent !== text) beyond.textContent = text;
     // played back, the cursor moves every tick: describe where it rests, not each step
     if (!clock.playing) {
-      posePanel.describe(`The arm blends the four key poses for the cursor at (${pos.map((v) => v.toFixed(2)).join(', ')}): joint angles ${angles}.`);
+      posePanel.describe(
+        `The arm blends the four key poses for the cursor at (${pos.map((v) => v.toFixed(2)).join(', ')}): joint angles ${angles}.`,
+      );
     }
     space.invalidate();
     posePanel.invalidate();
@@ -155,7 +184,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       const now = performance.now();
       const last = ctx.params.path[ctx.params.path.length - 1];
       const moved = !last || Math.hypot(...q.map((v, d) => v - last[d]!)) > 0.01;
-      if (recording && moved && ctx.params.path.length < MAX_PATH && (now - lastRec > 60 || phase === 'end')) {
+      if (
+        recording &&
+        moved &&
+        ctx.params.path.length < MAX_PATH &&
+        (now - lastRec > 60 || phase === 'end')
+      ) {
         lastRec = now;
         patch.path = [...ctx.params.path, q];
       }

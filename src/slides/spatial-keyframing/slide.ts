@@ -12,7 +12,20 @@ Drag the cursor (the handle in the left panel; orbit the view by dragging the ba
 
 Ask: where is time in this method? (It comes from the performer's hand: the animator acts the motion out in real time instead of placing keys on a timeline.)`,
   params: {
-    cursor: points([[0, -0.1, 0]], { min: -1.2, max: 1.2, minLength: 1, maxLength: 1, label: 'cursor position' }),
-    path: points([], { min: -1.2, max: 1.2, minLength: 0, maxLength: MAX_PATH, dimension: 3, label: 'recorded performance' }),
+    cursor: points([[0, -0.1, 0]], {
+      min: -1.2,
+      max: 1.2,
+      minLength: 1,
+      maxLength: 1,
+      label: 'cursor position',
+    }),
+    path: points([], {
+      min: -1.2,
+      max: 1.2,
+      minLength: 0,
+      maxLength: MAX_PATH,
+      dimension: 3,
+      label: 'recorded performance',
+    }),
   },
 });

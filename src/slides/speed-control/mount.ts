@@ -30,7 +30,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const now = readout(side, 'Now');
   predict(side, ctx, {
     question: 'With ease-in/out, how are the dots spread?',
-    guess: { key: 'guess', legend: 'Your prediction', labels: { even: 'Evenly, as for constant velocity', bunched: 'Bunched at both ends' } },
+    guess: {
+      key: 'guess',
+      legend: 'Your prediction',
+      labels: { even: 'Evenly, as for constant velocity', bunched: 'Bunched at both ends' },
+    },
     verdict: (p) =>
       (p.guess === 'bunched' ? 'Right: ' : p.guess === 'even' ? 'No: ' : '') +
       'bunched at both ends, where s(t) is flat (slow).',

@@ -1,4 +1,11 @@
-import { monotoneSpeedCurve, parabolicEase, presetPoints, PRESETS, sineEase, type MonotoneSpeedCurve } from '../../math';
+import {
+  monotoneSpeedCurve,
+  parabolicEase,
+  presetPoints,
+  PRESETS,
+  sineEase,
+  type MonotoneSpeedCurve,
+} from '../../math';
 import { Dots } from '../../scene/marks/dots';
 import { Handle } from '../../scene/marks/handle';
 import { color } from '../../scene/theme';
@@ -49,7 +56,8 @@ function speedCurveJson(inner: readonly (readonly number[])[]): string {
 function addSpeedPoint(inner: readonly (readonly number[])[]): number[][] {
   const all = [[0, 0], ...inner, [1, 1]];
   let best = 0;
-  for (let i = 1; i < all.length - 1; i++) if (all[i + 1]![0]! - all[i]![0]! > all[best + 1]![0]! - all[best]![0]!) best = i;
+  for (let i = 1; i < all.length - 1; i++)
+    if (all[i + 1]![0]! - all[i]![0]! > all[best + 1]![0]! - all[best]![0]!) best = i;
   const a = all[best]!;
   const b = all[best + 1]!;
   const next = inner.map((p) => [...p]);
@@ -73,16 +81,16 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   // 1.3 % apart, hid each other, and yours hid both whenever it was close.
   const runner = new PathRunner(ctx.stage, main, {
     caption: 'Your speed curve on the path (race: sine, parabolic)',
-    runners: [
-      { color: cs, offset: [0, LANE] },
-      { color: cp, offset: [0, -LANE] },
-      { color: c },
-    ],
+    runners: [{ color: cs, offset: [0, LANE] }, { color: cp, offset: [0, -LANE] }, { color: c }],
     bounds: { x: [-1.9, 1.9], y: [-0.78, 0.8] },
   });
   // Each name above its lane's left end (which sits 0.22 below the lane), placed again on every layout
   // (the panel's shown rectangle follows its size).
-  const lanes = [['sine', LANE, cs], ['parabolic', -LANE, cp], ['yours', 0, c]] as const;
+  const lanes = [
+    ['sine', LANE, cs],
+    ['parabolic', -LANE, cp],
+    ['yours', 0, c],
+  ] as const;
   const tags = lanes.map(([text, , col]) => {
     const tag = el('span', 'world-label ease-path-tag', runner.panel.overlay, text);
     tag.style.color = col;
@@ -110,7 +118,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     y: [-10, 10],
     auto: true,
     caption: 'a(t): a jump at every point',
-    label: (j) => (j.t === largest ? `${j.after > j.before ? '+' : '−'}${fmt(Math.abs(j.after - j.before))}` : ''),
+    label: (j) =>
+      j.t === largest ? `${j.after > j.before ? '+' : '−'}${fmt(Math.abs(j.after - j.before))}` : '',
   });
   const ends = new Dots({ capacity: 2, size: 16, color: c });
   ends.setPoints([0, 0, 0, 1, 1, 0]);
@@ -123,7 +132,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   sPlot.fn('s', c, quantity(profile, 's'));
   vPlot.fn('v', c, quantity(profile, 'v'), 400);
 
-  para(side, 'A monotone cubic through your points: t and s only increase, so the object never goes back.', 'ease-note');
+  para(
+    side,
+    'A monotone cubic through your points: t and s only increase, so the object never goes back.',
+    'ease-note',
+  );
   const presetRow = el('label', 'control designer-preset', side);
   el('span', '', presetRow, 'Preset');
   const presetBox = el('select', '', presetRow);
@@ -133,7 +146,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const p = PRESETS.find((q) => q.name === presetBox.value);
     if (!p) return;
     // Seven points follow a preset closely; its ends tell whether v is pinned to 0 there.
-    ctx.set({ pts: sanitizeSpeedPoints(presetPoints(p.profile, 7)), pin0: p.startsAtRest, pin1: p.endsAtRest }, { commit: true });
+    ctx.set(
+      { pts: sanitizeSpeedPoints(presetPoints(p.profile, 7)), pin0: p.startsAtRest, pin1: p.endsAtRest },
+      { commit: true },
+    );
     presetBox.value = '';
   });
   const pinRow = el('div', 'ease-buttons', side);
@@ -181,10 +197,14 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
           const all = [[0, 0], ...cur(), [1, 1]];
           const a = all[i]!;
           const b = all[i + 2]!;
-          return [Math.min(b[0]! - GAP, Math.max(a[0]! + GAP, p[0]!)), Math.min(b[1]!, Math.max(a[1]!, p[1]!))];
+          return [
+            Math.min(b[0]! - GAP, Math.max(a[0]! + GAP, p[0]!)),
+            Math.min(b[1]!, Math.max(a[1]!, p[1]!)),
+          ];
         },
         describe: (p) => `point ${i + 1} at t = ${fmt(p[0]!)}, s = ${fmt(p[1]!)}`,
-        onMove: (p, phase) => ctx.set({ pts: cur().map((q, j) => (j === i ? p : q)) }, { commit: phase === 'end' }),
+        onMove: (p, phase) =>
+          ctx.set({ pts: cur().map((q, j) => (j === i ? p : q)) }, { commit: phase === 'end' }),
         onDelete: () => del(i),
       });
     });
@@ -197,7 +217,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     accel.plot.cursor(t);
     if (ctx.params.race) {
       const mine = profile.distance(t);
-      race.set(`at t = ${fmt(t)}: yours s = ${fmt(mine)}, sine ${fmt(sineEase.distance(t))}, parabolic ${fmt(PARABOLIC.distance(t))}`);
+      race.set(
+        `at t = ${fmt(t)}: yours s = ${fmt(mine)}, sine ${fmt(sineEase.distance(t))}, parabolic ${fmt(PARABOLIC.distance(t))}`,
+      );
     }
   };
   const update = (): void => {
@@ -208,7 +230,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     sPlot.setFn('s', quantity(profile, 's'));
     vPlot.setRange({ y: [0, niceCeil(Math.max(1.2, 1.15 * profile.peakVelocity))] });
     vPlot.setFn('v', quantity(profile, 'v'));
-    largest = profile.kinks.reduce((best, k) => (Math.abs(k.after - k.before) > best.size ? { t: k.t, size: Math.abs(k.after - k.before) } : best), { t: -1, size: 0 }).t;
+    largest = profile.kinks.reduce(
+      (best, k) =>
+        Math.abs(k.after - k.before) > best.size ? { t: k.t, size: Math.abs(k.after - k.before) } : best,
+      { t: -1, size: 0 },
+    ).t;
     const jumps = accel.set('a', c, profile);
     runner.setProfile(2, profile, 20);
     runner.setVisible(0, ctx.params.race);
@@ -225,7 +251,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     json.value = speedCurveJson(pts);
     addBtn.disabled = pts.length >= MAX_POINTS;
     delBtn.disabled = pts.length === 0;
-    peaks.set(`v = ${fmt(profile.peakVelocity)}, |a| = ${fmt(profile.peakAcceleration, 1)}; v(0) = ${fmt(profile.velocity(0))}, v(1) = ${fmt(profile.velocity(1))}`);
+    peaks.set(
+      `v = ${fmt(profile.peakVelocity)}, |a| = ${fmt(profile.peakAcceleration, 1)}; v(0) = ${fmt(profile.velocity(0))}, v(1) = ${fmt(profile.velocity(1))}`,
+    );
     const list = pts.map((p) => `(${fmt(p[0]!)}, ${fmt(p[1]!)})`).join(', ');
     sPlot.panel.describe(
       `A monotone speed curve from (0, 0) to (1, 1)${pts.length ? ` through ${list}` : ', a straight line'}. ` +

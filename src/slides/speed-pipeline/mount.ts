@@ -115,7 +115,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   };
 
   // Scrub t* from any stage: the speed plot's cursor, the table's (s*/L back to t* through s(t)), the point.
-  const object = scrubPath(path, clock, { at: (t, out) => void motion.atInto(t, out), label: 'the point P: drag along the curve to set t*', symbol: 't*' });
+  const object = scrubPath(path, clock, {
+    at: (t, out) => void motion.atInto(t, out),
+    label: 'the point P: drag along the curve to set t*',
+    symbol: 't*',
+  });
   scrubPlot(speedPlot, clock, { label: 'cursor t* of the speed curve: drag to set t*', symbol: 't*' });
   scrubPlot(tablePlot, clock, {
     x: (t) => PROFILES[ctx.params.profile].distance(t),

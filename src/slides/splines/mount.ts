@@ -1,4 +1,11 @@
-import { bendingEnergy, catmullRomSpline, hermiteSpline, lagrangeCurve, naturalSpline, type Curve } from '../../math';
+import {
+  bendingEnergy,
+  catmullRomSpline,
+  hermiteSpline,
+  lagrangeCurve,
+  naturalSpline,
+  type Curve,
+} from '../../math';
 import { Arrow } from '../../scene/marks/arrow';
 import { CurveLine } from '../../scene/marks/curve-line';
 import { Formula } from '../../scene/formula/formula';
@@ -20,7 +27,10 @@ const EDIT = 2;
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
-  const panel = ctx.stage.panel(main, { bounds: B, caption: `Same five points, four interpolating curves; ${TANGENT_NOTE}` });
+  const panel = ctx.stage.panel(main, {
+    bounds: B,
+    caption: `Same five points, four interpolating curves; ${TANGENT_NOTE}`,
+  });
   const kinds: { key: string; name: string; scheme: Scheme; width: number }[] = [
     { key: 'lagrange', name: 'Lagrange polynomial (degree 4)', scheme: 'lagrange', width: 4 },
     { key: 'catmullRom', name: 'Catmull-Rom spline', scheme: 'catmullRom', width: 4 },
@@ -37,7 +47,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     'Aim for zero curvature, else even bends',
     'Cubic: the lowest degree that allows C1',
   ]);
-  new Formula(side, 'E \\approx \\int_0^1 \\lVert P\'\'(u) \\rVert^2 \\, du');
+  new Formula(side, "E \\approx \\int_0^1 \\lVert P''(u) \\rVert^2 \\, du");
   para(side, 'Bending energy (smaller is smoother):');
   const list = el('ul', 'legend energy-list', side);
   const rows = kinds.map((k) => {
@@ -54,7 +64,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const verdict = para(side, '', 'energy-verdict');
   // one toggle, ticks on all four curves in their colours
   const ticks = kinds.map((k, i) =>
-    equalUTicks(panel, ctx, 'ticks', { parent: i === 0 ? side : undefined, maxSegments: 4, color: color(k.scheme) }),
+    equalUTicks(panel, ctx, 'ticks', {
+      parent: i === 0 ? side : undefined,
+      maxSegments: 4,
+      color: color(k.scheme),
+    }),
   );
 
   let naturalTangents: number[][] = [];
@@ -63,7 +77,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const nat = naturalSpline(pts);
     naturalTangents = nat.tangents.map((t) => [...t]);
     const tangents = naturalTangents.map((t, i) => (i === EDIT ? t.map((v, d) => v + dt[0]![d]!) : t));
-    const curves: Curve[] = [lagrangeCurve(pts), catmullRomSpline(pts, { tension }), nat, hermiteSpline(pts, tangents)];
+    const curves: Curve[] = [
+      lagrangeCurve(pts),
+      catmullRomSpline(pts, { tension }),
+      nat,
+      hermiteSpline(pts, tangents),
+    ];
     curves.forEach((c, i) => {
       lines[i]!.setCurve(c);
       ticks[i]!.set(c);
@@ -100,7 +119,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     get: () => {
       const { pts, dt } = ctx.params;
       const base = naturalSpline(pts).tangents[EDIT]!;
-      return tipOf(pts[EDIT]!, base.map((v, d) => v + dt[0]![d]!));
+      return tipOf(
+        pts[EDIT]!,
+        base.map((v, d) => v + dt[0]![d]!),
+      );
     },
     min: [B.x[0], B.y[0]],
     max: [B.x[1], B.y[1]],

@@ -1,4 +1,11 @@
-import { catmullRomSpline, constantSpeed, moveAlong, parabolicEase, sineEase, type SpeedProfile } from '../../math';
+import {
+  catmullRomSpline,
+  constantSpeed,
+  moveAlong,
+  parabolicEase,
+  sineEase,
+  type SpeedProfile,
+} from '../../math';
 import { CurveLine } from '../../scene/marks/curve-line';
 import { Dots } from '../../scene/marks/dots';
 import { CHARACTER, Silhouettes } from '../../scene/marks/silhouette';
@@ -16,9 +23,17 @@ import './style.css';
 
 const TABLE_ROWS = 100;
 type Ease = 'sine' | 'parabolic' | 'constant';
-const PROFILES: Record<Ease, SpeedProfile> = { sine: sineEase, parabolic: parabolicEase(0.3, 0.7), constant: constantSpeed };
+const PROFILES: Record<Ease, SpeedProfile> = {
+  sine: sineEase,
+  parabolic: parabolicEase(0.3, 0.7),
+  constant: constantSpeed,
+};
 /** Where each speed curve is taught: the link of the "Speed curve" stage follows the choice. */
-const SPEED_SLIDE: Record<Ease, string> = { sine: 'sine-ease', parabolic: 'parabolic-ease', constant: 'constant-speed' };
+const SPEED_SLIDE: Record<Ease, string> = {
+  sine: 'sine-ease',
+  parabolic: 'parabolic-ease',
+  constant: 'constant-speed',
+};
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root, 'wide');
@@ -42,9 +57,17 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const refs = el('div', 'summary-refs', side);
   el('p', '', refs, 'References');
   el('p', '', refs, 'R. Parent, Computer Animation: Algorithms and Techniques, ch. 3 and app. B.');
-  el('p', '', refs, 'T. Igarashi, T. Moscovich, J. F. Hughes, “Spatial Keyframing for Performance-driven Animation”, SCA 2005.');
+  el(
+    'p',
+    '',
+    refs,
+    'T. Igarashi, T. Moscovich, J. F. Hughes, “Spatial Keyframing for Performance-driven Animation”, SCA 2005.',
+  );
 
-  const panel = ctx.stage.panel(main, { bounds: { x: [-2, 2], y: [-1, 1] }, caption: 'keys → curve → table → speed → in-betweens' });
+  const panel = ctx.stage.panel(main, {
+    bounds: { x: [-2, 2], y: [-1, 1] },
+    caption: 'keys → curve → table → speed → in-betweens',
+  });
   const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.3 });
   clockBar(main, clock);
   const path = new CurveLine(300, { width: 4, color: color('catmullRom'), opacity: 0.7 });
@@ -61,7 +84,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     panel.invalidate();
   };
   const object = scrubPath(panel, clock, { at: (t, out) => void motion.atInto(t, out) });
-  pointHandles(panel, ctx, 'keys', { label: (i) => `key ${i + 1}`, min: [-1.9, -0.95], max: [1.9, 0.95], color: color('key') });
+  pointHandles(panel, ctx, 'keys', {
+    label: (i) => `key ${i + 1}`,
+    min: [-1.9, -0.95],
+    max: [1.9, 0.95],
+    color: color('key'),
+  });
   const update = (): void => {
     const p = ctx.params;
     const ease = p.ease as Ease;

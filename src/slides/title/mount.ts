@@ -27,7 +27,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   // reflowed deck, scrolling in the study view (title.css shows the one that applies); an embed
   // holds this slide alone.
   const hint = para(text, 'Drag a key. ', 'title-hint');
-  el('span', 'title-hint-keys', hint, ctx.embed ? 'Press K to play or pause.' : 'Press K to play or pause, → for the next slide.');
+  el(
+    'span',
+    'title-hint-keys',
+    hint,
+    ctx.embed ? 'Press K to play or pause.' : 'Press K to play or pause, → for the next slide.',
+  );
   if (!ctx.embed) {
     el('span', 'title-hint-reflow', hint, 'Next › at the foot of the screen goes on.');
     el('span', 'title-hint-study', hint, 'Scroll down to read on.');
@@ -35,7 +40,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const demo = el('div', 'title-demo', root);
   const panel = ctx.stage.panel(demo, {
     bounds: { x: [-2, 2], y: [-1.1, 1.1] },
-    caption: `Keys at frames ${FRAMES.filter((f) => f.key).map((f) => f.frame).join(', ')}; ${INBETWEENS.length} in-betweens, ${PER_GAP} per gap`,
+    caption: `Keys at frames ${FRAMES.filter((f) => f.key)
+      .map((f) => f.frame)
+      .join(', ')}; ${INBETWEENS.length} in-betweens, ${PER_GAP} per gap`,
   });
   const clock = ctx.stage.clock({ duration: 4, autoplay: true, loop: true, start: 0.62 });
   clockBar(demo, clock);

@@ -13,7 +13,8 @@ export async function noticeProblems(page: Page | Frame, content: string): Promi
     if (!notice || !below) return [`no ${notice ? content : 'notice'}`];
     const n = notice.getBoundingClientRect();
     const c = below.getBoundingClientRect();
-    if (c.top < n.bottom - 0.5) out.push(`the notice (bottom ${n.bottom.toFixed(1)}) covers ${content} (top ${c.top.toFixed(1)})`);
+    if (c.top < n.bottom - 0.5)
+      out.push(`the notice (bottom ${n.bottom.toFixed(1)}) covers ${content} (top ${c.top.toFixed(1)})`);
     // Nothing else of the page over the notice either (the hit test inside its rounded corners and at its foot).
     for (const [x, y] of [
       [n.left + 10, n.top + 10],
@@ -21,11 +22,15 @@ export async function noticeProblems(page: Page | Frame, content: string): Promi
       [(n.left + n.right) / 2, n.bottom - 4],
     ] as const) {
       const hit = document.elementFromPoint(x, y);
-      if (hit && !notice.contains(hit)) out.push(`at (${x.toFixed(0)}, ${y.toFixed(0)}) the page shows ${hit.tagName.toLowerCase()}.${hit.className} over the notice`);
+      if (hit && !notice.contains(hit))
+        out.push(
+          `at (${x.toFixed(0)}, ${y.toFixed(0)}) the page shows ${hit.tagName.toLowerCase()}.${hit.className} over the notice`,
+        );
     }
     for (const t of notice.querySelectorAll('a, button')) {
       const r = t.getBoundingClientRect();
-      if (r.width < 44 || r.height < 44) out.push(`${t.textContent}: ${r.width.toFixed(0)}x${r.height.toFixed(0)} < 44x44`);
+      if (r.width < 44 || r.height < 44)
+        out.push(`${t.textContent}: ${r.width.toFixed(0)}x${r.height.toFixed(0)} < 44x44`);
       const hit = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);
       if (hit !== t && !t.contains(hit)) out.push(`${t.textContent} is covered at its centre`);
     }

@@ -45,7 +45,12 @@ function image(o: string): PdfImage {
   const height = Number(/\/Height (\d+)/.exec(o)?.[1] ?? 0);
   let varied = NaN; // not decodable here (another filter or colour layout)
   const start = /stream\r?\n/.exec(o);
-  if (start && o.includes('/FlateDecode') && !o.includes('/DecodeParms') && o.includes('/BitsPerComponent 8')) {
+  if (
+    start &&
+    o.includes('/FlateDecode') &&
+    !o.includes('/DecodeParms') &&
+    o.includes('/BitsPerComponent 8')
+  ) {
     const from = start.index + start[0].length;
     const length = Number(/\/Length (\d+)>>/.exec(o)?.[1] ?? o.length - from);
     const raw = inflateSync(Buffer.from(o.slice(from, from + length), 'latin1'));

@@ -24,7 +24,8 @@ export function decodePng(buf: Buffer): { width: number; height: number; rgba: U
     else if (type === 'IEND') break;
     p += 12 + len;
   }
-  if (colourType !== 2 && colourType !== 6) throw new Error(`decodePng: colour type ${colourType} is not RGB or RGBA`);
+  if (colourType !== 2 && colourType !== 6)
+    throw new Error(`decodePng: colour type ${colourType} is not RGB or RGBA`);
   const bpp = colourType === 6 ? 4 : 3;
   const raw = inflateSync(Buffer.concat(data));
   const stride = width * bpp;

@@ -34,10 +34,20 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
   const id = section?.dataset.slide ?? '?';
   const problems: string[] = [];
   const at = `${o.size} ${id}`;
-  if (!section) return { id, layout: reflow ? 'reflow' : 'projector', minBody: { px: 0, where: '' }, minSmall: { px: 0, where: '' }, problems: [`${at}: no slide shown`], colours: [], controls: 0 };
+  if (!section)
+    return {
+      id,
+      layout: reflow ? 'reflow' : 'projector',
+      minBody: { px: 0, where: '' },
+      minSmall: { px: 0, where: '' },
+      problems: [`${at}: no slide shown`],
+      colours: [],
+      controls: 0,
+    };
 
   // reveal.js makes a slide holding a <section> a vertical stack on its next sync: pointer events off
-  if (section.querySelector('section') || section.classList.contains('stack')) problems.push(`${at}: the slide holds a <section>: reveal.js makes it a stack and its controls dead`);
+  if (section.querySelector('section') || section.classList.contains('stack'))
+    problems.push(`${at}: the slide holds a <section>: reveal.js makes it a stack and its controls dead`);
 
   // The formulas are typeset when KaTeX has arrived; the fonts must be in for sizes to be final.
   await document.fonts.ready;
@@ -54,8 +64,14 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
   const t = getComputedStyle(slides).transform;
   const scale = reflow || t === 'none' ? 1 : new DOMMatrix(t).a;
   const describe = (el: Element, text = ''): string => {
-    const cls = typeof el.className === 'string' && el.className ? '.' + el.className.trim().split(/\s+/).join('.') : '';
-    const label = (text || el.getAttribute('aria-label') || el.textContent || '').trim().replace(/\s+/g, ' ').slice(0, 40);
+    const cls =
+      typeof el.className === 'string' && el.className
+        ? '.' + el.className.trim().split(/\s+/).join('.')
+        : '';
+    const label = (text || el.getAttribute('aria-label') || el.textContent || '')
+      .trim()
+      .replace(/\s+/g, ' ')
+      .slice(0, 40);
     return `<${el.tagName.toLowerCase()}${cls}> "${label}"`;
   };
   /** Clipped to nothing (the title slide's heading, kept for screen readers). */
@@ -99,7 +115,11 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
       // KaTeX's sub- and superscripts are 0.7 of their formula by typographic rule; on the projector
       // they are left out (the named inner fractions are not: they must be full size).
       if (!reflow && el.closest('.msupsub')) continue;
-      const body = !!el.closest('p, li') && !el.closest('.katex, .readout-line, .readout-value, .readout, .control, .legend, .slide-toolbar, .panel-view, figcaption');
+      const body =
+        !!el.closest('p, li') &&
+        !el.closest(
+          '.katex, .readout-line, .readout-value, .readout, .control, .legend, .slide-toolbar, .panel-view, figcaption',
+        );
       const m = body ? minBody : minSmall;
       if (px < m.px) {
         m.px = px;
@@ -110,12 +130,17 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
   const bodyMin = reflow ? 16 : 24;
   const smallMin = reflow ? 14 : 24;
   const unit = reflow ? 'px' : 'slide px';
-  if (minBody.px < bodyMin - 0.05) problems.push(`${at}: body text ${minBody.where} at ${minBody.px.toFixed(1)} ${unit} < ${bodyMin}`);
-  if (minSmall.px < smallMin - 0.05) problems.push(`${at}: text ${minSmall.where} at ${minSmall.px.toFixed(1)} ${unit} < ${smallMin}`);
+  if (minBody.px < bodyMin - 0.05)
+    problems.push(`${at}: body text ${minBody.where} at ${minBody.px.toFixed(1)} ${unit} < ${bodyMin}`);
+  if (minSmall.px < smallMin - 0.05)
+    problems.push(`${at}: text ${minSmall.where} at ${minSmall.px.toFixed(1)} ${unit} < ${smallMin}`);
   // A table reads across: reflowed, it fits the column (fewer digits, narrower cells, stacked rows), never scrolls sideways.
   if (reflow)
     for (const t of section.querySelectorAll('table'))
-      if (t.scrollWidth > t.clientWidth + 1) problems.push(`${at}: ${describe(t)} scrolls sideways (${t.scrollWidth} > ${t.clientWidth} layout px)`);
+      if (t.scrollWidth > t.clientWidth + 1)
+        problems.push(
+          `${at}: ${describe(t)} scrolls sideways (${t.scrollWidth} > ${t.clientWidth} layout px)`,
+        );
 
   lap();
   // ---- interactive boxes
@@ -134,9 +159,11 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
     }
     return null;
   };
-  const labelOf = (el: HTMLElement): Element | null => el.closest('label') ?? (el.id ? section.querySelector(`label[for="${CSS.escape(el.id)}"]`) : null);
+  const labelOf = (el: HTMLElement): Element | null =>
+    el.closest('label') ?? (el.id ? section.querySelector(`label[for="${CSS.escape(el.id)}"]`) : null);
   const overlaps = (a: DOMRect, b: DOMRect): boolean =>
-    Math.min(a.right, b.right) - Math.max(a.left, b.left) > 1 && Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top) > 1;
+    Math.min(a.right, b.right) - Math.max(a.left, b.left) > 1 &&
+    Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top) > 1;
   const vw = window.innerWidth;
   const vh = window.innerHeight;
 
@@ -147,8 +174,10 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
       if (!/(auto|scroll)/.test(cs.overflowY + cs.overflowX)) continue;
       const pr = p.getBoundingClientRect();
       const er = el.getBoundingClientRect();
-      if (p.scrollHeight > p.clientHeight + 1) p.scrollTop += er.top + er.height / 2 - (pr.top + Math.min(pr.height, vh) / 2);
-      if (p.scrollWidth > p.clientWidth + 1 && /(auto|scroll)/.test(cs.overflowX)) p.scrollLeft += er.left + er.width / 2 - (pr.left + pr.width / 2);
+      if (p.scrollHeight > p.clientHeight + 1)
+        p.scrollTop += er.top + er.height / 2 - (pr.top + Math.min(pr.height, vh) / 2);
+      if (p.scrollWidth > p.clientWidth + 1 && /(auto|scroll)/.test(cs.overflowX))
+        p.scrollLeft += er.left + er.width / 2 - (pr.left + pr.width / 2);
     }
   };
 
@@ -182,7 +211,8 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
     if (!pa) {
       for (const v of section.querySelectorAll('.panel-view')) {
         if (v.contains(a) || !visible(v) || sc(a) !== sc(v)) continue;
-        if (overlaps(ra, v.getBoundingClientRect())) problems.push(`${at}: ${name} overlaps the panel ${describe(v)}`);
+        if (overlaps(ra, v.getBoundingClientRect()))
+          problems.push(`${at}: ${name} overlaps the panel ${describe(v)}`);
       }
     }
   }
@@ -197,13 +227,16 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
     const cx = ra.left + ra.width / 2;
     const cy = ra.top + ra.height / 2;
     if (cx < 0 || cy < 0 || cx > vw || cy > vh) {
-      problems.push(`${at}: ${name} cannot be scrolled into view (centre ${cx.toFixed(0)},${cy.toFixed(0)} in ${vw}x${vh})`);
+      problems.push(
+        `${at}: ${name} cannot be scrolled into view (centre ${cx.toFixed(0)},${cy.toFixed(0)} in ${vw}x${vh})`,
+      );
       continue;
     }
     const hit = document.elementFromPoint(cx, cy);
     // A scrub (kit/scrub.ts: the moving object, a plot's cursor) lies under its panel's handles by
     // design, and moves with the clock: caught passing a key, the key is on top for that moment.
-    const passing = a.classList.contains('scrub') && !!hit?.closest('.handle') && panelOf(hit!) === panelOf(a);
+    const passing =
+      a.classList.contains('scrub') && !!hit?.closest('.handle') && panelOf(hit!) === panelOf(a);
     if (!passing && (!hit || !(a.contains(hit) || (label && label.contains(hit) && a.tagName === 'INPUT')))) {
       problems.push(`${at}: ${name} is covered at its centre by ${hit ? describe(hit) : 'nothing'}`);
     }
@@ -221,7 +254,8 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
         w = Math.max(w, parseFloat(after.width) * zoom * scale || 0);
         h = Math.max(h, parseFloat(after.height) * zoom * scale || 0);
       }
-      if (w < 43.5 || h < 43.5) problems.push(`${at}: touch target ${name} is ${w.toFixed(0)}x${h.toFixed(0)} < 44x44`);
+      if (w < 43.5 || h < 43.5)
+        problems.push(`${at}: touch target ${name} is ${w.toFixed(0)}x${h.toFixed(0)} < 44x44`);
     }
   }
 
@@ -251,5 +285,14 @@ export async function measureSlide(o: MeasureOptions): Promise<SlideMeasure> {
   colours.forEach((c, i) => {
     if (c < 2) problems.push(`${at}: panel ${i + 1} is blank (${c} colour)`);
   });
-  return { id, layout: reflow ? 'reflow' : 'projector', minBody, minSmall, problems, colours, controls: interactive.length, times };
+  return {
+    id,
+    layout: reflow ? 'reflow' : 'projector',
+    minBody,
+    minSmall,
+    problems,
+    colours,
+    controls: interactive.length,
+    times,
+  };
 }

@@ -1,5 +1,11 @@
 import { afterEach, describe, expect, it } from 'vitest';
-import { newPairKey, pairKeyFromSearch, parseSyncMessage, Sync, type SyncMessage } from '../../../src/deck/channel/sync';
+import {
+  newPairKey,
+  pairKeyFromSearch,
+  parseSyncMessage,
+  Sync,
+  type SyncMessage,
+} from '../../../src/deck/channel/sync';
 
 // Node has BroadcastChannel: Syncs in one process talk as windows of one origin do. Each window's
 // animation frames are a queue the test runs by hand (`frame()`), so nothing here is timed.
@@ -70,7 +76,7 @@ describe('Sync: who pairs', () => {
     expect(embed.heard).toEqual([]);
   });
 
-  it('a message on the pair\'s channel without the key, or with another one, is ignored', async () => {
+  it("a message on the pair's channel without the key, or with another one, is ignored", async () => {
     const key = newPairKey();
     const b = win(key);
     const forger = new BroadcastChannel(`keyframing-deck/${key}`);
@@ -93,7 +99,7 @@ describe('Sync: who pairs', () => {
     expect(b.heard).toEqual([]);
   });
 
-  it('pair keys: 128 random bits, read back from the speaker view\'s query only when well formed', () => {
+  it("pair keys: 128 random bits, read back from the speaker view's query only when well formed", () => {
     const k = newPairKey();
     expect(k).toMatch(/^[A-Za-z0-9_-]{22}$/);
     expect(newPairKey()).not.toBe(k);
@@ -142,7 +148,16 @@ describe('Sync: floods and frames', () => {
       for (let i = 0; i < 5; i++) a.sync.params('hermite', { x: i });
     });
     b.frame();
-    expect(b.heard).toEqual([{ type: 'params', id: 'hermite', values: { x: 4 }, sender: a.sync.sender, key, seq: expect.any(Number) }]);
+    expect(b.heard).toEqual([
+      {
+        type: 'params',
+        id: 'hermite',
+        values: { x: 4 },
+        sender: a.sync.sender,
+        key,
+        seq: expect.any(Number),
+      },
+    ]);
   });
 
   it('sends the values due for a slide before saying the slide changed', async () => {
@@ -188,8 +203,14 @@ describe('Sync: order', () => {
   /** Two windows that apply what they hear, as the deck does, without echoing it. */
   function deckPair(): { a: Win & { slide: string }; b: Win & { slide: string }; key: string } {
     const key = newPairKey();
-    const a = Object.assign(win(key, (m) => void (m.type === 'slide' && (a.slide = m.id))), { slide: 'hermite' });
-    const b = Object.assign(win(key, (m) => void (m.type === 'slide' && (b.slide = m.id))), { slide: 'hermite' });
+    const a = Object.assign(
+      win(key, (m) => void (m.type === 'slide' && (a.slide = m.id))),
+      { slide: 'hermite' },
+    );
+    const b = Object.assign(
+      win(key, (m) => void (m.type === 'slide' && (b.slide = m.id))),
+      { slide: 'hermite' },
+    );
     return { a, b, key };
   }
 
@@ -250,7 +271,12 @@ describe('Sync: order', () => {
 
 describe('parseSyncMessage', () => {
   it('keeps well-formed messages and refuses the rest', () => {
-    expect(parseSyncMessage({ type: 'slide', id: 'title', step: 2, sender: 'a' })).toEqual({ type: 'slide', id: 'title', step: 2, sender: 'a' });
+    expect(parseSyncMessage({ type: 'slide', id: 'title', step: 2, sender: 'a' })).toEqual({
+      type: 'slide',
+      id: 'title',
+      step: 2,
+      sender: 'a',
+    });
     expect(parseSyncMessage({ type: 'slide', id: 'Title!', step: 2, sender: 'a' })).toBeNull();
     expect(parseSyncMessage({ type: 'slide', id: 'title', step: 1.5, sender: 'a' })).toBeNull();
     expect(parseSyncMessage({ type: 'params', id: 'title', values: null, sender: 'a' })).toBeNull();
@@ -260,10 +286,24 @@ describe('parseSyncMessage', () => {
 
   it('keeps a well-formed key and sequence number, and drops malformed ones', () => {
     const key = newPairKey();
-    expect(parseSyncMessage({ type: 'hello', sender: 'a', key, seq: 3 })).toEqual({ type: 'hello', sender: 'a', key, seq: 3 });
-    expect(parseSyncMessage({ type: 'hello', sender: 'a', key: 'x', seq: -1 })).toEqual({ type: 'hello', sender: 'a' });
-    expect(parseSyncMessage({ type: 'hello', sender: 'a', key: 7, seq: 1.5 })).toEqual({ type: 'hello', sender: 'a' });
-    expect(parseSyncMessage({ type: 'hello', sender: 'a', seq: 2 ** 60 })).toEqual({ type: 'hello', sender: 'a' });
+    expect(parseSyncMessage({ type: 'hello', sender: 'a', key, seq: 3 })).toEqual({
+      type: 'hello',
+      sender: 'a',
+      key,
+      seq: 3,
+    });
+    expect(parseSyncMessage({ type: 'hello', sender: 'a', key: 'x', seq: -1 })).toEqual({
+      type: 'hello',
+      sender: 'a',
+    });
+    expect(parseSyncMessage({ type: 'hello', sender: 'a', key: 7, seq: 1.5 })).toEqual({
+      type: 'hello',
+      sender: 'a',
+    });
+    expect(parseSyncMessage({ type: 'hello', sender: 'a', seq: 2 ** 60 })).toEqual({
+      type: 'hello',
+      sender: 'a',
+    });
   });
 });
 
@@ -273,7 +313,11 @@ describe('Sync: slides this deck does not have', () => {
     const a = win(key);
     const queue: (() => void)[] = [];
     const heard: SyncMessage[] = [];
-    const b = new Sync((m) => void heard.push(m), { key, schedule: (run) => void queue.push(run), knows: (id) => id !== 'no-such-slide' });
+    const b = new Sync((m) => void heard.push(m), {
+      key,
+      schedule: (run) => void queue.push(run),
+      knows: (id) => id !== 'no-such-slide',
+    });
     open.push(b);
     a.sync.slide('hermite', 0);
     a.sync.slide('no-such-slide', 0);
@@ -286,9 +330,23 @@ describe('Sync: slides this deck does not have', () => {
 
 describe('clock messages', () => {
   const state = { t: 0.85, playing: false, loop: true, speed: 0.5 };
-  it('carry a clock\'s whole state, clamped into its ranges', () => {
-    expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 0, state, sender: 'a' })).toEqual({ type: 'clock', id: 'bezier', index: 0, state, sender: 'a' });
-    expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 1, state: { ...state, t: 7, speed: 100 }, sender: 'a' })).toEqual({
+  it("carry a clock's whole state, clamped into its ranges", () => {
+    expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 0, state, sender: 'a' })).toEqual({
+      type: 'clock',
+      id: 'bezier',
+      index: 0,
+      state,
+      sender: 'a',
+    });
+    expect(
+      parseSyncMessage({
+        type: 'clock',
+        id: 'bezier',
+        index: 1,
+        state: { ...state, t: 7, speed: 100 },
+        sender: 'a',
+      }),
+    ).toEqual({
       type: 'clock',
       id: 'bezier',
       index: 1,
@@ -296,19 +354,43 @@ describe('clock messages', () => {
       sender: 'a',
     });
   });
-  it('keep a playing clock\'s anchor (phase at a wall time) when it is well formed, and drop it otherwise', () => {
+  it("keep a playing clock's anchor (phase at a wall time) when it is well formed, and drop it otherwise", () => {
     const playing = { ...state, playing: true, anchor: { phase: 1.25, wall: 1_797_000_000_000.5 } };
-    expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 0, state: playing, sender: 'a' })).toMatchObject({ state: playing });
-    for (const anchor of [{ phase: -1, wall: 1_797_000_000_000 }, { phase: 1, wall: 5 }, { phase: Infinity, wall: 1_797_000_000_000 }, 'soon', null]) {
-      const m = parseSyncMessage({ type: 'clock', id: 'bezier', index: 0, state: { ...state, anchor }, sender: 'a' });
+    expect(
+      parseSyncMessage({ type: 'clock', id: 'bezier', index: 0, state: playing, sender: 'a' }),
+    ).toMatchObject({ state: playing });
+    for (const anchor of [
+      { phase: -1, wall: 1_797_000_000_000 },
+      { phase: 1, wall: 5 },
+      { phase: Infinity, wall: 1_797_000_000_000 },
+      'soon',
+      null,
+    ]) {
+      const m = parseSyncMessage({
+        type: 'clock',
+        id: 'bezier',
+        index: 0,
+        state: { ...state, anchor },
+        sender: 'a',
+      });
       expect(m).toEqual({ type: 'clock', id: 'bezier', index: 0, state, sender: 'a' });
     }
   });
   it('refuse a bad index, a missing field or a number that is not finite', () => {
     expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 16, state, sender: 'a' })).toBeNull();
     expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 0.5, state, sender: 'a' })).toBeNull();
-    expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 0, state: { ...state, t: NaN }, sender: 'a' })).toBeNull();
-    expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 0, state: { t: 0.5, playing: 'yes', loop: true, speed: 1 }, sender: 'a' })).toBeNull();
+    expect(
+      parseSyncMessage({ type: 'clock', id: 'bezier', index: 0, state: { ...state, t: NaN }, sender: 'a' }),
+    ).toBeNull();
+    expect(
+      parseSyncMessage({
+        type: 'clock',
+        id: 'bezier',
+        index: 0,
+        state: { t: 0.5, playing: 'yes', loop: true, speed: 1 },
+        sender: 'a',
+      }),
+    ).toBeNull();
     expect(parseSyncMessage({ type: 'clock', id: 'bezier', index: 0, sender: 'a' })).toBeNull();
   });
 });

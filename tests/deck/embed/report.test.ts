@@ -6,7 +6,9 @@ import { parseResizeOrigin } from '../../../src/deck/embed/resize-origin';
 describe('reportOrigin', () => {
   it('accepts a bare http(s) origin, encoded or not, with a port or a trailing slash', () => {
     expect(reportOrigin('?embed&report=https://lms.example.edu')).toBe('https://lms.example.edu');
-    expect(reportOrigin('?embed&report=https%3A%2F%2Flms.example.edu%3A8443')).toBe('https://lms.example.edu:8443');
+    expect(reportOrigin('?embed&report=https%3A%2F%2Flms.example.edu%3A8443')).toBe(
+      'https://lms.example.edu:8443',
+    );
     expect(reportOrigin('?report=http://localhost:5173/&embed')).toBe('http://localhost:5173');
     // a default port is not part of the origin: the serialised origin drops it, so the text must too
     expect(reportOrigin('?report=https://a.example:443')).toBeNull();
@@ -37,9 +39,18 @@ describe('reportOrigin', () => {
   });
   it('follows the one rule the embed’s height follows (origin-param.ts), for any query', () => {
     fc.assert(
-      fc.property(fc.oneof(fc.string(), fc.webUrl().map((u) => `?embed&resize=${u}`), fc.webUrl().map((u) => `?resize=${encodeURIComponent(u)}&x`)), (s) => {
-        expect(reportOrigin(s.replace(/resize/gi, 'report'))).toBe(parseResizeOrigin(s.replace(/report/gi, 'resize')));
-      }),
+      fc.property(
+        fc.oneof(
+          fc.string(),
+          fc.webUrl().map((u) => `?embed&resize=${u}`),
+          fc.webUrl().map((u) => `?resize=${encodeURIComponent(u)}&x`),
+        ),
+        (s) => {
+          expect(reportOrigin(s.replace(/resize/gi, 'report'))).toBe(
+            parseResizeOrigin(s.replace(/report/gi, 'resize')),
+          );
+        },
+      ),
       { seed: 20261223, numRuns: 1000 },
     );
   });
@@ -55,7 +66,16 @@ describe('resultMessage', () => {
     });
   });
   it('refuses malformed details', () => {
-    for (const d of [null, 1, 'x', {}, { exercise: 'A B', correct: true, attempts: 1 }, { exercise: 'a', correct: 'yes', attempts: 1 }, { exercise: 'a', correct: false, attempts: 0 }, { exercise: 'a', correct: false, attempts: 1.5 }])
+    for (const d of [
+      null,
+      1,
+      'x',
+      {},
+      { exercise: 'A B', correct: true, attempts: 1 },
+      { exercise: 'a', correct: 'yes', attempts: 1 },
+      { exercise: 'a', correct: false, attempts: 0 },
+      { exercise: 'a', correct: false, attempts: 1.5 },
+    ])
       expect(resultMessage(d)).toBeNull();
   });
 });

@@ -5,7 +5,9 @@ import { parseResizeOrigin } from '../../../src/deck/embed/resize-origin';
 describe('parseResizeOrigin', () => {
   it('reads one exact origin, encoded or not', () => {
     expect(parseResizeOrigin('?embed&resize=https://course.example.edu')).toBe('https://course.example.edu');
-    expect(parseResizeOrigin('?embed&resize=https%3A%2F%2Fcourse.example.edu')).toBe('https://course.example.edu');
+    expect(parseResizeOrigin('?embed&resize=https%3A%2F%2Fcourse.example.edu')).toBe(
+      'https://course.example.edu',
+    );
     expect(parseResizeOrigin('?embed&resize=http://localhost:8080')).toBe('http://localhost:8080');
     expect(parseResizeOrigin('embed&resize=http://127.0.0.1:4183/')).toBe('http://127.0.0.1:4183'); // one final slash
     expect(parseResizeOrigin('?resize=HTTPS://Course.Example.EDU&embed')).toBe('https://course.example.edu');
@@ -47,14 +49,21 @@ describe('parseResizeOrigin', () => {
 
   it('never throws, and what it gives is an origin that URL spells the same way', () => {
     fc.assert(
-      fc.property(fc.oneof(fc.string(), fc.webUrl().map((u) => `?embed&resize=${u}`), fc.webUrl().map((u) => `?resize=${encodeURIComponent(u)}`)), (s) => {
-        const o = parseResizeOrigin(s);
-        if (o !== null) {
-          const u = new URL(o);
-          expect(u.origin).toBe(o);
-          expect(['http:', 'https:']).toContain(u.protocol);
-        }
-      }),
+      fc.property(
+        fc.oneof(
+          fc.string(),
+          fc.webUrl().map((u) => `?embed&resize=${u}`),
+          fc.webUrl().map((u) => `?resize=${encodeURIComponent(u)}`),
+        ),
+        (s) => {
+          const o = parseResizeOrigin(s);
+          if (o !== null) {
+            const u = new URL(o);
+            expect(u.origin).toBe(o);
+            expect(['http:', 'https:']).toContain(u.protocol);
+          }
+        },
+      ),
       { seed: 20261221, numRuns: 3000 },
     );
   });

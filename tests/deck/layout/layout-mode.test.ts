@@ -1,6 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { layoutMode, MIN_PROJECTOR_SCALE, projectorScale, revealScale } from '../../../src/deck/layout/layout-mode';
+import {
+  layoutMode,
+  MIN_PROJECTOR_SCALE,
+  projectorScale,
+  revealScale,
+} from '../../../src/deck/layout/layout-mode';
 
 describe('projectorScale', () => {
   it('is 1 less the margin for the design size, and the smaller of the two fits', () => {
@@ -41,7 +46,13 @@ describe('layoutMode', () => {
   });
 
   it('keeps the projector layout for a window not laid out yet', () => {
-    for (const [w, h] of [[0, 0], [0, 800], [NaN, 800], [Infinity, 800], [-1, 5]] as const)
+    for (const [w, h] of [
+      [0, 0],
+      [0, 800],
+      [NaN, 800],
+      [Infinity, 800],
+      [-1, 5],
+    ] as const)
       expect(layoutMode(w, h, 'deck')).toBe('projector');
   });
 
@@ -60,7 +71,7 @@ describe('layoutMode', () => {
 
 describe('revealScale (the one-slide runtime lays an embed out with it, as reveal did)', () => {
   const embed = { width: 1920, height: 1080, margin: 0.02, minScale: 0.05, maxScale: 4 };
-  it('is reveal\'s fit rounded to hundredths: the figures of embeds reveal laid out', () => {
+  it("is reveal's fit rounded to hundredths: the figures of embeds reveal laid out", () => {
     // measured under reveal.js 6.0.2 before the runtime replaced it: --slide-scale 0.65 at 1280x720
     expect(revealScale(1280, 720, embed)).toBe(0.65);
     expect(revealScale(1920, 1080 / 0.98, { ...embed, margin: 0 })).toBe(1);

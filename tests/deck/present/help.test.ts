@@ -21,7 +21,7 @@ describe('help', () => {
     }
   });
 
-  it('lists the deck\'s own keys and S, and none of the aliases turned off', () => {
+  it("lists the deck's own keys and S, and none of the aliases turned off", () => {
     const listed = helpRows('deck').flatMap(([k]) => keysOf(k));
     for (const k of DECK_KEYS) expect(listed.join(' ')).toContain(k.key);
     expect(listed).toContain('S');

@@ -13,7 +13,10 @@ describe('slide state as JSON', () => {
   it('covers every slide', () => expect(slides.length).toBeGreaterThan(40));
   for (const [n, slide] of slides.entries()) {
     it(`${slide.id}: JSON round-trips to the same state and permalink (defaults and 30 seeded permalinks)`, () => {
-      const queries = [serializeParams(slide.params, defaults(slide.params)), ...fuzzQueries(slide.params as unknown as Record<string, Field>, 20261221 + n, 30)];
+      const queries = [
+        serializeParams(slide.params, defaults(slide.params)),
+        ...fuzzQueries(slide.params as unknown as Record<string, Field>, 20261221 + n, 30),
+      ];
       for (const q of queries) {
         const values = parseParams(slide.params, q);
         const back = clampParams(slide.params, JSON.parse(JSON.stringify(values, null, 2)));

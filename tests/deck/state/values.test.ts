@@ -145,7 +145,13 @@ describe('applyPatch (a trusted local change)', () => {
   });
 
   it('keeps the arrays of points already on the grid, so only a moved point is new', () => {
-    const start = applyPatch(spec, D, { pts: [[0.1, 0.2], [0.3, 0.4], [0.5, 0.6]] });
+    const start = applyPatch(spec, D, {
+      pts: [
+        [0.1, 0.2],
+        [0.3, 0.4],
+        [0.5, 0.6],
+      ],
+    });
     const moved = start.pts.map((p, i) => (i === 1 ? [0.31234567, 0.4] : p));
     const next = applyPatch(spec, start, { pts: moved });
     expect(next.pts[0]).toBe(start.pts[0]);
@@ -154,7 +160,11 @@ describe('applyPatch (a trusted local change)', () => {
   });
 
   it('drops a NaN, an unknown key and a list of the wrong shape instead of storing them', () => {
-    const next = applyPatch(spec, D, { k1: Number.NaN, pts: [[0, 0, 0]], pose: [[1, Number.POSITIVE_INFINITY, 0]] } as Partial<Values>);
+    const next = applyPatch(spec, D, {
+      k1: Number.NaN,
+      pts: [[0, 0, 0]],
+      pose: [[1, Number.POSITIVE_INFINITY, 0]],
+    } as Partial<Values>);
     expect(next).toEqual(D);
     expect(applyPatch(spec, D, { nope: 1 } as unknown as Partial<Values>)).toEqual(D);
   });
@@ -198,13 +208,18 @@ describe('properties (seeded)', () => {
   );
   it('applyPatch of valid values equals clampParams of them', () => {
     fc.assert(
-      fc.property(fc.record(Object.fromEntries(Object.entries(spec).map(([k, f]) => [k, arbField(f)])), { requiredKeys: [] }), (raw) => {
-        const viaPatch = applyPatch(spec, D, raw as Partial<Values>);
-        const viaClamp = clampParams(spec, { ...D, ...raw });
-        expectValid(spec, viaPatch);
-        if (!isDeepStrictEqual(viaPatch, viaClamp)) expect(viaPatch).toEqual(viaClamp);
-        return paramsEqual(spec, viaPatch, viaClamp);
-      }),
+      fc.property(
+        fc.record(Object.fromEntries(Object.entries(spec).map(([k, f]) => [k, arbField(f)])), {
+          requiredKeys: [],
+        }),
+        (raw) => {
+          const viaPatch = applyPatch(spec, D, raw as Partial<Values>);
+          const viaClamp = clampParams(spec, { ...D, ...raw });
+          expectValid(spec, viaPatch);
+          if (!isDeepStrictEqual(viaPatch, viaClamp)) expect(viaPatch).toEqual(viaClamp);
+          return paramsEqual(spec, viaPatch, viaClamp);
+        },
+      ),
       SEED,
     );
   });

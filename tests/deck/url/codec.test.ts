@@ -1,10 +1,25 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { askedId, embedSnippet, formatHash, pageBase, parseHash, slideLink } from '../../../src/deck/url/codec';
+import {
+  askedId,
+  embedSnippet,
+  formatHash,
+  pageBase,
+  parseHash,
+  slideLink,
+} from '../../../src/deck/url/codec';
 import { clampParams, defaults, paramsEqual } from '../../../src/deck/state/values';
 import { parseParams, safeDecode, serializeParams } from '../../../src/deck/url/codec';
 import { isDeepStrictEqual } from 'node:util';
-import { arbValues, D, expectValid, PROPERTY_TIMEOUT_MS, queryLike, spec, type Values } from '../params-fixture';
+import {
+  arbValues,
+  D,
+  expectValid,
+  PROPERTY_TIMEOUT_MS,
+  queryLike,
+  spec,
+  type Values,
+} from '../params-fixture';
 
 const SEED = { seed: 20261214, numRuns: 10000 } as const;
 const PARAMS_SEED = SEED;
@@ -170,8 +185,12 @@ describe('embedSnippet', () => {
 
 describe('pageBase and slideLink: the one way to build a link', () => {
   it('drops the mode words and keeps every other word of the query', () => {
-    expect(pageBase('https://x.org/course/keyframing/?embed&lang=en#/hermite')).toBe('https://x.org/course/keyframing/?lang=en');
-    expect(pageBase('https://x.org/k/?lang=en&embed&report=https%3A%2F%2Fc.org#/a')).toBe('https://x.org/k/?lang=en');
+    expect(pageBase('https://x.org/course/keyframing/?embed&lang=en#/hermite')).toBe(
+      'https://x.org/course/keyframing/?lang=en',
+    );
+    expect(pageBase('https://x.org/k/?lang=en&embed&report=https%3A%2F%2Fc.org#/a')).toBe(
+      'https://x.org/k/?lang=en',
+    );
     expect(pageBase('https://x.org/k/?speaker#/a?n=1')).toBe('https://x.org/k/');
     expect(pageBase('https://x.org/k/?print-pdf&notes')).toBe('https://x.org/k/');
     expect(pageBase('file:///media/usb/dist/index.html?embed#/x')).toBe('file:///media/usb/dist/index.html');
@@ -180,8 +199,12 @@ describe('pageBase and slideLink: the one way to build a link', () => {
 
   it('builds the full-lecture link, the copy link and the embed link of an embed with other words', () => {
     const here = 'https://x.org/course/keyframing/?embed&lang=en#/hermite?component=y';
-    expect(slideLink(here, 'hermite', 'component=y')).toBe('https://x.org/course/keyframing/?lang=en#/hermite?component=y');
-    expect(slideLink(here, 'hermite', '', 'embed')).toBe('https://x.org/course/keyframing/?lang=en&embed#/hermite');
+    expect(slideLink(here, 'hermite', 'component=y')).toBe(
+      'https://x.org/course/keyframing/?lang=en#/hermite?component=y',
+    );
+    expect(slideLink(here, 'hermite', '', 'embed')).toBe(
+      'https://x.org/course/keyframing/?lang=en&embed#/hermite',
+    );
     expect(slideLink('https://x.org/k/', 'title', '', 'embed')).toBe('https://x.org/k/?embed#/title');
   });
 });
@@ -426,5 +449,4 @@ describe('params properties (seeded)', () => {
     },
     PROPERTY_TIMEOUT_MS,
   );
-
 });

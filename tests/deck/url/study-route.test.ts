@@ -17,7 +17,16 @@ describe('viewFromSearch', () => {
     expect(viewFromSearch('?%76iew=%73tudy')).toBe('study');
   });
   it('is null for anything else, malformed text included', () => {
-    for (const s of ['', '?', '?view', '?view=', '?views=study', '?view=%E0%A4%A', '?%E0%A4%A=study', '?view=study2'])
+    for (const s of [
+      '',
+      '?',
+      '?view',
+      '?view=',
+      '?views=study',
+      '?view=%E0%A4%A',
+      '?%E0%A4%A=study',
+      '?view=study2',
+    ])
       expect(viewFromSearch(s), s).toBeNull();
     expect(viewFromSearch('?view=study&' + 'x'.repeat(9000))).toBeNull();
   });

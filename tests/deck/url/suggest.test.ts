@@ -11,7 +11,11 @@ function levenshtein(a: string, b: string): number {
     const k = `${i},${j}`;
     const m = memo.get(k);
     if (m !== undefined) return m;
-    const d = Math.min(go(i - 1, j) + 1, go(i, j - 1) + 1, go(i - 1, j - 1) + (a[i - 1] === b[j - 1] ? 0 : 1));
+    const d = Math.min(
+      go(i - 1, j) + 1,
+      go(i, j - 1) + 1,
+      go(i - 1, j - 1) + (a[i - 1] === b[j - 1] ? 0 : 1),
+    );
     memo.set(k, d);
     return d;
   };
@@ -78,6 +82,9 @@ describe('closestId', () => {
   });
 
   it('an id asked for exactly is its own suggestion', () => {
-    fc.assert(fc.property(fc.constantFrom(...ids), (id) => closestId(id, ids) === id), { seed: 17 });
+    fc.assert(
+      fc.property(fc.constantFrom(...ids), (id) => closestId(id, ids) === id),
+      { seed: 17 },
+    );
   });
 });

@@ -25,14 +25,23 @@ let sink = 0;
 {
   invalidate();
   const threeU = Array.from({ length: SPACED + 1 }, (_, k) => three.getUtoTmapping(k / SPACED, 0));
-  const report: Record<string, { spacing: number; position: number }> = { three: spacingErrors(ours, threeU) };
+  const report: Record<string, { spacing: number; position: number }> = {
+    three: spacingErrors(ours, threeU),
+  };
   for (const method of ['table', 'precise'] as const) {
     const m = moveAlong(ours, constantSpeed, { samples: DIVISIONS, method });
-    report[method] = spacingErrors(ours, Array.from({ length: SPACED + 1 }, (_, k) => m.uAt(k / SPACED)));
+    report[method] = spacingErrors(
+      ours,
+      Array.from({ length: SPACED + 1 }, (_, k) => m.uAt(k / SPACED)),
+    );
   }
-  console.log(`accuracy, ${SPACED} spaced points, ${DIVISIONS} table intervals (worst relative spacing / position error):`);
+  console.log(
+    `accuracy, ${SPACED} spaced points, ${DIVISIONS} table intervals (worst relative spacing / position error):`,
+  );
   for (const [k, v] of Object.entries(report)) {
-    console.log(`  ${k.padEnd(8)} spacing ${v.spacing.toExponential(2)}  position ${v.position.toExponential(2)}`);
+    console.log(
+      `  ${k.padEnd(8)} spacing ${v.spacing.toExponential(2)}  position ${v.position.toExponential(2)}`,
+    );
   }
 }
 
@@ -68,7 +77,10 @@ describe(`${SPACED} points at equal arc length (table rebuilt each time, as on a
     for (let k = 0; k <= SPACED; k++) sink += m.atInto(k / SPACED, out)[0]!;
   });
   bench("ours moveAlong method 'precise' (incl. building the curve)", () => {
-    const m = moveAlong(catmullRomSpline(BENCH_POINTS), constantSpeed, { samples: DIVISIONS, method: 'precise' });
+    const m = moveAlong(catmullRomSpline(BENCH_POINTS), constantSpeed, {
+      samples: DIVISIONS,
+      method: 'precise',
+    });
     for (let k = 0; k <= SPACED; k++) sink += m.atInto(k / SPACED, out)[0]!;
   });
 });

@@ -24,7 +24,12 @@ function counted(f: (u: number) => number[]): { f: (u: number) => number[]; call
 
 describe('arc length', () => {
   it('the Bézier (0,0),(0,1),(1,1),(1,0) has length exactly 2: its speed is 3(1 − 2u + 2u²)', () => {
-    const b = bezierSpline([[0, 0], [0, 1], [1, 1], [1, 0]]);
+    const b = bezierSpline([
+      [0, 0],
+      [0, 1],
+      [1, 1],
+      [1, 0],
+    ]);
     // independent check: Simpson on the closed-form speed, 20000 intervals
     const speed = (u: number): number => Math.hypot(6 * u - 6 * u * u, 3 - 6 * u);
     let simpson = 0;
@@ -46,7 +51,14 @@ describe('arc length', () => {
   });
   it('chord sums worked out by hand for a small table', () => {
     // polyline (0,0) -> (3,4) -> (3,10): samples at u = 0, 1/4, ..., 1
-    const t = arcLengthTable(linearSpline([[0, 0], [3, 4], [3, 10]]), 4);
+    const t = arcLengthTable(
+      linearSpline([
+        [0, 0],
+        [3, 4],
+        [3, 10],
+      ]),
+      4,
+    );
     expect(Array.from(t.u)).toEqual([0, 0.25, 0.5, 0.75, 1]);
     expect(Array.from(t.s)).toEqual([0, 2.5, 5, 8, 11]);
     expect(t.length).toBe(11);
@@ -56,10 +68,20 @@ describe('arc length', () => {
     expect(uAtArcLength(t, -1)).toBe(0);
     expect(uAtArcLength(t, 99)).toBe(1);
     expect(arcLengthAt(t, 0.625)).toBe(6.5);
-    expect(lookupSteps(t, 6.5)).toEqual([{ lo: 0, hi: 4 }, { lo: 2, hi: 4 }, { lo: 2, hi: 3 }]);
+    expect(lookupSteps(t, 6.5)).toEqual([
+      { lo: 0, hi: 4 },
+      { lo: 2, hi: 4 },
+      { lo: 2, hi: 3 },
+    ]);
   });
   it('the table length error shrinks about 4× per doubling of N', () => {
-    const c = catmullRomSpline([[0, 0, 0], [1, 2, 0.5], [3, 2.5, -1], [4, 0.5, 0], [6, 1, 2]]);
+    const c = catmullRomSpline([
+      [0, 0, 0],
+      [1, 2, 0.5],
+      [3, 2.5, -1],
+      [4, 0.5, 0],
+      [6, 1, 2],
+    ]);
     const L = arcLength(c);
     const errs = [16, 32, 64, 128, 256].map((n) => L - arcLengthTable(c, n).length);
     for (let i = 1; i < errs.length; i++) {
@@ -69,29 +91,48 @@ describe('arc length', () => {
     }
   });
   it('zero-length curves are ordinary: finite u', () => {
-    const t = arcLengthTable(linearSpline([[1, 1], [1, 1]]), 8);
+    const t = arcLengthTable(
+      linearSpline([
+        [1, 1],
+        [1, 1],
+      ]),
+      8,
+    );
     expect(t.length).toBe(0);
     expect(uAtArcLength(t, 0.5)).toBe(0);
-    expect(arcLength(linearSpline([[1, 1], [1, 1]]))).toBe(0);
+    expect(
+      arcLength(
+        linearSpline([
+          [1, 1],
+          [1, 1],
+        ]),
+      ),
+    ).toBe(0);
   });
   it('property: arcLengthAt(uAtArcLength(s)) ≈ s, every mode finite, over random curves with coincident points', () => {
     const coord = fc.oneof(fc.constant(0), fc.constant(1), fc.double({ min: -100, max: 100, noNaN: true }));
     const point = fc.array(coord, { minLength: 3, maxLength: 3 });
     fc.assert(
-      fc.property(fc.array(point, { minLength: 2, maxLength: 6 }), fc.double({ min: -0.2, max: 1.2, noNaN: true }), (p, x) => {
-        const c = catmullRomSpline(p);
-        const t = arcLengthTable(c, 64);
-        const s = x * t.length;
-        const sc = Math.min(Math.max(s, 0), t.length);
-        const u = uAtArcLength(t, s);
-        expect(Number.isFinite(u)).toBe(true);
-        expect(Math.abs(arcLengthAt(t, u) - sc)).toBeLessThanOrEqual(TABLE_ROUND_TRIP * Math.max(1, t.length));
-        const pt = preciseArcLengthTable(c, 64);
-        for (const mode of ['nearest', 'linear', 'cubic'] as const) {
-          const v = uAtArcLength(pt, x * pt.length, mode);
-          expect(v >= 0 && v <= 1).toBe(true);
-        }
-      }),
+      fc.property(
+        fc.array(point, { minLength: 2, maxLength: 6 }),
+        fc.double({ min: -0.2, max: 1.2, noNaN: true }),
+        (p, x) => {
+          const c = catmullRomSpline(p);
+          const t = arcLengthTable(c, 64);
+          const s = x * t.length;
+          const sc = Math.min(Math.max(s, 0), t.length);
+          const u = uAtArcLength(t, s);
+          expect(Number.isFinite(u)).toBe(true);
+          expect(Math.abs(arcLengthAt(t, u) - sc)).toBeLessThanOrEqual(
+            TABLE_ROUND_TRIP * Math.max(1, t.length),
+          );
+          const pt = preciseArcLengthTable(c, 64);
+          for (const mode of ['nearest', 'linear', 'cubic'] as const) {
+            const v = uAtArcLength(pt, x * pt.length, mode);
+            expect(v >= 0 && v <= 1).toBe(true);
+          }
+        },
+      ),
       { seed: 42, numRuns: 200 },
     );
   });
@@ -105,7 +146,12 @@ describe('arc length', () => {
 });
 
 describe('arc length of plain functions (finite-difference derivative)', () => {
-  const controls = [[0, 0], [0, 1], [1, 1], [1, 0]];
+  const controls = [
+    [0, 0],
+    [0, 1],
+    [1, 1],
+    [1, 0],
+  ];
   const bezier = bezierSpline(controls);
   const rel = (x: number, ref: number): number => Math.abs(x - ref) / Math.abs(ref);
 
@@ -116,7 +162,9 @@ describe('arc length of plain functions (finite-difference derivative)', () => {
     expect(c.calls()).toBeLessThanOrEqual(PLAIN_CALLS);
     expect(rel(L, arcLength(bezier))).toBeLessThanOrEqual(PLAIN_ARC_LENGTH);
     const part = counted((u) => bezier.at(u));
-    expect(rel(arcLength(part.f, 0.2, 0.7), arcLength(bezier, 0.2, 0.7))).toBeLessThanOrEqual(PLAIN_ARC_LENGTH);
+    expect(rel(arcLength(part.f, 0.2, 0.7), arcLength(bezier, 0.2, 0.7))).toBeLessThanOrEqual(
+      PLAIN_ARC_LENGTH,
+    );
     expect(part.calls()).toBeLessThanOrEqual(PLAIN_CALLS);
   });
   it('a circle arc of radius 3 through 2 radians (not a polynomial) has length 6', () => {

@@ -28,7 +28,8 @@ describe('the table error felt: speed and position of s = t', () => {
     return Math.max(...v.map((x) => Math.abs(x - m.length))) / L;
   };
   it('the precise inversion keeps |dP/dt| at L (relative 1e-3)', () => {
-    for (let k = 1; k < 50; k++) expect(Math.abs(motionSpeed(precise, (k + 0.3) / 50) - precise.length)).toBeLessThan(1e-3 * L);
+    for (let k = 1; k < 50; k++)
+      expect(Math.abs(motionSpeed(precise, (k + 0.3) / 50) - precise.length)).toBeLessThan(1e-3 * L);
   });
   it('a linear table lookup misses the speed, less with more rows: N = 10 worse than 50 worse than 200', () => {
     const [a, b, c] = [worstSpeed(10), worstSpeed(50), worstSpeed(200)];
@@ -37,7 +38,9 @@ describe('the table error felt: speed and position of s = t', () => {
     expect(a).toBeGreaterThan(0.05); // felt: more than 5 % off somewhere with 10 rows
   });
   it('position error falls with N', () => {
-    const e = [10, 50, 200].map((n) => largestPositionGap(moveAlong(curve, constantSpeed, { method: 'table', samples: n }), precise));
+    const e = [10, 50, 200].map((n) =>
+      largestPositionGap(moveAlong(curve, constantSpeed, { method: 'table', samples: n }), precise),
+    );
     expect(e[0]!).toBeGreaterThan(e[1]!);
     expect(e[1]!).toBeGreaterThan(e[2]!);
   });
@@ -92,7 +95,13 @@ describe('the speed is exact, not a difference quotient', () => {
       { seed: 17, numRuns: 200 },
     );
     expect(arcLengthInverseSlope(table, 'nearest')(1)).toBe(0);
-    const zero = arcLengthTable(catmullRomSpline([[1, 1], [1, 1]]), 4);
+    const zero = arcLengthTable(
+      catmullRomSpline([
+        [1, 1],
+        [1, 1],
+      ]),
+      4,
+    );
     expect(arcLengthInverseSlope(zero)(0.5)).toBe(0);
   });
   it('speedSamples gives N·(inside + 2) points, ascending, starting at t = 0 and ending at t = 1', () => {

@@ -1,6 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { arcLength, arcLengthTable, catmullRomSpline, newtonArcLengthInverse, uAtArcLength } from '../../../src/math';
+import {
+  arcLength,
+  arcLengthTable,
+  catmullRomSpline,
+  newtonArcLengthInverse,
+  uAtArcLength,
+} from '../../../src/math';
 import { IDENTITY } from '../tolerances';
 import { ARC_KEYS } from '../arc-keys';
 
@@ -35,7 +41,10 @@ describe('Newton–Raphson arc-length inversion (Parent)', () => {
   it('from the linear table lookup it needs fewer steps than from the uniform guess', () => {
     const table = arcLengthTable(curve, 10);
     const s = 0.37 * L;
-    const fromTable = newtonArcLengthInverse(curve, s, { length: L, start: uAtArcLength(table, s * (table.length / L), 'linear') });
+    const fromTable = newtonArcLengthInverse(curve, s, {
+      length: L,
+      start: uAtArcLength(table, s * (table.length / L), 'linear'),
+    });
     const fromGuess = newtonArcLengthInverse(curve, s, { length: L });
     expect(fromTable.iterations).toBeLessThanOrEqual(fromGuess.iterations);
   });
@@ -56,10 +65,14 @@ describe('Newton–Raphson arc-length inversion (Parent)', () => {
     ]);
     const Lc = arcLength(cusp);
     fc.assert(
-      fc.property(fc.double({ min: 0.01, max: 0.99, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }), (f, start) => {
-        const r = newtonArcLengthInverse(cusp, f * Lc, { length: Lc, start });
-        expect(Math.abs(arcLength(cusp, 0, r.u) - f * Lc)).toBeLessThan(1e-11 * Lc);
-      }),
+      fc.property(
+        fc.double({ min: 0.01, max: 0.99, noNaN: true }),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        (f, start) => {
+          const r = newtonArcLengthInverse(cusp, f * Lc, { length: Lc, start });
+          expect(Math.abs(arcLength(cusp, 0, r.u) - f * Lc)).toBeLessThan(1e-11 * Lc);
+        },
+      ),
       { seed: 17, numRuns: 30 },
     );
     const far = newtonArcLengthInverse(curve, 0.1 * L, { length: L, start: 1 });

@@ -1,6 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { arcLength, catmullRomSpline, constantSpeed, exactArcLength, largestPositionGap, moveAlong, newtonArcLengthInverse, positionErrors } from '../../../src/math';
+import {
+  arcLength,
+  catmullRomSpline,
+  constantSpeed,
+  exactArcLength,
+  largestPositionGap,
+  moveAlong,
+  newtonArcLengthInverse,
+  positionErrors,
+} from '../../../src/math';
 import { ARC_KEYS } from '../arc-keys';
 import { IDENTITY, PRECISE_ARC_LENGTH, PRECISE_POSITION } from '../tolerances';
 
@@ -36,7 +45,11 @@ describe('positionErrors: the table’s error in position, against N', () => {
   it('the linear lookup’s error is the distance to the precise motion’s points (same 101 times, independent inverse)', () => {
     const precise = moveAlong(curve, constantSpeed, { method: 'precise', samples: 400 });
     ns.forEach((n, i) => {
-      const ref = largestPositionGap(moveAlong(curve, constantSpeed, { method: 'table', samples: n }), precise, 100);
+      const ref = largestPositionGap(
+        moveAlong(curve, constantSpeed, { method: 'table', samples: n }),
+        precise,
+        100,
+      );
       // the precise motion is itself off by up to PRECISE_POSITION·L
       expect(Math.abs(r.linear[i]! - ref)).toBeLessThan(2 * PRECISE_POSITION * L);
     });
@@ -53,7 +66,10 @@ describe('positionErrors: the table’s error in position, against N', () => {
     for (let i = 2; i < ns.length; i++) expect(r.newton[i]!).toBeLessThan((10 * r.linear[i]! ** 2) / L);
   });
   it('a zero-length curve has error 0; bad input is a RangeError naming the argument', () => {
-    const dot = catmullRomSpline([[0.3, 0.2], [0.3, 0.2]]);
+    const dot = catmullRomSpline([
+      [0.3, 0.2],
+      [0.3, 0.2],
+    ]);
     const z = positionErrors(dot, [2, 10], 10);
     for (const e of [...z.linear, ...z.newton]) expect(e).toBeLessThan(1e-15);
     expect(() => positionErrors(curve, [0], 10)).toThrow(/ns\[0\]/);

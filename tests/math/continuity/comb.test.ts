@@ -1,5 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { bezierSpline, circularArcs, curvatureCombInto, linearSpline, signedCurvature, signedCurvatureSamples } from '../../../src/math';
+import {
+  bezierSpline,
+  circularArcs,
+  curvatureCombInto,
+  linearSpline,
+  signedCurvature,
+  signedCurvatureSamples,
+} from '../../../src/math';
 import { circle } from '../analytic';
 import { EVALUATION_ROUNDING, IDENTITY } from '../tolerances';
 
@@ -10,19 +17,48 @@ describe('signedCurvature', () => {
     for (const u of [0, 0.3, 0.77, 1]) {
       expect(Math.abs(signedCurvature(circle([2, 1], 0.5), u) - 2)).toBeLessThan(IDENTITY);
       expect(Math.abs(signedCurvature(circle([2, 1], -4), u) + 0.25)).toBeLessThan(IDENTITY);
-      expect(signedCurvature(linearSpline([[0, 0], [1, 2]]), u)).toBe(0);
+      expect(
+        signedCurvature(
+          linearSpline([
+            [0, 0],
+            [1, 2],
+          ]),
+          u,
+        ),
+      ).toBe(0);
     }
-    expect(signedCurvature(linearSpline([[1, 1], [1, 1]]), 0.5)).toBe(0); // zero speed: 0, not NaN
+    expect(
+      signedCurvature(
+        linearSpline([
+          [1, 1],
+          [1, 1],
+        ]),
+        0.5,
+      ),
+    ).toBe(0); // zero speed: 0, not NaN
   });
   it('is 2/(1 + 4u²)^{3/2} on the parabola (u, u²), which turns left', () => {
-    const c = bezierSpline([[0, 0], [1 / 3, 0], [2 / 3, 1 / 3], [1, 1]]);
-    for (const u of [0, 0.25, 0.5, 1]) expect(Math.abs(signedCurvature(c, u) - 2 / (1 + 4 * u * u) ** 1.5)).toBeLessThan(IDENTITY);
+    const c = bezierSpline([
+      [0, 0],
+      [1 / 3, 0],
+      [2 / 3, 1 / 3],
+      [1, 1],
+    ]);
+    for (const u of [0, 0.25, 0.5, 1])
+      expect(Math.abs(signedCurvature(c, u) - 2 / (1 + 4 * u * u) ** 1.5)).toBeLessThan(IDENTITY);
   });
   it('matches the curvature of central differences of P within their explicit error bound', () => {
-    const ctl = [[0, 0], [1, 2], [3, -1], [4, 1]];
+    const ctl = [
+      [0, 0],
+      [1, 2],
+      [3, -1],
+      [4, 1],
+    ];
     const c = bezierSpline(ctl);
     // for a cubic the second difference is exact and the first is off by h²/6·P‴, P‴ = 6(p4 − 3p3 + 3p2 − p1)
-    const third = Math.hypot(...[0, 1].map((d) => 6 * (ctl[3]![d]! - 3 * ctl[2]![d]! + 3 * ctl[1]![d]! - ctl[0]![d]!)));
+    const third = Math.hypot(
+      ...[0, 1].map((d) => 6 * (ctl[3]![d]! - 3 * ctl[2]![d]! + 3 * ctl[1]![d]! - ctl[0]![d]!)),
+    );
     const size = 5; // |P| <= 5 on [0, 1]
     const e1 = (H * H * third) / 6 + (EVALUATION_ROUNDING * size) / H;
     const e2 = (4 * EVALUATION_ROUNDING * size) / (H * H);
@@ -33,7 +69,10 @@ describe('signedCurvature', () => {
       const w = [0, 1].map((d) => (b[d]! - 2 * m[d]! + a[d]!) / (H * H));
       const speed = Math.hypot(v[0]!, v[1]!);
       const fd = (v[0]! * w[1]! - v[1]! * w[0]!) / speed ** 3;
-      const bound = (e1 * Math.hypot(w[0]!, w[1]!) + speed * e2) / speed ** 3 + (3 * Math.abs(fd) * e1) / speed + IDENTITY;
+      const bound =
+        (e1 * Math.hypot(w[0]!, w[1]!) + speed * e2) / speed ** 3 +
+        (3 * Math.abs(fd) * e1) / speed +
+        IDENTITY;
       expect(Math.abs(signedCurvature(c, u) - fd)).toBeLessThan(bound);
     }
   });
@@ -44,7 +83,15 @@ describe('signedCurvature', () => {
     ]);
     expect(Math.abs(signedCurvature(arcs, 0.5, 'left') - 1)).toBeLessThan(IDENTITY);
     expect(Math.abs(signedCurvature(arcs, 0.5) + 2)).toBeLessThan(IDENTITY);
-    expect(() => signedCurvature(linearSpline([[0, 0, 0], [1, 1, 1]]), 0.5)).toThrow('signedCurvature: curve must be 2-D, got dimension 3');
+    expect(() =>
+      signedCurvature(
+        linearSpline([
+          [0, 0, 0],
+          [1, 1, 1],
+        ]),
+        0.5,
+      ),
+    ).toThrow('signedCurvature: curve must be 2-D, got dimension 3');
   });
 });
 
@@ -65,7 +112,17 @@ describe('curvatureCombInto', () => {
   });
   it('a line has no teeth: each tip is its base point', () => {
     const out = new Float32Array(2 * 5 * 2 * 2);
-    curvatureCombInto(linearSpline([[0, 0], [1, 1], [3, 0]]), 5, 1, out, { stride: 2 });
+    curvatureCombInto(
+      linearSpline([
+        [0, 0],
+        [1, 1],
+        [3, 0],
+      ]),
+      5,
+      1,
+      out,
+      { stride: 2 },
+    );
     for (let k = 0; k < out.length; k += 4) expect([out[k + 2], out[k + 3]]).toEqual([out[k], out[k + 1]]);
   });
   it("'path' goes there and back; a joint gets a tooth for each side (the two arcs' curvatures)", () => {
@@ -84,11 +141,22 @@ describe('curvatureCombInto', () => {
     expect(startOfSecond.slice(3, 5)).toEqual([0, 0.25]);
   });
   it('rejects bad input, naming function, argument and rule', () => {
-    const c = linearSpline([[0, 0], [1, 1]]);
-    expect(() => curvatureCombInto(c, 5, 1, new Float64Array(29))).toThrow('curvatureCombInto: out needs at least 30 numbers, got 29');
-    expect(() => curvatureCombInto(c, 1, 1, new Float64Array(30))).toThrow('curvatureCombInto: teeth must be an integer >= 2, got 1');
-    expect(() => curvatureCombInto(c, 5, NaN, new Float64Array(30))).toThrow('curvatureCombInto: scale must be finite, got NaN');
-    expect(() => curvatureCombInto(c, 5, 1, new Float64Array(30), { layout: 'dots' as never })).toThrow("curvatureCombInto: options.layout must be 'pairs' or 'path', got dots");
+    const c = linearSpline([
+      [0, 0],
+      [1, 1],
+    ]);
+    expect(() => curvatureCombInto(c, 5, 1, new Float64Array(29))).toThrow(
+      'curvatureCombInto: out needs at least 30 numbers, got 29',
+    );
+    expect(() => curvatureCombInto(c, 1, 1, new Float64Array(30))).toThrow(
+      'curvatureCombInto: teeth must be an integer >= 2, got 1',
+    );
+    expect(() => curvatureCombInto(c, 5, NaN, new Float64Array(30))).toThrow(
+      'curvatureCombInto: scale must be finite, got NaN',
+    );
+    expect(() => curvatureCombInto(c, 5, 1, new Float64Array(30), { layout: 'dots' as never })).toThrow(
+      "curvatureCombInto: options.layout must be 'pairs' or 'path', got dots",
+    );
   });
 });
 
@@ -100,7 +168,12 @@ describe('signedCurvatureSamples', () => {
     for (const k of kappa) expect(Math.abs(k - 2)).toBeLessThan(IDENTITY);
   });
   it('is 2/(1 + 4u²)^{3/2} along the parabola (u, u²)', () => {
-    const c = bezierSpline([[0, 0], [1 / 3, 0], [2 / 3, 1 / 3], [1, 1]]);
+    const c = bezierSpline([
+      [0, 0],
+      [1 / 3, 0],
+      [2 / 3, 1 / 3],
+      [1, 1],
+    ]);
     const { u, kappa } = signedCurvatureSamples(c, 10);
     u.forEach((x, i) => expect(Math.abs(kappa[i]! - 2 / (1 + 4 * x * x) ** 1.5)).toBeLessThan(IDENTITY));
   });

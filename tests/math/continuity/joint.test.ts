@@ -13,15 +13,19 @@ const P = [
   [1.3, -0.6],
   [1.8, 0.5],
 ];
-const dist = (a: readonly number[], b: readonly number[]): number => Math.hypot(...a.map((x, d) => x - b[d]!));
+const dist = (a: readonly number[], b: readonly number[]): number =>
+  Math.hypot(...a.map((x, d) => x - b[d]!));
 /** continuityAt of the two-segment spline at its joint: the independent judge. */
 const judge = (p: readonly (readonly number[])[]) => continuityAt(bezierSpline(p), 0.5);
-const replace = (p: readonly (readonly number[])[], i: number, q: readonly number[]) => p.map((x, j) => (j === i ? q : x));
+const replace = (p: readonly (readonly number[])[], i: number, q: readonly number[]) =>
+  p.map((x, j) => (j === i ? q : x));
 
 const coord = fc.double({ min: -10, max: 10, noNaN: true });
 const point = fc.tuple(coord, coord);
 /** Seven controls with p3 and p5 clear of the joint p4 (tangents with a direction on both sides). */
-const controls = fc.array(point, { minLength: 7, maxLength: 7 }).filter((p) => dist(p[2]!, p[3]!) > 0.1 && dist(p[4]!, p[3]!) > 0.1);
+const controls = fc
+  .array(point, { minLength: 7, maxLength: 7 })
+  .filter((p) => dist(p[2]!, p[3]!) > 0.1 && dist(p[4]!, p[3]!) > 0.1);
 
 describe('Bézier joint rules, judged by continuityAt', () => {
   it('property: c1Partner makes the joint C1, g1Partner G1 with p5 at its old distance, c2Targets C2', () => {
@@ -87,7 +91,9 @@ describe('enforceJoint (the composite slide behaviour)', () => {
   it('rejects bad input, naming function, argument and rule', () => {
     expect(() => enforceJoint(P.slice(0, 6), 2, 'free')).toThrow('enforceJoint: needs 3n + 1 points, got 6');
     expect(() => enforceJoint(P, 7, 'free')).toThrow('enforceJoint: moved must be an index below 7, got 7');
-    expect(() => enforceJoint(P, 2, 'c2' as never)).toThrow("enforceJoint: mode must be 'free', 'collinear' or 'mirrored', got c2");
+    expect(() => enforceJoint(P, 2, 'c2' as never)).toThrow(
+      "enforceJoint: mode must be 'free', 'collinear' or 'mirrored', got c2",
+    );
     expect(() => c1Partner([0, 0], [1])).toThrow('c1Partner: p4 has dimension 1, expected 2');
   });
 });

@@ -35,6 +35,8 @@ describe('distanceFromPolyline', () => {
     expect(distanceFromPolyline(line, [[0, 0]])).toBeCloseTo(Math.SQRT2, 12);
   });
   it('names the rule on bad input', () => {
-    expect(() => distanceFromPolyline(linearSpline(pts), [[0, 0, 0]])).toThrow(/distanceFromPolyline: vertices\[0\]/);
+    expect(() => distanceFromPolyline(linearSpline(pts), [[0, 0, 0]])).toThrow(
+      /distanceFromPolyline: vertices\[0\]/,
+    );
   });
 });

@@ -30,14 +30,24 @@ describe('missDistance', () => {
     expect(missDistance(b, pts, 600)).toBeGreaterThan(0.05);
   });
   it('works in any dimension, with any sample count, and is 0 for no points', () => {
-    const line = linearSpline([[0, 0, 0], [2, 0, 0]]);
-    const far = [[1, 0, 3], [0.5, 4, 0]];
+    const line = linearSpline([
+      [0, 0, 0],
+      [2, 0, 0],
+    ]);
+    const far = [
+      [1, 0, 3],
+      [0.5, 4, 0],
+    ];
     expect(Math.abs(missDistance(line, far, 8) - 4)).toBeLessThan(IDENTITY);
     expect(Math.abs(missDistance(line, far, 8) - reference(line, far, 8))).toBeLessThan(IDENTITY);
     expect(missDistance(line, [], 8)).toBe(0);
   });
   it('rejects points of another dimension and bad sample counts', () => {
-    expect(() => missDistance(bezierSpline(pts), [[0, 0, 0]])).toThrow('missDistance: points[0] has dimension 3, the curve 2');
-    expect(() => missDistance(bezierSpline(pts), pts, 0)).toThrow('missDistance: samples must be an integer >= 1, got 0');
+    expect(() => missDistance(bezierSpline(pts), [[0, 0, 0]])).toThrow(
+      'missDistance: points[0] has dimension 3, the curve 2',
+    );
+    expect(() => missDistance(bezierSpline(pts), pts, 0)).toThrow(
+      'missDistance: samples must be an integer >= 1, got 0',
+    );
   });
 });

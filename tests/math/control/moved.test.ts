@@ -1,5 +1,14 @@
 import { describe, expect, it } from 'vitest';
-import { catmullRomSpline, lagrangeCurve, linearSpline, movedBetween, movedSamples, naturalSpline, sampleAtU, segmentsMoved } from '../../../src/math';
+import {
+  catmullRomSpline,
+  lagrangeCurve,
+  linearSpline,
+  movedBetween,
+  movedSamples,
+  naturalSpline,
+  sampleAtU,
+  segmentsMoved,
+} from '../../../src/math';
 import type { Curve } from '../../../src/math';
 import { IDENTITY } from '../tolerances';
 
@@ -52,29 +61,83 @@ describe('movedBetween', () => {
 describe('sampleAtU and movedSamples', () => {
   it('sample a line at exact points, into the buffer they are given', () => {
     const buf = new Float64Array(10);
-    const out = sampleAtU(linearSpline([[0, 0], [4, 2]]), 5, buf);
+    const out = sampleAtU(
+      linearSpline([
+        [0, 0],
+        [4, 2],
+      ]),
+      5,
+      buf,
+    );
     expect(out).toBe(buf);
     expect([...out]).toEqual([0, 0, 1, 0.5, 2, 1, 3, 1.5, 4, 2]);
-    expect(sampleAtU(linearSpline([[0, 0], [4, 2]]), 6, buf)).not.toBe(buf); // too small: a new one
+    expect(
+      sampleAtU(
+        linearSpline([
+          [0, 0],
+          [4, 2],
+        ]),
+        6,
+        buf,
+      ),
+    ).not.toBe(buf); // too small: a new one
   });
   it('measure a parallel shift exactly: every sample moved by 0.5', () => {
-    const a = sampleAtU(linearSpline([[0, 0], [1, 0]]), 11);
-    const b = sampleAtU(linearSpline([[0, 0.5], [1, 0.5]]), 11);
+    const a = sampleAtU(
+      linearSpline([
+        [0, 0],
+        [1, 0],
+      ]),
+      11,
+    );
+    const b = sampleAtU(
+      linearSpline([
+        [0, 0.5],
+        [1, 0.5],
+      ]),
+      11,
+    );
     const m = movedSamples(a, b, 2, 11, 0.4);
     expect(m.max).toBe(0.5);
     expect(m.fraction).toBe(1);
     expect(movedSamples(a, b, 2, 11, 0.5).fraction).toBe(0); // "more than" the threshold
   });
   it('refuse curves of different dimensions and bad counts', () => {
-    expect(() => movedBetween(linearSpline([[0, 0], [1, 0]]), linearSpline([[0, 0, 0], [1, 0, 0]]), 10, 0.1)).toThrow(/same dimension/);
-    expect(() => sampleAtU(linearSpline([[0], [1]]), 1)).toThrow('sampleAtU: samples must be an integer >= 2, got 1');
-    expect(() => movedSamples(new Float64Array(4), new Float64Array(4), 2, 3, 0.1)).toThrow('movedSamples: before and after need 6 numbers each, got 4 and 4');
-    expect(() => movedSamples([0, 0], [0, 0], 1, 2, NaN)).toThrow('movedSamples: threshold must be finite, got NaN');
+    expect(() =>
+      movedBetween(
+        linearSpline([
+          [0, 0],
+          [1, 0],
+        ]),
+        linearSpline([
+          [0, 0, 0],
+          [1, 0, 0],
+        ]),
+        10,
+        0.1,
+      ),
+    ).toThrow(/same dimension/);
+    expect(() => sampleAtU(linearSpline([[0], [1]]), 1)).toThrow(
+      'sampleAtU: samples must be an integer >= 2, got 1',
+    );
+    expect(() => movedSamples(new Float64Array(4), new Float64Array(4), 2, 3, 0.1)).toThrow(
+      'movedSamples: before and after need 6 numbers each, got 4 and 4',
+    );
+    expect(() => movedSamples([0, 0], [0, 0], 1, 2, NaN)).toThrow(
+      'movedSamples: threshold must be finite, got NaN',
+    );
   });
 });
 
 describe('segmentsMoved', () => {
-  const six = [[-2, -0.5], [-1.2, 0.6], [-0.3, -0.1], [0.5, 0.7], [1.3, -0.45], [2, 0.35]];
+  const six = [
+    [-2, -0.5],
+    [-1.2, 0.6],
+    [-0.3, -0.1],
+    [0.5, 0.7],
+    [1.3, -0.45],
+    [2, 0.35],
+  ];
   const up = six.map((p, i) => (i === 3 ? [p[0]!, p[1]! + 0.4] : p));
   const moved = (m: number[]): number[] => m.flatMap((d, i) => (d > 0 ? [i + 1] : []));
   it('dragging p4 moves 2 linear segments, 4 Catmull-Rom segments (exactly 0 elsewhere) and every natural-spline segment', () => {

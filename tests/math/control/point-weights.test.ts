@@ -27,10 +27,11 @@ describe('pointWeights', () => {
   });
 
   it('are 1 at their own knot and 0 at the others (interpolation)', () => {
-    for (let i = 0; i < M; i++) for (let j = 0; j < M; j++) {
-      expect(w(lag[i]!, j / (M - 1))).toBeCloseTo(i === j ? 1 : 0, 12);
-      expect(w(cr[i]!, j / (M - 1))).toBeCloseTo(i === j ? 1 : 0, 12);
-    }
+    for (let i = 0; i < M; i++)
+      for (let j = 0; j < M; j++) {
+        expect(w(lag[i]!, j / (M - 1))).toBeCloseTo(i === j ? 1 : 0, 12);
+        expect(w(cr[i]!, j / (M - 1))).toBeCloseTo(i === j ? 1 : 0, 12);
+      }
   });
 
   it("Lagrange's weight is the basis polynomial Lᵢ(u): it spans the whole curve", () => {
@@ -44,7 +45,7 @@ describe('pointWeights', () => {
     for (let s = 0; s < M - 1; s++) expect(Math.abs(w(lag[3]!, (s + 0.5) / (M - 1)))).toBeGreaterThan(0.01);
   });
 
-  it("a Catmull-Rom weight is exactly 0 outside the four segments around its point, and the blend inside", () => {
+  it('a Catmull-Rom weight is exactly 0 outside the four segments around its point, and the blend inside', () => {
     const seg = M - 1;
     const B = catmullRom(0.5);
     for (let i = 0; i < M; i++) {
@@ -54,7 +55,8 @@ describe('pointWeights', () => {
           const v = w(cr[i]!, u);
           // segment s blends p(s−1), p(s), p(s+1), p(s+2): point i is in it when s − 1 ≤ i ≤ s + 2
           if (i < s - 1 || i > s + 2) expect(v).toBe(0);
-          else if (i >= 1 && i <= M - 2 && s >= 1 && s <= seg - 2) expect(Math.abs(v - blend(B, f)[i - s + 1]!)).toBeLessThan(IDENTITY);
+          else if (i >= 1 && i <= M - 2 && s >= 1 && s <= seg - 2)
+            expect(Math.abs(v - blend(B, f)[i - s + 1]!)).toBeLessThan(IDENTITY);
         }
       }
     }

@@ -58,21 +58,30 @@ describe('basis matrices', () => {
   });
   it('blending weights sum to 1 for Hermite positions, Bézier and Catmull-Rom', () => {
     fc.assert(
-      fc.property(fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: -2, max: 2, noNaN: true }), (u, s) => {
-        const h = blend(HERMITE, u);
-        expect(Math.abs(h[0] + h[1] - 1)).toBeLessThan(IDENTITY);
-        const b = blend(BEZIER, u);
-        expect(Math.abs(b.reduce((x, y) => x + y) - 1)).toBeLessThan(IDENTITY);
-        const c = blend(catmullRom(s), u);
-        expect(Math.abs(c.reduce((x, y) => x + y) - 1)).toBeLessThan(IDENTITY);
-      }),
+      fc.property(
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        fc.double({ min: -2, max: 2, noNaN: true }),
+        (u, s) => {
+          const h = blend(HERMITE, u);
+          expect(Math.abs(h[0] + h[1] - 1)).toBeLessThan(IDENTITY);
+          const b = blend(BEZIER, u);
+          expect(Math.abs(b.reduce((x, y) => x + y) - 1)).toBeLessThan(IDENTITY);
+          const c = blend(catmullRom(s), u);
+          expect(Math.abs(c.reduce((x, y) => x + y) - 1)).toBeLessThan(IDENTITY);
+        },
+      ),
       { seed: 42, numRuns: 200 },
     );
   });
   it('Hermite blending functions read off the matrix', () => {
     const u = 0.3;
     const w = blend(HERMITE, u);
-    const expected = [2 * u ** 3 - 3 * u ** 2 + 1, -2 * u ** 3 + 3 * u ** 2, u ** 3 - 2 * u ** 2 + u, u ** 3 - u ** 2];
+    const expected = [
+      2 * u ** 3 - 3 * u ** 2 + 1,
+      -2 * u ** 3 + 3 * u ** 2,
+      u ** 3 - 2 * u ** 2 + u,
+      u ** 3 - u ** 2,
+    ];
     w.forEach((x, i) => expect(Math.abs(x - expected[i]!)).toBeLessThan(IDENTITY));
     expect(powerBasis(2)).toEqual([8, 4, 2, 1]);
   });
@@ -87,13 +96,20 @@ describe('basis matrices', () => {
     }
   });
   it('derivatives of Uᵀ M G match the Hermite end tangents and a central difference', () => {
-    const G = [[0, 0], [1, 0], [2, 3], [-1, 1]];
+    const G = [
+      [0, 0],
+      [1, 0],
+      [2, 3],
+      [-1, 1],
+    ];
     expect(evalCubicDerivative(HERMITE, G, 0, 1)).toEqual([2, 3]);
     expect(evalCubicDerivative(HERMITE, G, 1, 1)).toEqual([-1, 1]);
     const h = 1e-5;
     const u = 0.37;
     const d2 = evalCubicDerivative(HERMITE, G, u, 2);
-    const fd = evalCubicDerivative(HERMITE, G, u + h, 1).map((x, d) => (x - evalCubicDerivative(HERMITE, G, u - h, 1)[d]!) / (2 * h));
+    const fd = evalCubicDerivative(HERMITE, G, u + h, 1).map(
+      (x, d) => (x - evalCubicDerivative(HERMITE, G, u - h, 1)[d]!) / (2 * h),
+    );
     d2.forEach((x, d) => expect(Math.abs(x - fd[d]!)).toBeLessThan(CENTRAL_DIFFERENCE));
   });
   it('lerp is exact at the ends', () => {

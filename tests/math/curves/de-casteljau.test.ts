@@ -28,7 +28,8 @@ function bernstein(controls: readonly Point[], u: number): number[] {
   return out;
 }
 
-const gap = (a: readonly number[], b: readonly number[]): number => Math.max(...a.map((x, d) => Math.abs(x - b[d]!)));
+const gap = (a: readonly number[], b: readonly number[]): number =>
+  Math.max(...a.map((x, d) => Math.abs(x - b[d]!)));
 
 describe('deCasteljau', () => {
   it('lands on the Bézier curve of src/math at every u, through levels of 3 and 2 points', () => {
@@ -41,7 +42,12 @@ describe('deCasteljau', () => {
     }
   });
   it('is exact at the ends: every level is a copy of the controls (signed zeros kept)', () => {
-    const Q = [[-0, 1], [2, -0], [3, 4], [5, 6]];
+    const Q = [
+      [-0, 1],
+      [2, -0],
+      [3, 4],
+      [5, 6],
+    ];
     const at0 = deCasteljau(Q, 0);
     const at1 = deCasteljau(Q, 1);
     at0.forEach((level, k) => expect(level).toEqual(Q.slice(0, 4 - k)));
@@ -51,12 +57,18 @@ describe('deCasteljau', () => {
   });
   it('property: every point of every level equals the Bernstein form on its controls, any degree and dimension', () => {
     const coord = fc.double({ min: -100, max: 100, noNaN: true });
-    const config = fc.integer({ min: 1, max: 4 }).chain((dim) => fc.array(fc.array(coord, { minLength: dim, maxLength: dim }), { minLength: 1, maxLength: 9 }));
+    const config = fc
+      .integer({ min: 1, max: 4 })
+      .chain((dim) =>
+        fc.array(fc.array(coord, { minLength: dim, maxLength: dim }), { minLength: 1, maxLength: 9 }),
+      );
     fc.assert(
       fc.property(config, fc.double({ min: 0, max: 1, noNaN: true }), (controls, u) => {
         const scale = Math.max(1, ...controls.flat().map(Math.abs));
         deCasteljau(controls, u).forEach((level, k) =>
-          level.forEach((q, i) => expect(gap(q, bernstein(controls.slice(i, i + k + 1), u))).toBeLessThan(IDENTITY * scale)),
+          level.forEach((q, i) =>
+            expect(gap(q, bernstein(controls.slice(i, i + k + 1), u))).toBeLessThan(IDENTITY * scale),
+          ),
         );
       }),
       { seed: 20261214, numRuns: 300 },
@@ -76,7 +88,11 @@ describe('deCasteljau', () => {
   });
   it('rejects bad input, naming function, argument and rule', () => {
     expect(() => deCasteljau([], 0.5)).toThrow('deCasteljau: needs at least 1 controls, got 0');
-    expect(() => deCasteljau([[0], [0, 1]], 0.5)).toThrow('deCasteljau: controls[1] has dimension 2, expected 1');
-    expect(() => deCasteljauInto(P, 0.5, new Float64Array(19))).toThrow('deCasteljauInto: out needs at least 20 numbers, got 19');
+    expect(() => deCasteljau([[0], [0, 1]], 0.5)).toThrow(
+      'deCasteljau: controls[1] has dimension 2, expected 1',
+    );
+    expect(() => deCasteljauInto(P, 0.5, new Float64Array(19))).toThrow(
+      'deCasteljauInto: out needs at least 20 numbers, got 19',
+    );
   });
 });

@@ -24,30 +24,71 @@ describe('heading', () => {
     }
   });
   it('on a line is constant, the ends included, and 3-D curves use x and y', () => {
-    const line = linearSpline([[0, 0], [3, 4], [6, 8]]);
+    const line = linearSpline([
+      [0, 0],
+      [3, 4],
+      [6, 8],
+    ]);
     for (const u of [0, 0.25, 0.5, 1, -1, 2]) expect(heading(line, u)).toBe(Math.atan2(4, 3));
-    expect(heading(linearSpline([[0, 0, 0], [0, -1, 5]]), 0.5)).toBe(-Math.PI / 2);
+    expect(
+      heading(
+        linearSpline([
+          [0, 0, 0],
+          [0, -1, 5],
+        ]),
+        0.5,
+      ),
+    ).toBe(-Math.PI / 2);
   });
   it('at a cusp (P′ = 0) follows the chord the curve leaves along, from P″', () => {
-    const start = bezierSpline([[0, 0], [0, 0], [1, 1], [2, 0]]); // p1 = p2: P′(0) = 0
+    const start = bezierSpline([
+      [0, 0],
+      [0, 0],
+      [1, 1],
+      [2, 0],
+    ]); // p1 = p2: P′(0) = 0
     const c = start.at(CHORD);
     expect(start.derivative(0)).toEqual([0, 0]);
     // P″(0) = 6(p3 − p1) = (6, 6), P‴ = 6(p4 − 3p3 + 3p2 − p1) = (−6, −18)
-    expect(Math.abs(turn(heading(start, 0), Math.atan2(c[1]!, c[0]!)))).toBeLessThan(chordBound(Math.hypot(6, 6), Math.hypot(6, 18)));
+    expect(Math.abs(turn(heading(start, 0), Math.atan2(c[1]!, c[0]!)))).toBeLessThan(
+      chordBound(Math.hypot(6, 6), Math.hypot(6, 18)),
+    );
     expect(Math.abs(turn(heading(start, 0), Math.PI / 4))).toBeLessThan(IDENTITY);
-    const end = bezierSpline([[0, 0], [1, 1], [2, 0], [2, 0]]); // p3 = p4: P′(1) = 0, arriving along p2 → p4
+    const end = bezierSpline([
+      [0, 0],
+      [1, 1],
+      [2, 0],
+      [2, 0],
+    ]); // p3 = p4: P′(1) = 0, arriving along p2 → p4
     const a = end.at(1 - CHORD);
     // P″(1) = 6(p2 − 2p3 + p4) = (−6, 6), P‴ = 6(p4 − 3p3 + 3p2 − p1) = (−6, 18)
-    expect(Math.abs(turn(heading(end, 1), Math.atan2(0 - a[1]!, 2 - a[0]!)))).toBeLessThan(chordBound(Math.hypot(6, 6), Math.hypot(6, 18)));
+    expect(Math.abs(turn(heading(end, 1), Math.atan2(0 - a[1]!, 2 - a[0]!)))).toBeLessThan(
+      chordBound(Math.hypot(6, 6), Math.hypot(6, 18)),
+    );
     expect(Math.abs(turn(heading(end, 1), -Math.PI / 4))).toBeLessThan(IDENTITY);
   });
   it('a curve standing still returns the fallback (0 unless given), never NaN', () => {
-    const still = linearSpline([[1, 1], [1, 1]]);
+    const still = linearSpline([
+      [1, 1],
+      [1, 1],
+    ]);
     expect(heading(still, 0.5)).toBe(0);
     expect(heading(still, 0.5, 2.5)).toBe(2.5);
-    expect(heading(bezierSpline([[0, 0], [1, 0], [2, 0], [3, 0]]), NaN)).toBe(0);
+    expect(
+      heading(
+        bezierSpline([
+          [0, 0],
+          [1, 0],
+          [2, 0],
+          [3, 0],
+        ]),
+        NaN,
+      ),
+    ).toBe(0);
   });
   it('needs at least two coordinates', () => {
-    expect(() => heading(linearSpline([[0], [1]]), 0.5)).toThrow('heading: curve must have dimension >= 2, got 1');
+    expect(() => heading(linearSpline([[0], [1]]), 0.5)).toThrow(
+      'heading: curve must have dimension >= 2, got 1',
+    );
   });
 });

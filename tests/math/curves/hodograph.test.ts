@@ -9,7 +9,8 @@ const P = [
   [0.7, 0.9],
   [1.5, -0.5],
 ];
-const gap = (a: readonly number[], b: readonly number[]): number => Math.max(...a.map((x, d) => Math.abs(x - b[d]!)));
+const gap = (a: readonly number[], b: readonly number[]): number =>
+  Math.max(...a.map((x, d) => Math.abs(x - b[d]!)));
 
 describe('bezierHodograph', () => {
   it('of one cubic is the quadratic with controls 3(p2 − p1), 3(p3 − p2), 3(p4 − p3)', () => {
@@ -28,13 +29,20 @@ describe('bezierHodograph', () => {
       expect(gap(h.at(u), spline.derivative(u))).toBeLessThan(IDENTITY);
       expect(gap(h.derivative(u), spline.derivative(u, 2))).toBeLessThan(IDENTITY);
       const [b0, b1] = deCasteljau(P, u)[2]!;
-      expect(gap(h.at(u), b1!.map((x, d) => 3 * (x - b0![d]!)))).toBeLessThan(IDENTITY);
+      expect(
+        gap(
+          h.at(u),
+          b1!.map((x, d) => 3 * (x - b0![d]!)),
+        ),
+      ).toBeLessThan(IDENTITY);
     }
   });
   it('property: on random composite splines it matches the one-sided derivatives, jumps included', () => {
     const coord = fc.double({ min: -10, max: 10, noNaN: true });
     const point = fc.array(coord, { minLength: 3, maxLength: 3 });
-    const spline = fc.integer({ min: 1, max: 4 }).chain((n) => fc.array(point, { minLength: 3 * n + 1, maxLength: 3 * n + 1 }));
+    const spline = fc
+      .integer({ min: 1, max: 4 })
+      .chain((n) => fc.array(point, { minLength: 3 * n + 1, maxLength: 3 * n + 1 }));
     fc.assert(
       fc.property(spline, fc.double({ min: 0, max: 1, noNaN: true }), (controls, u) => {
         const s = bezierSpline(controls);
@@ -44,7 +52,9 @@ describe('bezierHodograph', () => {
         for (const side of ['left', 'right'] as const) {
           for (let i = 0; i <= s.segments; i++) {
             const knot = i / s.segments;
-            expect(gap(h.derivativeSided(knot, 0, side), s.derivativeSided(knot, 1, side))).toBeLessThan(IDENTITY * scale);
+            expect(gap(h.derivativeSided(knot, 0, side), s.derivativeSided(knot, 1, side))).toBeLessThan(
+              IDENTITY * scale,
+            );
           }
         }
       }),

@@ -18,7 +18,11 @@ describe('lagrange', () => {
   it('the quadratic through three points, solved by hand', () => {
     // x(u) = a u² + b u + c through (0, 1), (1, 3), (2, 7): c = 1, a + b = 2, 4a + 2b = 6 -> a = 1, b = 1
     const { coefficients, matrix } = lagrangeCoefficients([0, 1, 2], [[1], [3], [7]]);
-    expect(matrix).toEqual([[0, 0, 1], [1, 1, 1], [4, 2, 1]]);
+    expect(matrix).toEqual([
+      [0, 0, 1],
+      [1, 1, 1],
+      [4, 2, 1],
+    ]);
     [1, 1, 1].forEach((v, i) => expect(Math.abs(coefficients[0]![i]! - v)).toBeLessThan(IDENTITY));
     const p = lagrange([0, 1, 2], [[1], [3], [7]]);
     expect(Math.abs(p(0.5)[0]! - 1.75)).toBeLessThan(IDENTITY);
@@ -26,15 +30,26 @@ describe('lagrange', () => {
   });
   it('is exact at the knots (bit for bit) in every dimension', () => {
     const knots = [0.1, 0.35, 0.6, 0.9];
-    const values = [[0.3, -1], [0.7, 2], [1e-17, 0.1], [5, 4]];
+    const values = [
+      [0.3, -1],
+      [0.7, 2],
+      [1e-17, 0.1],
+      [5, 4],
+    ];
     const p = lagrange(knots, values);
     knots.forEach((x, i) => expect(p(x)).toEqual(values[i]));
-    expect(vandermonde([2, 3])).toEqual([[2, 1], [3, 1]]);
+    expect(vandermonde([2, 3])).toEqual([
+      [2, 1],
+      [3, 1],
+    ]);
   });
   it('Runge: error grows with degree P2 → P8 with equally spaced knots, a spline stays close', () => {
     const errors = [2, 4, 6, 8].map((deg) => {
       const knots = Array.from({ length: deg + 1 }, (_, i) => -1 + (2 * i) / deg);
-      const p = lagrange(knots, knots.map((x) => [runge(x)]));
+      const p = lagrange(
+        knots,
+        knots.map((x) => [runge(x)]),
+      );
       return maxError((x) => p(x)[0]!);
     });
     // Measured: P2 0.646, P4 0.438, P6 0.617, P8 1.045. The error is not monotone from P2 to P4 (P2
@@ -55,7 +70,12 @@ describe('lagrange', () => {
     expect(e).toBeLessThan(errors[3]! / 10);
   });
   it('lagrangeCurve passes through points at u = i/(m − 1), one segment, exact derivatives', () => {
-    const pts = [[0, 0], [1, 2], [3, 1], [4, 4]];
+    const pts = [
+      [0, 0],
+      [1, 2],
+      [3, 1],
+      [4, 4],
+    ];
     const c = lagrangeCurve(pts);
     expect(c.segments).toBe(1);
     pts.forEach((p, i) => expect(c.at(i / 3)).toEqual(p));
@@ -63,7 +83,9 @@ describe('lagrange', () => {
     const { coefficients } = lagrangeCoefficients(c.knots, pts);
     const u = 0.37;
     const [a, b, cc] = coefficients[0]! as [number, number, number, number];
-    expect(Math.abs(c.derivative(u, 1)[0]! - (3 * a * u * u + 2 * b * u + cc))).toBeLessThan(POWER_FORM_DERIVATIVE[1]!);
+    expect(Math.abs(c.derivative(u, 1)[0]! - (3 * a * u * u + 2 * b * u + cc))).toBeLessThan(
+      POWER_FORM_DERIVATIVE[1]!,
+    );
     expect(Math.abs(c.derivative(u, 2)[0]! - (6 * a * u + 2 * b))).toBeLessThan(POWER_FORM_DERIVATIVE[2]!);
     expect(Math.abs(c.derivative(u, 3)[0]! - 6 * a)).toBeLessThan(POWER_FORM_DERIVATIVE[3]!);
     expect(c.derivative(u, 4)).toEqual([0, 0]);
@@ -85,7 +107,9 @@ describe('lagrange', () => {
   it('rejects bad input', () => {
     expect(() => lagrange([0, 1, NaN], [[0], [1], [2]])).toThrow('lagrange: knots[2] is not finite');
     expect(() => lagrange([0, 1, 0], [[0], [1], [2]])).toThrow('lagrange: knots[0] and knots[2] are equal');
-    expect(() => lagrange([0, 1], [[0]])).toThrow('lagrange: needs one value per knot, got 1 values for 2 knots');
+    expect(() => lagrange([0, 1], [[0]])).toThrow(
+      'lagrange: needs one value per knot, got 1 values for 2 knots',
+    );
     expect(() => lagrange([0, 1], [[0], [1, 2]])).toThrow('lagrange: values[1] has dimension 2, expected 1');
     expect(() => lagrange([0, 1], [[0], [1]])(NaN)).toThrow('lagrange: x must be finite');
     expect(() => lagrangeCurve([[1]])).toThrow('lagrangeCurve: needs at least 2 points, got 1');
@@ -94,9 +118,16 @@ describe('lagrange', () => {
 
 describe('barycentricEvalInto', () => {
   it('gives exactly what barycentricEval gives, into any buffer, and the knot values exactly at knots', async () => {
-    const { barycentricEval, barycentricEvalInto, barycentricWeights } = await import('../../../src/math/curves/lagrange');
+    const { barycentricEval, barycentricEvalInto, barycentricWeights } =
+      await import('../../../src/math/curves/lagrange');
     const knots = [0, 0.2, 0.5, 0.7, 1];
-    const values = [[1, -2, 3], [0.5, 0.25, -1], [-3, 4, 0.125], [2, 2, 2], [0, -1, 7]];
+    const values = [
+      [1, -2, 3],
+      [0.5, 0.25, -1],
+      [-3, 4, 0.125],
+      [2, 2, 2],
+      [0, -1, 7],
+    ];
     const w = barycentricWeights(knots);
     const out = new Float64Array(5);
     let seed = 7;
@@ -106,6 +137,8 @@ describe('barycentricEvalInto', () => {
       barycentricEvalInto(knots, w, values, x, out, 2);
       expect([...out.subarray(2)]).toEqual(barycentricEval(knots, w, values, x));
     }
-    knots.forEach((k, i) => expect([...barycentricEvalInto(knots, w, values, k, new Float64Array(3))]).toEqual(values[i]));
+    knots.forEach((k, i) =>
+      expect([...barycentricEvalInto(knots, w, values, k, new Float64Array(3))]).toEqual(values[i]),
+    );
   });
 });

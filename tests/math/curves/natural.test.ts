@@ -14,7 +14,14 @@ import {
 import type { Point } from '../../../src/math';
 import { IDENTITY } from '../tolerances';
 
-const pts: Point[] = [[0, 0], [1, 2], [3, 1], [4, 4], [6, 3], [7, 0]];
+const pts: Point[] = [
+  [0, 0],
+  [1, 2],
+  [3, 1],
+  [4, 4],
+  [6, 3],
+  [7, 0],
+];
 
 describe('naturalSpline', () => {
   it('passes exactly through the points', () => {
@@ -24,7 +31,8 @@ describe('naturalSpline', () => {
   it('is C2 at every joint with P″ = 0 at both ends', () => {
     const c = naturalSpline(pts);
     for (let i = 1; i < pts.length - 1; i++) expect(continuityAt(c, i / (pts.length - 1)).k).toBe(2);
-    for (const v of [...c.derivative(0, 2), ...c.derivative(1, 2)]) expect(Math.abs(v)).toBeLessThan(IDENTITY);
+    for (const v of [...c.derivative(0, 2), ...c.derivative(1, 2)])
+      expect(Math.abs(v)).toBeLessThan(IDENTITY);
   });
   it('has less bending energy than the Catmull-Rom spline through the same points', () => {
     expect(bendingEnergy(naturalSpline(pts))).toBeLessThan(bendingEnergy(catmullRomSpline(pts)));
@@ -35,7 +43,10 @@ describe('naturalSpline', () => {
     expect(bendingEnergy(naturalSpline([[0], [1]]))).toBe(0);
   });
   it('two points give the straight line', () => {
-    const c = naturalSpline([[0, 0], [2, 2]]);
+    const c = naturalSpline([
+      [0, 0],
+      [2, 2],
+    ]);
     expect(c.at(0.25)).toEqual([0.5, 0.5]);
   });
   it('rejects bad input', () => {
@@ -50,13 +61,19 @@ describe('naturalSpline', () => {
 function splineInX(xs: readonly number[], ys: readonly number[]): (x: number) => number {
   const n = xs.length - 1;
   const h = (xs[n]! - xs[0]!) / n;
-  const A = xs.map((_, i) => xs.map((_, j) => (i === 0 || i === n ? (i === j ? 1 : 0) : i === j ? 4 : Math.abs(i - j) === 1 ? 1 : 0)));
+  const A = xs.map((_, i) =>
+    xs.map((_, j) => (i === 0 || i === n ? (i === j ? 1 : 0) : i === j ? 4 : Math.abs(i - j) === 1 ? 1 : 0)),
+  );
   const b = ys.map((y, i) => [i === 0 || i === n ? 0 : (6 * (ys[i + 1]! - 2 * y + ys[i - 1]!)) / (h * h)]);
   const M = solveLinear(A, b, 'test').map((r) => r[0]!);
   return (x) => {
     const i = Math.min(n - 1, Math.max(0, Math.floor((x - xs[0]!) / h)));
     const [a, c] = [xs[i + 1]! - x, x - xs[i]!];
-    return (M[i]! * a ** 3 + M[i + 1]! * c ** 3) / (6 * h) + (ys[i]! / h - (M[i]! * h) / 6) * a + (ys[i + 1]! / h - (M[i + 1]! * h) / 6) * c;
+    return (
+      (M[i]! * a ** 3 + M[i + 1]! * c ** 3) / (6 * h) +
+      (ys[i]! / h - (M[i]! * h) / 6) * a +
+      (ys[i + 1]! / h - (M[i + 1]! * h) / 6) * c
+    );
   };
 }
 
@@ -79,8 +96,14 @@ describe('naturalSplineGraph', () => {
     const g = naturalSplineGraph([0, 1, 2], [0, 1, 0]);
     expect(g(-5)).toBe(0);
     expect(g(9)).toBe(0);
-    expect(() => naturalSplineGraph([0, 1, 3], [0, 1, 0])).toThrow('naturalSplineGraph: xs must be equally spaced, xs[1] = 1 is not');
-    expect(() => naturalSplineGraph([0, 1], [0])).toThrow('naturalSplineGraph: needs one y per x, got 1 ys for 2 xs');
-    expect(() => naturalSplineGraph([1, 0], [0, 1])).toThrow('naturalSplineGraph: xs must increase, got x0 = 1 and xn = 0');
+    expect(() => naturalSplineGraph([0, 1, 3], [0, 1, 0])).toThrow(
+      'naturalSplineGraph: xs must be equally spaced, xs[1] = 1 is not',
+    );
+    expect(() => naturalSplineGraph([0, 1], [0])).toThrow(
+      'naturalSplineGraph: needs one y per x, got 1 ys for 2 xs',
+    );
+    expect(() => naturalSplineGraph([1, 0], [0, 1])).toThrow(
+      'naturalSplineGraph: xs must increase, got x0 = 1 and xn = 0',
+    );
   });
 });

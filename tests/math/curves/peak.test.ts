@@ -19,14 +19,24 @@ describe('highestPoint', () => {
     expect(value).toBeCloseTo(c.at(root)[1]!, 12);
   });
   it('returns an end when the curve rises to it', () => {
-    const r = highestPoint(linearSpline([
-      [0, 0],
-      [1, 2],
-    ]));
+    const r = highestPoint(
+      linearSpline([
+        [0, 0],
+        [1, 2],
+      ]),
+    );
     expect(r.u).toBe(1);
     expect(r.value).toBe(2);
   });
   it('rejects a coordinate the curve lacks', () => {
-    expect(() => highestPoint(linearSpline([[0, 0], [1, 1]]), 2)).toThrow(/highestPoint: coordinate 2/);
+    expect(() =>
+      highestPoint(
+        linearSpline([
+          [0, 0],
+          [1, 1],
+        ]),
+        2,
+      ),
+    ).toThrow(/highestPoint: coordinate 2/);
   });
 });

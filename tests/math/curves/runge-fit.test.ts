@@ -27,7 +27,14 @@ describe('rungeFit', () => {
   });
 
   it('bellRegion splits |x| at 0.1 and 0.6 (f(0.6) = 0.1)', () => {
-    expect([0, -0.05, 0.1, 0.59, -0.6, 1].map(bellRegion)).toEqual(['peak', 'peak', 'flank', 'flank', 'ends', 'ends']);
+    expect([0, -0.05, 0.1, 0.59, -0.6, 1].map(bellRegion)).toEqual([
+      'peak',
+      'peak',
+      'flank',
+      'flank',
+      'ends',
+      'ends',
+    ]);
     expect(() => bellRegion(NaN)).toThrow(/bellRegion: x/);
   });
 });

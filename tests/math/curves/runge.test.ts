@@ -5,7 +5,8 @@ import { IDENTITY, SAMPLING } from '../tolerances';
 /** Independent interpolant: Newton's divided differences (not the barycentric form of src/math). */
 function newton(xs: readonly number[]): (x: number) => number {
   const c = xs.map(runge);
-  for (let k = 1; k < xs.length; k++) for (let i = xs.length - 1; i >= k; i--) c[i] = (c[i]! - c[i - 1]!) / (xs[i]! - xs[i - k]!);
+  for (let k = 1; k < xs.length; k++)
+    for (let i = xs.length - 1; i >= k; i--) c[i] = (c[i]! - c[i - 1]!) / (xs[i]! - xs[i - k]!);
   return (x) => c.reduceRight((v, ci, i) => (i === c.length - 1 ? ci : v * (x - xs[i]!) + ci), 0);
 }
 
@@ -61,7 +62,10 @@ describe("Runge's example", () => {
   it('largestError finds the P8 and P10 maxima near the ends (the slide: 1.045 near x = ±0.92)', () => {
     for (const n of [8, 10]) {
       const knots = equallySpaced(n);
-      const P = lagrange(knots, knots.map((x) => [runge(x)]));
+      const P = lagrange(
+        knots,
+        knots.map((x) => [runge(x)]),
+      );
       const e = largestError(runge, (x) => P(x)[0]!);
       const reference = interpolantError(n);
       expect(e.error).toBeLessThanOrEqual(reference + IDENTITY);
@@ -74,6 +78,8 @@ describe("Runge's example", () => {
   it('rejects bad input, naming function, argument and rule', () => {
     expect(() => equallySpaced(0)).toThrow('equallySpaced: n must be an integer >= 1, got 0');
     expect(() => equallySpaced(4, 1, -1)).toThrow('equallySpaced: a must be <= b, got a = 1 > b = -1');
-    expect(() => largestError(runge, runge, 0)).toThrow('largestError: samples must be an integer >= 1, got 0');
+    expect(() => largestError(runge, runge, 0)).toThrow(
+      'largestError: samples must be an integer >= 1, got 0',
+    );
   });
 });

@@ -36,7 +36,7 @@ describe('acceleration jumps', () => {
     const e = sineLinearEase(0.25, 0.7);
     const j = accelerationJumps(e);
     expect(j.map((x) => x.t)).toEqual([0, 1]);
-    expect(Math.abs(e.f - 0.800140)).toBeLessThan(1e-6);
+    expect(Math.abs(e.f - 0.80014)).toBeLessThan(1e-6);
     expect(Math.abs(j[0]!.after - Math.PI / (2 * 0.25 * e.f))).toBeLessThan(IDENTITY);
     expect(Math.abs(j[1]!.before + Math.PI / (2 * 0.3 * e.f))).toBeLessThan(IDENTITY);
     for (const k of [0.25, 0.7]) {
@@ -73,17 +73,21 @@ describe('acceleration jumps', () => {
   });
   it('every listed jump agrees with the profile either side of it (seeded)', () => {
     fc.assert(
-      fc.property(fc.double({ min: 0.05, max: 0.95, noNaN: true }), fc.double({ min: 0.05, max: 0.95, noNaN: true }), (a, b) => {
-        const [t1, t2] = a <= b ? [a, b] : [b, a];
-        if (t2 - t1 < 1e-3 && t2 !== t1) return;
-        for (const p of [parabolicEase(t1, t2), sineLinearEase(t1, t2)]) {
-          for (const j of accelerationJumps(p)) {
-            const [l, r] = sides(p, j.t);
-            expect(Math.abs(l - j.before)).toBeLessThan(1e-6 * (1 + Math.abs(j.before)) * 1e2);
-            expect(Math.abs(r - j.after)).toBeLessThan(1e-6 * (1 + Math.abs(j.after)) * 1e2);
+      fc.property(
+        fc.double({ min: 0.05, max: 0.95, noNaN: true }),
+        fc.double({ min: 0.05, max: 0.95, noNaN: true }),
+        (a, b) => {
+          const [t1, t2] = a <= b ? [a, b] : [b, a];
+          if (t2 - t1 < 1e-3 && t2 !== t1) return;
+          for (const p of [parabolicEase(t1, t2), sineLinearEase(t1, t2)]) {
+            for (const j of accelerationJumps(p)) {
+              const [l, r] = sides(p, j.t);
+              expect(Math.abs(l - j.before)).toBeLessThan(1e-6 * (1 + Math.abs(j.before)) * 1e2);
+              expect(Math.abs(r - j.after)).toBeLessThan(1e-6 * (1 + Math.abs(j.after)) * 1e2);
+            }
           }
-        }
-      }),
+        },
+      ),
       { seed: 17, numRuns: 200 },
     );
   });
@@ -119,7 +123,8 @@ describe('comparing two eases', () => {
     const e = parabolicEase(0.3, 0.7);
     const { t, gap } = largestGap(sineEase, e);
     let scan = 0;
-    for (let i = 0; i <= 100000; i++) scan = Math.max(scan, Math.abs(sineEase.distance(i / 1e5) - e.distance(i / 1e5)));
+    for (let i = 0; i <= 100000; i++)
+      scan = Math.max(scan, Math.abs(sineEase.distance(i / 1e5) - e.distance(i / 1e5)));
     expect(Math.abs(gap)).toBeGreaterThanOrEqual(scan - 1e-12);
     expect(Math.abs(gap) - scan).toBeLessThan(1e-9);
     expect(Math.abs(gap - (sineEase.distance(t) - e.distance(t)))).toBe(0);
@@ -153,21 +158,27 @@ describe('the designer: a monotone cubic with pinned ends and its kinks', () => 
       // v itself is continuous at a knot (C¹): only its slope jumps.
       expect(Math.abs(e.velocity(k.t - 1e-9) - e.velocity(k.t + 1e-9))).toBeLessThan(CONTINUITY * 100);
     }
-    expect(e.peakAcceleration).toBeGreaterThanOrEqual(Math.max(...e.kinks.map((k) => Math.max(Math.abs(k.before), Math.abs(k.after)))));
+    expect(e.peakAcceleration).toBeGreaterThanOrEqual(
+      Math.max(...e.kinks.map((k) => Math.max(Math.abs(k.before), Math.abs(k.after)))),
+    );
     // accelerationJumps lists the kinks between the ends.
     expect(accelerationJumps(e).map((j) => j.t)).toEqual([0, 0.3, 0.55, 0.8, 1]);
   });
   it('monotone for any pinned end velocity (seeded)', () => {
     fc.assert(
-      fc.property(fc.double({ min: 0, max: 5, noNaN: true }), fc.double({ min: 0, max: 5, noNaN: true }), (v0, v1) => {
-        const e = monotoneSpeedCurve(pts, { startVelocity: v0, endVelocity: v1 });
-        let prev = 0;
-        for (let i = 0; i <= 400; i++) {
-          const d = e.distance(i / 400);
-          expect(d).toBeGreaterThanOrEqual(prev - 1e-12);
-          prev = d;
-        }
-      }),
+      fc.property(
+        fc.double({ min: 0, max: 5, noNaN: true }),
+        fc.double({ min: 0, max: 5, noNaN: true }),
+        (v0, v1) => {
+          const e = monotoneSpeedCurve(pts, { startVelocity: v0, endVelocity: v1 });
+          let prev = 0;
+          for (let i = 0; i <= 400; i++) {
+            const d = e.distance(i / 400);
+            expect(d).toBeGreaterThanOrEqual(prev - 1e-12);
+            prev = d;
+          }
+        },
+      ),
       { seed: 4187, numRuns: 40 },
     );
   });

@@ -22,8 +22,12 @@ describe('speed-curve presets', () => {
       expect(e.distance(0)).toBe(0);
       expect(e.distance(1)).toBe(1);
       for (const t of [0.13, 0.37, 0.61, 0.89]) {
-        expect(Math.abs((e.distance(t + h) - e.distance(t - h)) / (2 * h) - e.velocity(t))).toBeLessThan(CENTRAL_DIFFERENCE * 1e3);
-        expect(Math.abs((e.velocity(t + h) - e.velocity(t - h)) / (2 * h) - e.acceleration(t))).toBeLessThan(CENTRAL_DIFFERENCE * 1e3);
+        expect(Math.abs((e.distance(t + h) - e.distance(t - h)) / (2 * h) - e.velocity(t))).toBeLessThan(
+          CENTRAL_DIFFERENCE * 1e3,
+        );
+        expect(Math.abs((e.velocity(t + h) - e.velocity(t - h)) / (2 * h) - e.acceleration(t))).toBeLessThan(
+          CENTRAL_DIFFERENCE * 1e3,
+        );
       }
       if (p.startsAtRest) expect(Math.abs(e.velocity(0))).toBeLessThan(IDENTITY);
       else expect(e.velocity(0)).toBeGreaterThan(0.5);

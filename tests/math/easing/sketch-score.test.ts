@@ -25,11 +25,17 @@ function midpointRms(pts: readonly (readonly number[])[], f: (t: number) => numb
 describe('sketchScore: a sketch of v(t) against the sine ease’s v = π/2 sin(πt)', () => {
   it('a flat sketch v = c scores sqrt(c² − 2c + π²/8) exactly (∫ sin = 2/π, ∫ sin² = 1/2)', () => {
     for (const c of [0, 1, Math.PI / 2, 1.8]) {
-      const r = sketchScore(T.map((t) => [t, c]), v);
+      const r = sketchScore(
+        T.map((t) => [t, c]),
+        v,
+      );
       expect(Math.abs(r.rms - Math.sqrt(c * c - 2 * c + (Math.PI * Math.PI) / 8))).toBeLessThan(IDENTITY);
     }
     // v = 0: the largest error is the peak π/2 at t = 0.5
-    const zero = sketchScore(T.map((t) => [t, 0]), v);
+    const zero = sketchScore(
+      T.map((t) => [t, 0]),
+      v,
+    );
     expect(zero.max).toBeCloseTo(Math.PI / 2, 12);
     expect(zero.at).toBe(0.5);
   });
@@ -42,16 +48,35 @@ describe('sketchScore: a sketch of v(t) against the sine ease’s v = π/2 sin(�
   });
   it('any sketch (seeded): the same as the midpoint rule', () => {
     fc.assert(
-      fc.property(fc.array(fc.double({ min: 0, max: 1.8, noNaN: true }), { minLength: 5, maxLength: 5 }), (ys) => {
-        const pts = T.map((t, i) => [t, ys[i]!]);
-        expect(Math.abs(sketchScore(pts, v).rms - midpointRms(pts, v))).toBeLessThan(1e-9);
-      }),
+      fc.property(
+        fc.array(fc.double({ min: 0, max: 1.8, noNaN: true }), { minLength: 5, maxLength: 5 }),
+        (ys) => {
+          const pts = T.map((t, i) => [t, ys[i]!]);
+          expect(Math.abs(sketchScore(pts, v).rms - midpointRms(pts, v))).toBeLessThan(1e-9);
+        },
+      ),
       { seed: 17, numRuns: 20 },
     );
   });
   it('bad input is a RangeError naming the rule', () => {
     expect(() => sketchScore([[0, 1]], v)).toThrow(/at least 2/);
-    expect(() => sketchScore([[0, 1], [0, 2]], v)).toThrow(/t increasing/);
-    expect(() => sketchScore([[0, 1], [1, NaN]], v)).toThrow(/points\[1\]\[1\]/);
+    expect(() =>
+      sketchScore(
+        [
+          [0, 1],
+          [0, 2],
+        ],
+        v,
+      ),
+    ).toThrow(/t increasing/);
+    expect(() =>
+      sketchScore(
+        [
+          [0, 1],
+          [1, NaN],
+        ],
+        v,
+      ),
+    ).toThrow(/points\[1\]\[1\]/);
   });
 });

@@ -1,7 +1,20 @@
 import { describe, expect, it } from 'vitest';
-import { arcLength, catmullRomSpline, constantSpeed, linearSpline, moveAlong, sineEase } from '../../../src/math';
+import {
+  arcLength,
+  catmullRomSpline,
+  constantSpeed,
+  linearSpline,
+  moveAlong,
+  sineEase,
+} from '../../../src/math';
 import { BENCH_POINTS, spacingErrors } from '../spacing';
-import { IDENTITY, PRECISE_ARC_LENGTH, PRECISE_POSITION, PRECISE_SPACING, TABLE_SPACING } from '../tolerances';
+import {
+  IDENTITY,
+  PRECISE_ARC_LENGTH,
+  PRECISE_POSITION,
+  PRECISE_SPACING,
+  TABLE_SPACING,
+} from '../tolerances';
 
 describe('moveAlong', () => {
   const curve = catmullRomSpline(BENCH_POINTS);
@@ -30,14 +43,27 @@ describe('moveAlong', () => {
     expect(table.spacing).toBeLessThan(TABLE_SPACING);
     expect(precise.spacing).toBeLessThan(PRECISE_SPACING);
     expect(precise.position).toBeLessThan(PRECISE_POSITION);
-    expect(Math.abs(moveAlong(curve, constantSpeed, { method: 'precise' }).length - arcLength(curve))).toBeLessThan(PRECISE_ARC_LENGTH * arcLength(curve));
+    expect(
+      Math.abs(moveAlong(curve, constantSpeed, { method: 'precise' }).length - arcLength(curve)),
+    ).toBeLessThan(PRECISE_ARC_LENGTH * arcLength(curve));
   });
   it('zero-length paths stay put, finite', () => {
-    const m = moveAlong(linearSpline([[2, 2], [2, 2]]), sineEase, { method: 'precise' });
+    const m = moveAlong(
+      linearSpline([
+        [2, 2],
+        [2, 2],
+      ]),
+      sineEase,
+      { method: 'precise' },
+    );
     expect(m(0.5)).toEqual([2, 2]);
   });
   it('rejects bad input', () => {
-    expect(() => moveAlong(curve, constantSpeed, { samples: 0 })).toThrow('moveAlong: options.samples must be an integer >= 1, got 0');
-    expect(() => moveAlong(curve, constantSpeed, { method: 'fast' as never })).toThrow("moveAlong: options.method must be 'table' or 'precise'");
+    expect(() => moveAlong(curve, constantSpeed, { samples: 0 })).toThrow(
+      'moveAlong: options.samples must be an integer >= 1, got 0',
+    );
+    expect(() => moveAlong(curve, constantSpeed, { method: 'fast' as never })).toThrow(
+      "moveAlong: options.method must be 'table' or 'precise'",
+    );
   });
 });

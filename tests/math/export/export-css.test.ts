@@ -16,13 +16,25 @@ const PROFILES: [string, SpeedProfile][] = [
   ['sine', sineEase],
   ['sine + linear', sineLinearEase(0.25, 0.7)],
   ['parabolic', parabolicEase(0.3, 0.7)],
-  ['designer', monotoneSpeedCurve([[0.3, 0.08], [0.55, 0.55], [0.8, 0.85]])],
+  [
+    'designer',
+    monotoneSpeedCurve([
+      [0.3, 0.08],
+      [0.55, 0.55],
+      [0.8, 0.85],
+    ]),
+  ],
 ];
 
 /** Parse linear(): an independent evaluator of the CSS syntax (stops with optional percentages). */
 function evalLinear(css: string, t: number): number {
-  const parts = css.slice('linear('.length, -1).split(',').map((s) => s.trim().split(/\s+/));
-  const pts = parts.map(([v, p], i) => [p ? parseFloat(p) / 100 : i === 0 ? 0 : 1, parseFloat(v!)] as [number, number]);
+  const parts = css
+    .slice('linear('.length, -1)
+    .split(',')
+    .map((s) => s.trim().split(/\s+/));
+  const pts = parts.map(
+    ([v, p], i) => [p ? parseFloat(p) / 100 : i === 0 ? 0 : 1, parseFloat(v!)] as [number, number],
+  );
   for (let i = 1; i < pts.length; i++) {
     const [a, b] = [pts[i - 1]!, pts[i]!];
     if (t <= b[0]) return a[1] + ((t - a[0]) / (b[0] - a[0] || 1)) * (b[1] - a[1]);
@@ -36,7 +48,8 @@ describe('cssLinear', () => {
       const r = cssLinear(p);
       expect(r.css).toMatch(/^linear\(0, .*1\)$|^linear\(0, 1\)$/);
       let worst = 0;
-      for (let i = 0; i <= 10000; i++) worst = Math.max(worst, Math.abs(evalLinear(r.css, i / 10000) - p.distance(i / 10000)));
+      for (let i = 0; i <= 10000; i++)
+        worst = Math.max(worst, Math.abs(evalLinear(r.css, i / 10000) - p.distance(i / 10000)));
       expect(worst).toBeLessThanOrEqual(1e-3);
       expect(r.maxError).toBeLessThanOrEqual(1e-3);
       expect(r.css).not.toMatch(/e-|NaN/);
@@ -51,7 +64,8 @@ describe('cssLinear', () => {
 
 describe('cubicBezierAt', () => {
   it('is the identity for the linear control points and exact at the ends', () => {
-    for (const x of [0, 0.1, 0.37, 0.5, 0.9, 1]) expect(cubicBezierAt(1 / 3, 1 / 3, 2 / 3, 2 / 3, x)).toBeCloseTo(x, 10);
+    for (const x of [0, 0.1, 0.37, 0.5, 0.9, 1])
+      expect(cubicBezierAt(1 / 3, 1 / 3, 2 / 3, 2 / 3, x)).toBeCloseTo(x, 10);
     expect(cubicBezierAt(0.42, 0, 0.58, 1, 0.5)).toBeCloseTo(0.5, 10);
   });
 });
@@ -63,7 +77,11 @@ describe('cubicBezierFit', () => {
     expect(r.css).toMatch(/^cubic-bezier\(/);
     // the stated error is the real one, at 10001 t
     let worst = 0;
-    for (let i = 0; i <= 10000; i++) worst = Math.max(worst, Math.abs(cubicBezierAt(...r.controls, i / 10000) - sineEase.distance(i / 10000)));
+    for (let i = 0; i <= 10000; i++)
+      worst = Math.max(
+        worst,
+        Math.abs(cubicBezierAt(...r.controls, i / 10000) - sineEase.distance(i / 10000)),
+      );
     expect(Math.abs(worst - r.maxError)).toBeLessThan(1e-4);
   });
   it('fits constant speed exactly', () => {

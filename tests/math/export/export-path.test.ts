@@ -25,8 +25,31 @@ const pts = [
 const CURVES: [string, PiecewiseCubic][] = [
   ['Catmull-Rom s = 0.5', catmullRomSpline(pts, { tension: 0.5 })],
   ['Catmull-Rom s = 0.2', catmullRomSpline(pts, { tension: 0.2 })],
-  ['Hermite', hermiteSpline([[-1.6, -0.7], [1.6, 0.6]], [[1.5, 3.6], [2.1, -2.7]])],
-  ['Bézier', bezierSpline([[-1.8, -0.6], [-1.5, 0.5], [-0.6, 0.7], [0, 0], [0.6, -0.7], [1.3, -0.6], [1.8, 0.5]])],
+  [
+    'Hermite',
+    hermiteSpline(
+      [
+        [-1.6, -0.7],
+        [1.6, 0.6],
+      ],
+      [
+        [1.5, 3.6],
+        [2.1, -2.7],
+      ],
+    ),
+  ],
+  [
+    'Bézier',
+    bezierSpline([
+      [-1.8, -0.6],
+      [-1.5, 0.5],
+      [-0.6, 0.7],
+      [0, 0],
+      [0.6, -0.7],
+      [1.3, -0.6],
+      [1.8, 0.5],
+    ]),
+  ],
 ];
 
 /** The code an author pastes, run against the real three.js. */
@@ -37,7 +60,9 @@ function run<T>(code: string): T {
 describe('HERMITE_TO_BEZIER', () => {
   it('inverts the lecture’s BEZIER_TO_HERMITE', () => {
     const m = multiply4(HERMITE_TO_BEZIER, BEZIER_TO_HERMITE);
-    m.forEach((row, i) => row.forEach((x, j) => expect(Math.abs(x - (i === j ? 1 : 0))).toBeLessThan(IDENTITY)));
+    m.forEach((row, i) =>
+      row.forEach((x, j) => expect(Math.abs(x - (i === j ? 1 : 0))).toBeLessThan(IDENTITY)),
+    );
   });
 });
 
@@ -87,6 +112,13 @@ describe('svgPathData', () => {
     const d = svgPathData(CURVES[3]![1], { digits: 3 });
     expect(d).toBe('M -1.8 0.6 C -1.5 -0.5, -0.6 -0.7, 0 0 C 0.6 0.7, 1.3 0.6, 1.8 -0.5');
     expect(svgPathData(CURVES[3]![1], { flipY: false, digits: 1 }).startsWith('M -1.8 -0.6')).toBe(true);
-    expect(() => svgPathData(catmullRomSpline([[0, 0, 0], [1, 1, 1]]))).toThrow(/2-D/);
+    expect(() =>
+      svgPathData(
+        catmullRomSpline([
+          [0, 0, 0],
+          [1, 1, 1],
+        ]),
+      ),
+    ).toThrow(/2-D/);
   });
 });

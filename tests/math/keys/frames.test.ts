@@ -13,7 +13,13 @@ describe('keyframeSchedule', () => {
   });
 
   it('a key frame lands exactly on its key of a spline through the keys', () => {
-    const keys = [[-1.6, -0.45], [-0.8, 0.55], [0, -0.25], [0.8, 0.6], [1.6, -0.35]];
+    const keys = [
+      [-1.6, -0.45],
+      [-0.8, 0.55],
+      [0, -0.25],
+      [0.8, 0.6],
+      [1.6, -0.35],
+    ];
     const c = catmullRomSpline(keys);
     keyframeSchedule(5, 4)
       .filter((x) => x.key)
@@ -21,7 +27,11 @@ describe('keyframeSchedule', () => {
   });
 
   it('no in-betweens: every frame is a key', () => {
-    expect(keyframeSchedule(3, 0).map((x) => [x.u, x.key])).toEqual([[0, true], [0.5, true], [1, true]]);
+    expect(keyframeSchedule(3, 0).map((x) => [x.u, x.key])).toEqual([
+      [0, true],
+      [0.5, true],
+      [1, true],
+    ]);
   });
 
   it('rejects too few keys or a fractional count, naming the argument', () => {

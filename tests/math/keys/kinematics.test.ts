@@ -4,12 +4,25 @@ import { forwardKinematics, forwardKinematicsInto } from '../../../src/math';
 import { FLOAT32, IDENTITY } from '../tolerances';
 
 type M3 = number[][];
-const mul = (a: M3, b: M3): M3 => a.map((row) => b[0]!.map((_, j) => row.reduce((s, x, k) => s + x * b[k]![j]!, 0)));
-const rotation = (t: number): M3 => [[Math.cos(t), -Math.sin(t), 0], [Math.sin(t), Math.cos(t), 0], [0, 0, 1]];
-const translation = (x: number, y: number): M3 => [[1, 0, x], [0, 1, y], [0, 0, 1]];
+const mul = (a: M3, b: M3): M3 =>
+  a.map((row) => b[0]!.map((_, j) => row.reduce((s, x, k) => s + x * b[k]![j]!, 0)));
+const rotation = (t: number): M3 => [
+  [Math.cos(t), -Math.sin(t), 0],
+  [Math.sin(t), Math.cos(t), 0],
+  [0, 0, 1],
+];
+const translation = (x: number, y: number): M3 => [
+  [1, 0, x],
+  [0, 1, y],
+  [0, 0, 1],
+];
 
 /** Independent reference: the chain as a product of homogeneous 2-D transforms T(root) R(θ1) T(l1, 0) R(θ2) … */
-function byMatrices(root: readonly number[], angles: readonly number[], bones: readonly number[]): number[][] {
+function byMatrices(
+  root: readonly number[],
+  angles: readonly number[],
+  bones: readonly number[],
+): number[][] {
   let m = translation(root[0]!, root[1]!);
   const out = [[m[0]![2]!, m[1]![2]!]];
   bones.forEach((l, j) => {
@@ -19,7 +32,8 @@ function byMatrices(root: readonly number[], angles: readonly number[], bones: r
   return out;
 }
 
-const gap = (a: number[][], b: number[][]): number => Math.max(...a.flatMap((p, k) => p.map((x, d) => Math.abs(x - b[k]![d]!))));
+const gap = (a: number[][], b: number[][]): number =>
+  Math.max(...a.flatMap((p, k) => p.map((x, d) => Math.abs(x - b[k]![d]!))));
 
 describe('forwardKinematics', () => {
   it('a straight chain reaches the sum of the lengths along its first angle', () => {
@@ -34,9 +48,21 @@ describe('forwardKinematics', () => {
   });
   it('a 90° elbow: the forearm turns left of the upper arm', () => {
     const j = forwardKinematics([0, 0], [0, Math.PI / 2], [2, 1]);
-    expect(gap(j, [[0, 0], [2, 0], [2, 1]])).toBeLessThan(IDENTITY);
+    expect(
+      gap(j, [
+        [0, 0],
+        [2, 0],
+        [2, 1],
+      ]),
+    ).toBeLessThan(IDENTITY);
     const down = forwardKinematics([1, 1], [Math.PI / 2, -Math.PI / 2], [1, 3]);
-    expect(gap(down, [[1, 1], [1, 2], [4, 2]])).toBeLessThan(IDENTITY);
+    expect(
+      gap(down, [
+        [1, 1],
+        [1, 2],
+        [4, 2],
+      ]),
+    ).toBeLessThan(IDENTITY);
   });
   it('property: equals the product of 2-D rotation and translation matrices', () => {
     const angle = fc.double({ min: -2 * Math.PI, max: 2 * Math.PI, noNaN: true });
@@ -47,7 +73,9 @@ describe('forwardKinematics', () => {
       fc.property(fc.tuple(coord, coord), chain, (root, links) => {
         const angles = links.map(([a]) => a);
         const bones = links.map(([, l]) => l);
-        expect(gap(forwardKinematics(root, angles, bones), byMatrices(root, angles, bones))).toBeLessThan(IDENTITY * 30);
+        expect(gap(forwardKinematics(root, angles, bones), byMatrices(root, angles, bones))).toBeLessThan(
+          IDENTITY * 30,
+        );
       }),
       { seed: 20261214, numRuns: 300 },
     );
@@ -60,10 +88,20 @@ describe('forwardKinematics', () => {
     expect(Math.abs(out[10]! - 2)).toBeLessThan(FLOAT32);
   });
   it('rejects bad input, naming function, argument and rule', () => {
-    expect(() => forwardKinematics([0, 0], [0], [1, 2])).toThrow('forwardKinematics: needs one angle per bone, got 1 angles for 2 bones');
-    expect(() => forwardKinematics([0, 0], [NaN], [1])).toThrow('forwardKinematics: angles[0] must be finite, got NaN');
-    expect(() => forwardKinematics([0, 0], [0], [-1])).toThrow('forwardKinematics: bones[0] must be >= 0, got -1');
-    expect(() => forwardKinematics([0, 0, 0], [0], [1])).toThrow('forwardKinematics: root has dimension 3, expected 2');
-    expect(() => forwardKinematicsInto([0, 0], [0], [1], new Float64Array(3))).toThrow('forwardKinematicsInto: out needs at least 4 numbers, got 3');
+    expect(() => forwardKinematics([0, 0], [0], [1, 2])).toThrow(
+      'forwardKinematics: needs one angle per bone, got 1 angles for 2 bones',
+    );
+    expect(() => forwardKinematics([0, 0], [NaN], [1])).toThrow(
+      'forwardKinematics: angles[0] must be finite, got NaN',
+    );
+    expect(() => forwardKinematics([0, 0], [0], [-1])).toThrow(
+      'forwardKinematics: bones[0] must be >= 0, got -1',
+    );
+    expect(() => forwardKinematics([0, 0, 0], [0], [1])).toThrow(
+      'forwardKinematics: root has dimension 3, expected 2',
+    );
+    expect(() => forwardKinematicsInto([0, 0], [0], [1], new Float64Array(3))).toThrow(
+      'forwardKinematicsInto: out needs at least 4 numbers, got 3',
+    );
   });
 });

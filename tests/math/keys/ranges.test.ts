@@ -1,6 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { clampToRanges, clampToRangesInto, rangeToUnit, unitToRange, unitToRangeInto } from '../../../src/math';
+import {
+  clampToRanges,
+  clampToRangesInto,
+  rangeToUnit,
+  unitToRange,
+  unitToRangeInto,
+} from '../../../src/math';
 import { IDENTITY } from '../tolerances';
 
 /** The keyframing rig's avar ranges (root x, root y, three angles in degrees). */
@@ -19,8 +25,18 @@ describe('avar ranges', () => {
     expect(clampToRanges([NaN], [{ min: 2, max: 4 }])).toEqual([3]);
   });
   it('maps the ends of every range to −1 and 1 exactly, and back', () => {
-    expect(rangeToUnit(RANGES.map((r) => r.min), RANGES)).toEqual([-1, -1, -1, -1, -1]);
-    expect(rangeToUnit(RANGES.map((r) => r.max), RANGES)).toEqual([1, 1, 1, 1, 1]);
+    expect(
+      rangeToUnit(
+        RANGES.map((r) => r.min),
+        RANGES,
+      ),
+    ).toEqual([-1, -1, -1, -1, -1]);
+    expect(
+      rangeToUnit(
+        RANGES.map((r) => r.max),
+        RANGES,
+      ),
+    ).toEqual([1, 1, 1, 1, 1]);
     expect(unitToRange([-1, -1, -1, -1, -1], RANGES)).toEqual(RANGES.map((r) => r.min));
     expect(unitToRange([1, 1, 1, 1, 1], RANGES)).toEqual(RANGES.map((r) => r.max));
     expect(rangeToUnit([0, 0, 0, 0, 0], RANGES)).toEqual([0, 0, 0, 0, 0]);
@@ -46,8 +62,12 @@ describe('avar ranges', () => {
     const out = new Float64Array(5);
     expect(clampToRangesInto([5, -5, 200, NaN, Infinity], RANGES, out)).toBe(out);
     expect([...out]).toEqual(clampToRanges([5, -5, 200, NaN, Infinity], RANGES));
-    expect(() => clampToRangesInto([0], RANGES, new Float64Array(4))).toThrow('clampToRangesInto: out needs at least 5 numbers, got 4');
-    expect(() => clampToRangesInto([0], [{ min: 0, max: Infinity }], out)).toThrow('clampToRangesInto: ranges[0].max must be finite, got Infinity');
+    expect(() => clampToRangesInto([0], RANGES, new Float64Array(4))).toThrow(
+      'clampToRangesInto: out needs at least 5 numbers, got 4',
+    );
+    expect(() => clampToRangesInto([0], [{ min: 0, max: Infinity }], out)).toThrow(
+      'clampToRangesInto: ranges[0].max must be finite, got Infinity',
+    );
   });
   it('unitToRangeInto writes into the buffer it is given', () => {
     const out = new Float64Array(5);
@@ -55,8 +75,14 @@ describe('avar ranges', () => {
     expect(out[2]).toBe(90);
   });
   it('rejects bad ranges and short buffers', () => {
-    expect(() => rangeToUnit([0], [{ min: 1, max: 0 }])).toThrow('rangeToUnit: ranges[0].min must be <= ranges[0].max, got ranges[0].min = 1 > ranges[0].max = 0');
-    expect(() => clampToRanges([0], [{ min: NaN, max: 0 }])).toThrow('clampToRanges: ranges[0].min must be finite, got NaN');
-    expect(() => unitToRangeInto([0], RANGES, new Float64Array(2))).toThrow('unitToRangeInto: out needs at least 5 numbers, got 2');
+    expect(() => rangeToUnit([0], [{ min: 1, max: 0 }])).toThrow(
+      'rangeToUnit: ranges[0].min must be <= ranges[0].max, got ranges[0].min = 1 > ranges[0].max = 0',
+    );
+    expect(() => clampToRanges([0], [{ min: NaN, max: 0 }])).toThrow(
+      'clampToRanges: ranges[0].min must be finite, got NaN',
+    );
+    expect(() => unitToRangeInto([0], RANGES, new Float64Array(2))).toThrow(
+      'unitToRangeInto: out needs at least 5 numbers, got 2',
+    );
   });
 });

@@ -21,17 +21,26 @@ describe('rayAtZ', () => {
   it('lies on the line and on the plane (seeded)', () => {
     const c = fc.double({ min: -10, max: 10, noNaN: true });
     fc.assert(
-      fc.property(fc.tuple(c, c, c), fc.tuple(c, c, c), fc.double({ min: -2, max: 2, noNaN: true }), (o, p, z) => {
-        const q = rayAtZ(o, p, z);
-        if (!q) return;
-        expect(q[2]).toBe(z);
-        // collinear with o and p: the cross product of (p − o) and (q − o) vanishes, relative to their sizes
-        const a = [p[0] - o[0], p[1] - o[1], p[2] - o[2]];
-        const b = [q[0] - o[0], q[1] - o[1], q[2] - o[2]];
-        const cross = [a[1]! * b[2]! - a[2]! * b[1]!, a[2]! * b[0]! - a[0]! * b[2]!, a[0]! * b[1]! - a[1]! * b[0]!];
-        const scale = Math.max(1, Math.hypot(...a) * Math.hypot(...b));
-        expect(Math.hypot(...cross) / scale).toBeLessThan(1e3 * IDENTITY);
-      }),
+      fc.property(
+        fc.tuple(c, c, c),
+        fc.tuple(c, c, c),
+        fc.double({ min: -2, max: 2, noNaN: true }),
+        (o, p, z) => {
+          const q = rayAtZ(o, p, z);
+          if (!q) return;
+          expect(q[2]).toBe(z);
+          // collinear with o and p: the cross product of (p − o) and (q − o) vanishes, relative to their sizes
+          const a = [p[0] - o[0], p[1] - o[1], p[2] - o[2]];
+          const b = [q[0] - o[0], q[1] - o[1], q[2] - o[2]];
+          const cross = [
+            a[1]! * b[2]! - a[2]! * b[1]!,
+            a[2]! * b[0]! - a[0]! * b[2]!,
+            a[0]! * b[1]! - a[1]! * b[0]!,
+          ];
+          const scale = Math.max(1, Math.hypot(...a) * Math.hypot(...b));
+          expect(Math.hypot(...cross) / scale).toBeLessThan(1e3 * IDENTITY);
+        },
+      ),
       { seed: 16, numRuns: 300 },
     );
   });

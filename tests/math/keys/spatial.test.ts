@@ -3,8 +3,20 @@ import { spatialKeyframes } from '../../../src/math';
 import { IDENTITY, NEAR_MARKER } from '../tolerances';
 
 describe('spatialKeyframes', () => {
-  const markers = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1]];
-  const poses = [[0, 0], [1, 0.5], [0.2, 2], [3, 1], [-1, 0]];
+  const markers = [
+    [0, 0, 0],
+    [1, 0, 0],
+    [0, 1, 0],
+    [0, 0, 1],
+    [1, 1, 1],
+  ];
+  const poses = [
+    [0, 0],
+    [1, 0.5],
+    [0.2, 2],
+    [3, 1],
+    [-1, 0],
+  ];
   it('is exact at every marker (bit for bit) and smooth between', () => {
     const f = spatialKeyframes(markers, poses);
     markers.forEach((m, i) => expect(f(m)).toEqual(poses[i]));
@@ -19,12 +31,31 @@ describe('spatialKeyframes', () => {
   });
   it('one marker is a constant pose, two markers in 3-D interpolate along their line', () => {
     expect(spatialKeyframes([[1, 2, 3]], [[5, 6]])([9, 9, 9])).toEqual([5, 6]);
-    const f = spatialKeyframes([[0, 0, 0], [2, 0, 0]], [[0], [1]]);
+    const f = spatialKeyframes(
+      [
+        [0, 0, 0],
+        [2, 0, 0],
+      ],
+      [[0], [1]],
+    );
     expect(Math.abs(f([1, 0, 0])[0]! - 0.5)).toBeLessThan(IDENTITY);
   });
   it('rejects bad input', () => {
-    expect(() => spatialKeyframes([[0, 0], [1, 1], [0, 0]], [[0], [1], [2]])).toThrow('spatialKeyframes: markers[0] and markers[2] coincide');
-    expect(() => spatialKeyframes([[0, 0]], [[0], [1]])).toThrow('spatialKeyframes: needs one pose per marker');
-    expect(() => spatialKeyframes([[0, 0]], [[0]])([0])).toThrow('spatialKeyframes: position has dimension 1, expected 2');
+    expect(() =>
+      spatialKeyframes(
+        [
+          [0, 0],
+          [1, 1],
+          [0, 0],
+        ],
+        [[0], [1], [2]],
+      ),
+    ).toThrow('spatialKeyframes: markers[0] and markers[2] coincide');
+    expect(() => spatialKeyframes([[0, 0]], [[0], [1]])).toThrow(
+      'spatialKeyframes: needs one pose per marker',
+    );
+    expect(() => spatialKeyframes([[0, 0]], [[0]])([0])).toThrow(
+      'spatialKeyframes: position has dimension 1, expected 2',
+    );
   });
 });

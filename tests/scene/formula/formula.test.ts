@@ -18,7 +18,7 @@ describe('liveNumbers', () => {
   });
 
   it('round-trips: marking then removing the marks gives the TeX back', () => {
-    const tex = 'a_x = 2(P_x(0) - P_x(1)) + P\'_x(0) + P\'_x(1) = -3.14';
+    const tex = "a_x = 2(P_x(0) - P_x(1)) + P'_x(0) + P'_x(1) = -3.14";
     const { frame, values } = liveNumbers(tex);
     let i = 0;
     expect(frame.replace(/\uE000/g, () => values[i++]!)).toBe(tex);
@@ -27,7 +27,8 @@ describe('liveNumbers', () => {
 
 describe('markedTex', () => {
   it('typesets with KaTeX without an error, one marked group per live number, in order', () => {
-    const tex = '\\begin{aligned}P_x(0) &= d_x &&= -1.60\\\\ P\'_x(1) &= 3a_x + 2b_x + c_x &&= 2.10\\end{aligned}';
+    const tex =
+      "\\begin{aligned}P_x(0) &= d_x &&= -1.60\\\\ P'_x(1) &= 3a_x + 2b_x + c_x &&= 2.10\\end{aligned}";
     const { frame, values } = liveNumbers(tex);
     const html = katex.renderToString(markedTex(frame, values), {
       displayMode: true,
@@ -42,14 +43,22 @@ describe('markedTex', () => {
 
   it('marks every number of a matrix, which KaTeX lays out column by column', () => {
     const { frame, values } = liveNumbers('\\begin{bmatrix}0.42 & 1.00 \\\\ 4.00 & -2.00\\end{bmatrix}');
-    const html = katex.renderToString(markedTex(frame, values), { throwOnError: true, trust: true, strict: 'ignore' });
+    const html = katex.renderToString(markedTex(frame, values), {
+      throwOnError: true,
+      trust: true,
+      strict: 'ignore',
+    });
     const order = [...html.matchAll(/data-kv="(\d+)"/g)].map((m) => Number(m[1]));
     expect(order).toEqual([0, 2, 1, 3]);
   });
 
   it('marks numbers inside \\text as well', () => {
     const { frame, values } = liveNumbers('\\text{length } 1.25');
-    const html = katex.renderToString(markedTex(frame, values), { throwOnError: true, trust: true, strict: 'ignore' });
+    const html = katex.renderToString(markedTex(frame, values), {
+      throwOnError: true,
+      trust: true,
+      strict: 'ignore',
+    });
     expect(html).toContain('data-kv="0"');
   });
 });
@@ -62,14 +71,19 @@ describe('shownNumber', () => {
 });
 
 describe('rowStretch', () => {
-  it('leaves a matrix whose entries have KaTeX\'s own line height (1.2 em) as it is', () => {
+  it("leaves a matrix whose entries have KaTeX's own line height (1.2 em) as it is", () => {
     expect(rowStretch(1.2 * 32.67, 32.67)).toBe(1);
     expect(rowStretch(20, 32.67)).toBe(1);
   });
 
   it('spreads the rows at least as far apart as a touch-sized entry is tall, with room to spare', () => {
     // rows are 1.2 em × stretch apart
-    for (const [lh, fs] of [[70.97, 32.67], [70.97, 31.46], [44, 16], [100, 20]] as const) {
+    for (const [lh, fs] of [
+      [70.97, 32.67],
+      [70.97, 31.46],
+      [44, 16],
+      [100, 20],
+    ] as const) {
       const s = rowStretch(lh, fs);
       expect(1.2 * fs * s).toBeGreaterThanOrEqual(lh * 1.08);
       expect(1.2 * fs * s).toBeLessThan(lh * 1.08 + 1.2 * fs * 0.01 + 1e-9);

@@ -3,7 +3,10 @@ import { Arrow } from '../../../src/scene/marks/arrow';
 import { FLOAT32 as F32 } from '../../math/tolerances';
 
 /** The points a polyline holds: its position attribute stores each point twice (the ribbon's two sides). */
-function points(line: { geometry: { getAttribute(n: string): { array: ArrayLike<number> } }; pointCount: number }): number[][] {
+function points(line: {
+  geometry: { getAttribute(n: string): { array: ArrayLike<number> } };
+  pointCount: number;
+}): number[][] {
   const pos = line.geometry.getAttribute('position').array;
   return Array.from({ length: line.pointCount }, (_, i) => [pos[6 * i]!, pos[6 * i + 1]!]);
 }

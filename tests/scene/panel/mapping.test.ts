@@ -1,6 +1,12 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { clientToWorld, fitBounds, naturalAspect, worldToBox, worldToBoxInto } from '../../../src/scene/panel/mapping';
+import {
+  clientToWorld,
+  fitBounds,
+  naturalAspect,
+  worldToBox,
+  worldToBoxInto,
+} from '../../../src/scene/panel/mapping';
 import { ROUND_TRIP } from '../../math/tolerances';
 
 describe('fitBounds', () => {

@@ -33,7 +33,9 @@ describe('sphereDistance', () => {
   it('is r / sin(fov / 2) for a view at least as wide as tall (the vertical field is the narrower)', () => {
     expect(sphereDistance(1, 60, 1)).toBeCloseTo(2, 12);
     expect(sphereDistance(1, 60, 16 / 9)).toBeCloseTo(2, 12);
-    expect(Math.abs(sphereDistance(1.5, 40, 4 / 3) - 1.5 / Math.sin((20 * Math.PI) / 180))).toBeLessThan(IDENTITY);
+    expect(Math.abs(sphereDistance(1.5, 40, 4 / 3) - 1.5 / Math.sin((20 * Math.PI) / 180))).toBeLessThan(
+      IDENTITY,
+    );
   });
 
   it('stands farther back for a view taller than wide (the horizontal field is the narrower)', () => {
@@ -44,13 +46,18 @@ describe('sphereDistance', () => {
 
   it('puts the whole sphere in a three.js camera’s view, touching its narrower edges (seeded)', () => {
     fc.assert(
-      fc.property(fc.double({ min: 0.05, max: 20, noNaN: true }), fc.double({ min: 10, max: 120, noNaN: true }), fc.double({ min: 0.3, max: 3, noNaN: true }), (r, fov, aspect) => {
-        const d = sphereDistance(r, fov, aspect);
-        const { x, y } = outlineReach(r, fov, aspect, d);
-        expect(Math.max(x, y)).toBeLessThanOrEqual(1 + 1e-9);
-        // the narrower direction is touched (720 samples of the outline: within 1e-4 of the edge)
-        expect(Math.max(x, y)).toBeGreaterThan(1 - 1e-4);
-      }),
+      fc.property(
+        fc.double({ min: 0.05, max: 20, noNaN: true }),
+        fc.double({ min: 10, max: 120, noNaN: true }),
+        fc.double({ min: 0.3, max: 3, noNaN: true }),
+        (r, fov, aspect) => {
+          const d = sphereDistance(r, fov, aspect);
+          const { x, y } = outlineReach(r, fov, aspect, d);
+          expect(Math.max(x, y)).toBeLessThanOrEqual(1 + 1e-9);
+          // the narrower direction is touched (720 samples of the outline: within 1e-4 of the edge)
+          expect(Math.max(x, y)).toBeGreaterThan(1 - 1e-4);
+        },
+      ),
       { seed: 14, numRuns: 200 },
     );
   });
@@ -64,7 +71,12 @@ describe('sphereDistance', () => {
 
 describe('farthest', () => {
   it('is the largest distance from the centre, exactly at a point, and 0 for none', () => {
-    expect(farthest([[3, 4, 0], [1, 0, 0]])).toBe(5);
+    expect(
+      farthest([
+        [3, 4, 0],
+        [1, 0, 0],
+      ]),
+    ).toBe(5);
     expect(farthest([[1, 1, 1]], [1, 1, 4])).toBe(3);
     expect(farthest([])).toBe(0);
   });

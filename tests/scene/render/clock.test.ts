@@ -33,7 +33,7 @@ describe('Clock.onControl', () => {
 });
 
 describe('Clock.anchorAt: two windows compute t from one shared start', () => {
-  it('follows the frames\' time stamps from the anchor: exact at the anchor, linear after, at the clock\'s speed', () => {
+  it("follows the frames' time stamps from the anchor: exact at the anchor, linear after, at the clock's speed", () => {
     const c = new Clock({ duration: 4, loop: true, hold: 0.6 });
     c.play();
     c.anchorAt({ phase: 1, at: 1000 });
@@ -86,7 +86,7 @@ describe('Clock.anchorAt: two windows compute t from one shared start', () => {
     a.advance(0.016, t);
     b.advance(0.25, t);
     expect(Math.abs(a.t - b.t)).toBeLessThan(IDENTITY);
-    expect(a.phase).toBeCloseTo(((0.4 + 7.9) % 3.6), 9);
+    expect(a.phase).toBeCloseTo((0.4 + 7.9) % 3.6, 9);
   });
 
   it('without an anchor a slow frame still moves t by at most 0.1 s (a background tab must not jump)', () => {

@@ -1,4 +1,14 @@
-import { BoxGeometry, BufferAttribute, BufferGeometry, Group, InstancedMesh, Mesh, MeshBasicMaterial, Points, Scene } from 'three';
+import {
+  BoxGeometry,
+  BufferAttribute,
+  BufferGeometry,
+  Group,
+  InstancedMesh,
+  Mesh,
+  MeshBasicMaterial,
+  Points,
+  Scene,
+} from 'three';
 import { describe, expect, it } from 'vitest';
 import { everythingDrawn } from '../../../src/scene/render/warm';
 
@@ -7,7 +17,12 @@ const state = (scene: Scene) => {
   const out: unknown[] = [];
   scene.traverse((o) => {
     const g = (o as Mesh).geometry;
-    out.push([o.name, o.visible, g?.drawRange.count ?? null, (o as InstancedMesh).isInstancedMesh ? (o as InstancedMesh).count : null]);
+    out.push([
+      o.name,
+      o.visible,
+      g?.drawRange.count ?? null,
+      (o as InstancedMesh).isInstancedMesh ? (o as InstancedMesh).count : null,
+    ]);
   });
   return out;
 };
@@ -17,10 +32,15 @@ const scene = (): Scene => {
   const hiddenGroup = new Group();
   hiddenGroup.name = 'group';
   hiddenGroup.visible = false;
-  const line = new Mesh(new BufferGeometry().setAttribute('position', new BufferAttribute(new Float32Array(12), 3)), new MeshBasicMaterial());
+  const line = new Mesh(
+    new BufferGeometry().setAttribute('position', new BufferAttribute(new Float32Array(12), 3)),
+    new MeshBasicMaterial(),
+  );
   line.name = 'empty line';
   line.geometry.setDrawRange(0, 0);
-  const dots = new Points(new BufferGeometry().setAttribute('position', new BufferAttribute(new Float32Array(9), 3)));
+  const dots = new Points(
+    new BufferGeometry().setAttribute('position', new BufferAttribute(new Float32Array(9), 3)),
+  );
   dots.name = 'empty dots';
   dots.geometry.setDrawRange(0, 0);
   const inst = new InstancedMesh(new BoxGeometry(), new MeshBasicMaterial(), 4);

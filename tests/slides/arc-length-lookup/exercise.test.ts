@@ -6,7 +6,10 @@ import { lookupHalf } from '../../../src/slides/arc-length-lookup/exercise';
 import { expectExercise, expectSolutionPasses, stateOf } from '../kit/exercise/harness';
 
 const RUNS = { numRuns: 25, seed: 20261221 };
-const keysArb = fc.array(fc.tuple(fc.double({ min: -2, max: 2, noNaN: true }), fc.double({ min: -2, max: 2, noNaN: true })), { minLength: 5, maxLength: 5 });
+const keysArb = fc.array(
+  fc.tuple(fc.double({ min: -2, max: 2, noNaN: true }), fc.double({ min: -2, max: 2, noNaN: true })),
+  { minLength: 5, maxLength: 5 },
+);
 
 describe('lookup-half (arc-length-lookup)', () => {
   const spec = lookup.params;
@@ -22,11 +25,16 @@ describe('lookup-half (arc-length-lookup)', () => {
     const half = s[n]! / 2;
     const i = s.findIndex((x) => x >= half);
     const u = (i - 1 + (half - s[i - 1]!) / (s[i]! - s[i - 1]!)) / n;
-    expectExercise(spec, lookupHalf, { ans: Math.round(u * 1000) / 1000 }, [{}, { ans: Math.round(u * 1000) / 1000 + 0.01 }]);
+    expectExercise(spec, lookupHalf, { ans: Math.round(u * 1000) / 1000 }, [
+      {},
+      { ans: Math.round(u * 1000) / 1000 + 0.01 },
+    ]);
   });
   it('solves any keys and N', () => {
     fc.assert(
-      fc.property(keysArb, fc.integer({ min: 2, max: 40 }), (k, n) => expectSolutionPasses(spec, lookupHalf, stateOf(spec, { keys: k, n }))),
+      fc.property(keysArb, fc.integer({ min: 2, max: 40 }), (k, n) =>
+        expectSolutionPasses(spec, lookupHalf, stateOf(spec, { keys: k, n })),
+      ),
       RUNS,
     );
   });

@@ -6,7 +6,10 @@ import { segmentLength } from '../../../src/slides/arc-length-problem/exercise';
 import { expectExercise, expectSolutionPasses, stateOf } from '../kit/exercise/harness';
 
 const RUNS = { numRuns: 25, seed: 20261221 };
-const keysArb = fc.array(fc.tuple(fc.double({ min: -2, max: 2, noNaN: true }), fc.double({ min: -2, max: 2, noNaN: true })), { minLength: 5, maxLength: 5 });
+const keysArb = fc.array(
+  fc.tuple(fc.double({ min: -2, max: 2, noNaN: true }), fc.double({ min: -2, max: 2, noNaN: true })),
+  { minLength: 5, maxLength: 5 },
+);
 
 /** An independent arc length: 20000 chords of the same spline. */
 function chords(keys: number[][], a: number, b: number, n = 20000): number {
@@ -27,8 +30,13 @@ describe('segment-length (arc-length-problem)', () => {
   it('passes the u2 (on the 0.01 grid) where 20000 chords from u1 = 0.2 reach 1.5; fails the default', () => {
     let u2 = 0.2;
     while (chords(keys, 0.2, u2 + 0.01, 2000) < 1.5) u2 += 0.01;
-    const pick = [u2, u2 + 0.01].reduce((a, b) => (Math.abs(chords(keys, 0.2, a) - 1.5) < Math.abs(chords(keys, 0.2, b) - 1.5) ? a : b));
-    expectExercise(spec, segmentLength, { u1: 0.2, u2: Math.round(pick * 100) / 100 }, [{}, { u1: 0, u2: 1 }]);
+    const pick = [u2, u2 + 0.01].reduce((a, b) =>
+      Math.abs(chords(keys, 0.2, a) - 1.5) < Math.abs(chords(keys, 0.2, b) - 1.5) ? a : b,
+    );
+    expectExercise(spec, segmentLength, { u1: 0.2, u2: Math.round(pick * 100) / 100 }, [
+      {},
+      { u1: 0, u2: 1 },
+    ]);
   });
   it('solves any keys with a path longer than 1.6', () => {
     fc.assert(

@@ -6,7 +6,10 @@ import { tableError, tableSamples } from '../../../src/slides/arc-length-table/e
 import { expectExercise, expectSolutionPasses, stateOf } from '../kit/exercise/harness';
 
 const RUNS = { numRuns: 25, seed: 20261221 };
-const keysArb = fc.array(fc.tuple(fc.double({ min: -2, max: 2, noNaN: true }), fc.double({ min: -2, max: 2, noNaN: true })), { minLength: 5, maxLength: 5 });
+const keysArb = fc.array(
+  fc.tuple(fc.double({ min: -2, max: 2, noNaN: true }), fc.double({ min: -2, max: 2, noNaN: true })),
+  { minLength: 5, maxLength: 5 },
+);
 
 /** An independent arc length: 20000 chords of the same spline. */
 function chords(keys: number[][], a: number, b: number, n = 20000): number {
@@ -32,6 +35,9 @@ describe('table-samples (arc-length-table)', () => {
     expectExercise(spec, tableSamples, { n: 32 }, [{}, { n: 25 }, { n: 40 }]);
   });
   it('solves any keys', () => {
-    fc.assert(fc.property(keysArb, (k) => expectSolutionPasses(spec, tableSamples, stateOf(spec, { keys: k }))), { ...RUNS, numRuns: 10 });
+    fc.assert(
+      fc.property(keysArb, (k) => expectSolutionPasses(spec, tableSamples, stateOf(spec, { keys: k }))),
+      { ...RUNS, numRuns: 10 },
+    );
   });
 });

@@ -5,7 +5,8 @@ import { bezierG1 } from '../../../src/slides/bezier-composite/exercise';
 import { expectExercise, expectSolutionPasses, stateOf } from '../kit/exercise/harness';
 
 const RUNS = { numRuns: 60, seed: 20261221 };
-const xy = (lo: number, hi: number): fc.Arbitrary<number[]> => fc.tuple(fc.double({ min: lo, max: hi, noNaN: true }), fc.double({ min: lo, max: hi, noNaN: true }));
+const xy = (lo: number, hi: number): fc.Arbitrary<number[]> =>
+  fc.tuple(fc.double({ min: lo, max: hi, noNaN: true }), fc.double({ min: lo, max: hi, noNaN: true }));
 
 describe('bezier-g1 (bezier-composite)', () => {
   const spec = bezierComposite.params;

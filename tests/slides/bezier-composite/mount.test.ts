@@ -15,17 +15,31 @@ const P = [
 
 describe('jointVerdict', () => {
   it('reads continuityAt in words: C1, G1 only, a kink', () => {
-    expect(jointVerdict(continuityAt(bezierSpline(enforceJoint(P, 2, 'mirrored')), 0.5)).short).toBe('C1: smooth');
-    expect(jointVerdict(continuityAt(bezierSpline(enforceJoint(P, 2, 'collinear')), 0.5)).short).toBe('G1 only');
+    expect(jointVerdict(continuityAt(bezierSpline(enforceJoint(P, 2, 'mirrored')), 0.5)).short).toBe(
+      'C1: smooth',
+    );
+    expect(jointVerdict(continuityAt(bezierSpline(enforceJoint(P, 2, 'collinear')), 0.5)).short).toBe(
+      'G1 only',
+    );
     expect(jointVerdict(continuityAt(bezierSpline(P), 0.5)).short).toBe('kink!');
   });
   it(`flags a kink only from ${KINK_DEGREES}°: p5 turned 1.1° off the line through p3, p4 is no kink, 3.5° is`, () => {
     const turned = (deg: number): number[][] => {
       const a = (deg * Math.PI) / 180;
       const [x, y] = [0.6, -0.7]; // p5 − p4 of the mirrored joint, p3 − p4 = (−0.6, 0.7)
-      return P.map((q, i) => (i === 4 ? [x * Math.cos(a) - y * Math.sin(a), x * Math.sin(a) + y * Math.cos(a)] : i === 2 ? [-0.6, 0.7] : q));
+      return P.map((q, i) =>
+        i === 4
+          ? [x * Math.cos(a) - y * Math.sin(a), x * Math.sin(a) + y * Math.cos(a)]
+          : i === 2
+            ? [-0.6, 0.7]
+            : q,
+      );
     };
-    for (const [deg, kink] of [[1.1, false], [2.9, false], [3.5, true]] as const) {
+    for (const [deg, kink] of [
+      [1.1, false],
+      [2.9, false],
+      [3.5, true],
+    ] as const) {
       const c = continuityAt(bezierSpline(turned(deg)), 0.5);
       expect(Math.abs(angleBetween(c.left[1]!, c.right[1]!) - deg)).toBeLessThan(1e-9);
       expect(jointVerdict(c).kink).toBe(kink);

@@ -6,7 +6,8 @@ import { bezierPeak } from '../../../src/slides/bezier/exercise';
 import { expectExercise, expectSolutionPasses, stateOf } from '../kit/exercise/harness';
 
 const RUNS = { numRuns: 60, seed: 20261221 };
-const xy = (lo: number, hi: number): fc.Arbitrary<number[]> => fc.tuple(fc.double({ min: lo, max: hi, noNaN: true }), fc.double({ min: lo, max: hi, noNaN: true }));
+const xy = (lo: number, hi: number): fc.Arbitrary<number[]> =>
+  fc.tuple(fc.double({ min: lo, max: hi, noNaN: true }), fc.double({ min: lo, max: hi, noNaN: true }));
 
 describe('bezier-peak (bezier)', () => {
   const spec = bezier.params;
@@ -17,7 +18,9 @@ describe('bezier-peak (bezier)', () => {
   });
   it('solves any control points', () => {
     fc.assert(
-      fc.property(fc.array(xy(-2, 2), { minLength: 4, maxLength: 4 }), (p) => expectSolutionPasses(spec, bezierPeak, stateOf(spec, { p }))),
+      fc.property(fc.array(xy(-2, 2), { minLength: 4, maxLength: 4 }), (p) =>
+        expectSolutionPasses(spec, bezierPeak, stateOf(spec, { p })),
+      ),
       RUNS,
     );
   });

@@ -6,7 +6,8 @@ import { catmullRomBand } from '../../../src/slides/catmull-rom/exercise';
 import { expectExercise, expectSolutionPasses, stateOf } from '../kit/exercise/harness';
 
 const RUNS = { numRuns: 60, seed: 20261221 };
-const xy = (lo: number, hi: number): fc.Arbitrary<number[]> => fc.tuple(fc.double({ min: lo, max: hi, noNaN: true }), fc.double({ min: lo, max: hi, noNaN: true }));
+const xy = (lo: number, hi: number): fc.Arbitrary<number[]> =>
+  fc.tuple(fc.double({ min: lo, max: hi, noNaN: true }), fc.double({ min: lo, max: hi, noNaN: true }));
 
 describe('catmull-rom-band (catmull-rom)', () => {
   const spec = catmullRom.params;
@@ -20,8 +21,18 @@ describe('catmull-rom-band (catmull-rom)', () => {
         let near = Infinity;
         for (let k = 0; k < p.length - 1; k++) {
           const [a, b] = [p[k]!, p[k + 1]!];
-          const t = Math.max(0, Math.min(1, ((q[0]! - a[0]!) * (b[0]! - a[0]!) + (q[1]! - a[1]!) * (b[1]! - a[1]!)) / ((b[0]! - a[0]!) ** 2 + (b[1]! - a[1]!) ** 2)));
-          near = Math.min(near, Math.hypot(q[0]! - a[0]! - t * (b[0]! - a[0]!), q[1]! - a[1]! - t * (b[1]! - a[1]!)));
+          const t = Math.max(
+            0,
+            Math.min(
+              1,
+              ((q[0]! - a[0]!) * (b[0]! - a[0]!) + (q[1]! - a[1]!) * (b[1]! - a[1]!)) /
+                ((b[0]! - a[0]!) ** 2 + (b[1]! - a[1]!) ** 2),
+            ),
+          );
+          near = Math.min(
+            near,
+            Math.hypot(q[0]! - a[0]! - t * (b[0]! - a[0]!), q[1]! - a[1]! - t * (b[1]! - a[1]!)),
+          );
         }
         worst = Math.max(worst, near);
       }
@@ -33,7 +44,9 @@ describe('catmull-rom-band (catmull-rom)', () => {
   });
   it('solves any points (s = 0 always stays on the polygon)', () => {
     fc.assert(
-      fc.property(fc.array(xy(-2.2, 2.2), { minLength: 6, maxLength: 6 }), (p) => expectSolutionPasses(spec, catmullRomBand, stateOf(spec, { p }))),
+      fc.property(fc.array(xy(-2.2, 2.2), { minLength: 6, maxLength: 6 }), (p) =>
+        expectSolutionPasses(spec, catmullRomBand, stateOf(spec, { p })),
+      ),
       { ...RUNS, numRuns: 15 },
     );
   });

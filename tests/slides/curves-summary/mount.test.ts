@@ -1,5 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { bezierSpline, catmullRomSpline, lagrangeCurve, linearSpline, naturalSpline } from '../../../src/math';
+import {
+  bezierSpline,
+  catmullRomSpline,
+  lagrangeCurve,
+  linearSpline,
+  naturalSpline,
+} from '../../../src/math';
 import { jointContinuity } from '../../../src/slides/curves-summary/mount';
 
 const P = [

@@ -19,6 +19,8 @@ describe('product step-through', () => {
     expect(sumTex(HERMITE, catmullRomToHermite(0.5), catmullRom(0.5), 1, 'M', 2)).toBe(
       'M_{11} = 2.00\\cdot 0.00 + (-2.00)\\cdot 0.00 + 1.00\\cdot (-0.50) + 1.00\\cdot 0.00 = -0.50',
     );
-    expect(sumTex(HERMITE, BEZIER_TO_HERMITE, BEZIER, 6, '(M_B)', 0)).toBe('(M_B)_{22} = (-3)\\cdot 0 + 3\\cdot 0 + (-2)\\cdot 3 + (-1)\\cdot 0 = -6');
+    expect(sumTex(HERMITE, BEZIER_TO_HERMITE, BEZIER, 6, '(M_B)', 0)).toBe(
+      '(M_B)_{22} = (-3)\\cdot 0 + 3\\cdot 0 + (-2)\\cdot 3 + (-1)\\cdot 0 = -6',
+    );
   });
 });

@@ -1,5 +1,14 @@
 import { describe, expect, expectTypeOf, it } from 'vitest';
-import { bool, checkSpec, choice, int, num, points, type ParamField, type ParamValues } from '../../../src/slides/kit/schema';
+import {
+  bool,
+  checkSpec,
+  choice,
+  int,
+  num,
+  points,
+  type ParamField,
+  type ParamValues,
+} from '../../../src/slides/kit/schema';
 import { spec, type Values } from '../../deck/params-fixture';
 
 describe('builders', () => {
@@ -62,8 +71,14 @@ describe('builders', () => {
 
 describe('checkSpec', () => {
   it('accepts ordered knots and names the field of a broken rule', () => {
-    expect(() => checkSpec('s', { t1: num(0.3, 0, 1), t2: num(0.7, 0, 1, 0.01, 't2', { atLeast: 't1' }) })).not.toThrow();
-    expect(() => checkSpec('s', { t2: num(0.7, 0, 1, 0.01, 't2', { atLeast: 't1' }) })).toThrow(/s: field "t2" is atLeast "t1"/);
-    expect(() => checkSpec('s', { t1: num(0.8, 0, 1), t2: num(0.7, 0, 1, 0.01, 't2', { atLeast: 't1' }) })).toThrow(/defaults to 0.7, below "t1"/);
+    expect(() =>
+      checkSpec('s', { t1: num(0.3, 0, 1), t2: num(0.7, 0, 1, 0.01, 't2', { atLeast: 't1' }) }),
+    ).not.toThrow();
+    expect(() => checkSpec('s', { t2: num(0.7, 0, 1, 0.01, 't2', { atLeast: 't1' }) })).toThrow(
+      /s: field "t2" is atLeast "t1"/,
+    );
+    expect(() =>
+      checkSpec('s', { t1: num(0.8, 0, 1), t2: num(0.7, 0, 1, 0.01, 't2', { atLeast: 't1' }) }),
+    ).toThrow(/defaults to 0.7, below "t1"/);
   });
 });

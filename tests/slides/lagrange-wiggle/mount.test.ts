@@ -5,7 +5,9 @@ import { wiggleAnswer } from '../../../src/slides/lagrange-wiggle/mount';
 describe('wiggleAnswer', () => {
   it('n = 2: on the flanks at ±0.40, about the spline’s error, no wiggle yet (not "near the ends")', () => {
     const text = wiggleAnswer(rungeFit(2));
-    expect(text).toMatch(/^P2 goes wrong on the bell's sides, between the knots \(x = ±0\.4[01]\): error 0\.65\./);
+    expect(text).toMatch(
+      /^P2 goes wrong on the bell's sides, between the knots \(x = ±0\.4[01]\): error 0\.65\./,
+    );
     expect(text).toContain("about the spline's error (0.60)");
     expect(text).not.toContain('near the ends');
   });

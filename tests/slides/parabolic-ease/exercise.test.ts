@@ -13,6 +13,11 @@ describe('decel-twice (parabolic-ease)', () => {
     expectExercise(spec, decelTwice, { t1: 0.3, t2: 0.85 }, [{}, { t1: 0.3, t2: 1 }, { t1: 0, t2: 0.5 }]);
   });
   it('solves any t1 ≤ t2', () => {
-    fc.assert(fc.property(unit, unit, (a, b) => expectSolutionPasses(spec, decelTwice, stateOf(spec, { t1: Math.min(a, b), t2: Math.max(a, b) }))), RUNS);
+    fc.assert(
+      fc.property(unit, unit, (a, b) =>
+        expectSolutionPasses(spec, decelTwice, stateOf(spec, { t1: Math.min(a, b), t2: Math.max(a, b) })),
+      ),
+      RUNS,
+    );
   });
 });

@@ -18,7 +18,14 @@ describe('sine-vs-parabolic: the prediction "how far apart do they get?"', () =>
     expect(gapAnswer(g)).toBe('tenth');
   });
   it('the buckets split at 5 % and 17.5 %, each option has words', () => {
-    expect([0, 0.0499, 0.05, 0.1749, 0.175, 1].map(gapAnswer)).toEqual(['small', 'small', 'tenth', 'tenth', 'quarter', 'quarter']);
+    expect([0, 0.0499, 0.05, 0.1749, 0.175, 1].map(gapAnswer)).toEqual([
+      'small',
+      'small',
+      'tenth',
+      'tenth',
+      'quarter',
+      'quarter',
+    ]);
     expect(Object.keys(GAP_ANSWERS).sort()).toEqual(['quarter', 'small', 'tenth']);
   });
 });

@@ -64,7 +64,11 @@ export function exercise<S extends ParamSpec & { tries: IntField }>(
     const field = ctx.spec[opts.answer.key] as { min: number; max: number; step?: number };
     input.type = 'number';
     input.inputMode = 'decimal';
-    Object.assign(input, { min: String(field.min), max: String(field.max), step: String(field.step ?? 'any') });
+    Object.assign(input, {
+      min: String(field.min),
+      max: String(field.max),
+      step: String(field.step ?? 'any'),
+    });
     const key = opts.answer.key;
     // a typed value is clamped and quantised by the deck like any other; the field then shows it
     input.addEventListener('change', () => {
@@ -114,12 +118,16 @@ export function exercise<S extends ParamSpec & { tries: IntField }>(
     count.textContent = n === 0 ? '' : `Checked ${n} ${n === 1 ? 'time' : 'times'}.`;
   };
 
-  const marks = logic.marks && opts.panel ? new Dots({ capacity: 4, size: 30, ring: 5, color: color('accent') }) : null;
+  const marks =
+    logic.marks && opts.panel ? new Dots({ capacity: 4, size: 30, ring: 5, color: color('accent') }) : null;
   if (marks) opts.panel!.add(marks);
   const drawMarks = (): void => {
     if (!marks) return;
     const m = logic.marks!(ctx.params);
-    marks.setPoints(m.flatMap((q) => [q[0]!, q[1]!, 0]), m.length);
+    marks.setPoints(
+      m.flatMap((q) => [q[0]!, q[1]!, 0]),
+      m.length,
+    );
     opts.panel!.invalidate();
   };
 
@@ -162,7 +170,8 @@ export function exercise<S extends ParamSpec & { tries: IntField }>(
       const patch: Record<string, unknown> = {};
       for (const [key, to] of Object.entries(target)) {
         const a = (from as Record<string, unknown>)[key];
-        if (typeof a === 'number' && typeof to === 'number' && ctx.spec[key]?.kind === 'number') patch[key] = a + (to - a) * e;
+        if (typeof a === 'number' && typeof to === 'number' && ctx.spec[key]?.kind === 'number')
+          patch[key] = a + (to - a) * e;
         else if (Array.isArray(a) && Array.isArray(to) && a.length === to.length)
           patch[key] = (to as number[][]).map((q, i) => q.map((x, d) => a[i][d] + (x - a[i][d]) * e));
       }

@@ -8,12 +8,20 @@ import type { ExerciseLogic } from '../../../../src/slides/kit/exercise/types';
  * applies a change (quantised to the field's step and clamped), so a check judges what a student
  * can really reach.
  */
-export function stateOf<S extends ParamSpec>(spec: S, patch: Partial<ParamValues<S>> = {}, from?: ParamValues<S>): ParamValues<S> {
+export function stateOf<S extends ParamSpec>(
+  spec: S,
+  patch: Partial<ParamValues<S>> = {},
+  from?: ParamValues<S>,
+): ParamValues<S> {
   return applyPatch(spec, from ?? defaults(spec), patch);
 }
 
 /** The solution from `from`, applied as the kit does (through the deck's quantisation), passes. */
-export function expectSolutionPasses<S extends ParamSpec>(spec: S, logic: ExerciseLogic<ParamValues<S>>, from: ParamValues<S>): void {
+export function expectSolutionPasses<S extends ParamSpec>(
+  spec: S,
+  logic: ExerciseLogic<ParamValues<S>>,
+  from: ParamValues<S>,
+): void {
   const solved = stateOf(spec, logic.solution(from), from);
   const v = logic.check(solved);
   expect(v.correct, `${logic.id} solution: ${v.why}`).toBe(true);

@@ -9,7 +9,9 @@ function withStorage(storage: 'map' | 'throws' | 'getter-throws'): void {
     setItem: (k: string, v: string) => (storage === 'throws' ? thrower() : void data.set(k, v)),
   };
   const win = {};
-  Object.defineProperty(win, 'sessionStorage', { get: () => (storage === 'getter-throws' ? thrower() : store) });
+  Object.defineProperty(win, 'sessionStorage', {
+    get: () => (storage === 'getter-throws' ? thrower() : store),
+  });
   (globalThis as unknown as { window: unknown }).window = win;
 }
 function thrower(): never {
