@@ -2,30 +2,41 @@ import { sharedRenderer, type SharedRenderer } from '../scene/host';
 import type { ParamSpec } from '../slides/kit/schema';
 import { slides as allSlides } from '../slides/index';
 import type { Slide } from '../slides/types';
-import { formatHash, parseParams } from './codec';
-import { CurrentSlide } from './current';
-import { fillHelp } from './help';
-import { bindDeckKeys, DECK_KEYS } from './keyboard';
-import { bindLayoutMode } from './reflow';
-import { reflowNav } from './reflow-nav';
-import { postEmbedHeight } from './embed-height';
-import { loadRuntime } from './runtime';
-import { parseResizeOrigin } from './resize-origin';
-import { Location, type Place } from './location';
-import { modeFromSearch } from './mode';
-import { OverviewPictures } from './overview';
-import { printAll, printWithNotes } from './print';
-import { isPortrait, marginFor, revealOptions, slideSize } from './reveal-options';
-import { announcer, buildSections } from './sections';
-import { RemoteWindow } from './remote';
-import { mountSpeakerView, NextSlidePicture } from './speaker-layout';
-import { newPairKey, pairKeyFromSearch, storedPairKey, storePairKey } from './sync';
-import { UnknownSlideSlot } from './unknown-slide';
-import { installProbe } from './probe';
-import { installReporter } from './report';
-import { initialTheme, applyTheme, toggleTheme } from './theme';
-import { viewLink } from './study-route';
-import { defaults } from './values';
+import { formatHash, parseParams } from './url/codec';
+import { CurrentSlide } from './present/current';
+import { fillHelp } from './present/help';
+import { bindDeckKeys, DECK_KEYS } from './present/keyboard';
+import { bindLayoutMode } from './layout/reflow';
+import { reflowNav } from './layout/reflow-nav';
+import { postEmbedHeight } from './embed/height';
+import type { RuntimeClass } from './present/runtime';
+import { OneSlide } from './embed/one-slide';
+import { parseResizeOrigin } from './embed/resize-origin';
+import { Location, type Place } from './url/location';
+import { modeFromSearch, type Mode } from './url/mode';
+import { OverviewPictures } from './present/overview';
+import { printAll, printWithNotes } from './print/print';
+import { revealOptions } from './present/reveal-options';
+import { marginFor } from './layout/layout-mode';
+import { announcer, buildSections } from './present/sections';
+import { RemoteWindow } from './channel/remote';
+import { mountSpeakerView, NextSlidePicture } from './speaker/layout';
+import { newPairKey, pairKeyFromSearch, storedPairKey, storePairKey } from './channel/sync';
+import { UnknownSlideSlot } from './url/unknown-slide';
+import { installProbe } from './probe/probe';
+import { installReporter } from './embed/report';
+import { initialTheme, applyTheme, toggleTheme } from './present/theme';
+import { viewLink } from './url/study-route';
+import { defaults } from './state/values';
+
+/**
+ * The runtime for a mode: an embed's one slide, or reveal.js with its stylesheet, a chunk of its own
+ * fetched at once when the deck starts (every mode but the embed).
+ */
+function loadRuntime(mode: Mode): Promise<RuntimeClass> {
+  if (mode === 'embed') return Promise.resolve(OneSlide);
+  return import('./present/reveal-runtime').then((m) => m.default);
+}
 
 /** Start the lecture in the mode the URL asks for: wires the deck's controllers together. */
 export async function startDeck(): Promise<void> {
@@ -40,7 +51,8 @@ export async function startDeck(): Promise<void> {
 
   const loc: Location = new Location({
     replaceOnly: mode === 'embed',
-    current: (): { id: string; query: string } | null => (current.id ? { id: current.id, query: current.query() } : null),
+    current: (): { id: string; query: string } | null =>
+      current.id ? { id: current.id, query: current.query() } : null,
     onNavigate: (p) => navigate(p),
   });
   const first = loc.read();
@@ -54,7 +66,8 @@ export async function startDeck(): Promise<void> {
 
   const host = document.getElementById('deck') ?? document.body;
   const { reveal, bodies } = buildSections(deckSlides);
-  const speaker = mode === 'speaker' ? mountSpeakerView(host, reveal, !!pairKeyFromSearch(location.search)) : null;
+  const speaker =
+    mode === 'speaker' ? mountSpeakerView(host, reveal, !!pairKeyFromSearch(location.search)) : null;
   if (!speaker) host.append(reveal);
   const nav = mode === 'deck' ? reflowNav(host, deckSlides.length) : null;
   const announce = announcer(host);
@@ -66,11 +79,11 @@ export async function startDeck(): Promise<void> {
     shared = null;
   }
 
-  html.classList.toggle('portrait', mode !== 'print' && isPortrait());
   // Only the speaker view and the window that opened it mirror each other: this window makes the
   // pair's key when S opens the speaker view and hands it over in its URL (sync.ts). An embed, a
   // print and a second tab have no key and join no channel.
-  const pairKey = mode === 'speaker' ? pairKeyFromSearch(location.search) : mode === 'deck' ? storedPairKey() : null;
+  const pairKey =
+    mode === 'speaker' ? pairKeyFromSearch(location.search) : mode === 'deck' ? storedPairKey() : null;
   // Reflowing (phones, narrow frames) or the scaled projector slide; re-decided on every resize.
   const layout = bindLayoutMode(mode, () => {
     current.mounted?.stage.invalidate();
@@ -80,17 +93,27 @@ export async function startDeck(): Promise<void> {
     const key = storedPairKey() ?? newPairKey();
     storePairKey(key);
     sync.pair(key);
-    window.open(`${location.pathname}?speaker&pair=${key}${location.hash}`, 'keyframing-speaker', 'popup,width=1400,height=820');
+    window.open(
+      `${location.pathname}?speaker&pair=${key}${location.hash}`,
+      'keyframing-speaker',
+      'popup,width=1400,height=820',
+    );
   };
   const deck = new Runtime(reveal, revealOptions(mode, openSpeaker, layout.current() === 'reflow'));
   layout.attach(deck);
   nav?.bind(deck);
   const resizeOrigin = mode === 'embed' ? parseResizeOrigin(location.search) : null;
   const height = resizeOrigin
-    ? postEmbedHeight(resizeOrigin, { reflowing: () => layout.current() === 'reflow', margin: marginFor(mode) })
+    ? postEmbedHeight(resizeOrigin, {
+        reflowing: () => layout.current() === 'reflow',
+        margin: marginFor(mode),
+      })
     : null;
   // A reflowed slide scrolls: the panels move on the page and the canvas behind them must follow.
-  document.addEventListener('scroll', () => current.mounted?.stage.invalidate(), { capture: true, passive: true });
+  document.addEventListener('scroll', () => current.mounted?.stage.invalidate(), {
+    capture: true,
+    passive: true,
+  });
   const stepOfDeck = (): number => {
     const f = deck.getIndices().f;
     return typeof f === 'number' ? f + 1 : 0;
@@ -125,9 +148,20 @@ export async function startDeck(): Promise<void> {
       if (committed) loc.schedule();
     },
   });
-  const thumbnails = new OverviewPictures({ slides: deckSlides, bodies, shared, current: () => current.mounted });
+  const thumbnails = new OverviewPictures({
+    slides: deckSlides,
+    bodies,
+    shared,
+    current: () => current.mounted,
+  });
   const nextPicture = speaker ? new NextSlidePicture(speaker, thumbnails, (id) => bodies.get(id)) : null;
-  installProbe({ shared, current: () => current.mounted, ids: () => deckSlides.map((s) => s.id), goTo: (id) => goTo(id), stepTo: deckStepTo });
+  installProbe({
+    shared,
+    current: () => current.mounted,
+    ids: () => deckSlides.map((s) => s.id),
+    goTo: (id) => goTo(id),
+    stepTo: deckStepTo,
+  });
 
   /** The slide last asked for, mounted (what `goTo` waits for). */
   let shown: Promise<unknown> = Promise.resolve();
@@ -227,7 +261,9 @@ export async function startDeck(): Promise<void> {
   deck.on('fragmenthidden', onStepChanged);
   deck.on('resize', () => current.mounted?.stage.invalidate());
   // Reveal's help (?) lists the keys; under them, the way to the study view at this slide.
-  deck.on('showhelp', () => fillHelp(mode, () => viewLink(location.href, 'study', current.id ?? allSlides[0]!.id, current.query())));
+  deck.on('showhelp', () =>
+    fillHelp(mode, () => viewLink(location.href, 'study', current.id ?? allSlides[0]!.id, current.query())),
+  );
   deck.on('overviewshown', () => {
     html.classList.add('overview');
     void thumbnails.show();
@@ -236,12 +272,6 @@ export async function startDeck(): Promise<void> {
     html.classList.remove('overview');
     thumbnails.hide();
     current.mounted?.stage.invalidate();
-  });
-  window.addEventListener('resize', () => {
-    const p = mode !== 'print' && isPortrait();
-    if (p === html.classList.contains('portrait')) return;
-    html.classList.toggle('portrait', p);
-    deck.configure(slideSize(p));
   });
   bindDeckKeys({
     undo: () => current.mounted?.state.undo() ?? false,
@@ -276,7 +306,9 @@ export async function startDeck(): Promise<void> {
     // reveal's vi-style navigation: here they drive the clock.
     for (const k of DECK_KEYS) deck.addKeyBinding(k, () => undefined);
     if (mode === 'print') {
-      void printAll(deckSlides, bodies, shared, printWithNotes(location.search)).then(() => (html.dataset.printReady = '1'));
+      void printAll(deckSlides, bodies, shared, printWithNotes(location.search)).then(
+        () => (html.dataset.printReady = '1'),
+      );
       return;
     }
     const start = Math.max(0, indexOf(first.id));

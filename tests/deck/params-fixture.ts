@@ -1,8 +1,17 @@
 import { expect } from 'vitest';
 import { isDeepStrictEqual } from 'node:util';
 import fc from 'fast-check';
-import { bool, choice, int, num, points, type ParamField, type ParamSpec, type ParamValues } from '../../src/slides/kit/schema';
-import { clampParams, defaults } from '../../src/deck/values';
+import {
+  bool,
+  choice,
+  int,
+  num,
+  points,
+  type ParamField,
+  type ParamSpec,
+  type ParamValues,
+} from '../../src/slides/kit/schema';
+import { clampParams, defaults } from '../../src/deck/state/values';
 import { ON_GRID } from '../math/tolerances';
 
 /** A spec with every kind and the awkward cases, and seeded arbitraries over it (values and codec tests). */
@@ -169,4 +178,3 @@ const queryFragment = fc.oneof(
   fc.string({ unit: 'binary', maxLength: 8 }),
 );
 export const queryLike = fc.array(queryFragment, { maxLength: 40 }).map((xs) => xs.join(''));
-

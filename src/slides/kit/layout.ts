@@ -3,7 +3,10 @@
 import './layout.css';
 
 /** Main demo area (panels) on the left, a side column (text, formulas, controls) on the right. */
-export function split(root: HTMLElement, side: 'narrow' | 'wide' = 'narrow'): { main: HTMLElement; side: HTMLElement } {
+export function split(
+  root: HTMLElement,
+  side: 'narrow' | 'wide' = 'narrow',
+): { main: HTMLElement; side: HTMLElement } {
   root.classList.add('split', `split-${side}`);
   const main = el('div', 'demo-main', root);
   const aside = el('div', 'demo-side', root);
@@ -11,7 +14,7 @@ export function split(root: HTMLElement, side: 'narrow' | 'wide' = 'narrow'): { 
   return { main, side: aside };
 }
 
-/** Panels side by side (stacked on a portrait phone by CSS). */
+/** Panels side by side (stacked when the slide reflows, by reflow.css). */
 export function row(parent: HTMLElement, className = ''): HTMLElement {
   return el('div', `panel-row${className ? ' ' + className : ''}`, parent);
 }
