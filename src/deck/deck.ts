@@ -28,6 +28,8 @@ import { installReporter } from './embed/report';
 import { initialTheme, applyTheme, toggleTheme } from './present/theme';
 import { viewLink } from './url/study-route';
 import { defaults } from './state/values';
+import deckText from './text';
+import { langWord } from './lang/lang';
 
 /**
  * The runtime for a mode: an embed's one slide, or reveal.js with its stylesheet, a chunk of its own
@@ -94,7 +96,7 @@ export async function startDeck(): Promise<void> {
     storePairKey(key);
     sync.pair(key);
     window.open(
-      `${location.pathname}?speaker&pair=${key}${location.hash}`,
+      `${location.pathname}?speaker&pair=${key}${langWord(location.search) ? `&${langWord(location.search)}` : ''}${location.hash}`,
       'keyframing-speaker',
       'popup,width=1400,height=820',
     );
@@ -224,7 +226,7 @@ export async function startDeck(): Promise<void> {
     nav?.update();
     // The first slide is not posted: a window joining the pair asks for the other's (hello).
     if (!remote.applying && started) sync.slide(slide.id, stepOfDeck());
-    const where = `Slide ${i + 1} of ${deckSlides.length}: ${slide.title}`;
+    const where = deckText.slideOf(i + 1, deckSlides.length, slide.title);
     // One message, urgent: a later "Slide 1 of 41" in the same frame must not replace the notice.
     if (noticeDue !== null) announce(`${noticeDue} ${where}`, true);
     else announce(where);

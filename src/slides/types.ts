@@ -45,15 +45,29 @@ export type Mount<S extends ParamSpec = ParamSpec> = (ctx: SlideContext<S>) => S
  * sections, the speaker notes, the permalink's schema. The demo is `src/slides/<id>.mount.ts`,
  * a chunk of its own, loaded when the slide is shown.
  */
-export interface SlideMeta<S extends ParamSpec = ParamSpec> {
-  /** Stable id: `#/<id>` opens the slide; course pages deep-link to it, so it never changes. */
-  readonly id: string;
+/** What the deck shows of a slide without its demo, in the language shown (`<id>/text.ts`, a catalogue). */
+export interface SlideText {
   readonly title: string;
   /** Speaker notes: what to say, what to drag, what to ask the room (plain text, \n\n paragraphs). */
   readonly notes: string;
+}
+
+/** A slide's metadata as its `slide.ts` declares it: the words come from its catalogue (`text.ts`). */
+export interface SlideDeclaration<S extends ParamSpec = ParamSpec> {
+  /** Stable id: `#/<id>` opens the slide; course pages deep-link to it, so it never changes. */
+  readonly id: string;
+  /** The slide's title and notes (`<id>/text.ts`): read in the language shown when the deck reads them. */
+  readonly text: SlideText;
   readonly params: S;
   /** Extra reveal steps after the first view: a question first, then its answer. */
   readonly steps?: number;
+}
+
+export interface SlideMeta<S extends ParamSpec = ParamSpec> extends SlideDeclaration<S> {
+  /** The title in the language shown (read at the time of use, never kept). */
+  readonly title: string;
+  /** The speaker notes in the language shown. */
+  readonly notes: string;
 }
 
 /** A slide of the registry: its metadata and the way to its demo. */
@@ -62,8 +76,20 @@ export interface Slide<S extends ParamSpec = ParamSpec> extends SlideMeta<S> {
   load(): Promise<Mount<S>>;
 }
 
-/** Declare a slide's metadata with its params' types inferred (and its spec's cross-field rules checked). */
-export function defineSlide<const S extends ParamSpec>(slide: SlideMeta<S>): SlideMeta<S> {
+/**
+ * Declare a slide's metadata with its params' types inferred (and its spec's cross-field rules
+ * checked). Its title and notes are getters onto its catalogue, so they read the language shown.
+ */
+export function defineSlide<const S extends ParamSpec>(slide: SlideDeclaration<S>): SlideMeta<S> {
   checkSpec(slide.id, slide.params);
-  return slide;
+  const { text } = slide;
+  return Object.freeze(
+    Object.defineProperties(
+      { ...slide },
+      {
+        title: { get: () => text.title, enumerable: true },
+        notes: { get: () => text.notes, enumerable: true },
+      },
+    ),
+  ) as SlideMeta<S>;
 }

@@ -1,3 +1,4 @@
+import text from '../text';
 /**
  * The embed's help (?): reveal's overlay DOM (`.r-overlay-help > … > .r-overlay-help-content`,
  * a table the deck fills with the embed's keys on `showhelp`, help.ts), drawn over the frame. Esc,
@@ -9,7 +10,7 @@ export function helpOverlay(root: HTMLElement, onClose: () => void): { close(): 
   overlay.className = 'r-overlay r-overlay-help';
   overlay.setAttribute('role', 'dialog');
   overlay.setAttribute('aria-modal', 'true');
-  overlay.setAttribute('aria-label', 'Keyboard shortcuts');
+  overlay.setAttribute('aria-label', text.help.shortcuts);
   const viewport = document.createElement('div');
   viewport.className = 'r-overlay-viewport';
   const header = document.createElement('header');
@@ -17,7 +18,7 @@ export function helpOverlay(root: HTMLElement, onClose: () => void): { close(): 
   const closeButton = document.createElement('button');
   closeButton.type = 'button';
   closeButton.className = 'r-overlay-header-button r-overlay-close';
-  closeButton.textContent = 'Close (Esc)';
+  closeButton.textContent = text.help.closeEsc;
   header.append(closeButton);
   const content = document.createElement('div');
   content.className = 'r-overlay-content';
@@ -25,7 +26,7 @@ export function helpOverlay(root: HTMLElement, onClose: () => void): { close(): 
   help.className = 'r-overlay-help-content';
   const title = document.createElement('p');
   title.className = 'title';
-  title.textContent = 'Keyboard shortcuts';
+  title.textContent = text.help.shortcuts;
   help.append(title, document.createElement('table'));
   content.append(help);
   viewport.append(header, content);

@@ -1,4 +1,5 @@
 import './reflow-nav.css';
+import text from '../text';
 
 /**
  * The reflowing deck's own navigation: a bar at the foot of the window with Previous, where we are
@@ -21,7 +22,7 @@ export function reflowNav(
 ): { el: HTMLElement; bind(deck: Navigable): void; update(): void } {
   const nav = document.createElement('nav');
   nav.className = 'reflow-nav';
-  nav.setAttribute('aria-label', 'Slides');
+  nav.setAttribute('aria-label', text.nav.label);
   const button = (label: string, text: string): HTMLButtonElement => {
     const b = document.createElement('button');
     b.type = 'button';
@@ -29,10 +30,10 @@ export function reflowNav(
     b.setAttribute('aria-label', label);
     return b;
   };
-  const prev = button('Previous slide or step', '‹ Previous');
+  const prev = button(text.nav.prevAria, text.nav.prev);
   const where = document.createElement('span');
   where.className = 'reflow-nav-where';
-  const next = button('Next slide or step', 'Next ›');
+  const next = button(text.nav.nextAria, text.nav.next);
   nav.append(prev, where, next);
   host.append(nav);
   let deck: Navigable | null = null;

@@ -1,3 +1,6 @@
+import { languageSwitch } from '../lang/switch';
+import deckText from '../text';
+
 /** The small bar under each slide: Reset, Copy link, Copy embed code (or, embedded, a way out). */
 export interface ChromeActions {
   reset(): void;
@@ -23,11 +26,12 @@ export function slideToolbar(embed: boolean, a: ChromeActions): HTMLElement {
     bar.append(b);
     return b;
   };
-  button('Reset', 'Put this demo back as it started', () => a.reset());
+  const t = deckText.toolbar;
+  button(t.reset, t.resetTitle, () => a.reset());
   if (embed) {
     const open = document.createElement('a');
     open.className = 'open-full';
-    open.textContent = 'open in the full lecture';
+    open.textContent = t.openFull;
     open.target = '_blank';
     open.rel = 'noopener';
     open.addEventListener('pointerenter', () => (open.href = a.fullLecture()));
@@ -37,8 +41,8 @@ export function slideToolbar(embed: boolean, a: ChromeActions): HTMLElement {
     if (a.study) {
       const study = document.createElement('a');
       study.className = 'open-study';
-      study.textContent = 'read as one page';
-      study.title = 'The whole lecture as one page, with every demo and the notes (study view)';
+      study.textContent = t.readAsPage;
+      study.title = t.readAsPageTitle;
       study.target = '_blank';
       study.rel = 'noopener';
       const follow = (): void => void (study.href = a.study!());
@@ -48,23 +52,12 @@ export function slideToolbar(embed: boolean, a: ChromeActions): HTMLElement {
       bar.append(study);
     }
   } else {
-    const copyLink = button(
-      'Copy link',
-      'Copy a link to exactly this state',
-      () => void copy(a.link(), copyLink),
-    );
-    const copyEmbed = button(
-      'Copy embed code',
-      'Copy an <iframe> for a course page',
-      () => void copy(a.embedCode(), copyEmbed),
-    );
+    const copyLink = button(t.copyLink, t.copyLinkTitle, () => void copy(a.link(), copyLink));
+    const copyEmbed = button(t.copyEmbed, t.copyEmbedTitle, () => void copy(a.embedCode(), copyEmbed));
     if (a.json) {
-      const copyJson = button(
-        'Copy state',
-        "Copy this slide's state as JSON (the same fields and values as the link)",
-        () => void copy(a.json!(), copyJson),
-      );
+      const copyJson = button(t.copyState, t.copyStateTitle, () => void copy(a.json!(), copyJson));
     }
+    bar.append(languageSwitch());
   }
   return bar;
 }
@@ -73,10 +66,10 @@ async function copy(text: string, from: HTMLElement): Promise<void> {
   const label = from.textContent ?? '';
   try {
     await navigator.clipboard.writeText(text);
-    from.textContent = 'Copied';
+    from.textContent = deckText.toolbar.copied;
   } catch {
     // No clipboard (insecure context, sandbox): show the text selected, for Ctrl+C.
-    window.prompt('Copy this:', text);
+    window.prompt(deckText.toolbar.copyThis, text);
   }
   setTimeout(() => (from.textContent = label), 1500);
 }
@@ -92,7 +85,8 @@ export function stepButtons(
   const group = document.createElement('div');
   group.className = 'step-buttons';
   group.setAttribute('role', 'group');
-  group.setAttribute('aria-label', 'Steps of this slide');
+  const t = deckText.steps;
+  group.setAttribute('aria-label', t.group);
   const make = (text: string, label: string, to: () => number): HTMLButtonElement => {
     const b = document.createElement('button');
     b.type = 'button';
@@ -102,15 +96,15 @@ export function stepButtons(
     group.append(b);
     return b;
   };
-  const back = make('‹ Back', 'Back one step', () => Math.max(0, o.step() - 1));
+  const back = make(t.back, t.backAria, () => Math.max(0, o.step() - 1));
   const where = document.createElement('span');
   where.className = 'step-where';
   group.insertBefore(where, null);
-  const next = make('Next ›', 'Next step', () => Math.min(steps, o.step() + 1));
+  const next = make(t.next, t.nextAria, () => Math.min(steps, o.step() + 1));
   const show = (s: number): void => {
     back.disabled = s <= 0;
     next.disabled = s >= steps;
-    where.textContent = `step ${s + 1} of ${steps + 1}`;
+    where.textContent = t.where(s + 1, steps + 1);
   };
   o.onStep(show);
   show(o.step());
@@ -123,10 +117,7 @@ export function studyHelpLine(href: string): HTMLElement {
   p.className = 'help-study';
   const a = document.createElement('a');
   a.href = href;
-  a.textContent = 'Read the whole lecture as one page (study view)';
-  p.append(
-    a,
-    document.createTextNode(': every slide with its demo and notes, for reading on your own or on a phone.'),
-  );
+  a.textContent = deckText.studyLink;
+  p.append(a, document.createTextNode(deckText.studyLinkTail));
   return p;
 }

@@ -7,6 +7,7 @@ import { viewLink } from '../url/study-route';
 import type { Location } from '../url/location';
 import { Mounted } from '../state/mount';
 import type { Source } from '../state/state';
+import text from '../text';
 
 /**
  * The one slide on screen: mounts it into its section with its toolbar, disposes the one before,
@@ -114,6 +115,6 @@ function unavailable(body: HTMLElement, err: unknown): void {
   console.error("a slide's demo could not be loaded", err);
   const p = document.createElement('p');
   p.className = 'mount-error';
-  p.textContent = 'This demo could not be loaded. Check the connection and reload the page.';
+  p.textContent = text.demoLoadFailed;
   body.replaceChildren(p);
 }

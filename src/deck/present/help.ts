@@ -1,5 +1,7 @@
 import { studyHelpLine } from './chrome';
 import type { Mode } from '../url/mode';
+import { currentLang, SOURCE_LANG } from '../../i18n';
+import text from '../text';
 
 /**
  * The help (?) lists exactly the keys the deck has, each with one meaning. reveal.js's own table
@@ -20,40 +22,35 @@ export const REVEAL_KEYS_OFF: Readonly<Record<number, null>> = {
 
 /** Each row: the keys, and their one meaning. */
 export function helpRows(mode: Mode): [keys: string, meaning: string][] {
+  const t = text.help;
   // An embed holds one slide (deck/embed/one-slide.ts): its steps, the demo's keys, and nothing of the deck.
   const steps: [string, string][] =
     mode === 'embed'
       ? [
-          ['→ , ↓ , Space , PageDown , N', 'Next step of this slide (Next ›)'],
-          ['← , ↑ , Shift+Space , PageUp , P', 'Previous step (‹ Back)'],
+          ['→ , ↓ , Space , PageDown , N', t.nextStepEmbed],
+          ['← , ↑ , Shift+Space , PageUp , P', t.prevStepEmbed],
         ]
       : [];
   const demo: [string, string][] = [
-    ['K', 'Play / pause the demo'],
-    ['J , L', 'Step the demo back / forward'],
-    ['D', 'Dark / light theme'],
-    ['Ctrl+Z', 'Undo the last change to the demo'],
+    ['K', t.play],
+    ['J , L', t.step],
+    ['D', t.theme],
+    ['Ctrl+Z', t.undo],
   ];
   if (mode === 'embed')
-    return [
-      ...steps,
-      ['F', 'Fullscreen (if the course page allows it)'],
-      ...demo,
-      ['?', 'This help'],
-      ['Esc', 'Close this help'],
-    ];
+    return [...steps, ['F', t.fullscreenEmbed], ...demo, ['?', t.thisHelp], ['Esc', t.close]];
   const rows: [string, string][] = [
-    ['→ , ↓ , Space , PageDown , N', 'Next step, or the next slide'],
-    ['← , ↑ , Shift+Space , PageUp , P', 'Previous step, or the previous slide'],
-    ['Alt+← , Alt+→', 'Previous / next slide, skipping steps'],
-    ['Home , End , Shift+← , Shift+→', 'First / last slide'],
-    ['G', 'Jump to a slide by number'],
-    ['O , Esc', 'Overview of all slides (Enter opens the one chosen)'],
-    ['F', 'Fullscreen'],
-    ['B , .', 'Black screen (pause); again to come back'],
+    ['→ , ↓ , Space , PageDown , N', t.next],
+    ['← , ↑ , Shift+Space , PageUp , P', t.prev],
+    ['Alt+← , Alt+→', t.skip],
+    ['Home , End , Shift+← , Shift+→', t.firstLast],
+    ['G', t.jump],
+    ['O , Esc', t.overview],
+    ['F', t.fullscreen],
+    ['B , .', t.black],
   ];
-  if (mode === 'deck') rows.push(['S', 'Speaker view: notes, next slide, timer; it steers this window']);
-  rows.push(...demo, ['?', 'This help']);
+  if (mode === 'deck') rows.push(['S', t.speaker]);
+  rows.push(...demo, ['?', t.thisHelp]);
   return rows;
 }
 
@@ -62,24 +59,29 @@ export function helpRows(mode: Mode): [keys: string, meaning: string][] {
  * study view (`studyLink()`: the link to this slide in its state there).
  */
 export function fillHelp(mode: Mode, studyLink: () => string): void {
+  const t = text.help;
   const root = document.querySelector('.r-overlay-help-content');
   const old = root?.querySelector('table');
   if (!root || !old) return;
   const table = document.createElement('table');
   table.className = 'deck-help';
   const head = table.createTHead().insertRow();
-  for (const t of ['Key', 'Action']) {
+  for (const h of [t.key, t.action]) {
     const th = document.createElement('th');
     th.scope = 'col';
-    th.textContent = t;
+    th.textContent = h;
     head.append(th);
   }
   const body = table.createTBody();
   for (const [keys, meaning] of helpRows(mode)) {
     const tr = body.insertRow();
-    tr.insertCell().textContent = keys;
+    const k = tr.insertCell();
+    k.textContent = keys;
+    if (currentLang() !== SOURCE_LANG) k.lang = 'en'; // the keys' names, as the keyboard writes them
     tr.insertCell().textContent = meaning;
   }
   old.replaceWith(table);
+  const title = root.querySelector('.title');
+  if (title) title.textContent = t.shortcuts;
   root.append(studyHelpLine(studyLink()));
 }

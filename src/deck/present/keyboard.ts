@@ -1,3 +1,4 @@
+import text from '../text';
 /**
  * Keys the deck must leave alone because the focused control uses them (reveal.js #149: an arrow
  * in a range input would also turn the slide). Returns true when the event belongs to the control.
@@ -31,11 +32,41 @@ export function keyBelongsToControl(e: KeyboardEvent): boolean {
 
 /** The deck's own keys beside reveal's navigation, with their one meaning each (listed in help). */
 export const DECK_KEYS = [
-  { keyCode: 75, key: 'K', description: 'Play / pause the demo' },
-  { keyCode: 74, key: 'J', description: 'Step the demo back' },
-  { keyCode: 76, key: 'L', description: 'Step the demo forward' },
-  { keyCode: 68, key: 'D', description: 'Dark / light theme' },
-  { keyCode: 90, key: 'Ctrl+Z', description: 'Undo the last change' },
+  {
+    keyCode: 75,
+    key: 'K',
+    get description() {
+      return text.help.play;
+    },
+  },
+  {
+    keyCode: 74,
+    key: 'J',
+    get description() {
+      return text.help.stepBack;
+    },
+  },
+  {
+    keyCode: 76,
+    key: 'L',
+    get description() {
+      return text.help.stepForward;
+    },
+  },
+  {
+    keyCode: 68,
+    key: 'D',
+    get description() {
+      return text.help.theme;
+    },
+  },
+  {
+    keyCode: 90,
+    key: 'Ctrl+Z',
+    get description() {
+      return text.help.undoShort;
+    },
+  },
 ] as const;
 
 export interface DeckKeyActions {
@@ -79,7 +110,7 @@ export function bindDeckKeys(a: DeckKeyActions): () => void {
     if (undo) {
       if (a.undo()) {
         e.preventDefault();
-        a.announce('Undone');
+        a.announce(text.undone);
       }
       return;
     }

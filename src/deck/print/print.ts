@@ -5,6 +5,7 @@ import { defaults } from '../state/values';
 import type { Slide } from '../../slides/types';
 import { Mounted } from '../state/mount';
 import { freezeControls } from './values';
+import text from '../text';
 
 /** `?print-pdf&notes`: each page carries the slide's speaker notes beneath it (reveal's showNotes idea). */
 export function printWithNotes(search: string): boolean {
@@ -82,7 +83,7 @@ function addNotes(slides: readonly Slide<ParamSpec>[], bodies: Map<string, HTMLE
     box.className = 'print-notes';
     box.style.height = `${NOTES_HEIGHT}px`;
     const head = document.createElement('h3');
-    head.textContent = 'Notes';
+    head.textContent = text.print.notes;
     box.append(head);
     for (const para of slide.notes.split(/\n\s*\n/)) {
       if (!para.trim()) continue;

@@ -1,3 +1,4 @@
+import text from '../text';
 /**
  * Print: a printed page cannot be dragged or clicked, so every control of a slide is replaced by
  * what it says, in text: a slider by its value, a checkbox by ☑/☐, a group of options by the one
@@ -11,7 +12,7 @@ export function freezeControls(root: HTMLElement): void {
   }
   for (const fs of root.querySelectorAll('fieldset')) {
     const radios = fs.querySelectorAll<HTMLInputElement>('input[type=radio]');
-    if (radios.length && ![...radios].some((r) => r.checked)) fs.append(value('(none chosen)'));
+    if (radios.length && ![...radios].some((r) => r.checked)) fs.append(value(text.print.noneChosen));
   }
   for (const input of root.querySelectorAll<HTMLInputElement>('input')) {
     if (input.type === 'radio') {

@@ -2,6 +2,7 @@ import type { ParamSpec } from '../../slides/kit/schema';
 import type { Slide } from '../../slides/types';
 import type { OverviewPictures } from '../present/overview';
 import { buildSpeakerPanel, type SpeakerPanel } from './speaker';
+import text from '../text';
 
 /**
  * The speaker view's page: the live slide (reveal's root, `reveal`) beside the speaker panel. A
@@ -17,7 +18,7 @@ export function mountSpeakerView(host: HTMLElement, reveal: HTMLElement, paired:
   if (!paired) {
     const lone = document.createElement('p');
     lone.className = 'speaker-unpaired';
-    lone.textContent = 'Not paired with a lecture window: press S in the lecture to open its speaker view.';
+    lone.textContent = text.speaker.unpaired;
     speaker.el.prepend(lone);
   }
   wrap.append(stageBox, speaker.el);

@@ -1,5 +1,6 @@
 import type { Slide } from '../../slides/types';
 import type { ParamSpec } from '../../slides/kit/schema';
+import text from '../text';
 
 /**
  * The speaker view's side panel: notes, the next slide, and a timer. The current slide beside it
@@ -29,7 +30,7 @@ export function buildSpeakerPanel(): SpeakerPanel {
   clock.setAttribute('aria-label', 'elapsed time');
   const reset = document.createElement('button');
   reset.type = 'button';
-  reset.textContent = 'Restart timer';
+  reset.textContent = text.speaker.restartTimer;
   let t0 = Date.now();
   reset.addEventListener('click', () => (t0 = Date.now()));
   timer.append(clock, reset);
@@ -40,11 +41,11 @@ export function buildSpeakerPanel(): SpeakerPanel {
   tick();
   window.setInterval(tick, 1000);
   const notesHead = document.createElement('h3');
-  notesHead.textContent = 'Notes';
+  notesHead.textContent = text.speaker.notes;
   const notes = document.createElement('div');
   notes.className = 'notes-body';
   const nextHead = document.createElement('h3');
-  nextHead.textContent = 'Next';
+  nextHead.textContent = text.speaker.next;
   const next = document.createElement('div');
   next.className = 'speaker-next';
   // The next slide at slide size (its own stylesheets lay it out as in the deck), scaled to the panel.
@@ -73,7 +74,7 @@ export function buildSpeakerPanel(): SpeakerPanel {
   const notesBox = document.createElement('div');
   notesBox.className = 'speaker-notes-box';
   notesBox.tabIndex = 0;
-  notesBox.setAttribute('aria-label', 'Notes');
+  notesBox.setAttribute('aria-label', text.speaker.notes);
   notesBox.append(notes);
   const nextBox = document.createElement('div');
   nextBox.className = 'speaker-next-box';
@@ -107,7 +108,7 @@ export function buildSpeakerPanel(): SpeakerPanel {
             return para;
           }),
       );
-      next.textContent = upcoming ? upcoming.title : 'End of the lecture';
+      next.textContent = upcoming ? upcoming.title : text.speaker.end;
       nextId = upcoming?.id ?? '';
       if (frame.dataset.slide !== nextId) {
         frame.replaceChildren();

@@ -2,6 +2,7 @@ import { Stage, type SharedRenderer, type StageGroup } from '../../scene/host';
 import type { ParamSpec, ParamValues } from '../../slides/kit/schema';
 import type { Mount, SlideContext, SlideInstance, SlideMeta } from '../../slides/types';
 import { SlideState, type Source } from './state';
+import deckText from '../text';
 
 export interface MountOptions {
   shared: SharedRenderer | null;
@@ -73,7 +74,7 @@ export class Mounted {
       console.error(`slide ${slide.id} failed to mount`, err);
       const p = document.createElement('p');
       p.className = 'mount-error';
-      p.textContent = `This demo could not start (${err instanceof Error ? err.message : String(err)}).`;
+      p.textContent = deckText.demoStartFailed(err instanceof Error ? err.message : String(err));
       body.append(p);
       this.instance = undefined;
     }

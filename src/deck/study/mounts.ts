@@ -6,6 +6,7 @@ import { embedSnippet, formatHash, serializeParams } from '../url/codec';
 import { Mounted } from '../state/mount';
 import type { Source } from '../state/state';
 import { defaults } from '../state/values';
+import deckText from '../text';
 
 /** How far outside the window a demo is mounted (before it scrolls in) and kept (after it scrolled out). */
 const NEAR = '60% 0px';
@@ -142,7 +143,7 @@ export class StudyMounts {
       console.error("a slide's demo could not be loaded", err);
       const p = document.createElement('p');
       p.className = 'mount-error';
-      p.textContent = 'This demo could not be loaded. Check the connection and reload the page.';
+      p.textContent = deckText.demoLoadFailed;
       body.replaceChildren(p);
       return;
     }

@@ -22,17 +22,30 @@ export type NoteBlock =
       readonly after: string;
     };
 
-/** Where the notes turn to the room: "Ask:", "Ask first:", "ask the room:", "Ask the class:", "Ask before revealing:". */
-const ASK = /\bask(?: first| the room| the class| before revealing)?\s*:\s*/i;
-/** The notes' way of giving the answer of a question without parentheses. */
-const THEN_REVEAL = /^\s*Then reveal:\s*/;
+/**
+ * Where the notes turn to the room: "Ask:", "Ask first:", "ask the room:", "Ask the class:", "Ask
+ * before revealing:"; in Chinese notes 提問：, 先問：, 問全班：, 揭曉前先問： (docs/translating.md).
+ */
+const ASK =
+  /\bask(?: first| the room| the class| before revealing)?\s*:\s*|(?:揭曉前先問|問全班|先問|提問)：\s*/i;
+/** The notes' way of giving the answer of a question without parentheses ("Then reveal:", 再揭曉：). */
+const THEN_REVEAL = /^\s*(?:Then reveal:|再揭曉：)\s*/;
+/** A question ends at ? or the full-width ？; its answer is in ( ) or （ ）. */
+const QUESTION = /[?？]/;
+const isOpen = (c: string | undefined): boolean => c === '(' || c === '（';
+const isClose = (c: string | undefined): boolean => c === ')' || c === '）';
+/** The next ? or ？ in `text` from `from`, or -1. */
+function nextQuestion(text: string, from: number): number {
+  const m = QUESTION.exec(text.slice(from));
+  return m ? from + m.index : -1;
+}
 
 /** `text[open]` is "(": the index of its matching ")", or -1. */
 function closing(text: string, open: number): number {
   let depth = 0;
   for (let i = open; i < text.length; i++) {
-    if (text[i] === '(') depth++;
-    else if (text[i] === ')' && --depth === 0) return i;
+    if (isOpen(text[i])) depth++;
+    else if (isClose(text[i]) && --depth === 0) return i;
   }
   return -1;
 }
@@ -42,7 +55,8 @@ function asQuestion(s: string): string {
   const t = s
     .trim()
     .replace(/^(?:and|then)\s*:\s*/i, '')
-    .replace(/^and\s+/i, '');
+    .replace(/^and\s+/i, '')
+    .replace(/^(?:還有|另外)：/, '');
   return t.charAt(0).toUpperCase() + t.slice(1);
 }
 
@@ -55,10 +69,10 @@ function asQuestion(s: string): string {
 function questionsOf(text: string): { questions: Question[]; after: string } {
   const questions: Question[] = [];
   let from = 0;
-  let q = text.indexOf('?');
+  let q = nextQuestion(text, 0);
   while (q >= 0) {
     const rest = text.slice(q + 1);
-    const paren = /^\s*\(/.exec(rest);
+    const paren = /^\s*[(（]/.exec(rest);
     if (paren) {
       const open = q + paren[0].length;
       const close = closing(text, open);
@@ -68,8 +82,8 @@ function questionsOf(text: string): { questions: Question[]; after: string } {
         answer: text.slice(open + 1, close).trim(),
       });
       from = close + 1;
-      if (text[from] === '.') from++;
-      q = text.indexOf('?', from);
+      if (text[from] === '.' || text[from] === '。') from++;
+      q = nextQuestion(text, from);
       continue;
     }
     const reveal = THEN_REVEAL.exec(rest);
@@ -81,7 +95,7 @@ function questionsOf(text: string): { questions: Question[]; after: string } {
       });
       return { questions, after: '' };
     }
-    q = text.indexOf('?', q + 1);
+    q = nextQuestion(text, q + 1);
   }
   return { questions, after: text.slice(from).trim() };
 }
@@ -96,6 +110,8 @@ export function noteBlock(paragraph: string): NoteBlock {
   let before = text.slice(0, m.index).trim();
   // "Drag a point far away and ask: …" → "Drag a point far away."
   if (/\s+and$/i.test(before)) before = `${before.replace(/\s+and$/i, '')}.`;
+  // 「……，然後提問：」 → 「……。」
+  else if (/[，,]?\s*然後$/.test(before)) before = `${before.replace(/[，,]?\s*然後$/, '')}。`;
   return { kind: 'ask', before, questions, after };
 }
 

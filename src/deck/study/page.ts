@@ -3,9 +3,13 @@ import type { Slide } from '../../slides/types';
 import { formatHash } from '../url/codec';
 import { noteBlocks, type NoteBlock } from './notes';
 import './study.css';
+import deckText from '../text';
+import studyText from './text';
+import { langWord } from '../lang/lang';
+import { languageSwitch } from '../lang/switch';
 
 /** The lecture's title, the study page's one h1. */
-export const LECTURE_TITLE = 'Keyframing by Interpolation';
+export const LECTURE_TITLE = deckText.lectureTitle;
 
 export interface StudyPage {
   /** Per slide id: its section, and the body its demo mounts into. */
@@ -34,32 +38,30 @@ function el<K extends keyof HTMLElementTagNameMap>(
  * its h2, the body its demo mounts into, and its notes as prose with the questions for the room.
  */
 export function buildStudyPage(slides: readonly Slide<ParamSpec>[], main: HTMLElement): StudyPage {
+  const t = studyText;
   const header = el('header', 'study-header');
-  const h1 = el('h1', 'study-title', LECTURE_TITLE);
-  const slidesLink = el('a', 'study-switch', 'Switch to the slides');
-  slidesLink.href = '?view=slides';
-  const skip = el('a', 'study-skip', 'Skip to the lecture');
+  const h1 = el('h1', 'study-title', deckText.lectureTitle);
+  const slidesLink = el('a', 'study-switch', t.switchToSlides);
+  const lang = langWord(location.search);
+  slidesLink.href = `?view=slides${lang ? `&${lang}` : ''}`;
+  const skip = el('a', 'study-skip', t.skip);
   skip.href = `#${main.id || 'deck'}`;
   skip.addEventListener('click', (e) => {
     e.preventDefault();
     main.focus();
   });
-  const intro = el(
-    'p',
-    'study-intro',
-    'The whole lecture on one page: every slide with its live demo and the lecturer’s notes. Drag, play and change the demos as you read; each question for the class hides its answer until you ask for it.',
-  );
-  header.append(skip, h1, intro, slidesLink);
+  const intro = el('p', 'study-intro', t.intro);
+  header.append(skip, h1, intro, slidesLink, languageSwitch());
 
   const nav = el('nav', 'study-toc');
-  nav.setAttribute('aria-label', 'Contents');
+  nav.setAttribute('aria-label', t.contents);
   // Folded on a phone (41 lines before the first slide), open on a wide screen.
   const box = el('details', 'study-toc-box');
   box.open = window.matchMedia?.('(min-width: 900px)').matches ?? true;
   const summary = el('summary');
-  const navTitle = el('h2', 'study-toc-title', 'Contents');
+  const navTitle = el('h2', 'study-toc-title', t.contents);
   navTitle.id = 'study-toc-title';
-  summary.append(navTitle, el('span', 'study-toc-count', `${slides.length} slides`));
+  summary.append(navTitle, el('span', 'study-toc-count', t.slideCount(slides.length)));
   const list = el('ol');
   box.append(summary, list);
   nav.append(box);
@@ -68,7 +70,7 @@ export function buildStudyPage(slides: readonly Slide<ParamSpec>[], main: HTMLEl
   main.classList.add('study-main');
   main.removeAttribute('aria-label');
   main.setAttribute('aria-labelledby', 'study-lecture-label');
-  const label = el('span', 'sr-only', `${LECTURE_TITLE}: the lecture`);
+  const label = el('span', 'sr-only', t.lectureLabel(deckText.lectureTitle));
   label.id = 'study-lecture-label';
   main.append(label);
 
@@ -85,7 +87,7 @@ export function buildStudyPage(slides: readonly Slide<ParamSpec>[], main: HTMLEl
     // The number is part of the name: two slides share a title ("Speed Control"), sections must not.
     const num = el('span', 'study-slide-number');
     num.append(
-      el('span', 'sr-only', 'Slide '),
+      el('span', 'sr-only', t.slide),
       document.createTextNode(`${i + 1}`),
       el('span', 'sr-only', ': '),
     );
@@ -107,7 +109,7 @@ export function buildStudyPage(slides: readonly Slide<ParamSpec>[], main: HTMLEl
     tocLinks.set(s.id, a);
   });
   const end = el('footer', 'study-footer');
-  const top = el('a', undefined, 'Back to the contents');
+  const top = el('a', undefined, t.backToContents);
   top.href = '#study-toc-title';
   top.addEventListener('click', (e) => {
     e.preventDefault();
@@ -124,19 +126,20 @@ export function buildStudyPage(slides: readonly Slide<ParamSpec>[], main: HTMLEl
 
 /** One paragraph of notes: prose, or the questions for the room with their answers behind a button. */
 function block(b: NoteBlock, key: string): HTMLElement {
+  const t = studyText;
   if (b.kind === 'prose') return el('p', undefined, b.text);
   const box = el('div', 'study-ask');
   if (b.before) box.append(el('p', undefined, b.before));
   b.questions.forEach((q, k) => {
     const item = el('div', 'study-question');
     const label = el('p', 'study-q');
-    label.append(el('span', 'study-q-tag', 'Question for you'), document.createTextNode(q.question));
+    label.append(el('span', 'study-q-tag', t.question), document.createTextNode(q.question));
     item.append(label);
     if (q.answer !== null) {
       const answer = el('p', 'study-answer', q.answer);
       answer.id = `study-a-${key}-${k}`;
       answer.hidden = true;
-      const button = el('button', 'study-reveal', 'Show the answer');
+      const button = el('button', 'study-reveal', t.showAnswer);
       button.type = 'button';
       button.setAttribute('aria-expanded', 'false');
       button.setAttribute('aria-controls', answer.id);
@@ -144,7 +147,7 @@ function block(b: NoteBlock, key: string): HTMLElement {
         const open = answer.hidden;
         answer.hidden = !open;
         button.setAttribute('aria-expanded', String(open));
-        button.textContent = open ? 'Hide the answer' : 'Show the answer';
+        button.textContent = open ? t.hideAnswer : t.showAnswer;
       });
       item.append(button, answer);
     }

@@ -11,6 +11,7 @@ import { StudyMounts } from './mounts';
 import { viewLink } from '../url/study-route';
 import { applyTheme, initialTheme, toggleTheme } from '../present/theme';
 import { UnknownSlideSlot } from '../url/unknown-slide';
+import studyText from './text';
 
 /** The line, as a fraction of the window's height from its top, whose section is "being read". */
 const READING_LINE = 0.35;
@@ -63,7 +64,7 @@ export function startStudy(): void {
     slides.map((s) => s.id),
     {
       follow: (id) => location.replace(formatHash(id, '')),
-      instead: 'Showing the whole lecture from the start.',
+      instead: studyText.instead,
       // In the column, never over it: on arrival at the top of the page, above the lecture's
       // title (the contents can push the first section below the window); later before the
       // section being read, scrolled to, so that section follows just below it.

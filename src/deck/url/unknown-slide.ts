@@ -1,6 +1,7 @@
 import { formatHash } from './codec';
 import { closestId } from './suggest';
 import './unknown-slide.css';
+import text from '../text';
 
 /**
  * The notice for an address that names no slide of the deck (`#/lagrange-wigle`): what was asked
@@ -44,9 +45,7 @@ export function showUnknownSlide(
   el.className = 'unknown-slide';
   el.setAttribute('data-prevent-swipe', '');
   const p = document.createElement('p');
-  p.append(
-    o.asked === '' ? 'This address names no slide (add #/ and a slide id).' : `No slide named '${o.asked}'.`,
-  );
+  p.append(o.asked === '' ? text.unknown.noId : text.unknown.noSlide(o.asked));
   if (suggestion) {
     const a = document.createElement('a');
     a.href = formatHash(suggestion, '');
@@ -61,14 +60,14 @@ export function showUnknownSlide(
     const keep = document.createElement('span');
     keep.className = 'unknown-slide-nowrap';
     keep.append(a, '?');
-    p.append(' Did you mean ', keep);
+    p.append(text.unknown.didYouMean, keep);
   }
-  if (o.fallback) p.append(` ${o.instead ?? 'Showing the first slide instead.'}`);
+  if (o.fallback) p.append(` ${o.instead ?? text.unknown.instead}`);
   const close = document.createElement('button');
   close.type = 'button';
   close.className = 'unknown-slide-close';
   close.textContent = '×';
-  close.setAttribute('aria-label', 'Dismiss this notice');
+  close.setAttribute('aria-label', text.unknown.dismiss);
   el.append(p, close);
   let band: ResizeObserver | null = null;
   if (o.place) o.place(el);
