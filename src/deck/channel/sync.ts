@@ -77,6 +77,10 @@ function clockState(v: unknown): ClockState | null {
  */
 const kindOf = (m: SyncMessage): string => (m.type === 'clock' ? `clock:${m.id}:${m.index}` : m.type);
 
+/** A whole number in [0, below): a reveal step, a clock's index. */
+const isIndex = (v: unknown, below: number): v is number =>
+  typeof v === 'number' && Number.isInteger(v) && v >= 0 && v < below;
+
 const CHANNEL = 'keyframing-deck';
 /** A pairing key: 22 to 64 URL-safe characters (the deck makes 128 random bits, 22 characters). */
 const KEY_RE = /^[A-Za-z0-9_-]{22,64}$/;
@@ -91,26 +95,12 @@ export function parseSyncMessage(data: unknown): SyncMessage | null {
   if (typeof d.key === 'string' && KEY_RE.test(d.key)) extra.key = d.key;
   if (typeof d.seq === 'number' && Number.isSafeInteger(d.seq) && d.seq >= 0) extra.seq = d.seq;
   const idOk = typeof d.id === 'string' && SLIDE_ID.test(d.id);
-  if (
-    d.type === 'slide' &&
-    idOk &&
-    typeof d.step === 'number' &&
-    Number.isInteger(d.step) &&
-    d.step >= 0 &&
-    d.step < 100
-  )
+  if (d.type === 'slide' && idOk && isIndex(d.step, 100))
     return { type: 'slide', id: d.id as string, step: d.step, sender: d.sender, ...extra };
   if (d.type === 'params' && idOk && typeof d.values === 'object' && d.values !== null)
     return { type: 'params', id: d.id as string, values: d.values, sender: d.sender, ...extra };
   if (d.type === 'hello') return { type: 'hello', sender: d.sender, ...extra };
-  if (
-    d.type === 'clock' &&
-    idOk &&
-    typeof d.index === 'number' &&
-    Number.isInteger(d.index) &&
-    d.index >= 0 &&
-    d.index < 16
-  ) {
+  if (d.type === 'clock' && idOk && isIndex(d.index, 16)) {
     const state = clockState(d.state);
     if (state)
       return { type: 'clock', id: d.id as string, index: d.index, state, sender: d.sender, ...extra };

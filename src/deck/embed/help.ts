@@ -1,3 +1,5 @@
+import { el } from '../present/dom';
+
 /**
  * The embed's help (?): reveal's overlay DOM (`.r-overlay-help > … > .r-overlay-help-content`,
  * a table the deck fills with the embed's keys on `showhelp`, help.ts), drawn over the frame. Esc,
@@ -5,28 +7,18 @@
  */
 export function helpOverlay(root: HTMLElement, onClose: () => void): { close(): void } {
   const before = document.activeElement as HTMLElement | null;
-  const overlay = document.createElement('div');
-  overlay.className = 'r-overlay r-overlay-help';
+  const overlay = el('div', 'r-overlay r-overlay-help');
   overlay.setAttribute('role', 'dialog');
   overlay.setAttribute('aria-modal', 'true');
   overlay.setAttribute('aria-label', 'Keyboard shortcuts');
-  const viewport = document.createElement('div');
-  viewport.className = 'r-overlay-viewport';
-  const header = document.createElement('header');
-  header.className = 'r-overlay-header';
-  const closeButton = document.createElement('button');
+  const viewport = el('div', 'r-overlay-viewport');
+  const header = el('header', 'r-overlay-header');
+  const closeButton = el('button', 'r-overlay-header-button r-overlay-close', 'Close (Esc)');
   closeButton.type = 'button';
-  closeButton.className = 'r-overlay-header-button r-overlay-close';
-  closeButton.textContent = 'Close (Esc)';
   header.append(closeButton);
-  const content = document.createElement('div');
-  content.className = 'r-overlay-content';
-  const help = document.createElement('div');
-  help.className = 'r-overlay-help-content';
-  const title = document.createElement('p');
-  title.className = 'title';
-  title.textContent = 'Keyboard shortcuts';
-  help.append(title, document.createElement('table'));
+  const content = el('div', 'r-overlay-content');
+  const help = el('div', 'r-overlay-help-content');
+  help.append(el('p', 'title', 'Keyboard shortcuts'), el('table'));
   content.append(help);
   viewport.append(header, content);
   overlay.append(viewport);

@@ -5,8 +5,7 @@ import { slideToolbar, stepButtons } from './chrome';
 import { embedSnippet, formatHash, serializeParams } from '../url/codec';
 import { viewLink } from '../url/study-route';
 import type { Location } from '../url/location';
-import { Mounted } from '../state/mount';
-import type { Source } from '../state/state';
+import { Mounted, type SlideChange } from '../state/mount';
 
 /**
  * The one slide on screen: mounts it into its section with its toolbar, disposes the one before,
@@ -26,12 +25,7 @@ export class CurrentSlide {
       /** The reveal step now shown, and a way to show another. */
       step: () => number;
       stepTo: (step: number) => void;
-      onChange: (
-        slide: Slide<ParamSpec>,
-        values: ParamValues<ParamSpec>,
-        source: Source,
-        committed: boolean,
-      ) => void;
+      onChange: SlideChange;
     },
   ) {}
 

@@ -1,5 +1,6 @@
 import type { Slide } from '../../slides/types';
 import type { ParamSpec } from '../../slides/kit/schema';
+import { el } from '../present/dom';
 
 /**
  * The speaker view's side panel: notes, the next slide, and a timer. The current slide beside it
@@ -21,15 +22,12 @@ const SLIDE_W = 1920;
 const SLIDE_H = 1080;
 
 export function buildSpeakerPanel(): SpeakerPanel {
-  const el = document.createElement('aside');
-  el.className = 'speaker-panel';
-  const timer = document.createElement('div');
-  timer.className = 'speaker-timer';
-  const clock = document.createElement('output');
+  const panel = el('aside', 'speaker-panel');
+  const timer = el('div', 'speaker-timer');
+  const clock = el('output');
   clock.setAttribute('aria-label', 'elapsed time');
-  const reset = document.createElement('button');
+  const reset = el('button', undefined, 'Restart timer');
   reset.type = 'button';
-  reset.textContent = 'Restart timer';
   let t0 = Date.now();
   reset.addEventListener('click', () => (t0 = Date.now()));
   timer.append(clock, reset);
@@ -39,20 +37,14 @@ export function buildSpeakerPanel(): SpeakerPanel {
   };
   tick();
   window.setInterval(tick, 1000);
-  const notesHead = document.createElement('h3');
-  notesHead.textContent = 'Notes';
-  const notes = document.createElement('div');
-  notes.className = 'notes-body';
-  const nextHead = document.createElement('h3');
-  nextHead.textContent = 'Next';
-  const next = document.createElement('div');
-  next.className = 'speaker-next';
+  const notesHead = el('h3', undefined, 'Notes');
+  const notes = el('div', 'notes-body');
+  const nextHead = el('h3', undefined, 'Next');
+  const next = el('div', 'speaker-next');
   // The next slide at slide size (its own stylesheets lay it out as in the deck), scaled to the panel.
-  const view = document.createElement('div');
-  view.className = 'speaker-next-view';
+  const view = el('div', 'speaker-next-view');
   view.setAttribute('aria-hidden', 'true');
-  const frame = document.createElement('section');
-  frame.className = 'speaker-next-frame';
+  const frame = el('section', 'speaker-next-frame');
   frame.style.width = `${SLIDE_W}px`;
   frame.style.height = `${SLIDE_H}px`;
   view.append(frame);
@@ -70,22 +62,18 @@ export function buildSpeakerPanel(): SpeakerPanel {
   new ResizeObserver(fit).observe(view);
   let nextId = '';
   // Notes scroll in the room left between the timer and the next slide; the next slide stays in view.
-  const notesBox = document.createElement('div');
-  notesBox.className = 'speaker-notes-box';
+  const notesBox = el('div', 'speaker-notes-box');
   notesBox.tabIndex = 0;
   notesBox.setAttribute('aria-label', 'Notes');
   notesBox.append(notes);
-  const nextBox = document.createElement('div');
-  nextBox.className = 'speaker-next-box';
+  const nextBox = el('div', 'speaker-next-box');
   nextBox.append(nextHead, next, view);
-  el.append(timer, notesHead, notesBox, nextBox);
+  panel.append(timer, notesHead, notesBox, nextBox);
   return {
     nextPicture(id, body, layout) {
       if (id !== nextId) return; // the deck moved on meanwhile
-      const title = document.createElement('h2');
-      title.textContent = next.textContent;
-      const content = document.createElement('div');
-      content.className = layout?.className || 'slide-body';
+      const title = el('h2', undefined, next.textContent ?? '');
+      const content = el('div', layout?.className || 'slide-body');
       content.style.cssText = layout?.style ?? '';
       content.append(...(body ?? []));
       frame.dataset.slide = id;
@@ -95,17 +83,13 @@ export function buildSpeakerPanel(): SpeakerPanel {
       view.hidden = !body;
       fit();
     },
-    el,
+    el: panel,
     show(current, upcoming) {
       notes.replaceChildren(
         ...current.notes
           .split(/\n\s*\n/)
           .filter((p) => p.trim())
-          .map((p) => {
-            const para = document.createElement('p');
-            para.textContent = p.trim();
-            return para;
-          }),
+          .map((p) => el('p', undefined, p.trim())),
       );
       next.textContent = upcoming ? upcoming.title : 'End of the lecture';
       nextId = upcoming?.id ?? '';

@@ -1,7 +1,15 @@
 import { Stage, type SharedRenderer, type StageGroup } from '../../scene/host';
 import type { ParamSpec, ParamValues } from '../../slides/kit/schema';
-import type { Mount, SlideContext, SlideInstance, SlideMeta } from '../../slides/types';
+import type { Mount, Slide, SlideContext, SlideInstance, SlideMeta } from '../../slides/types';
 import { SlideState, type Source } from './state';
+
+/** What the deck hears of a mounted slide's every change: which slide, its values, who changed them, whether committed. */
+export type SlideChange = (
+  slide: Slide<ParamSpec>,
+  values: ParamValues<ParamSpec>,
+  source: Source,
+  committed: boolean,
+) => void;
 
 export interface MountOptions {
   shared: SharedRenderer | null;

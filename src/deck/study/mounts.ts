@@ -3,7 +3,7 @@ import type { ParamSpec, ParamValues } from '../../slides/kit/schema';
 import type { Slide } from '../../slides/types';
 import { slideToolbar } from '../present/chrome';
 import { embedSnippet, formatHash, serializeParams } from '../url/codec';
-import { Mounted } from '../state/mount';
+import { Mounted, type SlideChange } from '../state/mount';
 import type { Source } from '../state/state';
 import { defaults } from '../state/values';
 
@@ -42,12 +42,7 @@ export class StudyMounts {
       announce: (text: string) => void;
       /** A link to `id` in state `query` (Copy link). */
       link: (id: string, query: string) => string;
-      onChange: (
-        slide: Slide<ParamSpec>,
-        values: ParamValues<ParamSpec>,
-        source: Source,
-        committed: boolean,
-      ) => void;
+      onChange: SlideChange;
     },
   ) {
     for (const s of o.slides) this.byBody.set(o.bodies.get(s.id)!, s);

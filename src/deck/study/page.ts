@@ -1,6 +1,7 @@
 import type { ParamSpec } from '../../slides/kit/schema';
 import type { Slide } from '../../slides/types';
 import { formatHash } from '../url/codec';
+import { el } from '../present/dom';
 import { noteBlocks, type NoteBlock } from './notes';
 import './study.css';
 
@@ -15,17 +16,6 @@ export interface StudyPage {
   slidesLink: HTMLAnchorElement;
   /** The table of contents' link per slide (aria-current follows the reading position). */
   tocLinks: Map<string, HTMLAnchorElement>;
-}
-
-function el<K extends keyof HTMLElementTagNameMap>(
-  tag: K,
-  cls?: string,
-  text?: string,
-): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  if (cls) e.className = cls;
-  if (text !== undefined) e.textContent = text;
-  return e;
 }
 
 /**

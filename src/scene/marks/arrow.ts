@@ -6,6 +6,13 @@ import { Polyline, type PolylineOptions } from './polyline';
  * strip the hairpin at the tip made the miter join collapse the shaft to a hairline.
  * A zero-length vector draws nothing.
  */
+/** Point `i` of a buffer of (x, y, z) triples set to (x, y, 0). */
+function at(buf: Float32Array, i: number, x: number, y: number): void {
+  buf[3 * i] = x;
+  buf[3 * i + 1] = y;
+  buf[3 * i + 2] = 0;
+}
+
 /** The barbs' half-angle (0.45 rad, about 26°), its cosine and sine computed once. */
 const COS = Math.cos(0.45);
 const SIN = Math.sin(0.45);
@@ -59,24 +66,13 @@ export class Arrow extends Polyline {
     const ly = by - h * (uy * COS + ux * SIN);
     const rx = bx - h * (ux * COS + uy * SIN);
     const ry = by - h * (uy * COS - ux * SIN);
-    const buf = this.buf;
-    buf[0] = ax;
-    buf[1] = ay;
-    buf[2] = 0;
-    buf[3] = bx;
-    buf[4] = by;
-    buf[5] = 0;
-    this.setPoints(buf, 2);
-    const hb = this.headBuf;
-    hb[0] = lx;
-    hb[1] = ly;
-    hb[2] = 0;
-    hb[3] = bx;
-    hb[4] = by;
-    hb[5] = 0;
-    hb[6] = rx;
-    hb[7] = ry;
-    hb[8] = 0;
+    // written in place: an arrow moves every frame, and a fresh array per frame is garbage
+    at(this.buf, 0, ax, ay);
+    at(this.buf, 1, bx, by);
+    this.setPoints(this.buf, 2);
+    at(this.headBuf, 0, lx, ly);
+    at(this.headBuf, 1, bx, by);
+    at(this.headBuf, 2, rx, ry);
     this.head.setPoints(this.headBuf, 3);
   }
 

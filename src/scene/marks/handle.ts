@@ -1,5 +1,6 @@
 import type { Panel } from '../panel/panel';
 import { addWork } from '../render/stats';
+import { pointerDrag } from './pointer-drag';
 import './handle.css';
 
 export type Phase = 'start' | 'move' | 'end';
@@ -130,19 +131,6 @@ export class Handle {
   }
 
   private readonly down = (e: PointerEvent): void => {
-    if (e.button !== 0 && e.pointerType === 'mouse') return;
-    e.preventDefault();
-    e.stopPropagation();
-    const hadFocus = document.activeElement === this.el;
-    this.el.focus({ preventScroll: true });
-    this.el.setPointerCapture(e.pointerId);
-    this.dragging = true;
-    this.el.classList.add('dragging');
-    // Keep the grab offset so the point does not jump under the finger.
-    const from = this.opts.get();
-    const start = this.panel.fromClient(e.clientX, e.clientY, from);
-    const offset = start.map((v, i) => (from[i] ?? 0) - v);
-    this.opts.onMove([...from], 'start');
     // Moves are applied once a frame, at its start (Panel.defer): several pointer events in one
     // frame cost one update, and the slide writes the DOM after the frame has read its layout.
     let next: number[] | null = null;
@@ -152,30 +140,30 @@ export class Handle {
       next = null;
       this.apply(p, 'move');
     };
-    const move = (ev: PointerEvent): void => {
-      if (!this.dragging) return;
-      const t0 = performance.now();
-      ev.preventDefault();
-      const w = this.panel.fromClient(ev.clientX, ev.clientY, this.opts.get());
-      next = w.map((v, i) => v + (offset[i] ?? 0));
-      this.panel.defer(this, flush);
-      addWork(performance.now() - t0);
-    };
-    const up = (ev: PointerEvent): void => {
-      flush();
-      this.dragging = false;
-      this.el.classList.remove('dragging');
-      this.el.removeEventListener('pointermove', move);
-      this.el.removeEventListener('pointerup', up);
-      this.el.removeEventListener('pointercancel', up);
-      if (this.el.hasPointerCapture(ev.pointerId)) this.el.releasePointerCapture(ev.pointerId);
-      this.opts.onMove([...this.opts.get()], 'end');
-      // Focus taken by the pointer goes back: a keyboard user's Tab focus stays.
-      if (!hadFocus) this.el.blur();
-    };
-    this.el.addEventListener('pointermove', move);
-    this.el.addEventListener('pointerup', up);
-    this.el.addEventListener('pointercancel', up);
+    let offset: number[] = [];
+    const started = pointerDrag(this.el, e, {
+      move: (ev) => {
+        if (!this.dragging) return;
+        const t0 = performance.now();
+        ev.preventDefault();
+        const w = this.panel.fromClient(ev.clientX, ev.clientY, this.opts.get());
+        next = w.map((v, i) => v + (offset[i] ?? 0));
+        this.panel.defer(this, flush);
+        addWork(performance.now() - t0);
+      },
+      end: () => {
+        flush();
+        this.dragging = false;
+        this.opts.onMove([...this.opts.get()], 'end');
+      },
+    });
+    if (!started) return;
+    this.dragging = true;
+    // Keep the grab offset so the point does not jump under the finger.
+    const from = this.opts.get();
+    const start = this.panel.fromClient(e.clientX, e.clientY, from);
+    offset = start.map((v, i) => (from[i] ?? 0) - v);
+    this.opts.onMove([...from], 'start');
   };
 
   private readonly key = (e: KeyboardEvent): void => {

@@ -8,6 +8,9 @@ import type { Stage } from '../render/stage';
 import '../panel/panel.css';
 import './plot.css';
 
+/** The unit square, the axes of every normalised plot (distance–time, speed curves, u against s). */
+export const UNIT_SQUARE = { x: [0, 1], y: [0, 1] } as const;
+
 export interface PlotOptions {
   x: readonly [number, number];
   y: readonly [number, number];

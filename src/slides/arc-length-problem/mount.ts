@@ -2,10 +2,9 @@ import { arcLength, preciseArcLengthTable, uAtArcLength, type Curve } from '../.
 import { CurveLine } from '../../scene/marks/curve-line';
 import { Dots } from '../../scene/marks/dots';
 import { Formula, num } from '../../scene/formula/formula';
-import { Plot } from '../../scene/plot/plot';
 import { Polyline } from '../../scene/marks/polyline';
 import { color, surface } from '../../scene/theme';
-import { ARC_BOUNDS, arcCurve, keyHandles } from '../kit/arc-keys';
+import { ARC_BOUNDS, arcCurve, keyHandles, SPEED_MAX, speedPlot } from '../kit/arc-keys';
 import { choices, slider } from '../kit/controls';
 import { bullets, para, split } from '../kit/layout';
 import type slide from './slide';
@@ -13,7 +12,6 @@ import type { SlideContext, SlideInstance } from '../types';
 import { segmentLength } from './exercise';
 import { exercise } from '../kit/exercise/panel';
 
-const SPEED_MAX = 12;
 /** Vertical strokes of the shaded area under |P′(u)|. */
 const HATCH = 70;
 
@@ -38,14 +36,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     caption: 'The curve P(u): arc (precise) and the naive guess',
   });
   path.el.style.flex = '1.5';
-  const plot = new Plot(ctx.stage, main, {
-    x: [0, 1],
-    y: [0, SPEED_MAX],
-    xLabel: 'u',
-    yLabel: '|P′(u)|',
-    caption: 'Arc length = the area under |P′(u)|; red box: the guess (u₂ − u₁)·L',
-    legend: false,
-  });
+  const plot = speedPlot(
+    ctx.stage,
+    main,
+    'Arc length = the area under |P′(u)|; red box: the guess (u₂ − u₁)·L',
+    false,
+  );
   const faint = new CurveLine(300, { width: 4, color: surface().faint });
   const arc = new CurveLine(200, { width: 8, color: color('uniformS') });
   const chord = new Polyline({ capacity: 2, width: 4, color: color('uniformU') });

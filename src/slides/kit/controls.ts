@@ -45,9 +45,14 @@ export function slider<S extends ParamSpec>(
   input.addEventListener('change', () =>
     ctx.set({ [key]: input.valueAsNumber } as Partial<ParamValues<S>>, { commit: true }),
   );
+  follow(ctx, show);
+  return input;
+}
+
+/** Call `show` with the params now and after every change, from anywhere (Reset, Undo, the other window). */
+export function follow<S extends ParamSpec>(ctx: SlideContext<S>, show: (p: ParamValues<S>) => void): void {
   ctx.onParams(show);
   show(ctx.params);
-  return input;
 }
 
 /** A checkbox bound to a bool param. */
@@ -64,11 +69,7 @@ export function toggle<S extends ParamSpec>(
   input.addEventListener('change', () =>
     ctx.set({ [key]: input.checked } as Partial<ParamValues<S>>, { commit: true }),
   );
-  const show = (p: ParamValues<S>): void => {
-    input.checked = p[key] as boolean;
-  };
-  ctx.onParams(show);
-  show(ctx.params);
+  follow(ctx, (p) => (input.checked = p[key] as boolean));
   return input;
 }
 
@@ -96,11 +97,7 @@ export function choices<S extends ParamSpec>(
     });
     return input;
   });
-  const show = (p: ParamValues<S>): void => {
-    for (const i of inputs) i.checked = i.value === p[key];
-  };
-  ctx.onParams(show);
-  show(ctx.params);
+  follow(ctx, (p) => inputs.forEach((i) => (i.checked = i.value === p[key])));
   return fs;
 }
 

@@ -3,10 +3,13 @@ import { CurveLine } from '../../scene/marks/curve-line';
 import { Dots } from '../../scene/marks/dots';
 import { Arrow } from '../../scene/marks/arrow';
 import type { Clock } from '../../scene/render/clock';
+import { clockBar } from './clock-bar';
 import type { Panel } from '../../scene/panel/panel';
 import { Plot } from '../../scene/plot/plot';
 import { CHARACTER, Silhouettes, type Pose2 } from '../../scene/marks/silhouette';
 import type { Stage } from '../../scene/render/stage';
+import type { ParamSpec } from './schema';
+import type { SlideContext } from '../types';
 import { surface } from '../../scene/theme';
 import { scrubPath, type Scrubber } from './scrub';
 import { WorldLabel } from './world-label';
@@ -256,4 +259,21 @@ export function fmt(v: number, digits = 2): string {
   if (!Number.isFinite(v)) return '—';
   const s = v.toFixed(digits);
   return /^-0\.?0*$/.test(s) ? s.slice(1) : s;
+}
+
+/**
+ * An ease slide's spacing chart with arrows for v and a, one runner in `color`, and its clock:
+ * 3 s, looping, playing from `start`, with the clock bar under the chart.
+ */
+export function easeChart<S extends ParamSpec>(
+  ctx: SlideContext<S>,
+  main: HTMLElement,
+  caption: string,
+  color: string,
+  start = 0.3,
+): { runner: PathRunner; clock: Clock } {
+  const runner = new PathRunner(ctx.stage, main, { caption, runners: [{ color }], arrows: true });
+  const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start });
+  clockBar(main, clock);
+  return { runner, clock };
 }

@@ -3,6 +3,7 @@ import type { Clock } from '../../scene/render/clock';
 import { worldToBoxInto } from '../../scene/panel/mapping';
 import type { Panel } from '../../scene/panel/panel';
 import type { Plot } from '../../scene/plot/plot';
+import { pointerDrag } from '../../scene/marks/pointer-drag';
 import './scrub.css';
 
 /**
@@ -103,14 +104,6 @@ class TimeSlider implements Scrubber {
   }
 
   private readonly down = (e: PointerEvent): void => {
-    if (e.button !== 0 && e.pointerType === 'mouse') return;
-    e.preventDefault();
-    e.stopPropagation();
-    const hadFocus = document.activeElement === this.el;
-    this.el.focus({ preventScroll: true });
-    this.el.setPointerCapture(e.pointerId);
-    this.el.classList.add('dragging');
-    this.clock.pause();
     // A press on the object or the cursor is not a move: t changes only once the pointer moves.
     let next: [number, number] | null = null;
     const flush = (): void => {
@@ -119,23 +112,15 @@ class TimeSlider implements Scrubber {
       next = null;
       this.seek(this.fromClient(x, y));
     };
-    const move = (ev: PointerEvent): void => {
-      ev.preventDefault();
-      next = [ev.clientX, ev.clientY];
-      this.panel.defer(this, flush); // once a frame, at its start (scene/render/stage.ts)
-    };
-    const up = (ev: PointerEvent): void => {
-      flush();
-      this.el.classList.remove('dragging');
-      this.el.removeEventListener('pointermove', move);
-      this.el.removeEventListener('pointerup', up);
-      this.el.removeEventListener('pointercancel', up);
-      if (this.el.hasPointerCapture(ev.pointerId)) this.el.releasePointerCapture(ev.pointerId);
-      if (!hadFocus) this.el.blur(); // the presenter's → turns the slide again
-    };
-    this.el.addEventListener('pointermove', move);
-    this.el.addEventListener('pointerup', up);
-    this.el.addEventListener('pointercancel', up);
+    const started = pointerDrag(this.el, e, {
+      move: (ev) => {
+        ev.preventDefault();
+        next = [ev.clientX, ev.clientY];
+        this.panel.defer(this, flush); // once a frame, at its start (scene/render/stage.ts)
+      },
+      end: flush,
+    });
+    if (started) this.clock.pause();
   };
 
   private readonly key = (e: KeyboardEvent): void => {

@@ -2,7 +2,7 @@ import { lerp, linearSpline } from '../../math';
 import { CurveLine } from '../../scene/marks/curve-line';
 import { Dots } from '../../scene/marks/dots';
 import { Formula, num } from '../../scene/formula/formula';
-import { Plot } from '../../scene/plot/plot';
+import { Plot, UNIT_SQUARE } from '../../scene/plot/plot';
 import { Polyline } from '../../scene/marks/polyline';
 import { color } from '../../scene/theme';
 import { clockBar } from '../kit/clock-bar';
@@ -34,8 +34,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   new Formula(side, 'P(u) = (1 - u)\\,p_1 + u\\,p_2');
   const live = new Formula(side, '', true, 'hermite-eqs');
   const plot = new Plot(ctx.stage, side, {
-    x: [0, 1],
-    y: [0, 1],
+    ...UNIT_SQUARE,
     xLabel: 'u',
     yLabel: 'weight',
     yTicks: [0, 0.5, 1],

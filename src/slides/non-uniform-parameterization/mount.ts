@@ -2,9 +2,8 @@ import { arcLength, constantSpeed, moveAlong, type Curve, type Motion } from '..
 import { CurveLine } from '../../scene/marks/curve-line';
 import { Dots } from '../../scene/marks/dots';
 import { Formula, num } from '../../scene/formula/formula';
-import { Plot } from '../../scene/plot/plot';
 import { color, surface, type Scheme } from '../../scene/theme';
-import { ARC_BOUNDS, arcCurve, keyHandles } from '../kit/arc-keys';
+import { ARC_BOUNDS, arcCurve, keyHandles, SPEED_MAX, speedPlot } from '../kit/arc-keys';
 import { clockBar } from '../kit/clock-bar';
 import { scrubPath, scrubPlot } from '../kit/scrub';
 import { describeWhenStill } from '../kit/describe-still';
@@ -15,7 +14,6 @@ import type { SlideContext, SlideInstance } from '../types';
 import './style.css';
 
 /** |P′(u)| axis: the default keys reach 8.2; dragged keys can go higher (drawn, clipped by the panel). */
-const SPEED_MAX = 12;
 /** The index k of the time step [k/n, (k+1)/n] that contains t (the last step at t = 1). */
 function stepAt(t: number, n: number): number {
   return Math.min(n - 1, Math.max(0, Math.floor(t * n)));
@@ -50,13 +48,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   };
   const byU = make('uniformU', 'Uniform u: u = t');
   const byS = make('uniformS', 'Uniform arc length: s = L·t');
-  const plot = new Plot(ctx.stage, main, {
-    x: [0, 1],
-    y: [0, SPEED_MAX],
-    xLabel: 'u',
-    yLabel: '|P′(u)|',
-    caption: 'Speed along the curve per unit of u',
-  });
+  const plot = speedPlot(ctx.stage, main, 'Speed along the curve per unit of u');
   plot.panel.el.style.flex = '1';
   const sDot = new Dots({ capacity: 1, size: 18, color: color('uniformS') });
   plot.panel.add(sDot);

@@ -1,4 +1,5 @@
-import { choice, num } from '../kit/schema';
+import { parabolicKnots } from '../kit/ease-knots';
+import { choice } from '../kit/schema';
 import { defineSlide } from '../types';
 import { attemptParams } from '../kit/exercise/params';
 
@@ -14,7 +15,6 @@ Ask: what happens to A as t1 goes to 0? (It grows without bound: an instant star
   params: {
     guess: choice('', ['', 'two', 'four', 'none'] as const, 'your prediction'),
     ...attemptParams(),
-    t1: num(0.3, 0, 1, 0.01, 't1 (end of acceleration)'),
-    t2: num(0.7, 0, 1, 0.01, 't2 (start of deceleration)', { atLeast: 't1' }),
+    ...parabolicKnots(),
   },
 });

@@ -3,12 +3,11 @@ import { tex } from '../../scene/formula/formula';
 import { Plot } from '../../scene/plot/plot';
 import { Polyline } from '../../scene/marks/polyline';
 import { color, surface } from '../../scene/theme';
-import { clockBar } from '../kit/clock-bar';
 import { slider } from '../kit/controls';
 import { predict } from '../kit/predict';
 import { AccelerationPlot, REST } from '../kit/accel-plot';
 import { scrubPlot } from '../kit/scrub';
-import { fmt, PathRunner, quantity, quantityPlot } from '../kit/ease-views';
+import { easeChart, fmt, quantity, quantityPlot } from '../kit/ease-views';
 import { el, readout, row, split } from '../kit/layout';
 import { pointHandles } from '../kit/point-handles';
 import { SKETCH_START, SKETCH_T, sketchGrade } from './slide';
@@ -26,13 +25,7 @@ function sineAngle(t: number): number {
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   const c = color('sine');
-  const runner = new PathRunner(ctx.stage, main, {
-    caption: 'Spacing chart of the sine ease',
-    runners: [{ color: c }],
-    arrows: true,
-  });
-  const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.3 });
-  clockBar(main, clock);
+  const { runner, clock } = easeChart(ctx, main, 'Spacing chart of the sine ease', c);
   const plots = row(main);
   // All three plots show a little rest before 0 and after 1: v is continuous there, a is not.
   const x: [number, number] = [-REST, 1 + REST];

@@ -1,11 +1,10 @@
 import { sineLinearEase, type SineLinearEase } from '../../math';
 import { Formula, num as texNum } from '../../scene/formula/formula';
 import { color } from '../../scene/theme';
-import { clockBar } from '../kit/clock-bar';
 import { predict } from '../kit/predict';
 import { AccelerationPlot, REST } from '../kit/accel-plot';
 import { scrubPlot } from '../kit/scrub';
-import { fmt, PathRunner, quantity, quantityPlot } from '../kit/ease-views';
+import { easeChart, fmt, quantity, quantityPlot } from '../kit/ease-views';
 import { knotHandles } from '../kit/knot-handles';
 import { readout, row, split } from '../kit/layout';
 import { WorldLabel } from '../kit/world-label';
@@ -38,13 +37,7 @@ const FORMULA_NARROW = String.raw`\begin{aligned}
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root, 'wide');
   const c = color('sine');
-  const runner = new PathRunner(ctx.stage, main, {
-    caption: 'Spacing chart',
-    runners: [{ color: c }],
-    arrows: true,
-  });
-  const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.3 });
-  clockBar(main, clock);
+  const { runner, clock } = easeChart(ctx, main, 'Spacing chart', c);
   const plots = row(main);
   // A little rest either side of the motion: t = 0 sits inside the plot, clear of the v axis's ticks.
   const x: [number, number] = [-REST, 1 + REST];

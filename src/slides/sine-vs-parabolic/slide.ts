@@ -1,4 +1,5 @@
-import { choice, num } from '../kit/schema';
+import { parabolicKnots } from '../kit/ease-knots';
+import { choice } from '../kit/schema';
 import { defineSlide } from '../types';
 import { orderParams } from '../kit/exercise/params';
 
@@ -27,7 +28,6 @@ Ask: for which t1, t2 does the parabolic ease reach exactly the sine's top speed
   params: {
     guess: choice('', ['', 'small', 'tenth', 'quarter'] as const, 'your prediction'),
     ...orderParams(),
-    t1: num(0.3, 0, 1, 0.01, 't1 (parabolic: end of acceleration)'),
-    t2: num(0.7, 0, 1, 0.01, 't2 (parabolic: start of deceleration)', { atLeast: 't1' }),
+    ...parabolicKnots('parabolic'),
   },
 });

@@ -2,7 +2,7 @@ import { constantSpeed, moveAlong, sineEase, type Curve, type Motion } from '../
 import { CurveLine } from '../../scene/marks/curve-line';
 import { Dots } from '../../scene/marks/dots';
 import { Formula, num } from '../../scene/formula/formula';
-import { Plot } from '../../scene/plot/plot';
+import { Plot, UNIT_SQUARE } from '../../scene/plot/plot';
 import { color, surface } from '../../scene/theme';
 import { ARC_BOUNDS, arcCurve, keyHandles } from '../kit/arc-keys';
 import { clockBar } from '../kit/clock-bar';
@@ -45,8 +45,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   // Equal widths: the distance–time plot is about as wide as tall, so slope 1 reads as 45°.
   path.el.style.flex = '1';
   const plot = new Plot(ctx.stage, panels, {
-    x: [0, 1],
-    y: [0, 1],
+    ...UNIT_SQUARE,
     xLabel: 't',
     yLabel: 's / L',
     caption: 'Distance–time plot s(t)',

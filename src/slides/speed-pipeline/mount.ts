@@ -2,7 +2,7 @@ import { constantSpeed, invertMonotone, moveAlong, sineEase, type Curve, type Mo
 import { CurveLine } from '../../scene/marks/curve-line';
 import { Dots } from '../../scene/marks/dots';
 import { Formula, num } from '../../scene/formula/formula';
-import { Plot } from '../../scene/plot/plot';
+import { Plot, UNIT_SQUARE } from '../../scene/plot/plot';
 import { color, surface } from '../../scene/theme';
 import { ARC_BOUNDS, arcCurve, keyHandles } from '../kit/arc-keys';
 import { clockBar } from '../kit/clock-bar';
@@ -27,16 +27,14 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
 
   const panels = row(col);
   const speedPlot = new Plot(ctx.stage, panels, {
-    x: [0, 1],
-    y: [0, 1],
+    ...UNIT_SQUARE,
     xLabel: 't',
     yLabel: 's / L',
     caption: 'Speed curve: t* → s*',
     legend: false,
   });
   const tablePlot = new Plot(ctx.stage, panels, {
-    x: [0, 1],
-    y: [0, 1],
+    ...UNIT_SQUARE,
     xLabel: 's / L',
     yLabel: 'u',
     caption: 'Arc length table: s* → u*',
