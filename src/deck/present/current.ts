@@ -5,8 +5,7 @@ import { slideToolbar, stepButtons } from './chrome';
 import { embedSnippet, formatHash, serializeParams } from '../url/codec';
 import { viewLink } from '../url/study-route';
 import type { Location } from '../url/location';
-import { Mounted } from '../state/mount';
-import type { Source } from '../state/state';
+import { Mounted, type SlideChange } from '../state/mount';
 import text from '../text';
 
 /**
@@ -27,12 +26,7 @@ export class CurrentSlide {
       /** The reveal step now shown, and a way to show another. */
       step: () => number;
       stepTo: (step: number) => void;
-      onChange: (
-        slide: Slide<ParamSpec>,
-        values: ParamValues<ParamSpec>,
-        source: Source,
-        committed: boolean,
-      ) => void;
+      onChange: SlideChange;
     },
   ) {}
 

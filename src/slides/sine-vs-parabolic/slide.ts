@@ -1,4 +1,5 @@
-import { choice, num } from '../kit/schema';
+import { parabolicKnots } from '../kit/ease-knots';
+import { choice } from '../kit/schema';
 import { defineSlide } from '../types';
 import { orderParams } from '../kit/exercise/params';
 import text from './text';
@@ -21,7 +22,6 @@ export default defineSlide({
   params: {
     guess: choice('', ['', 'small', 'tenth', 'quarter'] as const, 'your prediction'),
     ...orderParams(),
-    t1: num(0.3, 0, 1, 0.01, 't1 (parabolic: end of acceleration)'),
-    t2: num(0.7, 0, 1, 0.01, 't2 (parabolic: start of deceleration)', { atLeast: 't1' }),
+    ...parabolicKnots('parabolic'),
   },
 });
