@@ -2,6 +2,7 @@ import type { Panel } from '../panel/panel';
 import { addWork } from '../render/stats';
 import { pointerDrag } from './pointer-drag';
 import './handle.css';
+import sceneText from '../text';
 
 export type Phase = 'start' | 'move' | 'end';
 
@@ -103,7 +104,7 @@ export class Handle {
     const top = `${(fy * 100).toFixed(3)}%`;
     const text = this.opts.describe
       ? this.opts.describe(pos)
-      : `${this.opts.label} at (${pos.map((v) => v.toFixed(2)).join(', ')})`;
+      : sceneText.handleAt(this.opts.label, pos.map((v) => v.toFixed(2)).join(', '));
     const w = this.written;
     if (left !== w.left) {
       this.el.style.left = left;

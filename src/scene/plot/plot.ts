@@ -7,6 +7,7 @@ import { Polyline } from '../marks/polyline';
 import type { Stage } from '../render/stage';
 import '../panel/panel.css';
 import './plot.css';
+import sceneText from '../text';
 
 /** The unit square, the axes of every normalised plot (distance–time, speed curves, u against s). */
 export const UNIT_SQUARE = { x: [0, 1], y: [0, 1] } as const;
@@ -77,7 +78,7 @@ export class Plot {
       aspect: 'stretch',
       bounds: { x: [x0, x1], y: [y0, y1] },
       caption: opts.caption,
-      description: opts.description ?? opts.caption ?? `plot of ${opts.yLabel} against ${opts.xLabel}`,
+      description: opts.description ?? opts.caption ?? sceneText.plotOf(opts.yLabel, opts.xLabel),
       className: `plot${opts.className ? ' ' + opts.className : ''}`,
       flat: opts.flat,
     });

@@ -9,6 +9,7 @@ import { markDrawn, recordFrameWork } from './stats';
 import { onTypeset } from '../formula/typeset';
 import { note, stillPicture } from './still-note';
 import './stage.css';
+import sceneText from '../text';
 
 // The canvas box of a slide's panels lives in cover.ts; kept importable from here.
 export { coverOf } from '../panel/cover';
@@ -93,7 +94,7 @@ export class Stage {
       note(
         p,
         'no-webgl-message',
-        'WebGL is off in this browser: a still picture. The controls and formulas still work.',
+        sceneText.noWebgl,
       );
     this.panels.push(p);
     return p;

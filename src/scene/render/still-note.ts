@@ -1,4 +1,5 @@
 import type { Panel } from '../panel/panel';
+import sceneText from '../text';
 
 /**
  * The note under a panel's picture that says why it is a still picture: beside the drawing, in the
@@ -18,7 +19,7 @@ export function stillPicture(p: Panel, on: boolean): void {
     note(
       p,
       'webgl-lost-message',
-      'The graphics context was lost: a still picture until it comes back. The controls still work.',
+      sceneText.webglLost,
     );
   else {
     p.el.querySelector(':scope > .webgl-lost-message')?.remove();

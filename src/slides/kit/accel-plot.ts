@@ -11,6 +11,7 @@ import type { Stage } from '../../scene/render/stage';
 import { fmt, quantityPlot } from './ease-views';
 import { WorldLabel } from './world-label';
 import './accel-plot.css';
+import kitText from './text';
 
 /**
  * a(t) of an ease with its jumps drawn as steps and labelled: the plot spans a little rest before
@@ -51,7 +52,7 @@ export class AccelerationPlot {
     this.plot = quantityPlot(stage, parent, 'a', {
       x: [-REST, 1 + REST],
       y: opts.y,
-      caption: opts.caption ?? 'a(t): steps where the acceleration jumps',
+      caption: opts.caption ?? kitText.accel.caption,
       legend: opts.legend ?? false,
     });
   }
@@ -170,6 +171,6 @@ export function niceCeil(v: number): number {
 
 /** The step's signed size, "+4.93" / "−4.76", or "v jumps" for an instant start or stop (a = ∞). */
 export function defaultLabel(j: AccelerationJump): string {
-  if (j.impulse !== 0) return 'v jumps';
+  if (j.impulse !== 0) return kitText.accel.vJumps;
   return `${j.after > j.before ? '+' : '−'}${fmt(jumpSize(j))}`;
 }

@@ -8,6 +8,7 @@ import type { KeysOfKind, ParamSpec } from './schema';
 import type { SlideContext } from '../types';
 import '../../scene/panel/panel.css';
 import './arc-keys.css';
+import kitText from './text';
 
 /** World rectangle of the path panels (the keys stay inside it). */
 export const ARC_BOUNDS = { x: [-2, 2], y: [-1.1, 1.1] } as const;
@@ -39,7 +40,7 @@ export function keyHandles<S extends ParamSpec>(
   key: KeysOfKind<S, 'points'>,
 ): void {
   pointHandles(panels, ctx, key, {
-    label: (i, copy) => (panels.length > 1 ? `key ${i + 1} (copy ${copy + 1})` : `key ${i + 1}`),
+    label: (i, copy) => (panels.length > 1 ? kitText.keyCopy(i + 1, copy + 1) : kitText.key(i + 1)),
     min: [-1.9, -1],
     max: [1.9, 1],
     color: color('key'),

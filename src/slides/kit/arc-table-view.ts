@@ -2,6 +2,7 @@ import type { ArcLengthTable } from '../../math';
 import { num } from '../../scene/formula/formula';
 import { el } from './layout';
 import './arc-table-view.css';
+import kitText from './text';
 
 /**
  * The lecture's two-column table (u, arc length) as a real HTML table. Long tables are summarised:
@@ -16,13 +17,13 @@ export class ArcTableView {
   constructor(
     parent: HTMLElement,
     private readonly rows = 11,
-    caption = 'Arc length table',
+    caption = kitText.table.caption,
   ) {
     this.el = el('table', 'arc-table', parent);
     el('caption', '', this.el, caption);
     const head = el('tr', '', el('thead', '', this.el));
     el('th', '', head, 'u').scope = 'col';
-    el('th', '', head, 'Arc length').scope = 'col';
+    el('th', '', head, kitText.table.arcLength).scope = 'col';
     const body = el('tbody', '', this.el);
     for (let i = 0; i < rows; i++) {
       const tr = el('tr', '', body);

@@ -1,6 +1,7 @@
 import { type Clock, SPEEDS } from '../../scene/render/clock';
 import { el } from './layout';
 import './clock-bar.css';
+import kitText from './text';
 
 /**
  * Visible controls for a slide's clock: play/pause, scrub, loop, speed. The keys K (play),
@@ -24,16 +25,16 @@ export function clockBar(parent: HTMLElement, clock: Clock, label = 't'): HTMLEl
   const loopLabel = el('label', 'clock-loop', bar);
   const loop = el('input', '', loopLabel);
   loop.type = 'checkbox';
-  el('span', '', loopLabel, 'loop');
+  el('span', '', loopLabel, kitText.clock.loop);
   const speed = el('select', 'clock-speed', bar);
-  speed.setAttribute('aria-label', 'playback speed');
+  speed.setAttribute('aria-label', kitText.clock.speed);
   for (const s of SPEEDS) {
     const o = el('option', '', speed, `${s}×`);
     o.value = String(s);
   }
   const show = (): void => {
-    play.textContent = clock.playing ? '❚❚ Pause' : '▶ Play';
-    play.setAttribute('aria-label', clock.playing ? 'Pause (K)' : 'Play (K)');
+    play.textContent = clock.playing ? kitText.clock.pause : kitText.clock.play;
+    play.setAttribute('aria-label', clock.playing ? kitText.clock.pauseAria : kitText.clock.playAria);
     loop.checked = clock.loop;
     speed.value = String(clock.speed);
   };

@@ -10,6 +10,7 @@ import {
 } from '../../math';
 import { el } from './layout';
 import './copy-as.css';
+import kitText from './text';
 
 /** One entry of a Copy as … menu: its label (may state an error) and the text it copies. */
 export interface CopyItem {
@@ -29,15 +30,15 @@ export const GOOD_BEZIER_FIT = 0.01;
 export function easingItems(profile: SpeedProfile, name?: string): CopyItem[] {
   const lin = cssLinear(profile, 1e-3);
   const fit = cubicBezierFit(profile);
-  const fits = fit.maxError <= GOOD_BEZIER_FIT ? 'a good fit' : 'a rough fit';
-  const of = name ? `, ${name}` : '';
+  const fits = fit.maxError <= GOOD_BEZIER_FIT ? kitText.copyAs.goodFit : kitText.copyAs.roughFit;
+  const of = name ? kitText.copyAs.of(name) : '';
   return [
     {
-      label: `CSS linear() easing${of}: ${lin.stops} stops, distance error ≤ ${lin.maxError.toExponential(1)}`,
+      label: kitText.copyAs.linear(of, lin.stops, lin.maxError.toExponential(1)),
       text: lin.css,
     },
     {
-      label: `CSS cubic-bezier()${of}: ${fits}, largest distance error ${fit.maxError.toFixed(3)}`,
+      label: kitText.copyAs.cubicBezier(of, fits, fit.maxError.toFixed(3)),
       text: fit.css,
     },
   ];
@@ -52,26 +53,26 @@ export function curveItems(
   catmullRom?: { points: readonly Point[]; tension: number },
   name?: string,
 ): CopyItem[] {
-  const pre = name ? `${name}: ` : '';
+  const pre = name ? kitText.copyAs.pre(name) : '';
   const items: CopyItem[] = [
     ...(curve.dimension === 2
       ? [
           {
-            label: `${pre}SVG path d (cubic Béziers, y flipped for SVG)`,
+            label: kitText.copyAs.svg(pre),
             text: svgPathData(curve),
             short: `${pre}SVG path d`,
           },
         ]
       : []),
     {
-      label: `${pre}three.js: CurvePath of CubicBezierCurve3`,
+      label: kitText.copyAs.threeBezier(pre),
       text: threeBezierCode(curve),
       short: `${pre}three.js`,
     },
   ];
   if (catmullRom)
     items.push({
-      label: `${pre}three.js: CatmullRomCurve3, tension ${catmullRom.tension}`,
+      label: kitText.copyAs.threeCatmullRom(pre, catmullRom.tension),
       short: `${pre}three.js`,
       text: threeCatmullRomCode(catmullRom.points, catmullRom.tension),
     });
@@ -85,14 +86,14 @@ export function curveItems(
  */
 export function copyAs(parent: HTMLElement, items: () => CopyItem[]): HTMLDetailsElement {
   const box = el('details', 'copy-as', parent);
-  el('summary', 'copy-as-title', box, 'Copy as …');
+  el('summary', 'copy-as-title', box, kitText.copyAs.title);
   const list = el('div', 'copy-as-list', box);
   const status = el('p', 'copy-as-status', box);
   status.setAttribute('role', 'status');
   const shown = el('textarea', 'copy-as-text', box);
   shown.readOnly = true;
   shown.hidden = true;
-  shown.setAttribute('aria-label', 'Text to copy');
+  shown.setAttribute('aria-label', kitText.copyAs.textAria);
   const fill = (): void => {
     list.replaceChildren();
     status.textContent = '';
@@ -106,12 +107,12 @@ export function copyAs(parent: HTMLElement, items: () => CopyItem[]): HTMLDetail
           shown.hidden = false;
           shown.select();
           status.textContent =
-            'The clipboard is not available here: the text is selected below, copy it with Ctrl+C.';
+            kitText.copyAs.noClipboard;
         };
         try {
           void navigator.clipboard.writeText(item.text).then(() => {
             shown.hidden = true;
-            status.textContent = `Copied: ${item.short ?? item.label.split(':')[0]}.`;
+            status.textContent = kitText.copyAs.copied(item.short ?? item.label.split(/[:：]/)[0]!);
           }, fallback);
         } catch {
           fallback();

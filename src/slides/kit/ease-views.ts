@@ -14,6 +14,7 @@ import { surface } from '../../scene/theme';
 import { scrubPath, type Scrubber } from './scrub';
 import { WorldLabel } from './world-label';
 import './ease-views.css';
+import kitText from './text';
 
 /**
  * Shared views of the speed-curve slides (constant speed … summary): one fixed path, so that between
@@ -157,7 +158,7 @@ export class PathRunner {
   scrub(clock: Clock, names: readonly string[] = []): Scrubber[] {
     for (let i = 0; i < this.offsets.length; i++) {
       const [dx, dy] = this.offsets[i]!;
-      const label = names[i] ? `${names[i]} object: drag along the path to set t` : undefined;
+      const label = names[i] ? kitText.scrubNamedObject(names[i]!) : undefined;
       const at = (t: number, out: Float64Array): void => {
         const m = this.motions[i];
         if (!m) {
@@ -225,11 +226,6 @@ export class PathRunner {
 export type Quantity = 's' | 'v' | 'a';
 
 const Y: Record<Quantity, [number, number]> = { s: [0, 1], v: [0, 2.5], a: [-12, 12] };
-const CAPTION: Record<Quantity, string> = {
-  s: 'distance s(t)',
-  v: 'velocity v(t) = ds/dt',
-  a: 'acceleration a(t) = dv/dt',
-};
 
 /** A plot of s, v or a against t with the lecture's axis names; x and y ranges may be widened. */
 export function quantityPlot(
@@ -243,7 +239,7 @@ export function quantityPlot(
     y: opts.y ?? Y[q],
     xLabel: 't',
     yLabel: q,
-    caption: opts.caption ?? CAPTION[q],
+    caption: opts.caption ?? kitText.quantity[q],
     legend: opts.legend,
   });
 }

@@ -5,11 +5,10 @@ import { surface } from '../../scene/theme';
 import { toggle } from './controls';
 import type { KeysOfKind, ParamSpec } from './schema';
 import type { SlideContext } from '../types';
+import kitText from './text';
 
 /** Ticks per segment: u = 0, 1/10, 2/10, … on one segment. */
 export const EQUAL_U_PER_SEGMENT = 10;
-/** The toggle's words, the same on every slide. */
-export const EQUAL_U_LABEL = 'Ticks at u = 0, 0.1, …, 1 (close = slow)';
 
 export interface EqualUOptions {
   /** Where the toggle goes (the side column); omit to bind no toggle (another panel's toggle drives it). */
@@ -40,7 +39,7 @@ export function equalUTicks<S extends ParamSpec>(
   const marks = new CrossMarks({ capacity: cap, length: 22, width: 4, color: o.color ?? surface().text });
   const buf = new Float32Array(Math.max(cap, 8 * per + 1) * 6);
   panel.add(marks);
-  if (o.parent) toggle(o.parent, ctx, key, o.label ?? EQUAL_U_LABEL);
+  if (o.parent) toggle(o.parent, ctx, key, o.label ?? kitText.equalU);
   let curve: Curve | null = null;
   const draw = (): void => {
     const on = (ctx.params[key] as boolean) || (o.also?.() ?? false);

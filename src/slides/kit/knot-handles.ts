@@ -2,6 +2,7 @@ import { Handle } from '../../scene/marks/handle';
 import type { Plot } from '../../scene/plot/plot';
 import type { KeysOfKind, NumberField, ParamSpec, ParamValues } from './schema';
 import type { SlideContext } from '../types';
+import kitText from './text';
 
 /**
  * Draggable knots on a plot's (linear) time axis, one per number param (`['t1', 't2']`,
@@ -34,7 +35,7 @@ export function knotHandles<S extends ParamSpec>(
       max: [field.max, Infinity],
       step: field.step ?? (field.max - field.min) / 100,
       color: opts.color,
-      describe: (p) => (opts.describe ? opts.describe(key, p[0]!) : `${key} at t = ${p[0]!.toFixed(2)}`),
+      describe: (p) => (opts.describe ? opts.describe(key, p[0]!) : kitText.knotAt(key, p[0]!.toFixed(2))),
       onMove: (p, phase) => {
         if (phase !== 'start')
           ctx.set({ [key]: p[0]! } as unknown as Partial<ParamValues<S>>, { commit: phase === 'end' });

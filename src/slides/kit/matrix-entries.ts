@@ -1,5 +1,6 @@
 import { bmatrix, katexReady, num } from '../../scene/formula/formula';
 import './matrix-entries.css';
+import kitText from './text';
 
 /**
  * Matrices whose entries a student can point at: each entry of a KaTeX bmatrix carries
@@ -72,7 +73,7 @@ export function entryFocus(
       if (!h.querySelector(`[data-entry^="${tag}-"]`)) continue;
       h.removeAttribute('aria-hidden');
       h.setAttribute('role', 'group');
-      h.setAttribute('aria-label', 'matrix entries: focus one to see the term it multiplies');
+      h.setAttribute('aria-label', kitText.matrixEntries);
     }
     for (const e of root.querySelectorAll<HTMLElement>(`[data-entry^="${tag}-"]`)) {
       if (e.tabIndex === 0) continue;

@@ -3,6 +3,7 @@ import { el } from './layout';
 import type { KeysOfKind, ParamSpec, ParamValues } from './schema';
 import type { SlideContext } from '../types';
 import './predict.css';
+import kitText from './text';
 
 export interface PredictOptions<S extends ParamSpec> {
   /** The question, as the lecturer would ask the room. */
@@ -35,14 +36,14 @@ export function predict<S extends ParamSpec>(
   // (on its next sync, e.g. a resize) and turns the whole slide's pointer events off.
   const box = el('div', 'predict', parent);
   box.setAttribute('role', 'region');
-  box.setAttribute('aria-label', 'Predict, then reveal');
+  box.setAttribute('aria-label', kitText.predict.region);
   el('p', 'predict-question', box, o.question);
   if (o.guess) {
     const labels = Object.fromEntries(Object.entries(o.guess.labels).filter(([k]) => k !== ''));
     const fs = choices(box, ctx, o.guess.key, o.guess.legend, labels);
     fs.querySelector<HTMLInputElement>('input[value=""]')?.closest('label')?.remove();
   }
-  const reveal = el('button', 'control-button predict-reveal', box, 'Reveal the answer');
+  const reveal = el('button', 'control-button predict-reveal', box, kitText.predict.reveal);
   reveal.type = 'button';
   reveal.addEventListener('click', () => ctx.requestStep(step));
   const answer = el('div', 'predict-answer', box);

@@ -6,6 +6,7 @@ import { taggedMatrix } from './matrix-entries';
 import type { KeysOfKind, ParamSpec, ParamValues } from './schema';
 import type { SlideContext } from '../types';
 import './product-steps.css';
+import kitText from './text';
 
 /**
  * A matrix product A × B = C built entry by entry: the state holds how many entries of C are
@@ -28,7 +29,7 @@ export function partialMatrix(c: Matrix4, k: number, tag: string, digits: number
 /** The k-th entry's sum: a_{r1} b_{1c} + … + a_{r4} b_{4c} = c_{rc}, the numbers of the product. */
 export function sumTex(a: Matrix4, b: Matrix4, c: Matrix4, k: number, name: string, digits: number): string {
   const at = stepEntry(k);
-  if (!at) return '\\text{each entry: a row times a column}';
+  if (!at) return `\\text{${kitText.product.eachEntry}}`;
   const [r, j] = at;
   const f = (v: number): string => (v < 0 ? `(${num(v, digits)})` : num(v, digits));
   const terms = [0, 1, 2, 3].map((i) => `${f(a[r]![i]!)}\\cdot ${f(b[i]![j]!)}`);
@@ -46,13 +47,13 @@ export function productSteps<S extends ParamSpec>(
   const get = (): number => ctx.params[key] as number;
   const put = (k: number): void =>
     ctx.set({ [key]: Math.max(0, Math.min(16, k)) } as Partial<ParamValues<S>>, { commit: true });
-  button(bar, '◀ entry', () => put(get() - 1)).setAttribute('aria-label', `previous entry of ${what}`);
-  button(bar, 'entry ▶', () => put(get() + 1)).setAttribute('aria-label', `next entry of ${what}`);
-  button(bar, 'all', () => put(16)).setAttribute('aria-label', `all of ${what}`);
-  button(bar, 'clear', () => put(0)).setAttribute('aria-label', `clear ${what}`);
+  button(bar, kitText.product.back, () => put(get() - 1)).setAttribute('aria-label', kitText.product.backAria(what));
+  button(bar, kitText.product.next, () => put(get() + 1)).setAttribute('aria-label', kitText.product.nextAria(what));
+  button(bar, kitText.product.all, () => put(16)).setAttribute('aria-label', kitText.product.allAria(what));
+  button(bar, kitText.product.clear, () => put(0)).setAttribute('aria-label', kitText.product.clearAria(what));
   const where = el('output', 'product-steps-where', bar);
   const show = (): void => {
-    where.textContent = `${get()} of 16 entries`;
+    where.textContent = kitText.product.where(get());
   };
   ctx.onParams(show);
   show();

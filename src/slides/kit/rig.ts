@@ -12,6 +12,7 @@ import { Polyline } from '../../scene/marks/polyline';
 import { AVARS } from './avars';
 import { el } from './layout';
 import './rig.css';
+import kitText from './text';
 
 /**
  * The small planar rig of the keyframing slides: a root (x, y) and a three-joint limb (shoulder,
@@ -122,6 +123,12 @@ export class RigFigure {
   }
 }
 
+/** Avar i's name in the language shown ("root x", "shoulder θ1"). */
+export function avarName(i: number): string {
+  const a = AVARS[i];
+  return a ? kitText.avars[a.key] : '';
+}
+
 /**
  * One labelled range input per avar, in a compact grid. `onInput(i, value, commit)` fires while
  * dragging (commit false) and on release or key press (commit true); `set(pose)` follows the state.
@@ -132,10 +139,10 @@ export function avarSliders(
   prefix = 'avar',
 ): { set(pose: readonly number[]): void; setLegend(text: string): void } {
   const fs = el('fieldset', 'avar-sliders', parent);
-  const legend = el('legend', '', fs, 'Avars');
+  const legend = el('legend', '', fs, kitText.avars.legend);
   const uid = `${prefix}-${Math.random().toString(36).slice(2, 7)}`;
   const rows = AVARS.map((a, i) => {
-    const lab = el('label', 'avar-name', fs, a.name);
+    const lab = el('label', 'avar-name', fs, avarName(i));
     const input = el('input', '', fs);
     input.type = 'range';
     input.id = lab.htmlFor = `${uid}-${i}`;
@@ -154,7 +161,7 @@ export function avarSliders(
         if (input.valueAsNumber !== v) input.value = String(v);
         const text = formatAvar(i, v);
         out.textContent = text;
-        input.setAttribute('aria-valuetext', `${AVARS[i]!.name} ${text}`);
+        input.setAttribute('aria-valuetext', `${avarName(i)} ${text}`);
       });
     },
     setLegend(text) {
@@ -169,7 +176,7 @@ export function keyPicker(
   count: number,
   onPick: (index: number) => void,
   colours?: readonly string[],
-  legend = 'Edit key',
+  legend = kitText.avars.editKey,
 ): { set(index: number): void } {
   const fs = el('fieldset', 'control control-choices key-picker', parent);
   el('legend', '', fs, legend);
@@ -179,7 +186,7 @@ export function keyPicker(
     const input = el('input', '', lab);
     input.type = 'radio';
     input.name = name;
-    const span = el('span', '', lab, `Key ${i + 1}`);
+    const span = el('span', '', lab, kitText.avars.pick(i + 1));
     if (colours?.[i]) span.style.color = colours[i]!;
     input.addEventListener('change', () => {
       if (input.checked) onPick(i);

@@ -5,6 +5,7 @@ import type { Panel } from '../../scene/panel/panel';
 import type { Plot } from '../../scene/plot/plot';
 import { pointerDrag } from '../../scene/marks/pointer-drag';
 import './scrub.css';
+import kitText from './text';
 
 /**
  * Scrub anything (issue 17): the moving object and every plot cursor of a speed slide are sliders of
@@ -174,7 +175,7 @@ export function scrubPath(panel: Panel, clock: Clock, opts: ScrubPathOptions): S
     panel,
     clock,
     'scrub-object',
-    opts.label ?? 'moving object: drag along the path to set t',
+    opts.label ?? kitText.scrubObject,
     box,
     fromClient,
     opts.symbol,
@@ -205,6 +206,6 @@ export function scrubPlot(plot: Plot, clock: Clock, opts: ScrubPlotOptions = {})
   const fromClient = (x: number, y: number): number => tOf(plot.xOfWorld(plot.panel.fromClient(x, y)[0]!));
   const name =
     opts.label ??
-    `cursor of ${plot.panel.el.querySelector('figcaption')?.textContent ?? 'the plot'}: drag to set t`;
+    kitText.scrubCursor(plot.panel.el.querySelector('figcaption')?.textContent ?? kitText.thePlot);
   return new TimeSlider(plot.panel, clock, 'scrub-cursor', name, box, fromClient, opts.symbol);
 }

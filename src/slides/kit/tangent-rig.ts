@@ -4,6 +4,7 @@ import type { Bounds2, Panel } from '../../scene/panel/panel';
 import { color } from '../../scene/theme';
 import type { KeysOfKind, ParamSpec, ParamValues } from './schema';
 import type { SlideContext } from '../types';
+import kitText from './text';
 
 /**
  * The deck's one tangent-arrow convention: every tangent arrow is drawn at a third of P′ (P′ per
@@ -12,8 +13,6 @@ import type { SlideContext } from '../types';
  * slide that draws a tangent arrow uses this constant and shows TANGENT_NOTE.
  */
 export const TANGENT_SCALE = 1 / 3;
-/** What the arrows show, on screen wherever one is drawn (a caption's tail, usually). */
-export const TANGENT_NOTE = 'arrows drawn at ⅓ of P′';
 /** Barb length of a tangent arrow, CSS px. */
 const HEAD_PX = 14;
 

@@ -55,6 +55,8 @@ export default messages('slides/kit/text', {
     allAria: (what: string) => `all of ${what}`,
     clearAria: (what: string) => `clear ${what}`,
     where: (k: number) => `${k} of 16 entries`,
+    /** TeX text, before the first entry is built. */
+    eachEntry: 'each entry: a row times a column',
   },
   predict: {
     region: 'Predict, then reveal',
@@ -76,6 +78,9 @@ export default messages('slides/kit/text', {
     textAria: 'Text to copy',
     noClipboard: 'The clipboard is not available here: the text is selected below, copy it with Ctrl+C.',
     copied: (what: string) => `Copied: ${what}.`,
+    /** Which of several profiles or curves an item is ("CSS linear() easing, sine: …", "sine: SVG path d"). */
+    of: (name: string) => `, ${name}`,
+    pre: (name: string) => `${name}: `,
     goodFit: 'a good fit',
     roughFit: 'a rough fit',
     linear: (of: string, stops: number, error: string) =>

@@ -53,6 +53,7 @@ export default {
     allAria: (what) => `${what}的全部元素`,
     clearAria: (what) => `清除${what}`,
     where: (k) => `16 個元素中的第 ${k} 個`,
+    eachEntry: '每個元素：一列乘一行',
   },
   predict: {
     region: '先預測，再揭曉',
@@ -74,6 +75,8 @@ export default {
     textAria: '要複製的文字',
     noClipboard: '這裡無法使用剪貼簿：文字已在下方選取，請用 Ctrl+C 複製。',
     copied: (what) => `已複製：${what}。`,
+    of: (name) => `，${name}`,
+    pre: (name) => `${name}：`,
     goodFit: '擬合良好',
     roughFit: '擬合粗略',
     linear: (of, stops, error) => `CSS linear() 緩動${of}：${stops} 個停駐點，距離誤差 ≤ ${error}`,

@@ -9,6 +9,7 @@ import { recordProgress } from './progress';
 import { el } from '../layout';
 import type { IntField, KeysOfKind, ParamSpec, ParamValues } from '../schema';
 import './panel.css';
+import kitText from '../text';
 
 export interface ExerciseOptions<S extends ParamSpec> {
   /** Where the exercise's marks (a target) are drawn. */
@@ -40,7 +41,7 @@ export function exercise<S extends ParamSpec & { tries: IntField }>(
   const box = el('details', 'exercise', parent);
   box.dataset.exercise = info.id;
   box.open = ctx.embed || ctx.print || tries() > 0;
-  const summary = el('summary', 'exercise-title', box, `Exercise: ${info.title}`);
+  const summary = el('summary', 'exercise-title', box, kitText.exercise.title(info.title));
   // In one column (a narrow embed, a phone, the study view) the exercise is at the end of the side
   // column, screens below the pictures: a button at the top of the slide goes there and opens it.
   // Shown only in the reflowing layout (exercise.css); the projector slide has it in view.
@@ -48,7 +49,7 @@ export function exercise<S extends ParamSpec & { tries: IntField }>(
     const jump = document.createElement('button');
     jump.type = 'button';
     jump.className = 'control-button exercise-jump';
-    jump.textContent = `Exercise: ${info.title} ↓`;
+    jump.textContent = kitText.exercise.jump(info.title);
     ctx.root.prepend(jump);
     jump.addEventListener('click', () => {
       box.open = true;
@@ -88,12 +89,12 @@ export function exercise<S extends ParamSpec & { tries: IntField }>(
     fs.querySelector<HTMLInputElement>('input[value=""]')?.closest('label')?.remove();
   }
   const buttons = el('div', 'button-row', box);
-  const checkBtn = el('button', 'control-button exercise-check', buttons, 'Check');
-  const solveBtn = el('button', 'control-button exercise-solve', buttons, 'Show solution');
+  const checkBtn = el('button', 'control-button exercise-check', buttons, kitText.exercise.check);
+  const solveBtn = el('button', 'control-button exercise-solve', buttons, kitText.exercise.solve);
   checkBtn.type = solveBtn.type = 'button';
   const out = el('p', 'exercise-verdict', box);
   out.setAttribute('role', 'status');
-  const hint = el('p', 'exercise-hint', box, `Hint: ${info.hint}`);
+  const hint = el('p', 'exercise-hint', box, kitText.exercise.hint(info.hint));
   const count = el('p', 'exercise-tries', box);
 
   // The verdict belongs to the state it judged: a change of the state (not of `tries`) hides it.
@@ -115,7 +116,7 @@ export function exercise<S extends ParamSpec & { tries: IntField }>(
     if (judged === null) out.hidden = true;
     hint.hidden = !(tries() > 0 && !(judged !== null && lastRight));
     const n = tries();
-    count.textContent = n === 0 ? '' : `Checked ${n} ${n === 1 ? 'time' : 'times'}.`;
+    count.textContent = n === 0 ? '' : kitText.exercise.checked(n);
   };
 
   const marks =
@@ -136,7 +137,7 @@ export function exercise<S extends ParamSpec & { tries: IntField }>(
     const attempts = Math.min(999, tries() + 1);
     ctx.set({ tries: attempts } as Partial<ParamValues<S>>, { commit: true });
     const v = logic.check(ctx.params);
-    say(v, v.correct ? 'Right.' : 'Not yet.');
+    say(v, v.correct ? kitText.exercise.right : kitText.exercise.notYet);
     recordProgress(info.id, { attempts, correct: v.correct });
     const detail: ResultDetail = { exercise: info.id, correct: v.correct, attempts };
     ctx.root.dispatchEvent(new CustomEvent(RESULT_EVENT, { bubbles: true, detail }));
@@ -153,7 +154,7 @@ export function exercise<S extends ParamSpec & { tries: IntField }>(
   const finish = (target: Partial<ParamValues<S>>): void => {
     frame = 0;
     ctx.set(target, { commit: true });
-    say(logic.check(ctx.params), 'Solution:');
+    say(logic.check(ctx.params), kitText.exercise.solution);
     recordProgress(info.id, { shown: true });
     refresh();
   };
