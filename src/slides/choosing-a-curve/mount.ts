@@ -23,12 +23,8 @@ import type { SlideContext, SlideInstance } from '../types';
 import '../../scene/plot/plot.css'; // its legend is a plot legend
 
 type Pts = readonly (readonly number[])[];
-const LABELS = {
-  interpolation: 'Interpolation vs. approximation',
-  complexity: 'Complexity: efficiency vs. flexibility',
-  continuity: 'Continuity',
-  local: 'Global vs. local control',
-};
+import txt from './demo-text';
+const LABELS = txt.aspects;
 /** The lowest continuity order over the curve's joints, from continuityAt. */
 function lowestOrder(curve: Curve): number {
   let k = 2;
@@ -36,69 +32,60 @@ function lowestOrder(curve: Curve): number {
   return k;
 }
 interface Shown {
-  name: string;
+  /** The curve's name in the catalogue (`names`). */
+  name: keyof typeof txt.names;
   scheme: Scheme;
   curve: (p: Pts) => Curve;
 }
 const SHOWN: Record<(typeof ASPECTS)[number], Shown[]> = {
   interpolation: [
     {
-      name: 'Catmull-Rom: through the points (match data)',
+      name: 'catmullRomThrough',
       scheme: 'catmullRom',
       curve: (p) => catmullRomSpline(p),
     },
-    { name: 'Bézier: pulled towards them (design)', scheme: 'bezier', curve: (p) => bezierSpline(p) },
+    { name: 'bezierPulled', scheme: 'bezier', curve: (p) => bezierSpline(p) },
   ],
   complexity: [
-    { name: 'Lagrange', scheme: 'lagrange', curve: (p) => lagrangeCurve(p) },
-    { name: 'Catmull-Rom', scheme: 'catmullRom', curve: (p) => catmullRomSpline(p) },
+    { name: 'lagrange', scheme: 'lagrange', curve: (p) => lagrangeCurve(p) },
+    { name: 'catmullRom', scheme: 'catmullRom', curve: (p) => catmullRomSpline(p) },
   ],
   continuity: [
-    { name: 'Linear segments', scheme: 'linear', curve: (p) => linearSpline(p) },
-    { name: 'Catmull-Rom', scheme: 'catmullRom', curve: (p) => catmullRomSpline(p) },
-    { name: 'Natural cubic spline', scheme: 'natural', curve: (p) => naturalSpline(p) },
+    { name: 'linear', scheme: 'linear', curve: (p) => linearSpline(p) },
+    { name: 'catmullRom', scheme: 'catmullRom', curve: (p) => catmullRomSpline(p) },
+    { name: 'natural', scheme: 'natural', curve: (p) => naturalSpline(p) },
   ],
   local: [
-    { name: 'Lagrange', scheme: 'lagrange', curve: (p) => lagrangeCurve(p) },
-    { name: 'Catmull-Rom', scheme: 'catmullRom', curve: (p) => catmullRomSpline(p) },
+    { name: 'lagrange', scheme: 'lagrange', curve: (p) => lagrangeCurve(p) },
+    { name: 'catmullRom', scheme: 'catmullRom', curve: (p) => catmullRomSpline(p) },
   ],
 };
 
-const VERDICTS = {
-  '': 'The answer:',
-  both: 'Not quite: only Lagrange changes everywhere.',
-  lagrange: 'Right: Lagrange changes everywhere, Catmull-Rom only near p4.',
-  neither: 'Not quite: Catmull-Rom changes only near p4, Lagrange everywhere.',
-} as const;
+
 
 /** Efficiency vs. flexibility, as numbers of the curve: the degree is the work per point (Horner). */
 function cost(c: Curve): string {
-  const pieces = c.segments === 1 ? 'one piece' : `${c.segments} pieces`;
-  const more = c.segments === 1 ? 'one more point raises the degree' : 'one more point adds a piece';
-  return `${pieces} of degree ${c.degree}: ${c.degree} multiply-adds per coordinate per point; ${more}`;
+  return txt.cost(c.segments, c.degree);
 }
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   main.style.paddingBottom = '56px';
   bullets(side, [
-    'Interpolation vs. approximation: match data vs. design',
-    'Complexity: efficiency vs. flexibility; cubic is sufficient in general',
-    'Continuity',
-    'Global vs. local control',
+    ...txt.bullets,
   ]);
-  choices(side, ctx, 'aspect', 'Compare', LABELS);
+  choices(side, ctx, 'aspect', txt.compare, LABELS);
   const { answer } = predict(side, ctx, {
-    question: 'Drag p4: which curve changes from end to end?',
+    question: txt.question,
     guess: {
       key: 'guess',
-      legend: 'Your prediction',
-      labels: { both: 'both', lagrange: 'only the Lagrange polynomial', neither: 'neither: only near p4' },
+      legend: txt.prediction,
+      labels: txt.guesses,
     },
-    verdict: (p) => VERDICTS[p.guess],
+    verdict: (p) => (p.guess === '' ? txt.verdicts.none : txt.verdicts[p.guess]),
   });
   const answerText = el('p', '', answer);
-  const panel = ctx.stage.panel(main, { bounds: { x: [-2.3, 2.3], y: [-1.3, 1.4] }, caption: 'compare' });
+  const panel = ctx.stage.panel(main, { bounds: { x: [-2.3, 2.3], y: [-1.3, 1.4] }, caption: txt.caption });
   // Under the panel it describes (the side holds the questions): the facts of each curve shown.
   const legend = el('ul', 'legend choosing-legend', main);
   legend.style.fontSize = '26px'; // the facts are the point of the slide: body size, not legend size
@@ -133,19 +120,19 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       let fact: string;
       if (p.aspect === 'interpolation') {
         const miss = missDistance(curves[i]!, p.pts);
-        fact = miss < 1e-3 ? 'passes through all 7' : `misses a point by up to ${miss.toFixed(2)}`;
+        fact = miss < 1e-3 ? txt.through : txt.misses(miss);
       } else if (p.aspect === 'complexity') {
         fact = cost(curves[i]!);
       } else if (p.aspect === 'continuity') {
-        fact = `joints C${lowestOrder(curves[i]!)}`;
+        fact = txt.joints(lowestOrder(curves[i]!));
       } else {
         const m = movedBetween(c.curve(before), curves[i]!, 600, 0.02);
-        fact = m.max <= 0.02 ? 'drag a point' : `${Math.round(100 * m.fraction)}% of it moved`;
+        fact = m.max <= 0.02 ? txt.dragAPoint : txt.moved(Math.round(100 * m.fraction));
       }
-      facts.push(`${c.name}: ${fact}`);
+      facts.push(txt.fact(txt.names[c.name], fact));
     });
     // The legend is rebuilt only when what it says changes (not on every move of a drag).
-    const ghostNames = p.aspect === 'local' ? list.map((c) => `${c.name} before your drag (faint)`) : [];
+    const ghostNames = p.aspect === 'local' ? list.map((c) => txt.before(txt.names[c.name])) : [];
     const said = [...facts, ...ghostNames].join('\n');
     if (said !== legendSays) {
       legendSays = said;
@@ -171,11 +158,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const lifted = p.pts.map((q, i) => (i === 3 ? [q[0]!, q[1]! + 0.3] : q));
     const share = (make: (q: Pts) => Curve): number =>
       Math.round(100 * movedBetween(make(p.pts), make(lifted), 601, 1e-6).fraction);
-    const text = `Lifting p4 by 0.3 moves ${share(lagrangeCurve)}% of Lagrange, all but its knots (global), and ${share(catmullRomSpline)}% of Catmull-Rom, p2 to p6 (local).`;
+    const text = txt.answer(share(lagrangeCurve), share(catmullRomSpline));
     if (answerText.textContent !== text) answerText.textContent = text;
     polygon.setPoints2(p.aspect === 'interpolation' ? p.pts : []);
     panel.setCaption(LABELS[p.aspect]);
-    panel.describe(`${LABELS[p.aspect]} on the same 7 points. ${facts.join('. ')}.`);
+    panel.describe(txt.describe(LABELS[p.aspect], facts));
     panel.invalidate();
   };
   ctx.onParams(update);

@@ -23,6 +23,7 @@ import { PRESETS, type Pts } from './slide';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import './style.css';
+import txt from './demo-text';
 
 /** Arc length of each circular arc. */
 const L = 1.1;
@@ -53,26 +54,21 @@ function slideArcs(p: { start: Pts; theta: number; k2: number }): Curve {
   const k2 = Math.abs(p.k2 - K1) < 0.025 ? K1 : p.k2;
   return arcPair(p.start[0]!, theta, k2);
 }
-const ORDER_NAMES = ['none', 'C0', 'C1', 'C2'];
 const JUMPS = ['P', 'P′', 'P″'];
 /** The order at the joint and the first derivative that jumps, in a few words. */
 export function orderText(k: -1 | 0 | 1 | 2, jumps: readonly number[]): string {
-  if (k === 2) return 'C2: P, P′, P″ all continuous';
-  return `${ORDER_NAMES[k + 1]}: ${JUMPS[k + 1]} jumps by ${jumps[k + 1]!.toFixed(2)}`;
+  if (k === 2) return txt.allContinuous;
+  return txt.jumps(txt.orders[k + 1]!, JUMPS[k + 1]!, jumps[k + 1]!);
 }
 /** What the answer says to the prediction "C1 or C2?", for the arcs' order k at the reveal. */
 export function continuityVerdict(guess: '' | 'C1' | 'C2', k: -1 | 0 | 1 | 2): string {
   const now = k === 2 ? 'C2' : k === 1 ? 'C1' : null;
-  if (!now) return `The arcs are now only ${ORDER_NAMES[k + 1]}: press C1 to get back to the question.`;
+  if (!now) return txt.verdictOnly(txt.orders[k + 1]!);
   if (!guess)
-    return now === 'C1'
-      ? 'C1 only: the κ plot steps at the joint, so P″ jumps.'
-      : 'C2: κ is continuous at the joint.';
+    return now === 'C1' ? txt.verdictC1 : txt.verdictC2;
   if (guess === now)
-    return now === 'C1' ? 'Right: only C1. κ steps at the joint.' : 'Right: C2, κ has no step.';
-  return now === 'C1'
-    ? 'Not quite: smooth to the eye, but κ steps: only C1.'
-    : 'Not quite: κ has no step here: C2.';
+    return now === 'C1' ? txt.rightC1 : txt.rightC2;
+  return now === 'C1' ? txt.wrongC1 : txt.wrongC2;
 }
 /** Snap b0, b1, b2 to the positions that make the joint C0, C1, C2 when they are close. */
 function snapCubic(b: Pts, i: number, q: number[]): Pts {
@@ -87,11 +83,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const rows = [row(main, 'continuity-row'), row(main, 'continuity-row')];
   const arcs = ctx.stage.panel(rows[0]!, {
     bounds: { x: [-1.3, 1.3], y: [-0.9, 1.3] },
-    caption: 'Two circular arcs and their curvature comb',
+    caption: txt.arcsCaption,
   });
   const cubics = ctx.stage.panel(rows[1]!, {
     bounds: { x: [-2.1, 2.1], y: [-1.85, 1.3] },
-    caption: 'Two cubic segments and their comb',
+    caption: txt.cubicsCaption,
   });
   const plots = rows.map(
     (r, i) =>
@@ -103,32 +99,32 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
         xTicks: [0, 0.5, 1],
         yTicks: [-2, 0, 2],
         legend: false,
-        caption: i ? 'κ(u) of the cubics' : 'κ(u) of the arcs',
+        caption: i ? txt.kappaCubics : txt.kappaArcs,
         className: 'continuity-kappa',
       }),
   );
 
   new Formula(
     side,
-    `\\begin{aligned} C^0&: P_1(1) = P_2(0) && \\text{position}\\\\ G^1&: P'_2(0) = k\\,P'_1(1),\\ k > 0 && \\text{direction}\\\\ C^1&: P'_1(1) = P'_2(0) && \\text{tangent}\\\\ C^2&: P''_1(1) = P''_2(0) && \\text{curvature} \\end{aligned}`,
+    `\\begin{aligned} C^0&: P_1(1) = P_2(0) && \\text{${txt.tex.position}}\\\\ G^1&: P'_2(0) = k\\,P'_1(1),\\ k > 0 && \\text{${txt.tex.direction}}\\\\ C^1&: P'_1(1) = P'_2(0) && \\text{${txt.tex.tangent}}\\\\ C^2&: P''_1(1) = P''_2(0) && \\text{${txt.tex.curvature}} \\end{aligned}`,
     true,
     'continuity-defs',
   );
-  para(side, 'Comb teeth: κ; a step is a curvature jump.', 'continuity-comb-note');
+  para(side, txt.combNote, 'continuity-comb-note');
   const btns = el('div', 'continuity-presets', side);
   for (const k of Object.keys(PRESETS)) {
     const pr = PRESETS[k]!;
-    button(btns, k, () =>
+    button(btns, k === 'none' ? txt.orders[0]! : k, () =>
       ctx.set({ start: pr.start, theta: pr.theta, k2: pr.k2, b: pr.b }, { commit: true }),
     );
   }
-  slider(side, ctx, 'theta', { label: 'Arc 2 tangent θ', format: (v) => `${v.toFixed(0)}°` });
-  slider(side, ctx, 'k2', { label: 'Arc 2 curvature κ (arc 1: 1)' });
-  const arcOut = readout(side, 'Arcs:');
-  const cubOut = readout(side, 'Cubics:');
+  slider(side, ctx, 'theta', { label: txt.theta, format: (v) => `${v.toFixed(0)}°` });
+  slider(side, ctx, 'k2', { label: txt.kappa });
+  const arcOut = readout(side, txt.arcs);
+  const cubOut = readout(side, txt.cubics);
   predict(side, ctx, {
-    question: 'Same tangent at the joint: C1 or C2?',
-    guess: { key: 'guess', legend: 'Your prediction', labels: { C1: 'C1 only', C2: 'C2: it looks smooth' } },
+    question: txt.question,
+    guess: { key: 'guess', legend: txt.prediction, labels: txt.guesses },
     verdict: (p) => continuityVerdict(p.guess, continuityAt(slideArcs(p), 0.5, 1e-6).k),
   });
   exercise(side, ctx, continuityC2);
@@ -167,7 +163,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     };
   });
   pointHandles(arcs, ctx, 'start', {
-    label: () => 'arc 2 start',
+    label: () => txt.arc2Start,
     min: [-1.3, -0.9],
     max: [1.3, 1.3],
     color: color('natural'),
@@ -199,8 +195,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const shown = kappa.map((k) => Math.max(-KAPPA_RANGE, Math.min(KAPPA_RANGE, k)));
     // one series per segment, in its colour; the joint sample is in both (left value, right value)
     const m = KAPPA_SAMPLES + 1;
-    v.plot.data('κ(u), segment 1', hues[i]![0]!, u.slice(0, m), shown.slice(0, m), 5);
-    v.plot.data('κ(u), segment 2', hues[i]![1]!, u.slice(m), shown.slice(m), 5);
+    v.plot.data(txt.segment1, hues[i]![0]!, u.slice(0, m), shown.slice(0, m), 5);
+    v.plot.data(txt.segment2, hues[i]![1]!, u.slice(m), shown.slice(m), 5);
     const c = continuityAt(curve, 0.5, 1e-6);
     const text = orderText(c.k, c.jumps);
     out.set(text);
@@ -211,18 +207,18 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     v.step.setVisible(ctx.step >= 1 || ctx.print);
     v.step.set(
       v.plot.world(0.5, Math.min(KAPPA_RANGE - 0.8, Math.max(kl, kr) + 0.6)),
-      c.k < 1 ? '' : stepped ? 'κ steps: C1' : 'no step: C2',
+      c.k < 1 ? '' : stepped ? txt.stepC1 : txt.noStepC2,
     );
     v.panel.describe(
-      `${what} meet with ${text}. The curvature comb and the plot of κ(u) ${stepped ? `step from ${kl.toFixed(2)} to ${kr.toFixed(2)} at the joint` : 'have no step at the joint'}.`,
+      stepped ? txt.describeStep(what, text, kl, kr) : txt.describeNoStep(what, text),
     );
     v.panel.invalidate();
   };
   const update = (): void => {
     const p = ctx.params;
-    show(0, slideArcs(p), arcOut, 'The two arcs');
+    show(0, slideArcs(p), arcOut, txt.theArcs);
     views[1]!.poly.setPoints2([...A, ...p.b, CUBIC_END]);
-    show(1, cubicPair(p.b), cubOut, 'The two cubics');
+    show(1, cubicPair(p.b), cubOut, txt.theCubics);
   };
   ctx.onParams(update);
   ctx.onStep(update);

@@ -18,6 +18,7 @@ export default messages('slides/curve-representations/demo-text', {
   upper: '+√ upper half',
   lower: '−√ lower half',
   probe: 'probe',
+  fProbe: 'f(probe) =',
   pointsPerTurn: 'Points generated per turn (0 < u < 2π)',
   paValue: (u: number, x: number, y: number, k: number, n: number) =>
     `${num(u, 2)} → (${num(x, 2)}, ${num(y, 2)}), point ${k} of ${n}`,

@@ -11,6 +11,7 @@ export default {
   upper: '+√ 上半圓',
   lower: '−√ 下半圓',
   probe: '探測點',
+  fProbe: 'f(探測點) =',
   pointsPerTurn: '每圈產生的點數（0 < u < 2π）',
   paValue: (u, x, y, k, n) => `${num(u, 2)} → (${num(x, 2)}, ${num(y, 2)})，第 ${k} 個點，共 ${n} 個`,
   describeParametric: (u, x, y, k, n) =>

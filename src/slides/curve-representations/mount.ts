@@ -14,6 +14,7 @@ import './style.css';
 import '../kit/world-label.css'; // builds .world-label labels itself
 
 const CIRCLE = 240;
+import txt from './demo-text';
 /** |f| below this counts as "on the curve": a dragged point is never exactly on it. */
 const ON_TOL = 0.03;
 /** The unit circle's implicit function f(x, y) = x² + y² − 1 (0 on the curve). */
@@ -48,7 +49,7 @@ function column(
     const li = el('li', sign === '+' ? 'repr-pro' : 'repr-con', list);
     el('span', 'repr-sign', li, sign === '+' ? '+' : '−').setAttribute(
       'aria-label',
-      sign === '+' ? 'good:' : 'bad:',
+      sign === '+' ? txt.good : txt.bad,
     );
     li.append(text);
   }
@@ -79,17 +80,17 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const panels = row(root);
   const bounds = { x: [-1.45, 1.45], y: [-1.45, 1.45] } as const;
   const mk = (p: HTMLElement): Panel => ctx.stage.panel(p, { bounds });
-  const ex = column(panels, mk, String.raw`\text{Explicit: } y = \pm\sqrt{1 - x^2}`, [
-    ['+', 'Good for generating points'],
-    ['−', 'For each input a unique output: the circle needs two functions'],
+  const ex = column(panels, mk, `\\text{${txt.tex.explicit}} ` + String.raw`y = \pm\sqrt{1 - x^2}`, [
+    ['+', txt.explicitPros[0]!],
+    ['−', txt.explicitPros[1]!],
   ]);
-  const im = column(panels, mk, String.raw`\text{Implicit: } x^2 + y^2 = 1`, [
-    ['+', 'Good for testing if a point is on the curve'],
-    ['−', 'Bad for generating a sequence of points'],
+  const im = column(panels, mk, `\\text{${txt.tex.implicit}} ` + String.raw`x^2 + y^2 = 1`, [
+    ['+', txt.implicitPros[0]!],
+    ['−', txt.implicitPros[1]!],
   ]);
-  const pa = column(panels, mk, String.raw`\text{Parametric: } x = \cos u,\ y = \sin u`, [
-    ['+', 'Good for generating a sequence of points'],
-    ['+', 'Can be multi-valued in x: the whole circle in one form'],
+  const pa = column(panels, mk, `\\text{${txt.tex.parametric}} ` + String.raw`x = \cos u,\ y = \sin u`, [
+    ['+', txt.parametricPros[0]!],
+    ['+', txt.parametricPros[1]!],
   ]);
 
   const s = surface();
@@ -112,8 +113,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const xLine = new Polyline({ capacity: 2, width: 2, color: s.axis, opacity: 0.8 });
   const exDots = new Dots({ capacity: 2, size: 20, color: color('key') });
   ex.panel.add(upper, lower, xLine, exDots);
-  pin(ex.panel, '+√ upper half', [-0.95, 1.25], color('hermite'));
-  pin(ex.panel, '−√ lower half', [-0.95, -1.12], color('natural'));
+  pin(ex.panel, txt.upper, [-0.95, 1.25], color('hermite'));
+  pin(ex.panel, txt.lower, [-0.95, -1.12], color('natural'));
   slider(ex.below, ctx, 'x', { label: 'x' });
   const exOut = readout(ex.below, 'y =');
 
@@ -122,10 +123,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const solid = new Polyline({ capacity: CIRCLE + 1, width: 5, color: color('key') });
   solid.setPoints2(circlePts);
   im.panel.add(level, solid);
-  const imOut = readout(im.below, 'f(probe) =');
+  const imOut = readout(im.below, txt.fProbe);
   const imWhere = el('p', 'repr-verdict', im.below);
   pointHandles(im.panel, ctx, 'probe', {
-    label: () => 'probe',
+    label: () => txt.probe,
     min: [-1.4, -1.4],
     max: [1.4, 1.4],
     color: color('object'),
@@ -138,7 +139,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const gen = new Dots({ capacity: 49, size: 14, color: color('catmullRom') });
   const head = new Dots({ capacity: 1, size: 22, color: color('object') });
   pa.panel.add(faintCircle(), swept, spoke, gen, head);
-  slider(pa.below, ctx, 'n', { label: 'Points generated per turn (0 < u < 2π)' });
+  slider(pa.below, ctx, 'n', { label: txt.pointsPerTurn });
   const paOut = readout(pa.below, 'u =');
   clockBar(root, clock, 'u/2π');
   // The swept arc: the circle's points, fixed, then the head (cos u, sin u) in the slot after the
@@ -186,13 +187,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     headBuf[1] = spokeBuf[4] = y;
     head.setPoints(headBuf, 1);
     spoke.setPoints(spokeBuf, 2);
-    paOut.set(`${u.toFixed(2)} → (${x.toFixed(2)}, ${y.toFixed(2)}), point ${count} of ${n}`);
+    paOut.set(txt.paValue(u, x, y, count, n));
     pa.panel.invalidate();
   };
   const describeParametric = describeWhenStill(clock, pa.panel, (t) => {
     const u = 2 * Math.PI * t;
     const n = ctx.params.n;
-    return `u = ${u.toFixed(2)}: the point (cos u, sin u) = (${Math.cos(u).toFixed(2)}, ${Math.sin(u).toFixed(2)}); ${generated(u, n)} of ${n} points generated so far, in order around the circle.`;
+    return txt.describeParametric(u, Math.cos(u), Math.sin(u), generated(u, n), n);
   });
 
   const update = (): void => {
@@ -202,12 +203,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     xLine.setPoints([p.x, -1.45, 0, p.x, 1.45, 0]);
     exDots.setPoints2(ys.map((y) => [p.x, y]));
     let text: string;
-    if (ys.length === 0) text = `none (|x| > 1)`;
-    else if (ys.length === 1) text = `0 only, slope ∞`;
-    else text = `+${ys[0]!.toFixed(2)} or ${ys[1]!.toFixed(2)}: two outputs`;
+    if (ys.length === 0) text = txt.exNone;
+    else if (ys.length === 1) text = txt.exOne;
+    else text = txt.exTwo(ys[0]!, ys[1]!);
     exOut.set(text);
     ex.panel.describe(
-      `The circle as two explicit functions, upper and lower half. At x = ${p.x.toFixed(2)}, y is ${text}.`,
+      txt.describeExplicit(p.x, text),
     );
     ex.panel.invalidate();
     // Implicit
@@ -220,14 +221,14 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     imOut.set(`${sq(q[0]!)} + ${sq(q[1]!)} − 1 = ${f.toFixed(2)}`);
     imWhere.textContent =
       where === 'on'
-        ? 'f ≈ 0: the probe is ON the circle'
+        ? txt.on
         : where === 'inside'
-          ? 'f < 0: INSIDE the circle'
-          : 'f > 0: OUTSIDE the circle';
+          ? txt.inside
+          : txt.outside;
     imWhere.style.color =
       where === 'on' ? color('catmullRom') : where === 'inside' ? color('hermite') : color('lagrange');
     im.panel.describe(
-      `Probe at (${q[0]!.toFixed(2)}, ${q[1]!.toFixed(2)}): f = ${f.toFixed(2)}, so it is ${where} the circle.`,
+      txt.describeImplicit(q[0]!, q[1]!, f, txt.where[where]),
     );
     im.panel.invalidate();
     drawParametric(clock.t);

@@ -9,6 +9,7 @@ import { pointHandles } from '../kit/point-handles';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import './style.css';
+import txt from './demo-text';
 
 const SAMPLES = 400;
 const KEY_BOX = { min: [-1.9, -1], max: [1.9, 1] };
@@ -28,7 +29,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const panels = row(root);
   const good = ctx.stage.panel(panels, {
     bounds: { x: [-2, 2], y: [-1.15, 1.15] },
-    caption: 'desired result: Catmull-Rom spline',
+    caption: txt.goodCaption,
   });
   const bad = ctx.stage.panel(panels, {
     bounds: { x: [-2, 2], y: [-1.15, 1.15] },
@@ -37,14 +38,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const bar = el('div', 'interp-problem-bar', root);
   const clock = ctx.stage.clock({ duration: 5, loop: true, autoplay: true, start: 0.3 });
   clockBar(bar, clock);
-  choices(bar, ctx, 'bad', 'Undesired result', {
-    linear: 'linear (kinks)',
-    lagrange: 'Lagrange, degree 5 (overshoots)',
-  });
+  choices(bar, ctx, 'bad', txt.badLegend, txt.badLabels);
   // plain words: how far the path goes above the highest key or below the lowest one
-  const out = readout(root, 'Overshoot: how far above the highest key or below the lowest the path goes:');
-  para(root, 'Which one would an animator want, and what goes wrong in the other?', 'interp-question');
-  const answer = bullets(root, ['Need a smooth interpolation with user control']);
+  const out = readout(root, txt.overshoot);
+  para(root, txt.question, 'interp-question');
+  const answer = bullets(root, txt.answer);
   atStep(ctx, answer, 1);
 
   const mk = (scheme: 'catmullRom' | 'linear' | 'lagrange'): CurveLine =>
@@ -65,7 +63,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   };
 
   pointHandles([good, bad], ctx, 'keys', {
-    label: (i) => `key ${i + 1}`,
+    label: (i) => txt.key(i + 1),
     ...KEY_BOX,
     color: color('key'),
     tag: false,
@@ -79,18 +77,18 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     badLine.setColor(color(kind));
     bad.setCaption(
       kind === 'linear'
-        ? 'undesired result: linear (kinks at every key)'
-        : 'undesired result: Lagrange polynomial (overshoots)',
+        ? txt.badCaptionLinear
+        : txt.badCaptionLagrange,
     );
     const [og, ob] = curves.map((c) => overshoot(c, keys));
-    out.set(`Catmull-Rom ${og!.toFixed(2)}, ${kind === 'linear' ? 'linear' : 'Lagrange'} ${ob!.toFixed(2)}`);
+    out.set(txt.readout(og!, kind === 'linear', ob!));
     good.describe(
-      `A smooth Catmull-Rom path through the six keys; it goes at most ${og!.toFixed(2)} above the highest key or below the lowest.`,
+      txt.describeGood(og!),
     );
     bad.describe(
       kind === 'linear'
-        ? 'Straight lines between the six keys: the path kinks at every key, so the object turns abruptly there.'
-        : `One degree-5 polynomial through the six keys: between them it goes ${ob!.toFixed(2)} beyond the highest or lowest key.`,
+        ? txt.describeLinear
+        : txt.describeLagrange(ob!),
     );
     drawNow();
   };

@@ -10,6 +10,7 @@ import { KEYS } from './slide';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import './style.css';
+import txt from './demo-text';
 
 /** Frame f of F, and whether it is a key: keys sit every (n + 1) frames. */
 function frameInfo(t: number, inbetweens: number): { frame: number; frames: number; key: number | null } {
@@ -22,16 +23,15 @@ function frameInfo(t: number, inbetweens: number): { frame: number; frames: numb
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   bullets(side, [
-    'The animator specifies the important key frames',
-    'The computer generates the in-betweens automatically, using interpolation',
+    ...txt.bullets,
   ]);
-  slider(side, ctx, 'inbetweens', { label: 'In-betweens per interval' });
-  toggle(side, ctx, 'onion', 'Show in-betweens (onion skin)');
-  const frameOut = readout(side, 'Frame');
+  slider(side, ctx, 'inbetweens', { label: txt.inbetweens });
+  toggle(side, ctx, 'onion', txt.onion);
+  const frameOut = readout(side, txt.frame);
 
   const panel = ctx.stage.panel(main, {
     bounds: { x: [-2, 2], y: [-1.1, 1.1] },
-    caption: 'Five keys and the in-betweens between them',
+    caption: txt.caption,
   });
   const clock = ctx.stage.clock({ duration: 4, loop: true, autoplay: true, start: 0.3 });
   const timeline = el('div', 'timeline', main);
@@ -63,7 +63,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       mark.style.left = `${(100 * f) / frames}%`;
       if (mark instanceof HTMLButtonElement) {
         mark.type = 'button';
-        mark.setAttribute('aria-label', `go to key ${info.key}`);
+        mark.setAttribute('aria-label', txt.goToKey(info.key!));
         mark.addEventListener('click', () => {
           clock.pause();
           clock.seek(f / frames);
@@ -86,7 +86,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     shownFrames = info.frames;
     playhead.style.left = `${(100 * info.frame) / info.frames}%`;
     frameOut.set(
-      `${info.frame} of ${info.frames}: ${info.key !== null ? `key ${info.key}, set by the animator` : 'an in-between, made by the computer'}`,
+      info.key !== null
+        ? txt.frameKey(info.frame, info.frames, info.key)
+        : txt.frameInbetween(info.frame, info.frames),
     );
   };
 
@@ -102,13 +104,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     keys.setPoses(p.keys.map((_, i) => pose(i / (KEYS - 1))));
     buildTrack();
     panel.describe(
-      `${KEYS} keys joined by a smooth path; ${p.inbetweens} in-betweens between each pair of keys${p.onion ? ', all shown as faint copies' : ''}.`,
+      txt.describe(KEYS, p.inbetweens, p.onion),
     );
     drawFrame();
   };
 
   pointHandles(panel, ctx, 'keys', {
-    label: (i) => `key ${i + 1}`,
+    label: (i) => txt.key(i + 1),
     min: [-1.9, -1],
     max: [1.9, 1],
     color: color('key'),

@@ -8,6 +8,7 @@ import { bullets, el, readout, row, split } from '../kit/layout';
 import {
   RigFigure,
   avarSliders,
+  avarName,
   fk,
   formatAvar,
   fromUnit,
@@ -21,6 +22,7 @@ import { AXES } from './slide';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import './style.css';
+import txt from './demo-text';
 
 const SAMPLES = 200;
 /** The unit-cube edges as one path (some edges walked twice), to frame parameter space. */
@@ -48,19 +50,18 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const panels = row(main);
   const rig = ctx.stage.panel(panels, {
     bounds: { x: [-1.5, 2.2], y: [-1.2, 1.6] },
-    caption: 'The rig: 5 avars',
+    caption: txt.rigCaption,
   });
   const space = ctx.stage.panel(panels, {
     kind: '3d',
     eye: [4.6, 3.2, 5.9],
-    caption: 'Parameter space (3 of 5 avars)',
+    caption: txt.spaceCaption,
   });
   const clock = ctx.stage.clock({ duration: 5, loop: true, autoplay: true, start: 0.2 });
   clockBar(main, clock);
 
   bullets(side, [
-    'Each key is a set of parameters: a point in a high-dimensional space',
-    'In-betweens interpolate these points',
+    ...txt.bullets,
   ]);
   const picker = keyPicker(side, 4, (i) => {
     clock.pause();
@@ -75,10 +76,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     ctx.set({ keys }, { commit });
   });
   const pickers = el('div', 'axis-pickers', side);
-  el('span', '', pickers, 'Axes:');
+  el('span', '', pickers, txt.axes);
   const selects = (['ax', 'ay', 'az'] as const).map((key, n) => {
     const s = el('select', '', pickers);
-    s.setAttribute('aria-label', `avar on the ${'xyz'[n]} axis`);
+    s.setAttribute('aria-label', txt.axisAria('xyz'[n]!));
     AXES.forEach((a, i) => {
       const o = el('option', '', s, AVARS[i]!.short);
       o.value = a;
@@ -88,7 +89,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     );
     return s;
   });
-  const poseOut = readout(side, 'Pose');
+  const poseOut = readout(side, txt.pose);
   // Two of the five avars are not on the cube's axes: say so, or editing them seems to do nothing.
   const hidden = el('p', 'keys-hidden-avars', side);
   hidden.setAttribute('aria-live', 'polite');
@@ -156,8 +157,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const describe = describeWhenStill(clock, space, (t) => {
     const [a, b, c] = idx();
     const at = fromUnit(curve.at(t));
-    const names = [a, b, c].map((i) => AVARS[i!]!.name);
-    return `Parameter space with axes ${names.join(', ')}. The four keys are points joined by a smooth Catmull-Rom path; at t = ${t.toFixed(2)} the moving dot is at ${[a, b, c].map((i) => formatAvar(i!, at[i!]!)).join(', ')}.`;
+    const names = [a, b, c].map((i) => avarName(i!));
+    return txt.describeSpace(
+      names,
+      t.toFixed(2),
+      [a, b, c].map((i) => formatAvar(i!, at[i!]!)),
+    );
   });
 
   const rebuild = (): void => {
@@ -185,14 +190,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     keyLabels.forEach((l, i) => l.set([u[i]![a!]!, u[i]![b!]! + 0.12, u[i]![c!]!]));
     [a, b, c].forEach((i, n) => {
       const av = AVARS[i!]!;
-      axisLabels[n]!.set(axisMid[n]!, i! < 2 ? av.name : av.short); // "root x", not a bare "x" beside the cube's own x
+      axisLabels[n]!.set(axisMid[n]!, i! < 2 ? avarName(i!) : av.short); // "root x", not a bare "x" beside the cube's own x
       rangeLabels[n]![0].set(rangeAt(n, -1), `${formatAvar(i!, av.min)}`);
       rangeLabels[n]![1].set(rangeAt(n, 1), `${formatAvar(i!, av.max)}`);
     });
-    const off = [0, 1].filter((i) => ![a, b, c].includes(i)).map((i) => AVARS[i]!.name);
-    const hint = off.length
-      ? `${off.join(' and ')} ${off.length > 1 ? 'move' : 'moves'} the arm on the left, not this view: ${off.length > 1 ? 'they are' : 'it is'} not on the cube's axes (pick ${off.length > 1 ? 'them' : 'it'} under Axes).`
-      : '';
+    const off = [0, 1].filter((i) => ![a, b, c].includes(i)).map((i) => avarName(i));
+    const hint = off.length ? txt.hiddenAvars(off) : '';
     if (hidden.textContent !== hint) hidden.textContent = hint;
     tipDots.setPoints(
       p.keys.flatMap((k) => [...fk(k)[3]!, 0]),
@@ -206,9 +209,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     selects.forEach((sel, n) => (sel.value = [p.ax, p.ay, p.az][n]!));
     picker.set(p.sel);
     sliders.set(p.keys[p.sel]!);
-    sliders.setLegend(`Avars of key ${p.sel + 1}`);
+    sliders.setLegend(txt.avarsOfKey(p.sel + 1));
     rig.describe(
-      `A planar arm with a root and three joints, drawn at the current in-between; key ${p.sel + 1}, being edited, is a faint copy, and every key's hand is a labelled dot. The green line is the path of the hand.`,
+      txt.describeRig(p.sel + 1),
     );
     drawNow();
     describe();

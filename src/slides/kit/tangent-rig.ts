@@ -4,7 +4,6 @@ import type { Bounds2, Panel } from '../../scene/panel/panel';
 import { color } from '../../scene/theme';
 import type { KeysOfKind, ParamSpec, ParamValues } from './schema';
 import type { SlideContext } from '../types';
-import kitText from './text';
 
 /**
  * The deck's one tangent-arrow convention: every tangent arrow is drawn at a third of P′ (P′ per

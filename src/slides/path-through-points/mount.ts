@@ -10,6 +10,7 @@ import { pointHandles } from '../kit/point-handles';
 import { MAX_DOTS } from './slide';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
+import txt from './demo-text';
 
 type Stage = 'curve' | 'even' | 'speed';
 /** The curve parameter of each of n + 1 frames at t = i/n, for each stage of the solution. */
@@ -30,18 +31,14 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const { main, side } = split(ctx.root);
   const panel = ctx.stage.panel(main, {
     bounds: { x: [-2, 2], y: [-1.1, 1.1] },
-    caption: 'Path through the points; dots are frames',
+    caption: txt.caption,
   });
   const clock = ctx.stage.clock({ duration: 4, loop: true, autoplay: true, start: 0.4 });
   clockBar(main, clock);
-  para(side, 'Problem: generate a path through points at designated times with smooth motion.');
-  choices(side, ctx, 'stage', 'Solution', {
-    curve: '1. Generate a space curve',
-    even: '2. Distribute points evenly along curve',
-    speed: '3. Speed control: vary points temporally',
-  });
-  slider(side, ctx, 'frames', { label: 'Frames' });
-  const gaps = readout(side, 'Gaps along the curve');
+  para(side, txt.problem);
+  choices(side, ctx, 'stage', txt.solution, txt.stages);
+  slider(side, ctx, 'frames', { label: txt.frames });
+  const gaps = readout(side, txt.gaps);
   const note = bullets(side, ['']);
 
   const line = new CurveLine(300, { width: 4, color: color('catmullRom') });
@@ -75,15 +72,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const g = s.slice(1).map((v, i) => v - s[i]!);
     const lo = Math.min(...g);
     const hi = Math.max(...g);
-    gaps.set(`shortest ${lo.toFixed(3)}, longest ${hi.toFixed(3)}`);
-    const say: Record<Stage, string> = {
-      curve: 'Equal steps in u: frames bunch up on short segments and spread out on long ones.',
-      even: 'Equal steps in arc length: the frames are evenly spaced, constant speed.',
-      speed: 'Ease-in/ease-out in time: frames crowd at the start and end, spread out in the middle.',
-    };
+    gaps.set(txt.gapsValue(lo, hi));
+    const say: Record<Stage, string> = txt.say;
     note.firstElementChild!.textContent = say[stage];
     panel.describe(
-      `A smooth curve through 5 points with ${frames + 1} frames marked. ${say[stage]} Gaps range from ${lo.toFixed(3)} to ${hi.toFixed(3)} along a path of length ${f.length.toFixed(2)}.`,
+      txt.describe(frames + 1, say[stage], lo, hi, f.length),
     );
     drawNow();
   };

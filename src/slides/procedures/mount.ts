@@ -20,6 +20,7 @@ import { WorldLabel } from '../kit/world-label';
 import { MAX_INB, INTERPS } from './slide';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
+import txt from './demo-text';
 
 type Interp = (typeof INTERPS)[number];
 const MAX_FRAMES = 3 * (MAX_INB + 1) + 1;
@@ -45,7 +46,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const { main, side } = split(ctx.root, 'wide');
   const panel = ctx.stage.panel(main, {
     bounds: { x: [-2.1, 2.7], y: [-0.8, 1.5] },
-    caption: 'Keys (dark), in-betweens (faint), the hand’s path',
+    caption: txt.caption,
   });
   const clock = ctx.stage.clock({ duration: 4, loop: true, autoplay: true, start: 0.5 });
   clockBar(main, clock);
@@ -55,24 +56,19 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     4,
     (i) => ctx.set({ sel: i }, { commit: true }),
     undefined,
-    '1. Specify the key frames: pick a key',
+    txt.pickKey,
   );
   const sliders = avarSliders(side, (i, v, commit) => {
     const s = ctx.params.sel;
     const keys = ctx.params.keys.map((k, j) => (j === s ? k.map((c, d) => (d === i ? v : c)) : k));
     ctx.set({ keys }, { commit });
   });
-  choices(side, ctx, 'interp', '2. Type of interpolation', {
-    linear: 'linear',
-    catmullRom: 'Catmull-Rom',
-    hermite: 'Hermite, flat tangents',
-    bezier: 'Bézier',
-  });
+  choices(side, ctx, 'interp', txt.interp, txt.interpLabels);
   // What the chosen interpolation does, on screen (Bézier does not interpolate: it says so here).
   const note = para(side, '', 'procedures-note');
   note.setAttribute('aria-live', 'polite');
-  choices(side, ctx, 'speed', '3. Speed profile', { constant: 'constant velocity', ease: 'ease-in/out' });
-  slider(side, ctx, 'inbetweens', { label: '4. The computer generates in-betweens per interval' });
+  choices(side, ctx, 'speed', txt.speed, txt.speedLabels);
+  slider(side, ctx, 'inbetweens', { label: txt.inbetweens });
 
   const onion = Array.from(
     { length: MAX_FRAMES },
@@ -141,24 +137,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     });
     picker.set(p.sel);
     sliders.set(p.keys[p.sel]!);
-    sliders.setLegend(`Key ${p.sel + 1}: root position x, y and joint angles (forward kinematics)`);
-    const names: Record<Interp, string> = {
-      linear: 'linear interpolation: the hand’s path has corners at the keys',
-      catmullRom: 'Catmull-Rom interpolation: a smooth path through every key',
-      hermite: 'Hermite interpolation with flat tangents: the arm stops at every key',
-      bezier: 'a Bézier curve: it passes through keys 1 and 4, keys 2 and 3 only pull it',
-    };
-    const notes: Record<Interp, string> = {
-      linear:
-        'Linear: straight lines between the keys in pose space; the hand’s path has corners at the keys.',
-      catmullRom: 'Catmull-Rom: a smooth curve through every key.',
-      hermite: 'Hermite with flat tangents: through every key, and the arm stops at each one.',
-      bezier:
-        'Bézier approximates, it does not interpolate: it passes through keys 1 and 4 only; keys 2 and 3 are control points that pull the curve, so the arm never takes those poses.',
-    };
+    sliders.setLegend(txt.keyLegend(p.sel + 1));
+    const names: Record<Interp, string> = txt.names;
+    const notes: Record<Interp, string> = txt.notes;
     if (note.textContent !== notes[p.interp]) note.textContent = notes[p.interp];
     panel.describe(
-      `Four keys of a planar arm, key ${p.sel + 1} being edited; ${names[p.interp]}; ${p.speed === 'ease' ? 'ease-in/out, so the in-betweens crowd together near the start and end' : 'constant velocity, so the in-betweens are evenly spaced in pose space'}; ${frames + 1} frames in all.`,
+      txt.describe(p.sel + 1, names[p.interp], p.speed === 'ease', frames + 1),
     );
     drawNow();
   };

@@ -8,6 +8,8 @@ import { MAX_OBJECTS } from './slide';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import './style.css';
+import txt from './demo-text';
+import { num } from '../../i18n';
 
 /** A key every 4 frames at 24 frames per second: a common density for hand-keyed motion. */
 const KEYS_PER_SECOND = 6;
@@ -38,23 +40,21 @@ const hash = (i: number, k: number): number => {
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   bullets(side, [
-    'Good control over motion',
-    'Eliminates much of the labour of traditional animation, but still very labour-intensive',
-    'Impractical for complex scenes: water, smoke, grass in the wind, crowds',
+    ...txt.bullets,
   ]);
   const panel = ctx.stage.panel(main, {
     bounds: { x: [-2, 2], y: [-0.1, 2.8] },
-    caption: 'Every object keyed by hand',
+    caption: txt.caption,
   });
   const clock = ctx.stage.clock({ duration: 4, loop: true, autoplay: true, hold: 0 });
   clockBar(main, clock);
-  choices(side, ctx, 'scene', 'Scene', { grass: 'grass in the wind', crowd: 'a crowd' });
-  slider(side, ctx, 'objects', { label: 'Objects' });
-  slider(side, ctx, 'seconds', { label: 'Shot length', format: (v) => `${v} s` });
+  choices(side, ctx, 'scene', txt.scene, txt.sceneLabels);
+  slider(side, ctx, 'objects', { label: txt.objects });
+  slider(side, ctx, 'seconds', { label: txt.shotLength, format: (v) => txt.seconds(v) });
   const formula = new Formula(side, '');
   const big = el('div', 'big-count', side);
   big.setAttribute('aria-live', 'polite');
-  para(side, 'keys to set by hand', 'big-count-caption');
+  para(side, txt.keysByHand, 'big-count-caption');
 
   const grass = new Silhouettes(BLADE, MAX_OBJECTS, color('catmullRom'), 0.9);
   const crowd = new Silhouettes(CHARACTER, MAX_OBJECTS, color('object'), 0.9);
@@ -96,13 +96,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const total = keyCount(objects, avars, seconds);
     grass.visible = scene === 'grass';
     crowd.visible = scene === 'crowd';
-    const thing = scene === 'grass' ? 'blades' : 'people';
+    const thing = scene === 'grass' ? txt.tex.blades : txt.tex.people;
     formula.set(
-      `\\underbrace{\\live{${objects}}}_{\\text{${thing}}} \\times \\underbrace{${avars}}_{\\text{avars}} \\times \\underbrace{\\live{${perAvar}}}_{\\text{keys per avar}}`,
+      `\\underbrace{\\live{${objects}}}_{\\text{${thing}}} \\times \\underbrace{${avars}}_{\\text{${txt.tex.avars}}} \\times \\underbrace{\\live{${perAvar}}}_{\\text{${txt.tex.keysPerAvar}}}`,
     );
-    big.textContent = total.toLocaleString('en-US');
+    big.textContent = num(total, 0, { group: true });
     panel.describe(
-      `${objects} ${thing} ${scene === 'grass' ? 'swaying in the wind' : 'walking about'}. With ${avars} avars each and a key every 4 frames for ${seconds} s (${perAvar} keys per avar), an animator would set ${total.toLocaleString('en-US')} keys by hand.`,
+      txt.describe(scene === 'grass', objects, avars, seconds, perAvar, num(total, 0, { group: true })),
     );
     draw();
   };

@@ -16,6 +16,7 @@ import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import '../kit/world-label.css'; // builds .world-label labels itself
 import './style.css';
+import txt from './demo-text';
 
 const GRID = 5;
 /** Room round the fitted sphere for the dots drawn at its edge (a handle, the moving point). */
@@ -84,7 +85,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const view = ctx.stage.panel(panels, {
     kind: '3d',
     eye: [3.9, 2.5, 5.0],
-    caption: 'P(u): drag the background to orbit',
+    caption: txt.viewCaption,
     className: 'space-curve-view',
   });
   view.el.style.flex = '1.35'; // the 3-D view needs the width more than the graphs
@@ -102,7 +103,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   new Formula(side, String.raw`0.0 \le u \le 1.0`);
   slider(side, ctx, 'u', { label: 'u', format: (v) => v.toFixed(3) });
   const live = new Formula(side, '');
-  bullets(side, ['A Catmull-Rom curve through 6 control points in 3-D']);
+  bullets(side, txt.bullets);
 
   const s = surface();
   const axisColour = [color('lagrange'), color('bezier'), color('hermite')];
@@ -165,7 +166,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const [x, y, z] = at.map((v) => v.toFixed(2));
     live.set(String.raw`P(${p.u.toFixed(2)}) = ${bmatrix([at])}`);
     view.describe(
-      `A 3-D curve through 6 points; at u = ${p.u.toFixed(2)} the point is at x = ${x}, y = ${y}, z = ${z}. The plot beside it shows x, y and z as three functions of u.`,
+      txt.describe(p.u, x!, y!, z!),
     );
     view.invalidate();
   };

@@ -11,6 +11,7 @@ import { WorldLabel } from '../kit/world-label';
 import { MAX_PATH } from './slide';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
+import txt from './demo-text';
 
 /** Marker positions in 3-D: a tetrahedron, so every direction of the cursor changes the blend. */
 const MARKERS: readonly (readonly number[])[] = [
@@ -19,7 +20,6 @@ const MARKERS: readonly (readonly number[])[] = [
   [0, -0.6, 1],
   [0, 0.9, 0],
 ];
-const NAMES = ['reach', 'wave', 'droop', 'curl'];
 /** One key pose (root x, root y, θ1, θ2, θ3) per marker. */
 const POSES: readonly (readonly number[])[] = [
   [0, -0.5, 10, 5, 0],
@@ -44,27 +44,27 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     kind: '3d',
     eye: [3.4, 2.9, 5.6],
     target: [0, -0.1, 0],
-    caption: 'Markers in 3-D and the cursor',
+    caption: txt.spaceCaption,
   });
   const posePanel = ctx.stage.panel(panels, {
     bounds: { x: [-1.9, 1.9], y: [-2.1, 2.1] },
-    caption: 'Blended pose',
+    caption: txt.poseCaption,
   });
   const clock = ctx.stage.clock({ duration: 6, loop: false, autoplay: false });
-  clockBar(main, clock, 'playback');
-  bullets(side, ['Associate a key pose with a 3D position', 'Interpolate in pose space']);
+  clockBar(main, clock, txt.clock);
+  bullets(side, txt.bullets);
   const buttons = el('div', 'button-row', side);
-  const rec = button(buttons, '● Record', () => toggleRecord());
+  const rec = button(buttons, txt.record, () => toggleRecord());
   rec.setAttribute('aria-pressed', 'false');
-  const play = button(buttons, '▶ Play back', () => {
+  const play = button(buttons, txt.playBack, () => {
     if (ctx.params.path.length < 2) return;
     stopRecord();
     clock.seek(0);
     clock.play();
   });
-  button(buttons, 'Clear', () => ctx.set({ path: [] }, { commit: true }));
+  button(buttons, txt.clear, () => ctx.set({ path: [] }, { commit: true }));
   const depthWrap = el('div', 'control control-slider', side);
-  const depthLab = el('label', '', depthWrap, 'Cursor depth z (dragging or the arrow keys move x, y only)');
+  const depthLab = el('label', '', depthWrap, txt.depth);
   const depth = el('input', '', depthWrap);
   depth.type = 'range';
   depth.id = depthLab.htmlFor = `sk-depth-${Math.random().toString(36).slice(2, 7)}`;
@@ -77,8 +77,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   };
   depth.addEventListener('input', () => setDepth(false));
   depth.addEventListener('change', () => setDepth(true));
-  const recOut = readout(side, 'Recorded');
-  const poseOut = readout(side, 'Pose');
+  const recOut = readout(side, txt.recorded);
+  const poseOut = readout(side, txt.pose);
   const beyond = el('p', 'spatial-beyond', side);
   beyond.setAttribute('aria-live', 'polite');
 
@@ -92,7 +92,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const over = gridRange((x) => blend(x).slice(2), spanLo, spanHi, 12);
   para(
     side,
-    `The blend is exact at A–D but overshoots the keys between and beyond them: in the box the markers span, θ1 reaches ${Math.round(over.max[0]!)}° though no key exceeds ${keyHi[0]}°. A radial-basis blend is one smooth function through all four keys, and a smooth fit swings past its data, as Lagrange's polynomial did.`,
+    txt.overshootNote(Math.round(over.max[0]!), keyHi[0]!),
   );
   const s = surface();
   const markerDots = new Dots({ capacity: 4, size: 20, color: color('key') });
@@ -109,7 +109,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const drop = new Polyline({ capacity: 2, width: 2, color: s.axis, opacity: 0.7 }); // cursor's shadow line to the floor
   space.add(floor, markerDots, pathLine, drop);
   MARKERS.forEach((m, i) =>
-    new WorldLabel(space, `${String.fromCharCode(65 + i)}: ${NAMES[i]}`, color('key')).set([
+    new WorldLabel(space, `${String.fromCharCode(65 + i)}: ${txt.poses[i]}`, color('key')).set([
       m[0]!,
       m[1]! + 0.18,
       m[2]!,
@@ -147,15 +147,15 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     poseOut.set(`θ = (${angles})`);
     const out = [2, 3, 4].flatMap((i, k) =>
       pose[i]! > keyHi[k]! + 0.5 || pose[i]! < keyLo[k]! - 0.5
-        ? [`${ANGLES[k]} = ${formatAvar(i, pose[i]!)} is beyond every key (${keyLo[k]}° to ${keyHi[k]}°)`]
+        ? [txt.beyondKey(ANGLES[k]!, formatAvar(i, pose[i]!), keyLo[k]!, keyHi[k]!)]
         : [],
     );
-    const text = out.length ? `Overshoot here: ${out.join('; ')}.` : '';
+    const text = out.length ? txt.overshootHere(out) : '';
     if (beyond.textContent !== text) beyond.textContent = text;
     // played back, the cursor moves every tick: describe where it rests, not each step
     if (!clock.playing) {
       posePanel.describe(
-        `The arm blends the four key poses for the cursor at (${pos.map((v) => v.toFixed(2)).join(', ')}): joint angles ${angles}.`,
+        txt.describePose(pos.map((v) => v.toFixed(2)).join(', '), angles),
       );
     }
     space.invalidate();
@@ -164,7 +164,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   // Where the cursor is drawn: the param, or during playback the point the performance replays.
   let shown: readonly number[] = ctx.params.cursor[0]!;
   const cursor = new Handle(space, {
-    label: 'cursor',
+    label: txt.cursor,
     get: () => shown,
     min: CURSOR_BOX.min,
     max: CURSOR_BOX.max,
@@ -199,7 +199,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const stopRecord = (): void => {
     recording = false;
     rec.setAttribute('aria-pressed', 'false');
-    rec.textContent = '● Record';
+    rec.textContent = txt.record;
     rebuild();
   };
   const toggleRecord = (): void => {
@@ -207,7 +207,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     recording = true;
     clock.pause();
     rec.setAttribute('aria-pressed', 'true');
-    rec.textContent = '■ Stop recording';
+    rec.textContent = txt.stopRecording;
     ctx.set({ path: [ctx.params.cursor[0]!] }, { commit: true });
   };
 
@@ -230,7 +230,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const { cursor: c, path } = ctx.params;
     pathLine.setPoints2(path);
     play.disabled = path.length < 2;
-    recOut.set(`${path.length} of ${MAX_PATH} points${recording ? ' (recording: drag the cursor)' : ''}`);
+    recOut.set(txt.recordedValue(path.length, MAX_PATH, recording));
     depth.value = String(c[0]![2]);
     if (!clock.playing) {
       shown = c[0]!;
@@ -238,7 +238,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       showPose(c[0]!);
     }
     space.describe(
-      `Four markers in 3-D, A ${NAMES[0]}, B ${NAMES[1]}, C ${NAMES[2]}, D ${NAMES[3]}, each with a key pose; the cursor is at (${c[0]!.map((v) => v.toFixed(2)).join(', ')}).${path.length ? ` A recorded path of ${path.length} points.` : ''}`,
+      txt.describeSpace(txt.poses, c[0]!.map((v) => v.toFixed(2)).join(', '), path.length),
     );
   };
   clock.onTick(playback);

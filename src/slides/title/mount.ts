@@ -9,6 +9,7 @@ import { pointHandles } from '../kit/point-handles';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import './style.css';
+import txt from './demo-text';
 
 /** Four in-betweens in each of the four gaps between five keys: 16 in all, evenly counted frames. */
 const PER_GAP = 4;
@@ -19,30 +20,32 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const root = ctx.root;
   root.classList.add('title-layout');
   const text = el('div', 'title-text', root);
-  el('p', 'title-kicker', text, 'Computer Animation');
-  el('h1', 'title-main', text, 'Keyframing by Interpolation');
-  para(text, 'Wen-Chieh (Steve) Lin, National Chiao-Tung University', 'title-author');
-  para(text, 'after Parent, Computer Animation, chapter 3 and appendix B', 'title-source');
+  el('p', 'title-kicker', text, txt.kicker);
+  el('h1', 'title-main', text, txt.heading);
+  para(text, txt.author, 'title-author');
+  para(text, txt.source, 'title-source');
   // How to go on depends on where the slide is read: the keys in the deck, the Next button of the
   // reflowed deck, scrolling in the study view (title.css shows the one that applies); an embed
   // holds this slide alone.
-  const hint = para(text, 'Drag a key. ', 'title-hint');
+  const hint = para(text, txt.hintDrag, 'title-hint');
   el(
     'span',
     'title-hint-keys',
     hint,
-    ctx.embed ? 'Press K to play or pause.' : 'Press K to play or pause, → for the next slide.',
+    ctx.embed ? txt.hintKeysEmbed : txt.hintKeys,
   );
   if (!ctx.embed) {
-    el('span', 'title-hint-reflow', hint, 'Next › at the foot of the screen goes on.');
-    el('span', 'title-hint-study', hint, 'Scroll down to read on.');
+    el('span', 'title-hint-reflow', hint, txt.hintReflow);
+    el('span', 'title-hint-study', hint, txt.hintStudy);
   }
   const demo = el('div', 'title-demo', root);
   const panel = ctx.stage.panel(demo, {
     bounds: { x: [-2, 2], y: [-1.1, 1.1] },
-    caption: `Keys at frames ${FRAMES.filter((f) => f.key)
-      .map((f) => f.frame)
-      .join(', ')}; ${INBETWEENS.length} in-betweens, ${PER_GAP} per gap`,
+    caption: txt.caption(
+      FRAMES.filter((f) => f.key).map((f) => f.frame),
+      INBETWEENS.length,
+      PER_GAP,
+    ),
   });
   const clock = ctx.stage.clock({ duration: 4, autoplay: true, loop: true, start: 0.62 });
   clockBar(demo, clock);
@@ -72,12 +75,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     keys.setPoses(pts.map((_, i) => poseAt(i / (pts.length - 1))));
     keyDots.setPoints2(pts);
     panel.describe(
-      `A character moves along a smooth path through five keys, at frames 0, 5, 10, 15 and 20; the ${INBETWEENS.length} faint copies are the in-between frames, four in each gap, closer together where the keys are closer.`,
+      txt.describe(INBETWEENS.length),
     );
     drawMover();
   };
   pointHandles(panel, ctx, 'keys', {
-    label: (i) => `key ${i + 1}`,
+    label: (i) => txt.key(i + 1),
     min: [-2, -1.05],
     max: [2, 1.05],
     color: color('key'),
