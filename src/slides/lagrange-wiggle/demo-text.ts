@@ -20,6 +20,7 @@ export default messages('slides/lagrange-wiggle/demo-text', {
     `${head} ${ratio}× the spline's error (${num(spline, 2)}): the wiggle.`,
   lagrangeCaption: 'Lagrange polynomial',
   splineCaption: 'Natural cubic spline',
+  original: 'original 1/(1+25x²)',
   lagrangeSeries: 'Lagrange Pₙ',
   splineSeries: 'natural spline',
   degree: 'Degree n (n + 1 equally spaced knots)',

@@ -10,6 +10,7 @@ export default {
   wiggle: (head, ratio, spline) => `${head}是樣條誤差（${num(spline, 2)}）的 ${ratio} 倍：這就是擺盪。`,
   lagrangeCaption: 'Lagrange 多項式',
   splineCaption: '自然三次樣條',
+  original: '原始函數 1/(1+25x²)',
   lagrangeSeries: 'Lagrange Pₙ',
   splineSeries: '自然樣條',
   degree: '次數 n（n + 1 個等間隔節點）',

@@ -13,6 +13,7 @@ import type { SlideContext, SlideInstance } from '../types';
 import { lagrangeDegree } from './exercise';
 import { exercise } from '../kit/exercise/panel';
 import './style.css';
+import txt from './demo-text';
 
 const SAMPLES = 400;
 const Y: readonly [number, number] = [-1.5, 2];
@@ -23,24 +24,16 @@ const clampY = (v: number): number => Math.max(Y[0], Math.min(Y[1], v));
 const MULTIPLES = [2, 4, 6, 8] as const;
 const fmt = (v: number): string => v.toFixed(2);
 
-const GUESSES = {
-  ends: 'near the ends, in the flat region',
-  peak: 'at the peak, x = 0',
-  flank: "on the bell's sides",
-};
-const WHERE = {
-  ends: 'near the ends, in the flat region',
-  peak: 'at the peak',
-  flank: "on the bell's sides, between the knots",
-};
+const GUESSES = txt.guesses;
+const WHERE = txt.where;
 
 /** The answer at degree n, in words, from rungeFit: where P_n's worst error is, and how it compares. */
 export function wiggleAnswer(f: RungeFit): string {
   const at = f.region === 'peak' ? 'x = 0' : `x = ±${Math.abs(f.lagrange.x).toFixed(2)}`;
-  const head = `P${f.n} goes wrong ${WHERE[f.region]} (${at}): error ${fmt(f.lagrange.error)}.`;
+  const head = txt.wrongAt(f.n, WHERE[f.region], at, f.lagrange.error);
   return f.ratio < 1.3
-    ? `${head} That is about the spline's error (${fmt(f.spline.error)}): with ${f.n + 1} knots neither follows the bell; no wiggle yet.`
-    : `${head} ${Math.round(f.ratio)}× the spline's error (${fmt(f.spline.error)}): the wiggle.`;
+    ? txt.noWiggle(head, f.spline.error, f.n + 1)
+    : txt.wiggle(head, Math.round(f.ratio), f.spline.error);
 }
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
@@ -55,14 +48,14 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     yTicks: [-1, 0, 1, 2],
     xTicks: [-1, -0.5, 0, 0.5, 1],
   };
-  const left = new Plot(ctx.stage, panels, { ...opts, caption: 'Lagrange polynomial' });
-  const right = new Plot(ctx.stage, panels, { ...opts, caption: 'Natural cubic spline' });
+  const left = new Plot(ctx.stage, panels, { ...opts, caption: txt.lagrangeCaption });
+  const right = new Plot(ctx.stage, panels, { ...opts, caption: txt.splineCaption });
   const cLag = color('lagrange');
   const cNat = color('natural');
   const cErr = color('hermite'); // the error marks: not the original's near-black
-  for (const p of [left, right]) p.fn('original 1/(1+25x²)', color('original'), runge, SAMPLES, 3);
-  left.data('Lagrange Pₙ', cLag, [], []);
-  right.data('natural spline', cNat, [], []);
+  for (const p of [left, right]) p.fn(txt.original, color('original'), runge, SAMPLES, 3);
+  left.data(txt.lagrangeSeries, cLag, [], []);
+  right.data(txt.splineSeries, cNat, [], []);
 
   // Knots as dots; the largest error as a bar from f(x*) to the interpolant, both ± (symmetric), labelled.
   const mk = (plot: Plot) => ({
@@ -101,19 +94,19 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
 
   // one line (text-style fraction): the side column holds the answer and the exercise at 1920×1080
   el('p', 'wiggle-fn', side).append(tex(side, 'f(x) = 1/(1 + 25x^2)'));
-  slider(side, ctx, 'degree', { label: 'Degree n (n + 1 equally spaced knots)', format: (v) => `P${v}` });
+  slider(side, ctx, 'degree', { label: txt.degree, format: (v) => `P${v}` });
   // two lines in the side column: with the answer shown, the exercise under it still fits at 1920×1080
-  const question = 'Pₙ passes through the same knots. Where does it go wrong?';
+  const question = txt.question;
   const { answer } = predict(side, ctx, {
     question,
-    guess: { key: 'guess', legend: 'Your prediction', labels: GUESSES },
+    guess: { key: 'guess', legend: txt.prediction, labels: GUESSES },
     verdict: (p) => {
       const f = rungeFit(p.degree);
       return p.guess === ''
-        ? 'The answer:'
+        ? txt.theAnswer
         : p.guess === f.region
-          ? `Right, at n = ${p.degree}.`
-          : `Not at n = ${p.degree}: see below.`;
+          ? txt.right(p.degree)
+          : txt.notAt(p.degree);
     },
   });
   const lagOut = para(answer, '');
@@ -139,7 +132,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const x = Math.min(Math.abs(e.x), 0.72);
     m.label.set(
       plot.world(x, (runge(Math.abs(e.x)) + clampY(g(Math.abs(e.x)))) / 2 + 0.25),
-      `error ${fmt(e.error)}${g(e.x) > Y[1] ? ' ↑ off the chart' : g(e.x) < Y[0] ? ' ↓ off the chart' : ''}`,
+      txt.error(e.error, g(e.x) > Y[1] ? 'up' : g(e.x) < Y[0] ? 'down' : ''),
     );
     m.label.setVisible(show);
   };
@@ -157,37 +150,37 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const fit = rungeFit(n);
     const revealed = ctx.print || ctx.step >= 1;
     for (let i = 0; i <= SAMPLES; i++) ys[i] = clampY(lag(xsDense[i]!));
-    left.data('Lagrange Pₙ', cLag, revealed ? xsDense : [], revealed ? ys : []);
+    left.data(txt.lagrangeSeries, cLag, revealed ? xsDense : [], revealed ? ys : []);
     for (let i = 0; i <= SAMPLES; i++) ys[i] = nat(xsDense[i]!);
-    right.data('natural spline', cNat, xsDense, ys);
+    right.data(txt.splineSeries, cNat, xsDense, ys);
     for (const m of marks) m.dots.setPoints(knots.flatMap((x, i) => [x, vals[i]!, 0]));
     place(0, left, lag, fit.lagrange, revealed);
     place(1, right, nat, fit.spline, true);
     left.panel.setCaption(
-      revealed ? `Lagrange P${n}: error ${fmt(fit.lagrange.error)}` : `Lagrange P${n}: ?`,
+      revealed ? txt.lagrangeError(n, fit.lagrange.error) : txt.lagrangeHidden(n),
     );
-    right.panel.setCaption(`Natural spline: error ${fmt(fit.spline.error)}`);
+    right.panel.setCaption(txt.splineError(fit.spline.error));
     lagOut.textContent = wiggleAnswer(fit);
     closing.textContent =
       fit.ratio < 1.3
-        ? 'Not wiggly yet, but already nonlocal: every knot moves the whole polynomial.'
-        : 'Too wiggly, and nonlocal: every knot moves the whole polynomial. This method is poor.';
+        ? txt.notWiggly
+        : txt.tooWiggly;
     for (const m of multiples) {
       m.plot.data(`P${m.n}`, cLag, revealed ? xsDense : [], revealed ? m.ys : [], 3);
-      m.plot.panel.setCaption(revealed ? `P${m.n}: error ${fmt(m.fit.lagrange.error)}` : `P${m.n}: ?`);
+      m.plot.panel.setCaption(revealed ? txt.smallError(m.n, m.fit.lagrange.error) : txt.smallHidden(m.n));
       m.plot.panel.describe(
         revealed
-          ? `P${m.n} on the bell: largest error ${fmt(m.fit.lagrange.error)} near x = ±${Math.abs(m.fit.lagrange.x).toFixed(2)}.`
-          : `P${m.n}, hidden until the answer is revealed.`,
+          ? txt.describeSmall(m.n, m.fit.lagrange.error, Math.abs(m.fit.lagrange.x))
+          : txt.describeSmallHidden(m.n),
       );
     }
     left.panel.describe(
       revealed
-        ? `${n + 1} equally spaced knots on the bell 1/(1+25x²). ${wiggleAnswer(fit)}`
-        : `${n + 1} equally spaced knots on the bell 1/(1+25x²); the polynomial P${n} is hidden until you predict.`,
+        ? txt.describeLeft(n + 1, wiggleAnswer(fit))
+        : txt.describeLeftHidden(n + 1, n),
     );
     right.panel.describe(
-      `The natural cubic spline through the same ${n + 1} knots stays within ${fmt(fit.spline.error)} of the bell.`,
+      txt.describeRight(n + 1, fit.spline.error),
     );
   };
   exercise(side, ctx, lagrangeDegree);

@@ -9,6 +9,7 @@ import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import { lagrangeLine } from './exercise';
 import { exercise } from '../kit/exercise/panel';
+import txt from './demo-text';
 
 const U: readonly [number, number] = [0, 4];
 const X: readonly [number, number] = [-2, 3];
@@ -43,10 +44,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   plot.fn('x(u)', color('lagrange'), (u) => coef[0]! * u * u + coef[1]! * u + coef[2]!, 200, 5);
 
   bullets(side, [
-    'An n-th degree polynomial fits a curve to n + 1 points: here n = 2, three points',
-    'Control points to interpolate: (u₁,\u00a0x₁), (u₂,\u00a0x₂), (u₃,\u00a0x₃)',
-    '3 linear equations, 3 unknowns',
-    'Called Lagrange interpolation',
+    ...txt.bullets,
   ]);
   new Formula(side, 'x_i = a u_i^2 + b u_i + c, \\quad i = 1, 2, 3');
   const system = new Formula(side, '');
@@ -78,10 +76,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const touching = us.findIndex((u, i) => i > 0 && u - us[i - 1]! <= MIN_GAP + 1e-9);
     note.textContent =
       touching > 0
-        ? `u${touching} and u${touching + 1} stop ${MIN_GAP} apart: at the same u, two equations would ask for two different x (no solution).`
-        : 'Each row is [u², u, 1] at one knot.';
+        ? txt.knotsApart(touching, MIN_GAP)
+        : txt.eachRow;
     plot.panel.describe(
-      `A parabola x(u) = ${a}u² + ${b}u + ${c} through the three points ${pts.map((p) => `(${p[0]!.toFixed(2)}, ${p[1]!.toFixed(2)})`).join(', ')}.`,
+      txt.describe(a!, b!, c!, pts),
     );
   };
 

@@ -18,6 +18,7 @@ import { beforeChange } from '../kit/before-change';
 import { pointHandles } from '../kit/point-handles';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
+import txt from './demo-text';
 
 /** Dense enough that the highlight dots join up even where the Lagrange curve runs fast. */
 const SAMPLES = 1200;
@@ -47,17 +48,8 @@ function support(w: Curve, samples = 600): [number, number] {
   }
   return [lo, hi];
 }
-const GUESSES = {
-  all: 'all of both curves',
-  near: 'only the part near p3, in both',
-  split: 'all of Lagrange, only near p3 for Catmull-Rom',
-};
-const VERDICTS: Record<keyof typeof GUESSES | '', string> = {
-  '': 'The answer:',
-  all: 'Not quite: Catmull-Rom moves only near p3.',
-  near: 'Not quite: the Lagrange polynomial moves everywhere.',
-  split: 'Right: global on the left, local on the right.',
-};
+const GUESSES = txt.guesses;
+
 
 interface Side {
   name: string;
@@ -81,13 +73,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const last = beforeChange(ctx, 'pts');
 
   const { answer } = predict(side, ctx, {
-    question: 'Drag p3: which part of each curve moves?',
-    guess: { key: 'guess', legend: 'Your prediction', labels: GUESSES },
-    verdict: (p) => VERDICTS[p.guess],
+    question: txt.question,
+    guess: { key: 'guess', legend: txt.prediction, labels: GUESSES },
+    verdict: (p) => (p.guess === '' ? txt.verdicts.none : txt.verdicts[p.guess]),
   });
   const answerText = el('p', '', answer);
   const [, crEnd] = support(WEIGHTS.catmullRom[2]!);
-  answerText.textContent = `The weights under the panels say why (P(u) = Σ wᵢ(u) pᵢ): p3's Lagrange weight is non-zero from u = 0 to 1, zero only at the other knots; its Catmull-Rom weight is exactly 0 beyond u = ${crEnd.toFixed(2)}, the four segments around p3.`;
+  answerText.textContent = txt.answer(crEnd);
 
   const weightPlot = (scheme: 'lagrange' | 'catmullRom', name: string): Plot => {
     const plot = new Plot(ctx.stage, plots, {
@@ -107,8 +99,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     return plot;
   };
   const weightPlots = [
-    weightPlot('lagrange', 'Lagrange weights over u'),
-    weightPlot('catmullRom', 'Catmull-Rom weights over u'),
+    weightPlot('lagrange', txt.lagrangeWeights),
+    weightPlot('catmullRom', txt.catmullRomWeights),
   ];
 
   const build = (name: string, scheme: Scheme, make: Side['make']): Side => {
@@ -118,12 +110,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const now = new CurveLine(400, { width: 4, color: c });
     const moved = new Dots({ capacity: SAMPLES, size: 13, color: c });
     panel.add(beforeLine, now, moved);
-    const out = readout(panel.el, 'Moved:');
+    const out = readout(panel.el, txt.moved);
     return { name, panel, make, before: beforeLine, now, moved, out };
   };
   const sides = [
-    build('Lagrange (global)', 'lagrange', (p) => lagrangeCurve(p)),
-    build('Catmull-Rom (local)', 'catmullRom', (p) => catmullRomSpline(p)),
+    build(txt.lagrangeGlobal, 'lagrange', (p) => lagrangeCurve(p)),
+    build(txt.catmullRomLocal, 'catmullRom', (p) => catmullRomSpline(p)),
   ];
   pointHandles(
     sides.map((side) => side.panel),
@@ -132,9 +124,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     { min: [-2.2, -1], max: [2.2, 1.7], color: color('key'), onPhase: last.phase },
   );
 
-  slider(side, ctx, 'focus', { label: 'Weight drawn: point', format: (v) => `p${v}` });
-  slider(side, ctx, 'threshold', { label: 'Highlight where the curve moved more than' });
-  bullets(side, ['Faint: the curve before the drag', 'Thick: the part that moved']);
+  slider(side, ctx, 'focus', { label: txt.focus, format: (v) => `p${v}` });
+  slider(side, ctx, 'threshold', { label: txt.threshold });
+  bullets(side, txt.bullets);
 
   // A drag resamples only the moving state: the state before it is sampled once per drag.
   const flat = new Float32Array(SAMPLES * 3);
@@ -168,10 +160,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       const pct = Math.round(100 * m.fraction);
       const text =
         m.max <= p.threshold
-          ? 'nothing yet: drag a point'
-          : `${pct}% of the curve (equal steps of u), by up to ${m.max.toFixed(2)}`;
+          ? txt.nothingYet
+          : txt.movedValue(pct, m.max);
       side.out.set(text);
-      side.panel.describe(`${side.name} through 7 points. Since the last drag ${text}.`);
+      side.panel.describe(txt.describeSide(side.name, text));
       side.panel.invalidate();
     });
   };
@@ -189,13 +181,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       const [a, b] = support(ws[k]!);
       plot.panel.setCaption(
         shown
-          ? `${i === 0 ? 'Lagrange' : 'Catmull-Rom'}: weight of p${k + 1} (thick)`
-          : 'Weights over u: reveal first',
+          ? txt.weightCaption(i === 0, k + 1)
+          : txt.revealFirst,
       );
       plot.panel.describe(
         shown
-          ? `The weight of each of the 7 points over u; p${k + 1}'s is highlighted and is non-zero for u from ${a.toFixed(2)} to ${b.toFixed(2)}${i === 0 ? ', zero only at the other knots' : ', exactly zero elsewhere'}.`
-          : 'The weights are drawn when the answer is revealed.',
+          ? txt.describeWeights(i === 0, k + 1, a, b)
+          : txt.weightsHidden,
       );
     });
   };
