@@ -21,22 +21,19 @@ import type { SlideContext, SlideInstance } from '../types';
 import '../kit/world-label.css'; // builds .world-label labels itself
 
 const SEGS = N - 1;
+import txt from './demo-text';
 type SchemeId = (typeof SCHEMES)[number];
 const BUILD: Record<SchemeId, (p: readonly (readonly number[])[]) => PiecewiseCubic> = {
   linear: linearSpline,
   catmullRom: (p) => catmullRomSpline(p),
   natural: naturalSpline,
 };
-const NAMES: Record<SchemeId, string> = {
-  linear: 'Linear',
-  catmullRom: 'Catmull-Rom',
-  natural: 'Natural cubic',
-};
+const NAMES: Record<SchemeId, string> = txt.names;
 /** What a joint keeps, in the lecture's words. */
-const KEEPS = ['none: a gap', 'C0: position', 'C1: tangent', 'C2: curvature'] as const;
+const KEEPS = txt.keeps;
 /** The name of the continuity order k (−1..2) for a joint's tag. */
 function orderName(k: -1 | 0 | 1 | 2): string {
-  return k < 0 ? 'none' : `C${k}`;
+  return k < 0 ? txt.none : `C${k}`;
 }
 /** A label at a world point of a 2-D panel, moved with set(). */
 function label(
@@ -65,15 +62,13 @@ function label(
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   bullets(side, [
-    'Divide a curve into multiple segments',
-    'Represent each in a parametric form',
-    'Maintain continuity between segments: position, tangent, curvature',
+    ...txt.bullets,
   ]);
-  choices(side, ctx, 'scheme', 'Segments joined by', NAMES);
-  const keeps = readout(side, 'Every joint keeps');
-  const movedOut = readout(side, 'Last drag moved');
+  choices(side, ctx, 'scheme', txt.joinedBy, NAMES);
+  const keeps = readout(side, txt.everyJointKeeps);
+  const movedOut = readout(side, txt.lastDragMoved);
   const local = el('p', 'composite-local', side);
-  const panel = ctx.stage.panel(main, { bounds: { x: [-2.3, 2.3], y: [-1.1, 1.2] }, caption: 'segments' });
+  const panel = ctx.stage.panel(main, { bounds: { x: [-2.3, 2.3], y: [-1.1, 1.2] }, caption: txt.caption });
 
   // The curve before the last drag, faint: which segments moved is then visible, not only counted.
   const last = beforeChange(ctx, 'pts');
@@ -115,7 +110,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       // kept inside the panel (a label is about 0.8 wide in world units), so "segment 5" is never cut off
       const lx = Math.max(-1.85, Math.min(1.85, at[0]! + (d[1]! / len) * off));
       const ly = Math.max(-0.95, Math.min(1.1, at[1]! - (d[0]! / len) * off));
-      segLabels[i]!.set([lx, ly], narrow() ? `${i + 1}` : `segment ${i + 1}`);
+      segLabels[i]!.set([lx, ly], narrow() ? `${i + 1}` : txt.segment(i + 1));
       segLabels[i]!.el.style.color = c;
     });
     const orders = jointLabels.map((lab, j) => {
@@ -131,23 +126,21 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const moved = segmentsMoved(before, curve).flatMap((m, i) => (m > 1e-9 ? [i + 1] : []));
     movedOut.set(
       moved.length
-        ? `segment${moved.length > 1 ? 's' : ''} ${moved.join(', ')} of ${SEGS} (faint: before)`
-        : 'nothing yet: drag a point',
+        ? txt.moved(moved, SEGS)
+        : txt.nothingYet,
     );
     const localText =
       p.scheme === 'natural'
-        ? 'Global: the natural spline keeps curvature (C2) at every joint, and pays for it: a drag moves every segment.'
-        : `Local: a drag moves only the segments next to the point (at most ${p.scheme === 'linear' ? 2 : 4}).`;
+        ? txt.global
+        : txt.local(p.scheme === 'linear' ? 2 : 4);
     if (local.textContent !== localText) local.textContent = localText;
     const least = Math.min(...orders) as -1 | 0 | 1 | 2;
     keeps.set(KEEPS[least + 1]!);
     panel.setCaption(
-      `${NAMES[p.scheme]}: ${SEGS} segments, joints ${orders.map((k) => orderName(k as -1 | 0 | 1 | 2)).join(', ')}`,
+      txt.captionOf(NAMES[p.scheme], SEGS, orders.map((k) => orderName(k as -1 | 0 | 1 | 2))),
     );
     panel.describe(
-      `${NAMES[p.scheme]} curve of ${SEGS} segments through ${N} points. The joints between segments are ${orders
-        .map((k, j) => `${orderName(k as -1 | 0 | 1 | 2)} at p${j + 2}`)
-        .join(', ')}.`,
+      txt.describe(NAMES[p.scheme], SEGS, N, orders.map((k) => orderName(k as -1 | 0 | 1 | 2))),
     );
     panel.invalidate();
   };

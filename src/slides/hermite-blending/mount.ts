@@ -8,12 +8,14 @@ import { color, type Scheme } from '../../scene/theme';
 import { slider } from '../kit/controls';
 import { split } from '../kit/layout';
 import { equalUTicks } from '../kit/equal-u';
-import { TANGENT_NOTE, tangentRig } from '../kit/tangent-rig';
+import { tangentRig } from '../kit/tangent-rig';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import '../kit/world-label.css'; // builds .world-label labels itself
 import '../hermite/style.css';
 import './style.css';
+import txt from './demo-text';
+import kitText from '../kit/text';
 
 const B = { x: [-2.4, 2.4] as const, y: [-2, 2] as const };
 /** The four blending functions, named as the lecture writes them; hues from the deck's palette. */
@@ -38,14 +40,14 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   );
   const panel = ctx.stage.panel(main, {
     bounds: B,
-    caption: `P(u) as four weighted vectors, tip to tail from O (full size); tangent ${TANGENT_NOTE}`,
+    caption: txt.caption(kitText.tangentNote),
   });
-  slider(side, ctx, 'u', { label: 'Parameter u' });
+  slider(side, ctx, 'u', { label: txt.parameter });
   const plot = new Plot(ctx.stage, side, {
     x: [0, 1],
     y: [-0.3, 1.05],
     xLabel: 'u',
-    yLabel: 'weight',
+    yLabel: txt.weight,
     yTicks: [0, 0.5, 1],
     className: 'hb-plot',
   });
@@ -103,7 +105,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       `\\begin{aligned}P(${num(u)}) &= ${term(0, 'p_1')} ${term(1, 'p_2')}\\\\ &\\quad ${term(2, "p'_1")} ${term(3, "p'_2")}\\\\ &= (${num(P[0]!)},\\ ${num(P[1]!)})\\end{aligned}`,
     );
     panel.describe(
-      `At u = ${u.toFixed(2)} the weights are ${w.map((v) => num(v)).join(', ')} for p1, p2, p′1, p′2; their weighted sum is P(u) = (${num(P[0]!)}, ${num(P[1]!)}), on the curve.`,
+      txt.describe(u, w.map((v) => num(v)), num(P[0]!), num(P[1]!)),
     );
     panel.invalidate();
   };

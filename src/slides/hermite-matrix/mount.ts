@@ -8,11 +8,13 @@ import { split } from '../kit/layout';
 import { entriesOf, entryFocus, light, taggedMatrix } from '../kit/matrix-entries';
 import { WorldLabel } from '../kit/world-label';
 import { equalUTicks } from '../kit/equal-u';
-import { TANGENT_NOTE, tangentRig, tipOf } from '../kit/tangent-rig';
+import { tangentRig, tipOf } from '../kit/tangent-rig';
 import { copyAs, curveItems } from '../kit/copy-as';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import '../hermite/style.css';
+import txt from './demo-text';
+import kitText from '../kit/text';
 
 const B = { x: [-2.6, 2.6] as const, y: [-1.8, 1.8] as const };
 
@@ -20,7 +22,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const { main, side } = split(ctx.root, 'wide');
   const panel = ctx.stage.panel(main, {
     bounds: B,
-    caption: `Composite Hermite curve sharing p′2 at the joint; ${TANGENT_NOTE}`,
+    caption: txt.caption(kitText.tangentNote),
   });
   const whole = new CurveLine(300, { width: 4, color: color('hermite'), opacity: 0.35 });
   const part = new CurveLine(150, { width: 6, color: color('hermite') });
@@ -38,8 +40,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     side,
     "P(u) = U^T M B, \\quad B = \\begin{bmatrix} p_i \\\\ p_{i+1} \\\\ p'_i \\\\ p'_{i+1} \\end{bmatrix}",
   );
-  choices(side, ctx, 'seg', 'Segment i', { '1': 'i = 1: p1 → p2', '2': 'i = 2: p2 → p3' });
-  slider(side, ctx, 'u', { label: 'Parameter u' });
+  choices(side, ctx, 'seg', txt.segment, txt.segments);
+  slider(side, ctx, 'u', { label: txt.parameter });
   const uRow = new Formula(side, '', true, 'hermite-eqs');
   const mb = new Formula(side, '', true, 'hermite-eqs');
   const result = new Formula(side, '', true, 'hermite-eqs');
@@ -70,7 +72,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     );
     result.set(`P(${num(u)}) = U^T M B = (${num(P[0]!)},\\ ${num(P[1]!)})`);
     panel.describe(
-      `Two Hermite segments through p1, p2, p3 sharing the tangent at p2. Segment ${k}, from p${k} to p${k + 1}, is highlighted; at u = ${u.toFixed(2)} it is at (${num(P[0]!)}, ${num(P[1]!)}).`,
+      txt.describe(k, u, num(P[0]!), num(P[1]!)),
     );
     showLit();
     panel.invalidate();
@@ -100,7 +102,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const at = row < 2 ? p[i + row]! : tipOf(p[i + row - 2]!, t[i + row - 2]!);
     ring.setPoints2([at]);
     // under the ring, clear of the handle's own tag: which term, and the weight this entry gives it
-    const weight = lit.tag === 'm' ? ` × ${HERMITE[lit.r]![lit.c]} (row ${lit.r + 1} of M)` : '';
+    const weight = lit.tag === 'm' ? txt.rowOfM(String(HERMITE[lit.r]![lit.c]), lit.r + 1) : '';
     ringLabel.set([at[0]!, at[1]! - 0.32], `${termName(row)}${weight}`);
     panel.invalidate();
   };
@@ -108,7 +110,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     entryFocus(
       mb.el,
       'm',
-      (r, c) => `M row ${r + 1}, column ${c + 1}: ${HERMITE[r]![c]}, multiplies ${TERMS[c]}`,
+      (r, c) => txt.mEntry(r + 1, c + 1, String(HERMITE[r]![c]), TERMS[c]!),
       (e) => {
         lit = e ? { tag: 'm', r: e[0], c: e[1] } : null;
         showLit();
@@ -117,7 +119,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     entryFocus(
       mb.el,
       'b',
-      (r, c) => `B row ${r + 1} (${TERMS[r]}), ${c ? 'y' : 'x'}`,
+      (r, c) => txt.bEntry(r + 1, TERMS[r]!, c ? 'y' : 'x'),
       (e) => {
         lit = e ? { tag: 'b', r: e[0], c: e[1] } : null;
         showLit();

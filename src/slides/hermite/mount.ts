@@ -5,13 +5,15 @@ import { color } from '../../scene/theme';
 import { choices } from '../kit/controls';
 import { para, split } from '../kit/layout';
 import { equalUTicks } from '../kit/equal-u';
-import { TANGENT_NOTE, tangentRig } from '../kit/tangent-rig';
+import { tangentRig } from '../kit/tangent-rig';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import { hermiteThrough } from './exercise';
 import { exercise } from '../kit/exercise/panel';
 import { copyAs, curveItems } from '../kit/copy-as';
 import './style.css';
+import txt from './demo-text';
+import kitText from '../kit/text';
 
 const B = { x: [-2.4, 2.4] as const, y: [-2, 2] as const };
 
@@ -19,7 +21,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const { main, side } = split(ctx.root, 'wide');
   const panel = ctx.stage.panel(main, {
     bounds: B,
-    caption: `Hermite curve; ${TANGENT_NOTE}: P′(0)/3, P′(1)/3`,
+    caption: txt.caption(kitText.tangentNote),
   });
   const curveLine = new CurveLine(200, { width: 5, color: color('hermite') });
   panel.add(curveLine);
@@ -38,9 +40,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     true,
     'hermite-cubic',
   );
-  choices(side, ctx, 'component', 'Component', { x: 'x', y: 'y' });
+  choices(side, ctx, 'component', txt.component, { x: 'x', y: 'y' });
   const given = new Formula(side, '', true, 'hermite-eqs');
-  para(side, 'Solution:', 'hermite-solution-label');
+  para(side, txt.solution, 'hermite-solution-label');
   const solved = new Formula(side, '', true, 'hermite-eqs formula-wide');
   // a narrow column: a and b break after their first term, the value on the second line
   const solvedNarrow = new Formula(side, '', true, 'hermite-eqs formula-narrow');
@@ -68,7 +70,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     );
     const f = (v: readonly number[]): string => `(${v.map((x) => x.toFixed(2)).join(', ')})`;
     panel.describe(
-      `A cubic Hermite curve from p1 ${f(p[0]!)} to p2 ${f(p[1]!)}, leaving along P′(0) = ${f(t[0]!)} and arriving along P′(1) = ${f(t[1]!)}.`,
+      txt.describe(f(p[0]!), f(p[1]!), f(t[0]!), f(t[1]!)),
     );
   };
   exercise(side, ctx, hermiteThrough, { panel });

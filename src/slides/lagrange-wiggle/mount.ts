@@ -22,7 +22,6 @@ const xsDense = Array.from({ length: SAMPLES + 1 }, (_, i) => -1 + (2 * i) / SAM
 const clampY = (v: number): number => Math.max(Y[0], Math.min(Y[1], v));
 /** The lecture's figure: P2, P4, P6, P8 side by side. */
 const MULTIPLES = [2, 4, 6, 8] as const;
-const fmt = (v: number): string => v.toFixed(2);
 
 const GUESSES = txt.guesses;
 const WHERE = txt.where;

@@ -14,6 +14,7 @@ import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import '../hermite/style.css';
 import '../hermite-blending/style.css';
+import txt from './demo-text';
 
 const B = { x: [-2.4, 2.4] as const, y: [-1.4, 1.4] as const };
 
@@ -21,7 +22,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const { main, side } = split(ctx.root, 'wide');
   const panel = ctx.stage.panel(main, {
     bounds: B,
-    caption: 'Linear piecewise polynomial: segment p1 → p2 highlighted',
+    caption: txt.caption,
   });
   const whole = new CurveLine(3 * 4, { width: 4, color: color('linear'), opacity: 0.45 });
   const seg = new Polyline({ capacity: 2, width: 7, color: color('linear') });
@@ -36,13 +37,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const plot = new Plot(ctx.stage, side, {
     ...UNIT_SQUARE,
     xLabel: 'u',
-    yLabel: 'weight',
+    yLabel: txt.weight,
     yTicks: [0, 0.5, 1],
-    caption: 'Two basis (blending) functions',
+    caption: txt.plotCaption,
     className: 'hb-plot',
   });
-  plot.fn('1 − u (p1)', color('lagrange'), (u) => 1 - u, 2, 4);
-  plot.fn('u (p2)', color('hermite'), (u) => u, 2, 4);
+  plot.fn(txt.w1, color('lagrange'), (u) => 1 - u, 2, 4);
+  plot.fn(txt.w2, color('hermite'), (u) => u, 2, 4);
   const ticks = equalUTicks(panel, ctx, 'ticks', { parent: side, maxSegments: 3 });
 
   // The first segment is the lecture's "each segment": p1 = pts[0], p2 = pts[1].
@@ -50,7 +51,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const { u, pts } = ctx.params;
     const P = lerp(pts[0]!, pts[1]!, u);
     panel.describe(
-      `Straight segments through ${pts.length} points. On the first segment at u = ${u.toFixed(2)}, P is ${num(1 - u)} of p1 plus ${num(u)} of p2: (${num(P[0]!)}, ${num(P[1]!)}).`,
+      txt.describe(pts.length, u, P[0]!, P[1]!),
     );
   };
   // Playing sweeps u through the state: the points' part is redone only when the points change

@@ -14,12 +14,14 @@ import { color, type Scheme } from '../../scene/theme';
 import { slider } from '../kit/controls';
 import { bullets, el, para, split } from '../kit/layout';
 import { equalUTicks } from '../kit/equal-u';
-import { TANGENT_NOTE, tangentOf, tipOf } from '../kit/tangent-rig';
+import { tangentOf, tipOf } from '../kit/tangent-rig';
 import { pointHandles } from '../kit/point-handles';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import '../../scene/plot/plot.css'; // its energy list is a plot legend
 import './style.css';
+import txt from './demo-text';
+import kitText from '../kit/text';
 
 const B = { x: [-2.5, 2.5] as const, y: [-1.6, 1.6] as const };
 /** The knot whose tangent the student edits (the middle one). */
@@ -29,26 +31,23 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const { main, side } = split(ctx.root);
   const panel = ctx.stage.panel(main, {
     bounds: B,
-    caption: `Same five points, four interpolating curves; ${TANGENT_NOTE}`,
+    caption: txt.caption(kitText.tangentNote),
   });
   const kinds: { key: string; name: string; scheme: Scheme; width: number }[] = [
-    { key: 'lagrange', name: 'Lagrange polynomial (degree 4)', scheme: 'lagrange', width: 4 },
-    { key: 'catmullRom', name: 'Catmull-Rom spline', scheme: 'catmullRom', width: 4 },
-    { key: 'natural', name: 'Natural cubic spline', scheme: 'natural', width: 7 },
-    { key: 'hermite', name: 'Hermite, your tangent at p3', scheme: 'hermite', width: 4 },
+    { key: 'lagrange', name: txt.names.lagrange, scheme: 'lagrange', width: 4 },
+    { key: 'catmullRom', name: txt.names.catmullRom, scheme: 'catmullRom', width: 4 },
+    { key: 'natural', name: txt.names.natural, scheme: 'natural', width: 7 },
+    { key: 'hermite', name: txt.names.hermite, scheme: 'hermite', width: 4 },
   ];
   const lines = kinds.map((k) => new CurveLine(300, { width: k.width, color: color(k.scheme) }));
   const arrow = new Arrow({ width: 4, color: color('hermite') });
   panel.add(...lines, arrow);
 
   bullets(side, [
-    'A spline is a piecewise polynomial',
-    'A springy wire minimizes bending energy',
-    'Aim for zero curvature, else even bends',
-    'Cubic: the lowest degree that allows C1',
+    ...txt.bullets,
   ]);
   new Formula(side, "E \\approx \\int_0^1 \\lVert P''(u) \\rVert^2 \\, du");
-  para(side, 'Bending energy (smaller is smoother):');
+  para(side, txt.energy);
   const list = el('ul', 'legend energy-list', side);
   const rows = kinds.map((k) => {
     const li = el('li', '', list);
@@ -60,7 +59,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     bar.style.background = color(k.scheme);
     return { out, bar };
   });
-  slider(side, ctx, 'tension', { label: 'Catmull-Rom tension s' });
+  slider(side, ctx, 'tension', { label: txt.tension });
   const verdict = para(side, '', 'energy-verdict');
   // one toggle, ticks on all four curves in their colours
   const ticks = kinds.map((k, i) =>
@@ -99,10 +98,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const extra = E[3]! - E[2]!;
     verdict.textContent =
       extra > 0.05
-        ? `Your tangent costs ${extra.toFixed(1)} more than the natural spline's.`
-        : 'Your tangent equals the natural spline’s: the same curve, the least energy.';
+        ? txt.costsMore(extra)
+        : txt.equals;
     panel.describe(
-      `Five points joined four ways. Bending energies: Lagrange ${E[0]!.toFixed(1)}, Catmull-Rom (s = ${tension}) ${E[1]!.toFixed(1)}, natural spline ${E[2]!.toFixed(1)} (the least), Hermite with the edited tangent at p3 ${E[3]!.toFixed(1)}.`,
+      txt.describe(E[0]!, tension, E[1]!, E[2]!, E[3]!),
     );
     panel.invalidate();
   };
@@ -114,7 +113,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   });
   // The tip stores only the change from the natural tangent, so moving points keeps the edit meaningful.
   const tipHandle = new Handle(panel, {
-    label: 'tangent at p3',
+    label: txt.tangentAtP3,
     // the natural tangent plus the stored change, as update draws it
     get: () => {
       const { pts, dt } = ctx.params;
