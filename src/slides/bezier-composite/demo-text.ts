@@ -28,6 +28,7 @@ export default messages('slides/bezier-composite/demo-text', {
   joint: 'p3 and p5 around the joint p4',
   joints: { free: 'free', collinear: 'keep collinear', mirrored: 'collinear, equal spacing' },
   endOf1: '→ end of segment 1',
+  separator: ',  ',
   startOf2: '→ start of segment 2',
   angle: (degrees: number) => `tangents' angle (kink from ${degrees}°):`,
   speed: 'speed right / left:',

@@ -26,6 +26,7 @@ export default {
   joint: '接點 p4 兩旁的 p3 和 p5',
   joints: { free: '自由', collinear: '保持共線', mirrored: '共線且等距' },
   endOf1: '→ 第 1 段的終點',
+  separator: '，',
   startOf2: '→ 第 2 段的起點',
   angle: (degrees) => `切線夾角（從 ${degrees}° 起算折角）：`,
   speed: '右／左速率比：',

@@ -11,7 +11,7 @@ import { predict } from '../kit/predict';
 import { pointHandles } from '../kit/point-handles';
 import { WorldLabel } from '../kit/world-label';
 import { equalUTicks } from '../kit/equal-u';
-import { TANGENT_NOTE, TANGENT_SCALE } from '../kit/tangent-rig';
+import { TANGENT_SCALE } from '../kit/tangent-rig';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import '../catmull-rom/style.css'; // the predict box under the panel
@@ -19,6 +19,8 @@ import './style.css';
 import { bezierG1 } from './exercise';
 import { exercise } from '../kit/exercise/panel';
 import { copyAs, curveItems } from '../kit/copy-as';
+import txt from './demo-text';
+import kitText from '../kit/text';
 
 /** Index of the joint p4 and of its neighbours p3, p5 in the 7 controls. */
 const J = 3;
@@ -33,17 +35,10 @@ export function jointVerdict(
   c: Continuity,
   degrees = angleBetween(c.left[1]!, c.right[1]!),
 ): { short: string; long: string; kink: boolean } {
-  if (c.k >= 1)
-    return { short: 'C1: smooth', long: 'C1: same direction and same speed on both sides', kink: false };
-  if (c.g1)
-    return { short: 'G1 only', long: 'G1: same direction, but the speed jumps (not C1)', kink: false };
-  if (c.k >= 0 && degrees < KINK_DEGREES)
-    return {
-      short: '',
-      long: `no visible kink: the tangents differ by less than ${KINK_DEGREES}°`,
-      kink: false,
-    };
-  return { short: 'kink!', long: 'a kink: the slope is discontinuous (only C0)', kink: true };
+  if (c.k >= 1) return { short: txt.c1Short, long: txt.c1Long, kink: false };
+  if (c.g1) return { short: txt.g1Short, long: txt.g1Long, kink: false };
+  if (c.k >= 0 && degrees < KINK_DEGREES) return { short: '', long: txt.noKink(KINK_DEGREES), kink: false };
+  return { short: txt.kinkShort, long: txt.kinkLong, kink: true };
 }
 /** Angle in degrees between two vectors (0 when either is zero). */
 export function angleBetween(a: readonly number[], b: readonly number[]): number {
@@ -54,53 +49,39 @@ export function angleBetween(a: readonly number[], b: readonly number[]): number
   return (Math.acos(Math.max(-1, Math.min(1, c))) * 180) / Math.PI;
 }
 
-const GUESSES = {
-  anywhere: 'anywhere: the joint is always smooth',
-  collinear: 'on one line through p4',
-  mirrored: 'on one line through p4, equally far from it',
-};
-const VERDICTS: Record<keyof typeof GUESSES | '', string> = {
-  '': 'The answer:',
-  anywhere:
-    'Not quite: the curve always meets at p4 (C0), but with p3 and p5 anywhere its slope jumps there.',
-  collinear:
-    'Right for the slope: on one line the tangents agree in direction (G1). The speed still jumps unless the spacing is equal too.',
-  mirrored:
-    'Right, and the strongest answer: equal spacing on one line makes the tangents equal (C1); one line alone already removes the kink (G1).',
-};
+const GUESSES = txt.guesses;
+
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   const panel = ctx.stage.panel(main, {
     bounds: BOUNDS,
-    caption: `Segment 1: p1..p4, segment 2: p4..p7; ${TANGENT_NOTE}`,
+    caption: txt.caption(kitText.tangentNote),
   });
   bullets(side, [
-    'Control points at consecutive segments need be collinear to avoid a discontinuity of slope',
+    ...txt.bullets,
   ]);
-  choices(side, ctx, 'joint', 'p3 and p5 around the joint p4', {
-    free: 'free',
-    collinear: 'keep collinear',
-    mirrored: 'collinear, equal spacing',
+  choices(side, ctx, 'joint', txt.joint, {
+    ...txt.joints,
   });
   const verdict = el('p', '', side);
   verdict.style.fontWeight = '700';
   const legend = el('p', '', side);
-  el('span', '', legend, '→ end of segment 1').style.color = color('hermite');
-  el('span', '', legend, ',  ');
-  el('span', '', legend, '→ start of segment 2').style.color = color('accent');
-  const angle = readout(side, `tangents' angle (kink from ${KINK_DEGREES}°):`);
-  const speed = readout(side, 'speed right / left:');
+  el('span', '', legend, txt.endOf1).style.color = color('hermite');
+  el('span', '', legend, txt.separator);
+  el('span', '', legend, txt.startOf2).style.color = color('accent');
+  const angle = readout(side, txt.angle(KINK_DEGREES));
+  const speed = readout(side, txt.speed);
   // under the panel (wider than tall, so the room under its curve is free): the takeaway fits at 1920×1080
   const { answer } = predict(main, ctx, {
-    question: 'Where must p3 and p5 be for a smooth joint?',
-    guess: { key: 'guess', legend: 'Your prediction', labels: GUESSES },
-    verdict: (p) => VERDICTS[p.guess],
+    question: txt.question,
+    guess: { key: 'guess', legend: txt.prediction, labels: GUESSES },
+    verdict: (p) => (p.guess === '' ? txt.verdicts.none : txt.verdicts[p.guess]),
   });
   // two formulas that share a line where it is wide enough and wrap where it is not (a phone, an
   // embed, print): one TeX line ran past its column
   const conditions = el('div', 'bc-conditions', answer);
-  new Formula(conditions, `G^1:\\ p_3,\\,p_4,\\,p_5 \\text{ collinear}`, false);
+  new Formula(conditions, `G^1:\\ p_3,\\,p_4,\\,p_5 \\text{${txt.texCollinear}}`, false);
   new Formula(conditions, `C^1:\\ p_4 - p_3 = p_5 - p_4`, false);
 
   const polygon = new Polyline({ capacity: 7, width: 3, color: surface().faint });
@@ -147,14 +128,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     jointLabel.el.style.color = cont.g1 ? color('accent') : color('lagrange');
     // below p4, clear of its handle tag
     jointLabel.set([p[J]![0]!, p[J]![1]! - 0.3], v.short);
-    verdict.textContent = `At p4: ${v.long}`;
+    verdict.textContent = txt.atP4(v.long);
     verdict.style.color = v.kink || (cont.g1 && cont.k < 1) ? jointLabel.el.style.color : '';
     angle.set(`${fmt(deg, 1)}°`);
     speed.set(fmt(ratio));
     drawArrows();
     panel.describe(
-      `Two Bézier segments meet at p4 (${fmt(p[J]![0]!)}, ${fmt(p[J]![1]!)}): ${v.long}. ` +
-        `The tangents on the two sides differ by ${fmt(deg, 1)} degrees; the speed after the joint is ${fmt(ratio)} times the speed before.`,
+      txt.describe(`(${fmt(p[J]![0]!)}, ${fmt(p[J]![1]!)})`, v.long, fmt(deg, 1), fmt(ratio)),
     );
   };
 

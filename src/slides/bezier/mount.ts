@@ -13,20 +13,22 @@ import { WorldLabel } from '../kit/world-label';
 import { pointHandles } from '../kit/point-handles';
 import { equalUTicks } from '../kit/equal-u';
 // the deck's convention: P′(0)/3 = p2 − p1 runs exactly from p1 to p2
-import { TANGENT_NOTE, TANGENT_SCALE as ARROW_SCALE } from '../kit/tangent-rig';
+import { TANGENT_SCALE as ARROW_SCALE } from '../kit/tangent-rig';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import './style.css';
 import { bezierPeak } from './exercise';
 import { exercise } from '../kit/exercise/panel';
 import { copyAs, curveItems } from '../kit/copy-as';
+import txt from './demo-text';
+import kitText from '../kit/text';
 
 /** Barb length of the arrows in CSS px. */
 const HEAD_PX = 18;
 /** Slope dy/dx of a 2-D vector in words; "vertical" instead of ±Infinity or NaN. */
 export function slopeText(v: readonly number[]): string {
   const [dx = 0, dy = 0] = v;
-  if (Math.abs(dx) < 1e-9) return Math.abs(dy) < 1e-9 ? 'none (p1 = p2)' : 'vertical';
+  if (Math.abs(dx) < 1e-9) return Math.abs(dy) < 1e-9 ? txt.slopeNone : txt.slopeVertical;
   return fmt(dy / dx);
 }
 /** Matrix products at the smallest size the hall reads (26 px), so three 4x4 matrices fit. */
@@ -58,7 +60,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const { main, side } = split(ctx.root);
   const panel = ctx.stage.panel(main, {
     bounds: { x: [-2, 2], y: [-1.1, 1.2] },
-    caption: `Control polygon and curve; ${TANGENT_NOTE}: P′(0)/3, P′(1)/3`,
+    caption: txt.caption(kitText.tangentNote),
   });
   // P(u) = Uᵀ H C B over the product it names (in the side column it pushed Copy as … off the slide)
   compact(new Formula(main, 'P(u) = U^T H\\,C\\,[p_1 \\cdots p_4]^T = U^T M_B\\,[p_1 \\cdots p_4]^T'));
@@ -72,7 +74,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const showProduct = (): void => {
     const k = ctx.params.k;
     product.set(
-      `\\underbrace{${taggedMatrix(HERMITE, 'h')}}_{\\displaystyle\\text{Hermite } H} \\allowbreak \\underbrace{${taggedMatrix(BEZIER_TO_HERMITE, 'c')}}_{\\displaystyle\\text{conversion } C} = \\underbrace{${partialMatrix(BEZIER, k, 'mb', 0)}}_{\\displaystyle\\text{Bézier } M_B}`,
+      `\\underbrace{${taggedMatrix(HERMITE, 'h')}}_{\\displaystyle\\text{Hermite } H} \\allowbreak \\underbrace{${taggedMatrix(BEZIER_TO_HERMITE, 'c')}}_{\\displaystyle\\text{${txt.tex.conversion}} C} = \\underbrace{${partialMatrix(BEZIER, k, 'mb', 0)}}_{\\displaystyle\\text{Bézier } M_B}`,
     );
     sum.set(sumTex(HERMITE, BEZIER_TO_HERMITE, BEZIER, k < 16 ? k : 0, '(M_B)', 0));
     lightEntries();
@@ -97,8 +99,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   };
 
   bullets(side, [
-    'Four control points instead of end points and tangents',
-    'p1 and p4 are on the curve; p2 and p3 are off it',
+    ...txt.bullets,
   ]);
   compact(
     new Formula(
@@ -108,7 +109,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   );
   const t0 = readout(side, 'P′(0) =');
   slider(side, ctx, 'u', { label: 'u' });
-  toggle(side, ctx, 'casteljau', 'de Casteljau at u: q = lerps of p, r = of q');
+  toggle(side, ctx, 'casteljau', txt.casteljau);
 
   const faint = surface().faint;
   const polygon = new Polyline({ capacity: 4, width: 3, color: faint });
@@ -134,7 +135,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   // The hodograph: P′(u) as a curve of its own, a quadratic Bézier with controls 3(p2 − p1), 3(p3 − p2), 3(p4 − p3)
   const hodo = ctx.stage.panel(side, {
     bounds: { x: [-HODO_BOX, HODO_BOX], y: [-HODO_BOX, HODO_BOX] },
-    caption: 'Hodograph: the curve of P′(u), from O',
+    caption: txt.hodoCaption,
     className: 'bezier-hodograph',
   });
   const hodoAxes = new Polyline({ capacity: 5, width: 2, color: faint });
@@ -174,19 +175,19 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     entryFocus(
       product.el,
       'h',
-      (r, c) => `H row ${r + 1}, column ${c + 1}: multiplies ${HERMITE_TERMS[c]}`,
+      (r, c) => txt.hEntry(r + 1, c + 1, HERMITE_TERMS[c]!),
       focusOn('h'),
     ),
     entryFocus(
       product.el,
       'c',
-      (r, c) => `C row ${r + 1}, column ${c + 1}: multiplies p${c + 1}, into ${HERMITE_TERMS[r]}`,
+      (r, c) => txt.cEntry(r + 1, c + 1, HERMITE_TERMS[r]!),
       focusOn('c'),
     ),
     entryFocus(
       product.el,
       'mb',
-      (r, c) => `M_B row ${r + 1}, column ${c + 1}: multiplies p${c + 1}`,
+      (r, c) => txt.mbEntry(r + 1, c + 1),
       focusOn('mb'),
     ),
   ];
@@ -229,7 +230,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     hodoLabel.set(shown, `P′(${fmt(u)})`);
     hodoZero.set([-0.14, -0.2]); // below-left of the origin: the arrow's label sits above-right of its tip
     hodo.describe(
-      `The hodograph of the Bézier curve: P′(u) drawn from the origin, a parabola-like quadratic curve from 3(p2 − p1) = (${fmt(ctl[0]![0]!)}, ${fmt(ctl[0]![1]!)}) to 3(p4 − p3) = (${fmt(ctl[2]![0]!)}, ${fmt(ctl[2]![1]!)}). At u = ${fmt(u)}, P′ = (${fmt(d[0]!)}, ${fmt(d[1]!)}), speed ${fmt(Math.hypot(d[0]!, d[1]!))}.`,
+      txt.describeHodograph(
+        `(${fmt(ctl[0]![0]!)}, ${fmt(ctl[0]![1]!)})`,
+        `(${fmt(ctl[2]![0]!)}, ${fmt(ctl[2]![1]!)})`,
+        fmt(u),
+        `(${fmt(d[0]!)}, ${fmt(d[1]!)})`,
+        fmt(Math.hypot(d[0]!, d[1]!)),
+      ),
     );
     hodo.invalidate();
   };
@@ -258,15 +265,16 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     drawHodograph();
     drawArrows();
     const d0 = spline.derivative(0);
-    t0.set(`(${fmt(d0[0]!)}, ${fmt(d0[1]!)}), slope dy/dx = ${slopeText(d0)}`);
+    t0.set(txt.tangentAt0(`(${fmt(d0[0]!)}, ${fmt(d0[1]!)})`, slopeText(d0)));
     const gap = Math.hypot(pu[0]! - onCurve[0]!, pu[1]! - onCurve[1]!);
     panel.describe(
-      `Bézier curve from p1 (${fmt(p[0]![0]!)}, ${fmt(p[0]![1]!)}) to p4 (${fmt(p[3]![0]!)}, ${fmt(p[3]![1]!)}); ` +
-        `it leaves p1 towards p2 with P′(0) = (${fmt(d0[0]!)}, ${fmt(d0[1]!)}), three times p2 − p1, and arrives at p4 from the direction of p3. ` +
-        `At u = ${fmt(u)} the curve is at (${fmt(onCurve[0]!)}, ${fmt(onCurve[1]!)})` +
-        (casteljau
-          ? `; de Casteljau's three rounds of interpolation land ${gap < 1e-9 ? 'exactly' : fmt(gap, 4) + ' away'} on it.`
-          : '.'),
+      txt.describe(
+        `(${fmt(p[0]![0]!)}, ${fmt(p[0]![1]!)})`,
+        `(${fmt(p[3]![0]!)}, ${fmt(p[3]![1]!)})`,
+        `(${fmt(d0[0]!)}, ${fmt(d0[1]!)})`,
+        fmt(u),
+        `(${fmt(onCurve[0]!)}, ${fmt(onCurve[1]!)})`,
+      ) + (casteljau ? txt.casteljauLands(gap < 1e-9 ? null : fmt(gap, 4)) : txt.end),
     );
   };
 

@@ -13,11 +13,13 @@ import { Dots } from '../../scene/marks/dots';
 import { katexReady } from '../../scene/formula/formula';
 import { pointHandles } from '../kit/point-handles';
 import { equalUTicks } from '../kit/equal-u';
-import { TANGENT_NOTE, TANGENT_SCALE } from '../kit/tangent-rig';
+import { TANGENT_SCALE } from '../kit/tangent-rig';
 import { copyAs, curveItems } from '../kit/copy-as';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import './style.css';
+import txt from './demo-text';
+import kitText from '../kit/text';
 
 const BOUNDS = { x: [-2, 2], y: [-1.1, 1.1] } as const;
 /** The lecture's typical tension, kept as a faint reference curve. */
@@ -50,16 +52,16 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const { main, side } = split(el('div', 'slide-body', root), 'wide');
   const panel = ctx.stage.panel(main, {
     bounds: BOUNDS,
-    caption: `The segment p2 → p3 for this s (faint: s = 1/2); ${TANGENT_NOTE}`,
+    caption: txt.caption(kitText.tangentNote),
   });
-  slider(side, ctx, 's', { label: 'Tension s (typically 1/2)' });
+  slider(side, ctx, 's', { label: txt.tension });
   const lecture = new Formula(
     side,
     // reflowed on a narrow column: P(u) = Uᵀ, then the matrix with its column of points
     `P(u) = \\nobreak U^T \\allowbreak ${taggedMatrix(CR_S, 'l')} ${G}`,
   );
   lecture.el.style.fontSize = '26px';
-  para(side, 'Derivation:');
+  para(side, txt.derivation);
   new Formula(
     side,
     `\\begin{gathered} P(0) = p_2,\\; P'(0) = s(p_3 - p_1) \\\\ P(1) = p_3,\\; P'(1) = s(p_4 - p_2) \\end{gathered}`,
@@ -140,13 +142,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     entryFocus(
       product.el,
       'cr',
-      (r, c) => `Catmull-Rom row ${r + 1}, column ${c + 1}: multiplies p${c + 1}`,
+      (r, c) => txt.crEntry(r + 1, c + 1),
       pointAt,
     ),
     entryFocus(
       lecture.el,
       'l',
-      (r, c) => `Catmull-Rom row ${r + 1}, column ${c + 1}: ${CR_S[r]![c]}, multiplies p${c + 1}`,
+      (r, c) => txt.lectureEntry(r + 1, c + 1, CR_S[r]![c]!),
       pointAt,
     ),
   ];
@@ -171,9 +173,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     drawArrows();
     const [t0, t1] = seg.tangents;
     panel.describe(
-      `One Catmull-Rom segment from p2 to p3 with tension s = ${fmt(s)}: it leaves p2 with tangent (${fmt(t0![0]!)}, ${fmt(t0![1]!)}) = s(p3 − p1) ` +
-        `and arrives at p3 with tangent (${fmt(t1![0]!)}, ${fmt(t1![1]!)}) = s(p4 − p2). ` +
-        `The top row of the Catmull-Rom matrix is ${m[0].map((v) => fmt(v)).join(', ')}.`,
+      txt.describe(fmt(s), `(${fmt(t0![0]!)}, ${fmt(t0![1]!)})`, `(${fmt(t1![0]!)}, ${fmt(t1![1]!)})`, m[0].map((v) => fmt(v))),
     );
   };
 

@@ -11,13 +11,15 @@ import { predict } from '../kit/predict';
 import { pointHandles } from '../kit/point-handles';
 import { N } from './slide';
 import { equalUTicks } from '../kit/equal-u';
-import { TANGENT_NOTE, TANGENT_SCALE } from '../kit/tangent-rig';
+import { TANGENT_SCALE } from '../kit/tangent-rig';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import './style.css';
 import { catmullRomBand } from './exercise';
 import { exercise } from '../kit/exercise/panel';
 import { copyAs, curveItems } from '../kit/copy-as';
+import txt from './demo-text';
+import kitText from '../kit/text';
 
 const BOUNDS = { x: [-2.2, 2.2], y: [-1.2, 1.2] } as const;
 /** The "cardinal" tension c of tools whose tangent is (1 − c)/2 · (p_{i+1} − p_{i−1}): c = 1 − 2s. */
@@ -37,42 +39,29 @@ export function slideSpline(
   });
 }
 
-const GUESSES = {
-  smooth: 'passes smoothly through it',
-  corners: 'a corner, at full speed',
-  stops: 'a corner, and it stops there',
-};
-const VERDICTS: Record<keyof typeof GUESSES | '', string> = {
-  '': 'The tangents s(p_{i+1} − p_{i−1}) are 0: straight pieces, and the curve stops at every point.',
-  smooth:
-    'Not quite: with s = 0 every tangent is 0, so the pieces are straight and the curve stops at each point.',
-  corners:
-    'Half right: straight pieces with corners, but not at full speed: the tangents are 0, so it stops at each point.',
-  stops:
-    'Right: every tangent s(p_{i+1} − p_{i−1}) is 0, so each piece is straight and starts and ends at rest.',
-};
+const GUESSES = txt.guesses;
+
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   const panel = ctx.stage.panel(main, {
     bounds: BOUNDS,
-    caption: `Catmull-Rom spline; rings: the four points of the chosen segment; ${TANGENT_NOTE}`,
+    caption: txt.caption(kitText.tangentNote),
   });
   bullets(side, [
-    'An interpolating cubic spline with built-in C1 continuity',
-    'Fewer control points than Hermite/Bézier, but less freedom',
+    ...txt.bullets,
   ]);
   new Formula(side, `p'_i = s\\,(p_{i+1} - p_{i-1})`);
   slider(side, ctx, 'seg', {
-    label: 'Segment',
-    format: (i) => `p${i} → p${i + 1}, shaped by p${i - 1}…p${i + 2}`,
+    label: txt.segment,
+    format: (i) => txt.segmentValue(i),
   });
-  slider(side, ctx, 's', { label: 'Tension s: a larger s is looser' });
-  choices(side, ctx, 'ends', 'End tangents', {
-    extrapolate: 'extrapolate',
-    'extra points': 'extra points p0, p7',
+  slider(side, ctx, 's', { label: txt.tension });
+  choices(side, ctx, 'ends', txt.ends, {
+    extrapolate: txt.endsLabels.extrapolate,
+    'extra points': txt.endsLabels.extra,
   });
-  const others = readout(side, 'Other tools:');
+  const others = readout(side, txt.otherTools);
 
   const chords = [0, 1].map(() => new Polyline({ capacity: 2, width: 3, color: surface().faint }));
   const curve = new CurveLine(400, { width: 4, color: color('catmullRom') });
@@ -88,17 +77,17 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   });
   // under the panel: the panel is wider than tall, so the room below its curve is free
   const { answer } = predict(main, ctx, {
-    question: 'At s = 0, what does the curve do at each point?',
-    guess: { key: 'guess', legend: 'Your prediction', labels: GUESSES },
-    verdict: (p) => VERDICTS[p.guess],
+    question: txt.question,
+    guess: { key: 'guess', legend: txt.prediction, labels: GUESSES },
+    verdict: (p) => (p.guess === '' ? txt.verdicts.none : txt.verdicts[p.guess]),
   });
   const show = el(
     'p',
     'cr-answer-line',
     answer,
-    'The ticks (equal steps in u) bunch at every point: the speed is 0 there. ',
+    txt.ticksBunch,
   );
-  button(show, 'Show s = 0', () => ctx.set({ s: 0 }, { commit: true }));
+  button(show, txt.showS0, () => ctx.set({ s: 0 }, { commit: true }));
   ctx.onStep(() => ticks.refresh());
 
   // handles stay a little inside the panel, so that their 44 px targets stay on it
@@ -146,13 +135,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     drawArrows();
     const names = [seg - 1, seg, seg + 1, seg + 2].map((i) => `p${i}`);
     // three.js multiplies (p2 − p0) by its tension: the same number as our s
-    others.set(`three.js tension ${fmt(s)}, cardinal c ${fmt(cardinalTension(s))}`);
+    others.set(txt.others(fmt(s), fmt(cardinalTension(s))));
     const joints = Array.from({ length: n - 1 }, (_, i) => continuityAt(spline, (i + 1) / n));
     const c1 = joints.every((c) => c.k >= 1);
     panel.describe(
-      `Catmull-Rom spline through 6 points with tension s = ${fmt(s)}; segment ${seg} from p${seg} to p${seg + 1} is shaped only by ${names.join(', ')}. ` +
-        `Its tangent at p${seg} is parallel to the chord from ${names[0]} to ${names[2]}. ${c1 ? 'Every joint is C1.' : 'With s = 0 the tangents vanish and the curve stops at every point.'} ` +
-        `End tangents: ${ends === 'extrapolate' ? 'extrapolated' : 'from the extra points p0 and p7'}.`,
+      txt.describe(fmt(s), seg, names, c1, ends === 'extrapolate'),
     );
   };
 
