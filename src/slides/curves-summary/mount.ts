@@ -23,6 +23,7 @@ import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import '../../scene/plot/plot.css'; // the measured list is a plot legend
 import './style.css';
+import txt from './demo-text';
 
 const BOUNDS = { x: [-2, 2], y: [-1.2, 1.2] } as const;
 type Key = 'linear' | 'lagrange' | 'hermite' | 'bezier' | 'catmullRom' | 'natural';
@@ -124,6 +125,11 @@ function yRange(curve: Curve, samples = 200): [number, number] {
   return [lo, hi];
 }
 let yBuf: Float64Array = new Float64Array(0);
+/** A row's scheme name in the language shown. */
+const nameOf = (r: { key: Key }): string => txt.names[r.key];
+/** A table cell's words in the language shown (the rows are written in English). */
+const cellText = (v: string): string =>
+  v === 'yes' ? txt.yes : v === 'no' ? txt.no : v === 'all 7' ? txt.all7 : v === '2 + 2 tangents' ? txt.twoAndTangents : v;
 const cellStyle = (c: HTMLElement): void => {
   c.style.padding = '4px 8px';
   c.style.borderBottom = '1px solid var(--rule)';
@@ -134,14 +140,14 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const { main, side } = split(ctx.root, 'wide');
   const panel = ctx.stage.panel(main, {
     bounds: BOUNDS,
-    caption: 'Six schemes, seven points; Bézier meets only p1, p4, p7',
+    caption: txt.caption,
   });
 
   const table = el('table', 'summary-table', side);
   table.style.borderCollapse = 'collapse';
   table.style.fontSize = '26px';
   const head = el('tr', '', el('thead', '', table));
-  const headers = ['scheme', 'through points', 'local', 'continuity', 'points / segment'];
+  const headers = txt.headers;
   for (const h of headers) {
     const th = el('th', '', head, h);
     cellStyle(th);
@@ -158,35 +164,35 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       return td;
     });
     const show = toggle(cells[0]!, ctx, r.key, '');
-    show.setAttribute('aria-label', `show ${r.name}`);
+    show.setAttribute('aria-label', txt.show(nameOf(r)));
     show.style.flexShrink = '0';
-    const a = el('a', '', show.parentElement!, r.name);
+    const a = el('a', '', show.parentElement!, nameOf(r));
     a.href = ctx.href(r.slide);
     a.style.color = color(r.key as Scheme);
     a.style.fontWeight = '700';
     a.style.whiteSpace = 'nowrap';
-    a.setAttribute('aria-label', `${r.name}: go to its slide`);
-    cells[1]!.textContent = r.interpolating;
-    cells[2]!.textContent = r.local;
+    a.setAttribute('aria-label', txt.goTo(nameOf(r)));
+    cells[1]!.textContent = cellText(r.interpolating);
+    cells[2]!.textContent = cellText(r.local);
     cells[3]!.textContent = r.design;
-    cells[4]!.textContent = r.perSegment;
+    cells[4]!.textContent = cellText(r.perSegment);
   }
   para(
     side,
-    '* Hermite with Catmull-Rom tangents: it lies under the Catmull-Rom curve. Continuity: what the scheme guarantees at every joint, for any points (Lagrange: one polynomial, no joints). † C1 where a joint’s handles are mirrored.',
+    txt.footnote,
   ).style.fontSize = '26px';
 
   // What these seven points give, measured at the joints: data, not a property of the scheme, so
   // apart from the table (Bézier measures C0 here because p3, p4, p5 are not on one line).
   // a div: a <section> inside a slide makes reveal.js treat the slide as a vertical stack (kit/predict.ts)
   const measured = el('div', 'summary-measured', side);
-  el('h3', 'summary-measured-title', measured, 'Measured at the joints of these seven points');
+  el('h3', 'summary-measured-title', measured, txt.measured);
   const mlist = el('ul', 'legend summary-measured-list', measured);
   const contCells = new Map<Key, HTMLElement>();
   for (const r of ROWS) {
     const li = el('li', '', mlist);
     el('span', 'swatch', li).style.background = color(r.key as Scheme);
-    el('span', '', li, `${r.name.replace('*', '')}:`);
+    el('span', '', li, txt.measuredName(nameOf(r).replace('*', '')));
     contCells.set(r.key, el('span', 'summary-measured-value', li));
   }
 
@@ -218,19 +224,18 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       line.setCurve(curve);
       line.visible = v[r.key];
       const cell = contCells.get(r.key)!;
-      const joints = jointContinuity(curve);
+      const joints = jointContinuity(curve) === 'none' ? txt.none : jointContinuity(curve);
       if (cell.textContent !== joints) cell.textContent = joints; // the DOM only when it changes
       if (v[r.key]) {
         const [lo, hi] = yRange(curve);
-        words.push(`${r.name.replace('*', '')} (y from ${fmt(lo)} to ${fmt(hi)})`);
+        words.push(txt.range(nameOf(r).replace('*', ''), fmt(lo), fmt(hi)));
       }
     }
     polygon.visible = v.bezier;
     polygon.setPoints2(v.p);
     const [lo, hi] = [Math.min(...v.p.map((q) => q[1]!)), Math.max(...v.p.map((q) => q[1]!))];
     panel.describe(
-      `Seven points with y from ${fmt(lo)} to ${fmt(hi)}. Shown: ${words.length ? words.join('; ') : 'no curve'}. ` +
-        `Overshoot beyond the points' range shows which schemes wiggle.`,
+      txt.describe(fmt(lo), fmt(hi), words),
     );
     panel.invalidate();
   };
@@ -249,7 +254,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
         ? curveItems(
             c,
             r.key === 'catmullRom' ? { points: ctx.params.p, tension: 0.5 } : undefined,
-            r.name.replace('*', ''),
+            nameOf(r).replace('*', ''),
           )
         : [];
     }),

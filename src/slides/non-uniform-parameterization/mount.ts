@@ -12,6 +12,7 @@ import { atStep, bullets, el, keepTogether, para, row, split } from '../kit/layo
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import './style.css';
+import txt from './demo-text';
 
 /** |P′(u)| axis: the default keys reach 8.2; dragged keys can go higher (drawn, clipped by the panel). */
 /** The index k of the time step [k/n, (k+1)/n] that contains t (the last step at t = 1). */
@@ -22,13 +23,13 @@ function stepAt(t: number, n: number): number {
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   bullets(side, [
-    'Generally, equally spaced samples in parameter space are not equally spaced along the curve',
+    ...txt.bullets,
   ]);
   const law = new Formula(side, '');
-  para(side, 's measured as a fraction of the length L, over the current time step.', 'arc-note');
-  slider(side, ctx, 'steps', { label: 'Dots at equal steps Δt' });
+  para(side, txt.fraction, 'arc-note');
+  slider(side, ctx, 'steps', { label: txt.steps });
   const stepOut = para(side, '', 'readout-value');
-  para(side, 'Predict: in which segment does the uniform-u object run fastest? Why?', 'arc-question');
+  para(side, txt.question, 'arc-question');
   const answer = para(side, '', 'arc-answer');
   atStep(ctx, answer, 1);
 
@@ -46,9 +47,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     panel.add(path, piece, marks, mover);
     return { panel, tag, path, piece, marks, mover };
   };
-  const byU = make('uniformU', 'Uniform u: u = t');
-  const byS = make('uniformS', 'Uniform arc length: s = L·t');
-  const plot = speedPlot(ctx.stage, main, 'Speed along the curve per unit of u');
+  const byU = make('uniformU', txt.byU);
+  const byS = make('uniformS', txt.byS);
+  const plot = speedPlot(ctx.stage, main, txt.plotCaption);
   plot.panel.el.style.flex = '1';
   const sDot = new Dots({ capacity: 1, size: 18, color: color('uniformS') });
   plot.panel.add(sDot);
@@ -127,12 +128,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       shownStep = k;
       law.set(`u_2 - u_1 = ${num(t2 - t1)} \\;\\neq\\; s(u_2) - s(u_1) = ${num(fracU)}`);
       stepOut.textContent = keepTogether(
-        `In this step Δt = ${num(t2 - t1)}, uniform u covers ${Math.round(100 * fracU)} %, uniform s ${Math.round(100 * fracS)} % of the path`,
+        txt.step(num(t2 - t1), Math.round(100 * fracU), Math.round(100 * fracS)),
       );
     }
-    const textU = `u = ${t.toFixed(2)}, ${percentOfPath(t)} % of the path`;
+    const textU = txt.tag(t.toFixed(2), percentOfPath(t));
     if (textU !== tagU) byU.tag.textContent = tagU = textU;
-    const textS = `u = ${u.toFixed(2)}, ${Math.round(100 * t)} % of the path`;
+    const textS = txt.tag(u.toFixed(2), Math.round(100 * t));
     if (textS !== tagS) byS.tag.textContent = tagS = textS;
     plot.cursor(t, `u = t = ${t.toFixed(2)}`);
     plot.worldInto(u, Math.min(SPEED_MAX, speed(u)), speedMark);
@@ -142,7 +143,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   };
   const describe = describeWhenStill(clock, byU.panel, (t) => {
     const k = stepAt(t, ctx.params.steps);
-    return `At t = ${t.toFixed(2)}: the uniform-u object is at u = ${t.toFixed(2)} where the speed |P′(u)| is ${num(speed(t))} (average ${num(motion.length)}); in this time step it covers ${Math.round(100 * stepFracU[k]!)} % of the path, the uniform arc-length object ${Math.round(100 * stepFracS[k]!)} %.`;
+    return txt.describe(
+      t.toFixed(2),
+      num(speed(t)),
+      num(motion.length),
+      Math.round(100 * stepFracU[k]!),
+      Math.round(100 * stepFracS[k]!),
+    );
   });
 
   const rebuild = (): void => {
@@ -167,13 +174,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const segs = p.keys.length - 1;
     const lens = Array.from({ length: segs }, (_, i) => arcLength(curve, i / segs, (i + 1) / segs));
     const best = lens.indexOf(Math.max(...lens));
-    answer.textContent = `Key ${best + 1} to key ${best + 2}, the longest segment (length ${num(lens[best]!)} of ${num(L)}). Each of the ${segs} segments gets the same Δu = 1/${segs} of parameter whatever its length, so there |P′(u)| is highest.`;
+    answer.textContent = txt.answer(best + 1, num(lens[best]!), num(L), segs);
     if (plotReady) {
       plot.setFn('|P′(u)|', speed);
-      plot.setFn('average L', () => L);
+      plot.setFn(txt.average, () => L);
     } else {
       plot.fn('|P′(u)|', color('uniformU'), speed, 300);
-      plot.fn('average L', surface().faint, () => L, 2, 3);
+      plot.fn(txt.average, surface().faint, () => L, 2, 3);
       plotReady = true;
     }
     drawFrame(clock.t);
@@ -185,11 +192,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const objects = [
     scrubPath(byU.panel, clock, {
       at: (t, out) => void curve.atInto(t, out),
-      label: 'uniform-u object: drag along the path to set t',
+      label: txt.scrubU,
     }),
     scrubPath(byS.panel, clock, {
       at: (t, out) => void motion.atInto(t, out),
-      label: 'uniform arc-length object: drag along the path to set t',
+      label: txt.scrubS,
     }),
   ];
   scrubPlot(plot, clock);

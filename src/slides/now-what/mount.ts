@@ -11,30 +11,29 @@ import { slider } from '../kit/controls';
 import { bullets, el, row } from '../kit/layout';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
+import txt from './demo-text';
 
 /** The three timings compared: the same path, three ways of turning time t into a place on it. */
-const TIMINGS: readonly { scheme: Scheme; name: string; rule: string }[] = [
-  { scheme: 'uniformU', name: 'Uniform u', rule: 'u = t' },
-  { scheme: 'uniformS', name: 'Constant speed', rule: 's = L·t' },
+const TIMINGS: readonly { scheme: Scheme; name: keyof typeof txt.names; rule: string }[] = [
+  { scheme: 'uniformU', name: 'uniformU', rule: 'u = t' },
+  { scheme: 'uniformS', name: 'uniformS', rule: 's = L·t' },
   // 'accent', not 'sine': the palette gives sine and uniformS the same blue in the dark theme
-  { scheme: 'accent', name: 'Ease-in/ease-out', rule: 's = L·ease(t)' },
+  { scheme: 'accent', name: 'ease', rule: 's = L·ease(t)' },
 ];
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const col = el('div', 'arc-col', ctx.root);
   const top = el('div', 'arc-top', col);
   bullets(top, [
-    'We have key frames or points',
-    'We have a way to specify the space curve',
-    'Now we need to specify velocity to traverse the curve',
+    ...txt.bullets,
   ]);
   const panelRow = row(col);
   const clock = ctx.stage.clock({ duration: 5, loop: true, autoplay: true, start: 0.4 });
   clockBar(col, clock);
-  slider(top, ctx, 'marks', { label: 'Dots at equal steps Δt' });
+  slider(top, ctx, 'marks', { label: txt.marks });
 
   const views = TIMINGS.map((tm) => {
-    const panel: Panel = ctx.stage.panel(panelRow, { bounds: ARC_BOUNDS, caption: tm.name });
+    const panel: Panel = ctx.stage.panel(panelRow, { bounds: ARC_BOUNDS, caption: txt.names[tm.name] });
     const tag = el('span', 'arc-tag', panel.overlay);
     tag.style.color = color(tm.scheme);
     const path = new CurveLine(300, { width: 4, color: surface().faint });
@@ -65,7 +64,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       v.mover.setPoints(point, 1);
       if (percent !== v.percent) {
         v.percent = percent;
-        v.tag.textContent = `${v.rule}: ${percent} % of the path`;
+        v.tag.textContent = txt.tag(v.rule, percent);
       }
       v.panel.invalidate();
     }
@@ -73,9 +72,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const describe = describeWhenStill(clock, views[0]!.panel, (t) => {
     const said = views.map(
       (v, i) =>
-        `${v.name.toLowerCase()} has covered ${Math.round(100 * placeAt(i, t, new Float64Array(3)))} %`,
+        txt.covered(txt.lower[v.name], Math.round(100 * placeAt(i, t, new Float64Array(3)))),
     );
-    return `At t = ${t.toFixed(2)} on the same curve: ${said.join('; ')} of the path.`;
+    return txt.describe(t.toFixed(2), said);
   });
 
   const rebuild = (): void => {
@@ -98,7 +97,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const objects = views.map((v, i) =>
     scrubPath(v.panel, clock, {
       at: (t, out) => void (motions.length ? placeAt(i, t, out) : curve.atInto(0, out)),
-      label: `${v.name.toLowerCase()} object: drag along the path to set t`,
+      label: txt.scrub(txt.lower[v.name]),
     }),
   );
   keyHandles(

@@ -14,41 +14,39 @@ import { bullets, readout, row, split } from '../kit/layout';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import './style.css';
+import txt from './demo-text';
 
 const PROFILES = { constant: constantSpeed, ease: sineEase } as const;
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   bullets(side, [
-    'Maps parameters such as time to arc length',
-    'Simplest form is constant velocity along the path',
-    's is the arc length along the space curve; t is time',
+    ...txt.bullets,
   ]);
   const law = new Formula(side, '');
-  choices(side, ctx, 'profile', 'Speed curve', { constant: 'Constant velocity', ease: 'Ease-in/ease-out' });
-  slider(side, ctx, 'marks', { label: 'Dots at equal steps Δt' });
-  const now = readout(side, 'Now');
+  choices(side, ctx, 'profile', txt.speedCurve, txt.profiles);
+  slider(side, ctx, 'marks', { label: txt.marks });
+  const now = readout(side, txt.now);
   predict(side, ctx, {
-    question: 'With ease-in/out, how are the dots spread?',
+    question: txt.question,
     guess: {
       key: 'guess',
-      legend: 'Your prediction',
-      labels: { even: 'Evenly, as for constant velocity', bunched: 'Bunched at both ends' },
+      legend: txt.prediction,
+      labels: txt.guesses,
     },
     verdict: (p) =>
-      (p.guess === 'bunched' ? 'Right: ' : p.guess === 'even' ? 'No: ' : '') +
-      'bunched at both ends, where s(t) is flat (slow).',
+      (p.guess === 'bunched' ? txt.right : p.guess === 'even' ? txt.no : '') + txt.answer,
   });
 
   const panels = row(main);
-  const path = ctx.stage.panel(panels, { bounds: ARC_BOUNDS, caption: 'The path: arc length s' });
+  const path = ctx.stage.panel(panels, { bounds: ARC_BOUNDS, caption: txt.pathCaption });
   // Equal widths: the distance–time plot is about as wide as tall, so slope 1 reads as 45°.
   path.el.style.flex = '1';
   const plot = new Plot(ctx.stage, panels, {
     ...UNIT_SQUARE,
     xLabel: 't',
     yLabel: 's / L',
-    caption: 'Distance–time plot s(t)',
+    caption: txt.plotCaption,
   });
   plot.panel.el.style.flex = '1';
   // Square drawing area (at most as tall as it is wide), centred in the column: slope 1 at 45°.
@@ -77,13 +75,19 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     mover.setPoints(point, 1);
     done.setCurveRange(curve, 0, u);
     plot.cursor(t, `t = ${t.toFixed(2)}`);
-    now.set(`t = ${t.toFixed(2)} → s = ${num(motion.sAt(t))} of L = ${num(L)}`);
+    now.set(txt.nowValue(t.toFixed(2), num(motion.sAt(t)), num(L)));
     path.invalidate();
   };
   const describe = describeWhenStill(clock, path, (t) => {
     const s = motion.sAt(t);
     const L = motion.length;
-    return `At time t = ${t.toFixed(2)} the point has travelled s = ${num(s)} of the path's ${num(L)} (${Math.round(L > 0 ? (100 * s) / L : 0)} %), ${ctx.params.profile === 'constant' ? 'at constant velocity' : 'easing in and out'}.`;
+    return txt.describe(
+      t.toFixed(2),
+      num(s),
+      num(L),
+      Math.round(L > 0 ? (100 * s) / L : 0),
+      ctx.params.profile === 'constant',
+    );
   });
 
   const rebuild = (): void => {
