@@ -21,22 +21,16 @@ import { lookupHalf } from './exercise';
 import { exercise } from '../kit/exercise/panel';
 import { WorldLabel } from '../kit/world-label';
 import './style.css';
+import txt from './demo-text';
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   bullets(side, [
-    'Given an arc length, find the parametric value',
-    // The lecture's slide says "closest to this u": it is the arc length that is looked up.
-    'Find the entry in the table closest to this arc length',
-    'Or take the u before and after it and interpolate linearly',
+    ...txt.bullets,
   ]);
-  slider(side, ctx, 'target', { label: 's* (fraction of the length)' });
-  slider(side, ctx, 'n', { label: 'Table intervals N' });
-  choices(side, ctx, 'mode', 'Lookup', {
-    nearest: 'Nearest entry',
-    linear: 'Interpolate linearly',
-    newton: 'Newton–Raphson',
-  });
+  slider(side, ctx, 'target', { label: txt.target });
+  slider(side, ctx, 'n', { label: txt.intervals });
+  choices(side, ctx, 'mode', txt.lookup, txt.modes);
   const formula = new Formula(side, '');
   const answer = el('div', 'arc-answer', side);
   const errNearest = para(answer, '');
@@ -47,17 +41,17 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const top = row(main);
   const path = ctx.stage.panel(top, {
     bounds: ARC_BOUNDS,
-    caption: 'Rows on the curve · ring: precise s* · dot: lookup',
+    caption: txt.pathCaption,
   });
   path.el.style.flex = '1.6';
   const box = el('div', 'arc-table-box arc-table-box-wide', top);
-  const view = new ArcTableView(box, 12, 'Arc length table');
+  const view = new ArcTableView(box, 12, txt.tableCaption);
   const buttons = el('div', 'button-row', box);
   const last = (): number =>
     lookupSteps(arcLengthTable(arcCurve(ctx.params.keys), ctx.params.n), sStar()).length - 1;
-  button(buttons, 'Step', () => ctx.set({ probe: Math.min(ctx.params.probe + 1, last()) }, { commit: true }));
-  button(buttons, 'Finish', () => ctx.set({ probe: last() }, { commit: true }));
-  button(buttons, 'Restart', () => ctx.set({ probe: 0 }, { commit: true }));
+  button(buttons, txt.step, () => ctx.set({ probe: Math.min(ctx.params.probe + 1, last()) }, { commit: true }));
+  button(buttons, txt.finish, () => ctx.set({ probe: last() }, { commit: true }));
+  button(buttons, txt.restart, () => ctx.set({ probe: 0 }, { commit: true }));
   const stepText = para(box, '', 'arc-step');
 
   const faint = new CurveLine(300, { width: 4, color: surface().faint });
@@ -108,24 +102,29 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     foundLabel.set([pf[0]!, pf[1]! + 0.08], `u = ${num(u, 3)}`);
     const [sl, sh] = [table.s[lo]!, table.s[hi]!];
     if (k === 0)
-      stepText.textContent = `Search for s* = ${num(s)}: it lies between row 0 (s = 0) and row ${p.n} (s = ${num(sh)}).`;
+      stepText.textContent = txt.search(num(s), p.n, num(sh));
     else {
       const prev = steps[k - 1]!;
       const mid = (prev.lo + prev.hi) >> 1;
       const sm = num(table.s[mid]!);
       stepText.textContent =
         lo === mid
-          ? `Step ${k}: s at row ${mid} is ${sm} < s* = ${num(s)}: keep rows ${lo} to ${hi}.`
-          : `Step ${k}: s at row ${mid} is ${sm} ≥ s* = ${num(s)}: keep rows ${lo} to ${hi}.`;
+          ? txt.below(k, mid, sm, num(s), lo, hi)
+          : txt.above(k, mid, sm, num(s), lo, hi);
     }
     if (done)
-      stepText.textContent += ` Bracket found: rows ${lo} and ${hi}${
-        p.mode === 'linear'
-          ? `; interpolate ${num(s - sl)} of the ${num(sh - sl)} between them.`
+      stepText.textContent +=
+        txt.bracket(lo, hi) +
+        (p.mode === 'linear'
+          ? txt.interpolate(num(s - sl), num(sh - sl))
           : p.mode === 'nearest'
-            ? '; take the nearer.'
-            : `; Newton from the linear u = ${num(uL, 3)}: ${newton.steps.map((st, i) => `${i + 1}: u = ${num(st.u, 6)} (${st.kind === 'newton' ? 'off' : 'bisect, off'} ${scientific(Math.abs(st.residual))})`).join('; ')}.`
-      }`;
+            ? txt.takeNearer
+            : txt.newtonFrom(
+                num(uL, 3),
+                newton.steps.map((st, i) =>
+                  txt.newtonStep(i + 1, num(st.u, 6), st.kind !== 'newton', scientific(Math.abs(st.residual))),
+                ),
+              ));
     formula.set(
       !done
         ? `s_{${lo}} = ${num(sl)} \\le s^* = ${num(s)} \\le s_{${hi}} = ${num(sh)}`
@@ -136,17 +135,19 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
             : `u = u_{${lo}} + \\frac{s^* - s_{${lo}}}{s_{${hi}} - s_{${lo}}}\\,(u_{${hi}} - u_{${lo}}) = ${num(uL, 3)}`,
     );
     const off = (x: number): string => num(Math.abs(arcLength(curve, 0, x) - s), 3);
-    errNearest.textContent = `Nearest: u = ${num(uN, 3)}, off by ${num(Math.abs(uN - uTrue), 3)} in u, ${off(uN)} along the curve`;
-    errLinear.textContent = `Linear: u = ${num(uL, 3)}, off by ${num(Math.abs(uL - uTrue), 3)} in u, ${off(uL)} along the curve`;
-    errNewton.textContent = `Newton–Raphson: ${newton.iterations} iterations from the linear u, off by ${scientific(Math.abs(arcLength(curve, 0, newton.u) - s))} along the curve`;
+    errNearest.textContent = txt.errNearest(num(uN, 3), num(Math.abs(uN - uTrue), 3), off(uN));
+    errLinear.textContent = txt.errLinear(num(uL, 3), num(Math.abs(uL - uTrue), 3), off(uL));
+    errNewton.textContent = txt.errNewton(newton.iterations, scientific(Math.abs(arcLength(curve, 0, newton.u) - s)));
     path.describe(
-      `Looking up s* = ${num(s)} in a table of ${p.n + 1} rows: ${done ? `the search ended between rows ${lo} and ${hi}; ${p.mode} gives u = ${num(u, 3)}, the precise answer is ${num(uTrue, 3)}` : `after ${k} steps the answer lies between rows ${lo} and ${hi}`}.`,
+      done
+        ? txt.describeDone(num(s), p.n + 1, lo, hi, txt.modeNames[p.mode], num(u, 3), num(uTrue, 3))
+        : txt.describeSearching(num(s), p.n + 1, k, lo, hi),
     );
     path.invalidate();
   };
 
   keyHandles([path], ctx, 'keys');
-  exercise(side, ctx, lookupHalf, { answer: { key: 'ans', label: 'Your u:' } });
+  exercise(side, ctx, lookupHalf, { answer: { key: 'ans', label: txt.yourU } });
   ctx.onParams(update);
   update();
 }

@@ -11,6 +11,7 @@ import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import { segmentLength } from './exercise';
 import { exercise } from '../kit/exercise/panel';
+import txt from './demo-text';
 
 /** Vertical strokes of the shaded area under |P′(u)|. */
 const HATCH = 70;
@@ -18,28 +19,26 @@ const HATCH = 70;
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   bullets(side, [
-    'Given u₁ and u₂, find arclength(u₁, u₂)',
-    'Given an arc length s and u₁, find u₂ such that arclength(u₁, u₂) = s',
-    'Not possible analytically for most curves, e.g., B-splines',
+    ...txt.bullets,
   ]);
   new Formula(side, "\\text{arclength}(u_1, u_2) = \\int_{u_1}^{u_2} \\lvert P'(u) \\rvert \\, du");
-  choices(side, ctx, 'problem', 'Problem', { length: 'Find the arc length', inverse: 'Find u₂' });
+  choices(side, ctx, 'problem', txt.problem, txt.problems);
   slider(side, ctx, 'u1', { label: 'u₁' });
   const u2Slider = slider(side, ctx, 'u2', { label: 'u₂' }).parentElement!;
-  const sSlider = slider(side, ctx, 's', { label: 'arc length s' }).parentElement!;
+  const sSlider = slider(side, ctx, 's', { label: txt.arcLength }).parentElement!;
   const lines = [para(side, '', 'arc-result'), para(side, '', 'arc-result'), para(side, '', 'arc-result')];
   lines[0]!.style.color = color('uniformS');
   lines[1]!.style.color = color('uniformU');
 
   const path = ctx.stage.panel(main, {
     bounds: ARC_BOUNDS,
-    caption: 'The curve P(u): arc (precise) and the naive guess',
+    caption: txt.pathCaption,
   });
   path.el.style.flex = '1.5';
   const plot = speedPlot(
     ctx.stage,
     main,
-    'Arc length = the area under |P′(u)|; red box: the guess (u₂ − u₁)·L',
+    txt.plotCaption,
     false,
   );
   const faint = new CurveLine(300, { width: 4, color: surface().faint });
@@ -85,16 +84,16 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       const guess = (b - a) * L;
       chord.setPoints([pa[0]!, pa[1]!, 0, pb[0]!, pb[1]!, 0], 2);
       ends.setPoints([pa[0]!, pa[1]!, 0, pb[0]!, pb[1]!, 0], 2, [color('key'), color('uniformS')]);
-      lines[0]!.textContent = `Precise arclength(${a.toFixed(2)}, ${b.toFixed(2)}) = ${num(exact, 3)}`;
-      lines[1]!.textContent = `Chord |P(u₂) − P(u₁)| = ${num(chordLen, 3)} (off by ${num(exact - chordLen, 3)})`;
-      lines[2]!.textContent = `(u₂ − u₁)·L = ${num(guess, 3)} (off by ${num(guess - exact, 3)}), L = ${num(L, 3)}`;
+      lines[0]!.textContent = txt.precise(a.toFixed(2), b.toFixed(2), num(exact, 3));
+      lines[1]!.textContent = txt.chord(num(chordLen, 3), num(exact - chordLen, 3));
+      lines[2]!.textContent = txt.uniformGuess(num(guess, 3), num(guess - exact, 3), num(L, 3));
       lines[2]!.style.color = color('uniformU');
       const table = preciseArcLengthTable(curve, 400);
       const from = arcLength(curve, 0, a);
       guessArc.setCurveRange(curve, a, uAtArcLength(table, Math.min(L, from + guess), 'cubic'));
       drawBox(a, b, L);
       path.describe(
-        `Between u1 = ${a.toFixed(2)} and u2 = ${b.toFixed(2)} the curve is ${num(exact, 3)} long; the straight chord is ${num(chordLen, 3)}, the uniform guess (u2 − u1)·L is ${num(guess, 3)}.`,
+        txt.describeLength(a.toFixed(2), b.toFixed(2), num(exact, 3), num(chordLen, 3), num(guess, 3)),
       );
     } else {
       // the precise inverse: a Gauss–Legendre table on the joints, inverted with the cubic du/ds = 1/|P′|
@@ -112,15 +111,15 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
         color('uniformS'),
         color('uniformU'),
       ]);
-      const past = s1 + p.s > L ? ' (the curve ends first: clamped to u = 1)' : '';
-      lines[0]!.textContent = `Precise u₂ = ${num(exactU, 3)}: arclength(u₁, u₂) = ${num(target - s1, 3)}${past}`;
-      lines[1]!.textContent = `Naive u₁ + s/L = ${num(naiveU, 3)}: its arc length is ${num(naiveLen, 3)}, off by ${num(naiveLen - (target - s1), 3)}`;
-      lines[2]!.textContent = `L = ${num(L, 3)}: the naive guess is the box of height L over [u₁, u₁ + s/L]`;
+      const past = s1 + p.s > L ? txt.clamped : '';
+      lines[0]!.textContent = txt.preciseU2(num(exactU, 3), num(target - s1, 3), past);
+      lines[1]!.textContent = txt.naive(num(naiveU, 3), num(naiveLen, 3), num(naiveLen - (target - s1), 3));
+      lines[2]!.textContent = txt.naiveBox(num(L, 3));
       lines[2]!.style.color = '';
       guessArc.setCurveRange(curve, u1, naiveU);
       drawBox(u1, naiveU, L);
       path.describe(
-        `From u1 = ${u1.toFixed(2)}, an arc length of ${num(p.s)} ends at u2 = ${num(exactU, 3)}; the naive u1 + s/L = ${num(naiveU, 3)} covers ${num(naiveLen, 3)} instead.`,
+        txt.describeInverse(u1.toFixed(2), num(p.s), num(exactU, 3), num(naiveU, 3), num(naiveLen, 3)),
       );
     }
     arc.setCurveRange(curve, a, b);

@@ -24,14 +24,15 @@ import type { SlideContext, SlideInstance } from '../types';
 import { tableSamples } from './exercise';
 import { exercise } from '../kit/exercise/panel';
 import './style.css';
+import txt from './demo-text';
 
 /** Errors below this are drawn on the floor of the log plot (a zero-length curve has error 0). */
 const ERR_FLOOR = 1e-9;
 /** The error plot's lines: the total length's error, and the position's with and without Newton. */
 const ERR_LINES = [
-  { name: 'length L − L_N', scheme: 'linear' },
-  { name: 'position, linear lookup', scheme: 'uniformU' },
-  { name: 'position, + 1 Newton step', scheme: 'catmullRom' },
+  { name: 'length', scheme: 'linear' },
+  { name: 'linear', scheme: 'uniformU' },
+  { name: 'newton', scheme: 'catmullRom' },
 ] as const;
 /** Index of the stop nearest to n on the log scale (a URL may carry any N). */
 function nearestStop(n: number): number {
@@ -45,13 +46,11 @@ function nearestStop(n: number): number {
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   bullets(side, [
-    'Sample the curve at small intervals of the parameter',
-    'Compute the distance between samples',
-    'Build a table of arc length for the curve',
+    ...txt.bullets,
   ]);
   // N on a log scale: an index into SAMPLE_STOPS, written back to the param n
   const wrap = el('div', 'control control-slider', side);
-  const lab = el('label', '', wrap, 'Number of samples N');
+  const lab = el('label', '', wrap, txt.samples);
   const input = el('input', '', wrap);
   input.type = 'range';
   input.id = `arc-n-${Math.random().toString(36).slice(2, 8)}`;
@@ -63,8 +62,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const setN = (commit: boolean): void => ctx.set({ n: SAMPLE_STOPS[input.valueAsNumber]! }, { commit });
   input.addEventListener('input', () => setN(false));
   input.addEventListener('change', () => setN(true));
-  const totals = readout(side, 'Table');
-  const precise = readout(side, 'Precise');
+  const totals = readout(side, txt.table);
+  const precise = readout(side, txt.precise);
   const errOut = para(side, '', 'arc-result');
   // The error felt: the speed |dP/dt| of constant-speed motion (s = t) through a table of N rows with
   // the lecture's linear lookup, against the precise inversion (which holds it at L).
@@ -74,21 +73,21 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     y: [0, 8],
     xLabel: 't',
     yLabel: '|dP/dt|',
-    caption: 'Speed of s = t: linear lookup in N rows vs precise',
+    caption: txt.feltCaption,
     legend: true,
     flat: true,
   });
   const FELT_N = [10, 50, 200] as const;
   const feltColors = [color('uniformU'), color('natural'), color('linear')];
-  const feltOut = readout(side, 'Position off by');
-  const feltNewton = readout(side, 'After one Newton step');
+  const feltOut = readout(side, txt.positionOff);
+  const feltNewton = readout(side, txt.afterNewton);
 
   const top = row(main);
   top.style.flex = '1.4';
-  const path = ctx.stage.panel(top, { bounds: ARC_BOUNDS, caption: 'Chords between the samples' });
+  const path = ctx.stage.panel(top, { bounds: ARC_BOUNDS, caption: txt.pathCaption });
   path.el.style.flex = '1.6';
   const tableBox = el('div', 'arc-table-box', top);
-  const view = new ArcTableView(tableBox, 12, 'Arc length table');
+  const view = new ArcTableView(tableBox, 12, txt.tableCaption);
   const plot = new Plot(ctx.stage, main, {
     x: [2, MAX_N],
     y: [ERR_FLOOR, 10],
@@ -98,8 +97,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     yTicks: [1e-9, 1e-7, 1e-5, 1e-3, 0.1, 10],
     yTickLabels: ['10⁻⁹', '10⁻⁷', '10⁻⁵', '10⁻³', '0.1', '10'],
     xLabel: 'N',
-    yLabel: 'error',
-    caption: 'Errors in m against N: the total length, and the position with s = t',
+    yLabel: txt.error,
+    caption: txt.plotCaption,
     legend: false, // its 3-decimal readout would say 0.000 for N > 100; the side gives the errors
   });
   // A legend without readouts (the plot's own reads 3 decimals), the plot's look (scene/plot/plot.css).
@@ -108,7 +107,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   for (const line of ERR_LINES) {
     const li = el('li', '', legend);
     el('span', 'swatch', li).style.background = color(line.scheme);
-    el('span', '', li, line.name);
+    el('span', '', li, txt.lines[line.name]);
   }
 
   const faint = new CurveLine(400, { width: 8, color: surface().faint, opacity: 0.5 });
@@ -144,7 +143,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     }
     const floor = (e: readonly number[]): number[] => e.map((v) => Math.max(ERR_FLOOR, v));
     const lines = [errs, floor(errors.linear), floor(errors.newton)];
-    ERR_LINES.forEach((line, i) => plot.data(line.name, color(line.scheme), SAMPLE_STOPS, lines[i]!));
+    ERR_LINES.forEach((line, i) => plot.data(txt.lines[line.name], color(line.scheme), SAMPLE_STOPS, lines[i]!));
     mark.setPoints([...plot.world(n, Math.max(ERR_FLOOR, err)), 0], 1);
     const k = (SAMPLE_STOPS as readonly number[]).indexOf(n);
     const here =
@@ -155,12 +154,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const stop = nearestStop(n);
     if (input.valueAsNumber !== stop) input.value = String(stop);
     out.textContent = String(n);
-    input.setAttribute('aria-valuetext', `N = ${n} samples`);
-    totals.set(`N = ${n}: length ${num(table.length, 4)}`);
+    input.setAttribute('aria-valuetext', txt.samplesValue(n));
+    totals.set(txt.totals(n, num(table.length, 4)));
     precise.set(`arcLength = ${num(L, 4)}`);
-    errOut.textContent = `Error ${scientific(err)} (${num(L > 0 ? (100 * err) / L : 0, 3)} % short)`;
+    errOut.textContent = txt.errorValue(scientific(err), num(L > 0 ? (100 * err) / L : 0, 3));
     path.describe(
-      `${n} chords between ${n + 1} samples at equal steps of u; their total ${num(table.length, 4)} falls short of the precise length ${num(L, 4)} by ${scientific(err)}.`,
+      txt.describe(n, num(table.length, 4), num(L, 4), scientific(err)),
     );
     path.invalidate();
   };
@@ -184,8 +183,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       return v.reduce((w, x) => Math.max(w, Math.abs(x - m.length)), 0);
     });
     felt.panel.describe(
-      `With the linear lookup the speed of s = t jumps at every table row; the precise inversion holds it at L = ${num(L)}. ` +
-        `The speed is off by up to ${FELT_N.map((n, i) => `${num((100 * worst[i]!) / Math.max(L, 1e-12), 1)} % for N = ${n}`).join(', ')}.`,
+      txt.describeFelt(
+        num(L),
+        FELT_N.map((n, i) => [num((100 * worst[i]!) / Math.max(L, 1e-12), 1), n] as const),
+      ),
     );
   };
   // Only the keys change this plot (N of the slider is the other table): a key drag redraws it.

@@ -14,6 +14,7 @@ import { el, row } from '../kit/layout';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import './style.css';
+import txt from './demo-text';
 
 const PROFILES = { constant: constantSpeed, ease: sineEase } as const;
 
@@ -22,7 +23,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const top = el('div', 'arc-top', col);
   const chain = new Formula(top, '', true, 'arc-chain');
   chain.el.style.flex = '1';
-  choices(top, ctx, 'profile', 'Speed curve', { constant: 'Constant', ease: 'Ease-in/out' });
+  choices(top, ctx, 'profile', txt.speedCurve, txt.profiles);
   slider(top, ctx, 'n', { label: 'Table intervals N' }).parentElement!.style.width = '360px';
 
   const panels = row(col);
@@ -30,17 +31,17 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     ...UNIT_SQUARE,
     xLabel: 't',
     yLabel: 's / L',
-    caption: 'Speed curve: t* → s*',
+    caption: txt.speedCaption,
     legend: false,
   });
   const tablePlot = new Plot(ctx.stage, panels, {
     ...UNIT_SQUARE,
     xLabel: 's / L',
     yLabel: 'u',
-    caption: 'Arc length table: s* → u*',
+    caption: txt.tableCaption,
     legend: false,
   });
-  const path = ctx.stage.panel(panels, { bounds: ARC_BOUNDS, caption: 'The curve: u* → P(u*)' });
+  const path = ctx.stage.panel(panels, { bounds: ARC_BOUNDS, caption: txt.pathCaption });
   path.el.style.flex = '1.4';
   const clock = ctx.stage.clock({ duration: 4, loop: true, autoplay: true, start: 0.3 });
   clockBar(col, clock, 't*');
@@ -69,7 +70,14 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   ];
   const describe = describeWhenStill(clock, path, (t) => {
     const st = motion.stages(t);
-    return `At t* = ${t.toFixed(2)} the speed curve asks for s* = ${num(st.s)} of the length ${num(motion.length)}; the table gives u* = ${num(st.u, 3)}; the point is P(u*) = (${num(st.point[0]!)}, ${num(st.point[1]!)}).`;
+    return txt.describe(
+      t.toFixed(2),
+      num(st.s),
+      num(motion.length),
+      num(st.u, 3),
+      num(st.point[0]!),
+      num(st.point[1]!),
+    );
   });
   const drawFrame = (t: number): void => {
     const u = motion.uAt(t);
@@ -115,14 +123,14 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   // Scrub t* from any stage: the speed plot's cursor, the table's (s*/L back to t* through s(t)), the point.
   const object = scrubPath(path, clock, {
     at: (t, out) => void motion.atInto(t, out),
-    label: 'the point P: drag along the curve to set t*',
+    label: txt.scrubPoint,
     symbol: 't*',
   });
-  scrubPlot(speedPlot, clock, { label: 'cursor t* of the speed curve: drag to set t*', symbol: 't*' });
+  scrubPlot(speedPlot, clock, { label: txt.scrubSpeed, symbol: 't*' });
   scrubPlot(tablePlot, clock, {
     x: (t) => PROFILES[ctx.params.profile].distance(t),
     t: (f) => invertMonotone((t) => PROFILES[ctx.params.profile].distance(t), f),
-    label: 'cursor s*/L of the arc-length table: drag to set t*',
+    label: txt.scrubTable,
     symbol: 't*',
   });
   keyHandles([path], ctx, 'keys');
