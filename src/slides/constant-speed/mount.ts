@@ -10,6 +10,7 @@ import { bullets, readout, row, split } from '../kit/layout';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import { copyAs, easingItems } from '../kit/copy-as';
+import txt from './demo-text';
 
 /** The plots run a little before 0 and after 1, where the object stands still, so the jumps show. */
 const T_RANGE: [number, number] = [-0.2, 1.2];
@@ -21,7 +22,7 @@ function constantVelocityOnLine(t: number): number {
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   const runner = new PathRunner(ctx.stage, main, {
-    caption: 'Marks at equal time steps are equally spaced',
+    caption: txt.caption,
     runners: [{ color: color('constant') }],
     // Grey marks on the usual grey path vanish: the path is drawn in the grid's lighter grey here.
     pathColor: surface().grid,
@@ -36,22 +37,21 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   sPlot.fn('s', color('constant'), (t) => constantSpeed.distance(t), 700);
   vPlot.fn('v', color('constant'), constantVelocityOnLine, 700);
 
-  bullets(side, ['Moving at 1 m/s if meters and seconds are the units', 'Too simple to be what we want']);
+  bullets(side, txt.bullets);
   tex(side, 's(t) = t, \\quad v(t) = \\frac{ds}{dt} = 1', true);
-  slider(side, ctx, 'frames', { label: 'Frames (equal time steps)' });
-  const speed = readout(side, 'Units');
-  const step = readout(side, 'Step per frame');
-  const jump = readout(side, 'Velocity jump at t = 0');
+  slider(side, ctx, 'frames', { label: txt.frames });
+  const speed = readout(side, txt.units);
+  const step = readout(side, txt.stepPerFrame);
+  const jump = readout(side, txt.jumpAt0);
   const { answer } = predict(side, ctx, {
-    question: 'What does a real object feel at t = 0?',
+    question: txt.question,
     guess: {
       key: 'guess',
-      legend: 'Your prediction',
-      labels: { nothing: 'Nothing: the speed is constant', jolt: 'A jolt' },
+      legend: txt.prediction,
+      labels: txt.guesses,
     },
     verdict: (p) =>
-      (p.guess === 'jolt' ? 'Right: ' : p.guess === 'nothing' ? 'No: ' : '') +
-      'v jumps from 0 to 1 in no time: an infinite acceleration, a jolt at the start and again at the stop. This is why the lecture calls it too simple.',
+      (p.guess === 'jolt' ? txt.right : p.guess === 'nothing' ? txt.no : '') + txt.answer,
   });
   answer.append(jump.el);
 
@@ -67,14 +67,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     // s is measured in whole paths: v = 1 is one path per unit of t. In the bullet's units (s in m, t in s)
     // s = t is 1 m/s, and this path of L metres then takes L seconds.
     const L = runner.length;
-    speed.set(
-      `v = 1 path per unit t; with s in m and t in s, 1 m/s: this ${fmt(L, 2)} m path takes ${fmt(L, 2)} s`,
-    );
-    step.set(`Δs = 1/${n} = ${fmt(ds, 3)} of the path (${fmt(ds * L, 2)} m) every frame`);
-    jump.set(`0 → ${fmt(constantSpeed.velocity(0), 0)} instantly: an abrupt start and stop`);
+    speed.set(txt.unitsValue(fmt(L, 2)));
+    step.set(txt.stepValue(n, fmt(ds, 3), fmt(ds * L, 2)));
+    jump.set(txt.jumpValue(fmt(constantSpeed.velocity(0), 0)));
     runner.panel.describe(
-      `Constant speed along a ${fmt(runner.length, 1)} m path: ${n} frames, each moving the same ${fmt(ds * runner.length, 2)} m. ` +
-        'The velocity steps from 0 to 1 at t = 0 and back to 0 at t = 1, so the object starts and stops abruptly.',
+      txt.describe(fmt(runner.length, 1), n, fmt(ds * runner.length, 2)),
     );
     draw(clock.t);
   };

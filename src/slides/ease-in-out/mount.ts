@@ -11,6 +11,7 @@ import { copyAs, easingItems } from '../kit/copy-as';
 import { MAX_FRAMES } from './slide';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
+import txt from './demo-text';
 
 /** Arc length (fraction of the path) covered in each frame of n equal time steps. */
 function frameSteps(distance: (t: number) => number, n: number): number[] {
@@ -21,7 +22,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const { main, side } = split(ctx.root);
   const ease = color('sine');
   const runner = new PathRunner(ctx.stage, main, {
-    caption: 'Spacing chart: marks at equal time steps bunch at both ends',
+    caption: txt.caption,
     runners: [{ color: ease }],
   });
   const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.2 });
@@ -30,9 +31,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const sPlot = quantityPlot(ctx.stage, plots, 's', {
     x: [-0.04, 1.04],
     y: [-0.04, 1.04],
-    caption: 'Equal samples of t → arc length s for each frame',
+    caption: txt.plotCaption,
   });
-  sPlot.fn('ease-in/ease-out s(t)', ease, (t) => sineEase.distance(t), 240);
+  sPlot.fn(txt.series, ease, (t) => sineEase.distance(t), 240);
   // Each sample: up from the t axis to the curve, across to the s axis, and back the same way
   // (one line for all samples: retracing avoids diagonal joins).
   const guides = new Polyline({ capacity: (MAX_FRAMES + 1) * 5 + 1, width: 2, color: ease, opacity: 0.55 });
@@ -40,12 +41,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   sPlot.panel.add(guides, axisMarks);
 
   bullets(side, [
-    'Assume that the motion starts and stops at the beginning and end of the motion curve',
-    'Equally spaced samples in time specify arc length required for that frame',
+    ...txt.bullets,
   ]);
-  slider(side, ctx, 'frames', { label: 'Frames (equal time steps)' });
-  const first = readout(side, 'First frame');
-  const middle = readout(side, 'Middle frame');
+  slider(side, ctx, 'frames', { label: txt.frames });
+  const first = readout(side, txt.first);
+  const middle = readout(side, txt.middle);
 
   const draw = (t: number): void => {
     runner.draw(t);
@@ -66,11 +66,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     axisMarks.setPoints(marks);
     const steps = frameSteps((t) => sineEase.distance(t), n);
     const mid = steps[Math.floor((n - 1) / 2)]!;
-    first.set(`Δs = ${fmt(steps[0]!, 3)} of the path`);
-    middle.set(`Δs = ${fmt(mid, 3)}, ${fmt(mid / Math.max(steps[0]!, 1e-12), 0)}× the first`);
+    first.set(txt.firstValue(fmt(steps[0]!, 3)));
+    middle.set(txt.middleValue(fmt(mid, 3), fmt(mid / Math.max(steps[0]!, 1e-12), 0)));
     runner.panel.describe(
-      `Ease-in/ease-out with ${n} frames at equal time steps: the first and last frames move only ${fmt(steps[0]!, 3)} of the path, ` +
-        `the middle frame ${fmt(mid, 3)}. The marks on the path and on the s axis bunch at both ends.`,
+      txt.describe(n, fmt(steps[0]!, 3), fmt(mid, 3)),
     );
     sPlot.panel.invalidate();
     draw(clock.t);

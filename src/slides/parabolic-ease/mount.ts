@@ -16,6 +16,7 @@ import { exercise } from '../kit/exercise/panel';
 import { copyAs, easingItems } from '../kit/copy-as';
 import '../kit/world-label.css'; // builds .world-label labels itself
 import './style.css';
+import txt from './demo-text';
 
 /** Twice integrated: parabolic, linear, parabolic (v0·t1/2 is the distance covered while accelerating). */
 const S_FORMULA = String.raw`s(t) = \begin{cases}
@@ -33,7 +34,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.45 });
   const vPlot = quantityPlot(ctx.stage, main, 'v', {
     y: [0, 2.2],
-    caption: 'v(t): a trapezoid of area 1; drag t1 and t2',
+    caption: txt.vCaption,
     legend: false,
   });
   const hatch = new Polyline({ capacity: HATCH * 2 + 2, width: 2, color: c, opacity: 0.35 });
@@ -45,7 +46,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const accel = new AccelerationPlot(ctx.stage, plots, {
     y: [-10, 10],
     auto: true,
-    caption: 'a(t): A, 0, −D: four jumps',
+    caption: txt.aCaption,
   });
   const aPlot = accel.plot;
   const sPlot = quantityPlot(ctx.stage, plots, 's', { caption: 's(t)', legend: false });
@@ -61,21 +62,21 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const v0Live = new Formula(side, '');
   // t1 and t2 are dragged on v(t) (also ← → on a focused knot); sliders too overfilled the column.
   predict(side, ctx, {
-    question: 'How often does the acceleration jump?',
+    question: txt.question,
     guess: {
       key: 'guess',
-      legend: 'Your prediction',
-      labels: { none: 'Never', two: 'Twice', four: 'Four times' },
+      legend: txt.prediction,
+      labels: txt.guesses,
     },
     verdict: (p) => {
       const n = accelerationJumps(parabolicEase(p.t1, p.t2)).length;
       const named: Record<number, string> = { 0: 'none', 2: 'two', 4: 'four' };
-      const mark = p.guess === '' ? '' : p.guess === named[n] ? 'Right: ' : 'No: ';
+      const mark = p.guess === '' ? '' : p.guess === named[n] ? txt.right : txt.no;
       const where =
         n === 4
-          ? '0 → A at 0, A → 0 at t1, 0 → −D at t2, −D → 0 at 1'
-          : 'at 0, at t1 = t2 (A → −D at once) and at 1';
-      return `${mark}${n} times: ${where}. The sine jumps twice.`;
+          ? txt.whereFour
+          : txt.whereTwo;
+      return txt.answer(mark, n, where);
     },
   });
   ctx.onStep((st) => {
@@ -87,7 +88,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   knotHandles(vPlot, ctx, ['t1', 't2'], {
     color: c,
     y: (p) => parabolicEase(p.t1, p.t2).v0,
-    describe: (key, t) => `${key} at t = ${fmt(t)}`,
+    describe: (key, t) => txt.knotAt(key, fmt(t)),
   });
 
   const timePlots = [vPlot, aPlot, sPlot];
@@ -101,18 +102,15 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const jumps = accel.set('a', c, ease);
     // The count is the prediction's answer: named only once it is revealed.
     aPlot.panel.setCaption(
-      ctx.print || ctx.step >= 1 ? `a(t): A, 0, −D: ${jumps.length} jumps` : 'a(t): A, 0, −D',
+      ctx.print || ctx.step >= 1 ? txt.aCaptionJumps(jumps.length) : txt.aHidden,
     );
     aPlot.panel.describe(
-      `Acceleration: ${jumps.length} jumps, ` +
-        jumps
-          .map((j) =>
-            j.impulse
-              ? `the velocity jumps at t = ${fmt(j.t)}`
-              : `at t = ${fmt(j.t)} from ${fmt(j.before)} to ${fmt(j.after)}`,
-          )
-          .join('; ') +
-        '.',
+        txt.describeAccel(
+          jumps.length,
+          jumps.map((j) =>
+            j.impulse ? txt.velocityJumpsAt(fmt(j.t)) : txt.jumpAt(fmt(j.t), fmt(j.before), fmt(j.after)),
+          ),
+        ),
     );
     sPlot.setFn('s', quantity(ease, 's'));
     const pts: number[] = [];
@@ -123,7 +121,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     }
     hatch.setPoints(pts);
     const area = ease.distance(1) - ease.distance(0);
-    areaLabel.textContent = `area = ${fmt(area, 3)}`;
+    areaLabel.textContent = txt.area(fmt(area, 3));
     const [fx, fy] = vPlot.panel.toBox(vPlot.world(0.5, ease.v0 / 2));
     areaLabel.style.left = `${fx * 100}%`;
     areaLabel.style.top = `${fy * 100 + 6}%`;
@@ -132,12 +130,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     live.set(
       t1 > 0 && t2 < 1
         ? String.raw`${inf(ease.A)} \cdot ${texNum(t1)} = -(${inf(D)}) \cdot ${texNum(1 - t2)} = ${texNum(ease.A * t1, 3)}`
-        : String.raw`${t1 === 0 ? 'A = \\infty' : `A = ${inf(ease.A)}`},\; ${t2 === 1 ? 'D = -\\infty' : `D = ${inf(D)}`}\;\text{(a jump)}`,
+        : String.raw`${t1 === 0 ? 'A = \\infty' : `A = ${inf(ease.A)}`},\; ${t2 === 1 ? 'D = -\\infty' : `D = ${inf(D)}`}\;\text{` + txt.texJump + `}`,
     );
     v0Live.set(String.raw`v_0 = \frac{2}{1 + ${texNum(t2)} - ${texNum(t1)}} = ${texNum(ease.v0, 3)}`);
     vPlot.panel.describe(
-      `Velocity rises at A = ${fmt(ease.A)} until t1 = ${fmt(t1)}, stays at v0 = ${fmt(ease.v0, 3)} until t2 = ${fmt(t2)}, then falls at ${fmt(ease.D)} per unit time to 0. ` +
-        `The trapezoid's area, the distance travelled, is ${fmt(area, 3)}.`,
+      txt.describe(fmt(ease.A), fmt(t1), fmt(ease.v0, 3), fmt(t2), fmt(ease.D), fmt(area, 3)),
     );
     vPlot.panel.invalidate();
     draw(clock.t);

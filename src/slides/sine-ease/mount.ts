@@ -15,6 +15,7 @@ import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import { copyAs, easingItems } from '../kit/copy-as';
 import './style.css';
+import txt from './demo-text';
 
 const HALF_PI = Math.PI / 2;
 /** The angle on the sine piece that time t maps to: α = tπ − π/2. */
@@ -25,7 +26,7 @@ function sineAngle(t: number): number {
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   const c = color('sine');
-  const { runner, clock } = easeChart(ctx, main, 'Spacing chart of the sine ease', c);
+  const { runner, clock } = easeChart(ctx, main, txt.caption, c);
   const plots = row(main);
   // All three plots show a little rest before 0 and after 1: v is continuous there, a is not.
   const x: [number, number] = [-REST, 1 + REST];
@@ -33,13 +34,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const vPlot = quantityPlot(ctx.stage, plots, 'v', {
     x,
     y: [0, 1.8],
-    caption: 'v(t): sketch it',
+    caption: txt.vCaption,
     legend: false,
   });
   // a(t) with the rest either side: the kick 0 → π²/2 at t = 0 is a step on screen.
   const accel = new AccelerationPlot(ctx.stage, plots, {
     y: [-6, 6],
-    caption: 'a(t): two jumps',
+    caption: txt.aCaption,
     label: () => '+π²/2', // both steps go up: 0 → π²/2 at the start, −π²/2 → 0 at the end
   });
   const aPlot = accel.plot;
@@ -65,7 +66,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     step: 0.05,
     color: surface().axis,
     tag: false,
-    label: (i) => `your v at t = ${SKETCH_T[i]}`,
+    label: (i) => txt.yourV(SKETCH_T[i]!),
     // x is fixed by the slide (a permalink's x is ignored): only v is the student's.
     at: (p, i) => vPlot.world(SKETCH_T[i]!, p.sketch[i]?.[1] ?? SKETCH_START),
     constrain: (q, i) => [SKETCH_T[i]!, Math.min(1.8, Math.max(0, q[1] ?? 0))],
@@ -87,27 +88,27 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     yTicks: [-1, 0, 1],
     xLabel: 'α',
     yLabel: 'sin',
-    caption: 'sin(α), −π/2 ≤ α ≤ π/2',
+    caption: txt.sinCaption,
     legend: false,
     // Alone in the side column: drawn in Canvas 2D so that the WebGL canvas need not span the gap.
     flat: true,
   });
   sinPlot.fn('sin α', c, Math.sin, 120);
-  const mapping = readout(side, 'Now');
-  slider(side, ctx, 'frames', { label: 'Frames (equal time steps)' });
-  const peaks = readout(side, 'Peaks');
+  const mapping = readout(side, txt.now);
+  slider(side, ctx, 'frames', { label: txt.frames });
+  const peaks = readout(side, txt.peaks);
   // Predict, then reveal: the real v(t) over the sketch, with its score; the steps of a(t) get their sizes.
   const { answer } = predict(side, ctx, {
-    question: 'Sketch v(t) = ds/dt first: drag the five points on the v plot.',
+    question: txt.question,
     verdict: (p) => {
       const pts = SKETCH_T.map((t, i) => [t, p.sketch[i]?.[1] ?? SKETCH_START]);
       const score = sketchScore(pts, (t) => sineEase.velocity(t));
       const rel = score.rms / peakVelocity(sineEase);
-      const untouched = pts.every((q) => q[1] === SKETCH_START) ? 'Untouched (v = 1, constant speed): ' : '';
-      return `${untouched}RMS error ${fmt(score.rms)} = ${fmt(100 * rel, 0)} % of the peak π/2: ${sketchGrade(rel)}.`;
+      const untouched = pts.every((q) => q[1] === SKETCH_START) ? txt.untouched : '';
+      return txt.rms(untouched, fmt(score.rms), fmt(100 * rel, 0), txt.grades[sketchGrade(rel)]);
     },
   });
-  el('p', 'sine-sketch-note', answer, 'a(t), the slope of v, jumps 0 → π²/2 ≈ 4.93 at t = 0.');
+  el('p', 'sine-sketch-note', answer, txt.note);
   answer.append(peaks.el);
   ctx.onStep((st) => {
     accel.showLabels(ctx.print || st >= 1);
@@ -130,27 +131,28 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const n = ctx.params.frames;
     const shown = revealed();
     vPlot.data('v', c, shown ? vT : [], vV, 4);
-    vPlot.panel.setCaption(shown ? 'v(t) over your sketch (grey)' : 'v(t): sketch it');
+    vPlot.panel.setCaption(shown ? txt.vOverSketch : txt.vCaption);
     SKETCH_T.forEach((t, i) => vPlot.worldInto(t, sketchV(i), sketchBuf, 3 * i));
     sketchLine.setPoints(sketchBuf, SKETCH_T.length);
     vPlot.panel.describe(
-      `Your sketch of v(t): ${SKETCH_T.map((t, i) => `${fmt(sketchV(i))} at t = ${t}`).join(', ')}` +
-        (shown ? '; the real v(t) = π/2 sin(tπ) rises from 0 to π/2 at t = 0.5 and back to 0.' : '.'),
+      txt.describeSketch(
+        SKETCH_T.map((t, i) => [fmt(sketchV(i)), t] as const),
+        shown,
+      ),
     );
     vPlot.panel.invalidate();
     runner.setProfile(0, sineEase, n);
     runner.panel.describe(
-      `Sine ease-in/ease-out with ${n} frames: marks bunch at both ends of the path. Velocity rises from 0 to π/2 ≈ 1.57 at t = 0.5 and falls back to 0; ` +
-        `acceleration is largest, ±4.93, at the very start and end.`,
+      txt.describe(n),
     );
     sinPlot.panel.describe(
-      'The sine between −π/2 and π/2 rises from −1 to 1; the cursor shows α = tπ − π/2 for the current time.',
+      txt.describeSin,
     );
     draw(clock.t);
   };
   runner.scrub(clock);
   for (const p of timePlots) scrubPlot(p, clock);
-  scrubPlot(sinPlot, clock, { x: sineAngle, label: 'cursor of sin(α) at α = tπ − π/2: drag to set t' });
+  scrubPlot(sinPlot, clock, { x: sineAngle, label: txt.scrubSin });
   clock.onTick(draw);
   copyAs(side, () => easingItems(sineEase));
   ctx.onParams(update);

@@ -6,13 +6,9 @@ import text from './text';
 export const SKETCH_T = [0, 0.25, 0.5, 0.75, 1] as const;
 /** Where the sketch starts: constant speed v = 1 (the slide before), so any move is the student's own. */
 export const SKETCH_START = 1;
-/** The grades of a sketch, by its RMS error as a fraction of the peak π/2. */
-export function sketchGrade(relative: number): string {
-  return relative <= 0.1
-    ? 'close: that is the hump'
-    : relative <= 0.25
-      ? 'the shape is there'
-      : 'far off: look at the slope of s(t)';
+/** The grade of a sketch, by its RMS error as a fraction of the peak π/2 (its words: demo-text's `grades`). */
+export function sketchGrade(relative: number): 'close' | 'shape' | 'far' {
+  return relative <= 0.1 ? 'close' : relative <= 0.25 ? 'shape' : 'far';
 }
 
 export default defineSlide({

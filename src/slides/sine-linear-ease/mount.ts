@@ -14,6 +14,7 @@ import { peakVelocityLimit } from './exercise';
 import { exercise } from '../kit/exercise/panel';
 import { copyAs, easingItems } from '../kit/copy-as';
 import './style.css';
+import txt from './demo-text';
 
 // Display style throughout (aligned, not cases, whose cells are text style): the inner fractions
 // are typeset at the formula's own size, not at 70 % of it, so they read from the back row.
@@ -37,17 +38,17 @@ const FORMULA_NARROW = String.raw`\begin{aligned}
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root, 'wide');
   const c = color('sine');
-  const { runner, clock } = easeChart(ctx, main, 'Spacing chart', c);
+  const { runner, clock } = easeChart(ctx, main, txt.caption, c);
   const plots = row(main);
   // A little rest either side of the motion: t = 0 sits inside the plot, clear of the v axis's ticks.
   const x: [number, number] = [-REST, 1 + REST];
   const vPlot = quantityPlot(ctx.stage, plots, 'v', {
     x,
     y: [0, 1.8],
-    caption: 'v(t): drag k1, k2',
+    caption: txt.vCaption,
     legend: false,
   });
-  const accel = new AccelerationPlot(ctx.stage, plots, { y: [-12, 12], caption: 'a(t): smooth at k1, k2' });
+  const accel = new AccelerationPlot(ctx.stage, plots, { y: [-12, 12], caption: txt.aCaption });
   const sPlot = quantityPlot(ctx.stage, plots, 's', { x, caption: 's(t)', legend: false });
   let ease: SineLinearEase = sineLinearEase(0.25, 0.7);
   vPlot.fn('v', c, quantity(ease, 'v'), 400);
@@ -60,22 +61,21 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const norm = new Formula(side, '');
   // k1 and k2 are dragged on v(t) (also ↑ ↓ ← → on a focused knot): a pair of sliders too would
   // push the formula out of the column.
-  const cruise = readout(side, 'Cruise');
+  const cruise = readout(side, txt.cruise);
   predict(side, ctx, {
-    question: 'Does a(t) jump at k1 and k2?',
+    question: txt.question,
     guess: {
       key: 'guess',
-      legend: 'Your prediction',
-      labels: { jumps: 'Yes, a step', smooth: 'No, continuous' },
+      legend: txt.prediction,
+      labels: txt.guesses,
     },
     verdict: (p) =>
-      (p.guess === 'smooth' ? 'Right: ' : p.guess === 'jumps' ? 'No: ' : '') +
-      'a = 0 on both sides: each quarter sine meets the cruise flat.',
+      (p.guess === 'smooth' ? txt.right : p.guess === 'jumps' ? txt.no : '') + txt.answer,
   });
   // The caption and the step sizes are the answer: shown from the reveal on.
   const revealed = (st: number): void => {
     accel.showLabels(ctx.print || st >= 1);
-    accel.plot.panel.setCaption(ctx.print || st >= 1 ? 'a(t): smooth at k1, k2' : 'a(t)');
+    accel.plot.panel.setCaption(ctx.print || st >= 1 ? txt.aCaption : txt.aHidden);
   };
   ctx.onStep(revealed);
   revealed(ctx.step);
@@ -85,7 +85,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   knotHandles(vPlot, ctx, ['k1', 'k2'], {
     color: c,
     y: (p, key) => 1 / sineLinearEase(p.k1, p.k2).f - (key === 'k2' && p.k2 - p.k1 < 0.08 ? 0.4 : 0),
-    describe: (key, t) => `${key} at t = ${fmt(t)}`,
+    describe: (key, t) => txt.knotAt(key, fmt(t)),
   });
 
   const draw = (t: number): void => {
@@ -106,19 +106,21 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     joins[0]!.setVisible(p.k1 > 0 && p.k1 < 1);
     joins[1]!.setVisible(p.k2 < 1 && p.k2 > 0 && p.k2 - p.k1 > 0.1);
     accel.plot.panel.describe(
-      `Acceleration of the sine–linear ease: it jumps at t = 0 and t = 1 (${jumps.map((j) => (j.impulse ? 'the velocity itself jumps' : `by ${fmt(Math.abs(j.after - j.before))}`)).join(', ')}), ` +
-        `and passes through 0 without a jump at k1 = ${fmt(p.k1)} and k2 = ${fmt(p.k2)}, where the quarter sines meet the cruise.`,
+      txt.describeAccel(
+        jumps.map((j) => (j.impulse ? txt.velocityJumps : txt.by(fmt(Math.abs(j.after - j.before))))),
+        fmt(p.k1),
+        fmt(p.k2),
+      ),
     );
     norm.set(String.raw`f = k_1\frac{2}{\pi} + k_2 - k_1 + (1 - k_2)\frac{2}{\pi} = ${texNum(ease.f, 3)}`);
-    cruise.set(`v = 1/f = ${fmt(ease.peakVelocity, 3)}, peak |a| = ${fmt(ease.peakAcceleration)}`);
+    cruise.set(txt.cruiseValue(fmt(ease.peakVelocity, 3), fmt(ease.peakAcceleration)));
     runner.setProfile(0, ease, 16);
     const eases = [
-      p.k1 > 0 ? `eases in until t = ${fmt(p.k1)}` : 'starts abruptly (k1 = 0)',
-      p.k2 < 1 ? `eases out from t = ${fmt(p.k2)}` : 'stops abruptly (k2 = 1)',
+      p.k1 > 0 ? txt.easesIn(fmt(p.k1)) : txt.startsAbruptly,
+      p.k2 < 1 ? txt.easesOut(fmt(p.k2)) : txt.stopsAbruptly,
     ];
     runner.panel.describe(
-      `Sine ease-in, constant velocity, sine ease-out: the object ${eases[0]}, cruises at ${fmt(1 / ease.f, 3)} between, and ${eases[1]}. ` +
-        `The pieces cover f = ${fmt(ease.f, 3)}; dividing by f makes s(1) = 1.`,
+      txt.describe(eases[0]!, fmt(1 / ease.f, 3), eases[1]!, fmt(ease.f, 3)),
     );
     draw(clock.t);
   };

@@ -20,16 +20,17 @@ import { easeOrder, ORDER_LABELS } from './exercise';
 import { exercise } from '../kit/exercise/panel';
 import { copyAs, easingItems } from '../kit/copy-as';
 import { predict } from '../kit/predict';
-import { GAP_ANSWERS, gapAnswer } from './slide';
+import { gapAnswer } from './slide';
 import '../kit/world-label.css'; // builds .world-label labels itself
 import './style.css';
+import txt from './demo-text';
 
 /** The two copies of the path, one above the other: sine on top, parabolic below. */
 const OFFSET = 0.42;
 /** "parabolic lower": which ease has the smaller value of one measure (the numbers are in the table). */
-function lower(sine: number, para: number, word = 'lower'): string {
-  if (Math.abs(sine - para) < 5e-3) return 'equal';
-  return `${para < sine ? 'parabolic' : 'sine'} ${word}`;
+function lower(sine: number, para: number, fewer = false): string {
+  if (Math.abs(sine - para) < 5e-3) return txt.equal;
+  return fewer ? txt.fewer(para < sine) : txt.lower(para < sine);
 }
 
 /**
@@ -38,11 +39,11 @@ function lower(sine: number, para: number, word = 'lower'): string {
  */
 function verdict(s: EaseMeasures, p: EaseMeasures): string[] {
   const largest = (m: EaseMeasures): string =>
-    m.largestJump === Infinity ? '∞ (v jumps)' : fmt(m.largestJump);
+    m.largestJump === Infinity ? txt.vJumps : fmt(m.largestJump);
   return [
-    `top speed: ${lower(s.peakVelocity, p.peakVelocity)}`,
-    `peak |a|: ${lower(s.peakAcceleration, p.peakAcceleration)}`,
-    `jumps of a: ${lower(s.jumps.length, p.jumps.length, 'fewer')} (largest ${largest(s)} vs ${largest(p)})`,
+    txt.topSpeed(lower(s.peakVelocity, p.peakVelocity)),
+    txt.peakA(lower(s.peakAcceleration, p.peakAcceleration)),
+    txt.jumpsOfA(lower(s.jumps.length, p.jumps.length, true), largest(s), largest(p)),
   ];
 }
 
@@ -51,7 +52,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const cs = color('sine');
   const cp = color('parabolic');
   const runner = new PathRunner(ctx.stage, main, {
-    caption: 'One path, one clock: sine (top) and parabolic (bottom) in lockstep',
+    caption: txt.caption,
     runners: [
       { color: cs, offset: [0, OFFSET] },
       { color: cp, offset: [0, -OFFSET] },
@@ -60,8 +61,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     arrows: true,
   });
   for (const [text, y, c] of [
-    ['sine', OFFSET, cs],
-    ['parabolic', -OFFSET, cp],
+    [txt.sine, OFFSET, cs],
+    [txt.parabolic, -OFFSET, cp],
   ] as const) {
     const tag = el('span', 'world-label ease-path-tag', runner.panel.overlay, text);
     tag.style.color = c;
@@ -73,11 +74,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   clockBar(main, clock);
   const plots = row(main);
   const x: [number, number] = [-REST, 1 + REST];
-  const vPlot = quantityPlot(ctx.stage, plots, 'v', { x, y: [0, 2.2], caption: 'v(t): drag t1, t2' });
+  const vPlot = quantityPlot(ctx.stage, plots, 'v', { x, y: [0, 2.2], caption: txt.vCaption });
   const accel = new AccelerationPlot(ctx.stage, plots, {
     y: [-7, 7],
     auto: true,
-    caption: 'a(t): the jumps',
+    caption: txt.aCaption,
     legend: true,
   });
   // The objects look alike: their gap, in units of the whole path, is what the eye cannot see.
@@ -86,12 +87,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     y: [-0.05, 0.05],
     xLabel: 't',
     yLabel: 'Δs',
-    caption: 'gap s_sine − s_parabolic',
+    caption: txt.gapCaption,
     legend: false,
   });
   let parabolic = parabolicEase(ctx.params.t1, ctx.params.t2);
-  vPlot.fn('sine', cs, quantity(sineEase, 'v'), 300);
-  vPlot.fn('parabolic', cp, quantity(parabolic, 'v'), 400);
+  vPlot.fn(txt.sine, cs, quantity(sineEase, 'v'), 300);
+  vPlot.fn(txt.parabolic, cp, quantity(parabolic, 'v'), 400);
   // The gap is the prediction's answer: drawn only once it is revealed (no points before).
   const GAP_SAMPLES = 400;
   const gapT = Array.from({ length: GAP_SAMPLES + 1 }, (_, i) => x[0] + ((x[1] - x[0]) * i) / GAP_SAMPLES);
@@ -99,13 +100,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const charts = [vPlot, accel.plot, gapPlot];
 
   const table = el('table', 'ease-peaks', side);
-  el('caption', '', table, 'Peaks: “gentler” depends on the measure');
+  el('caption', '', table, txt.peaksCaption);
   const head = el('tr', '', el('thead', '', table));
-  for (const h of ['ease', 'peak v', 'peak |a|', 'a jumps']) el('th', '', head, h);
+  for (const h of txt.headers) el('th', '', head, h);
   const body = el('tbody', '', table);
   const cells = (['sine', 'parabolic'] as const).map((name) => {
     const tr = el('tr', '', body);
-    const th = el('th', '', tr, name);
+    const th = el('th', '', tr, name === 'sine' ? txt.sine : txt.parabolic);
     th.style.color = name === 'sine' ? cs : cp;
     return [el('td', '', tr), el('td', '', tr), el('td', '', tr)] as const;
   });
@@ -115,19 +116,19 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   knotHandles(vPlot, ctx, ['t1', 't2'], {
     color: cp,
     y: (p) => parabolicEase(p.t1, p.t2).v0,
-    describe: (key, t) => `${key} (parabolic) at t = ${fmt(t)}`,
+    describe: (key, t) => txt.knotAt(key, fmt(t)),
   });
   const { answer } = predict(side, ctx, {
-    question: 'The two objects look alike. How far apart do they get?',
-    guess: { key: 'guess', legend: 'At most', labels: GAP_ANSWERS },
+    question: txt.question,
+    guess: { key: 'guess', legend: txt.atMost, labels: txt.gaps },
     verdict: (p) => {
       const g = Math.abs(largestGap(sineEase, parabolicEase(p.t1, p.t2)).gap);
       const right = gapAnswer(g);
-      const mark = p.guess === '' ? '' : p.guess === right ? 'Right: ' : 'No: ';
-      return `${mark}at most ${fmt(100 * g, 1)} % of the path: too little to see.`;
+      const mark = p.guess === '' ? '' : p.guess === right ? txt.right : txt.no;
+      return txt.answer(mark, fmt(100 * g, 1));
     },
   });
-  const lead = readout(answer, 'Largest gap');
+  const lead = readout(answer, txt.largestGap);
 
   const draw = (t: number): void => {
     runner.draw(t);
@@ -136,15 +137,15 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const update = (): void => {
     const { t1, t2 } = ctx.params;
     parabolic = parabolicEase(t1, t2);
-    vPlot.setFn('parabolic', quantity(parabolic, 'v'));
-    accel.set('sine', cs, sineEase, 'above');
-    accel.set('parabolic', cp, parabolic, 'below');
+    vPlot.setFn(txt.parabolic, quantity(parabolic, 'v'));
+    accel.set(txt.sine, cs, sineEase, 'above');
+    accel.set(txt.parabolic, cp, parabolic, 'below');
     const g = largestGap(sineEase, parabolic);
     const r = niceCeil(Math.max(0.01, 1.2 * Math.abs(g.gap)));
     gapPlot.setRange({ y: [-r, r] });
     const dg = distanceGap(sineEase, parabolic);
     gapPlot.data('gap', cs, revealed() ? gapT : [], gapT.map(dg), 3);
-    gapPlot.panel.setCaption(revealed() ? 'Δs: sine − parabolic' : 'Δs: predict first');
+    gapPlot.panel.setCaption(revealed() ? txt.gapRevealed : txt.gapHidden);
     runner.setProfile(0, sineEase, 16);
     runner.setProfile(1, parabolic, 16);
     const m = [easeMeasures(sineEase), easeMeasures(parabolic)] as const;
@@ -156,27 +157,27 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const words = verdict(m[0], m[1]);
     words.forEach((w, i) => (lines[i]!.textContent = w));
     lead.set(
-      `${g.gap > 0 ? 'sine' : 'parabolic'} ahead by ${fmt(Math.abs(g.gap), 3)} of the path (${fmt(Math.abs(g.gap) * runner.length)} m) at t = ${fmt(g.t)}`,
+      txt.ahead(g.gap > 0, fmt(Math.abs(g.gap), 3), fmt(Math.abs(g.gap) * runner.length), fmt(g.t)),
     );
     runner.panel.describe(
-      `Sine and parabolic ease with t1 = ${fmt(t1)}, t2 = ${fmt(t2)}. ${words.join('. ')}.`,
+      txt.describe(fmt(t1), fmt(t2), words),
     );
     if (revealed())
       gapPlot.panel.describe(
-        `The sine ease's distance minus the parabolic ease's: at most ${fmt(Math.abs(g.gap), 3)} of the path, at t = ${fmt(g.t)}.`,
+        txt.describeGap(fmt(Math.abs(g.gap), 3), fmt(g.t)),
       );
     draw(clock.t);
   };
-  runner.scrub(clock, ['sine', 'parabolic']);
+  runner.scrub(clock, [txt.sine, txt.parabolic]);
   for (const p of charts) scrubPlot(p, clock);
   clock.onTick(draw);
   ctx.onStep(() => update());
   exercise(side, ctx, easeOrder, {
-    choose: { key: 'order', legend: 'Gentlest first', labels: ORDER_LABELS },
+    choose: { key: 'order', legend: txt.gentlestFirst, labels: ORDER_LABELS },
   });
   copyAs(side, () => [
-    ...easingItems(sineEase, 'sine'),
-    ...easingItems(parabolicEase(ctx.params.t1, ctx.params.t2), 'parabolic'),
+    ...easingItems(sineEase, txt.sine),
+    ...easingItems(parabolicEase(ctx.params.t1, ctx.params.t2), txt.parabolic),
   ]);
   ctx.onParams(update);
   update();
