@@ -90,12 +90,7 @@ export class Stage {
         this.invalidate();
       },
     );
-    if (!this.available)
-      note(
-        p,
-        'no-webgl-message',
-        sceneText.noWebgl,
-      );
+    if (!this.available) note(p, 'no-webgl-message', sceneText.noWebgl);
     this.panels.push(p);
     return p;
   }

@@ -15,12 +15,7 @@ export function note(p: Panel, className: string, text: string): void {
 
 /** A panel drawn without its lost WebGL context (`on`), or given back to it. */
 export function stillPicture(p: Panel, on: boolean): void {
-  if (on)
-    note(
-      p,
-      'webgl-lost-message',
-      sceneText.webglLost,
-    );
+  if (on) note(p, 'webgl-lost-message', sceneText.webglLost);
   else {
     p.el.querySelector(':scope > .webgl-lost-message')?.remove();
     p.view.querySelector(':scope > canvas.fallback-2d')?.remove();

@@ -25,9 +25,7 @@ import txt from './demo-text';
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
-  bullets(side, [
-    ...txt.bullets,
-  ]);
+  bullets(side, [...txt.bullets]);
   slider(side, ctx, 'target', { label: txt.target });
   slider(side, ctx, 'n', { label: txt.intervals });
   choices(side, ctx, 'mode', txt.lookup, txt.modes);
@@ -49,7 +47,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const buttons = el('div', 'button-row', box);
   const last = (): number =>
     lookupSteps(arcLengthTable(arcCurve(ctx.params.keys), ctx.params.n), sStar()).length - 1;
-  button(buttons, txt.step, () => ctx.set({ probe: Math.min(ctx.params.probe + 1, last()) }, { commit: true }));
+  button(buttons, txt.step, () =>
+    ctx.set({ probe: Math.min(ctx.params.probe + 1, last()) }, { commit: true }),
+  );
   button(buttons, txt.finish, () => ctx.set({ probe: last() }, { commit: true }));
   button(buttons, txt.restart, () => ctx.set({ probe: 0 }, { commit: true }));
   const stepText = para(box, '', 'arc-step');
@@ -101,16 +101,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     foundLabel.setVisible(done);
     foundLabel.set([pf[0]!, pf[1]! + 0.08], `u = ${num(u, 3)}`);
     const [sl, sh] = [table.s[lo]!, table.s[hi]!];
-    if (k === 0)
-      stepText.textContent = txt.search(num(s), p.n, num(sh));
+    if (k === 0) stepText.textContent = txt.search(num(s), p.n, num(sh));
     else {
       const prev = steps[k - 1]!;
       const mid = (prev.lo + prev.hi) >> 1;
       const sm = num(table.s[mid]!);
       stepText.textContent =
-        lo === mid
-          ? txt.below(k, mid, sm, num(s), lo, hi)
-          : txt.above(k, mid, sm, num(s), lo, hi);
+        lo === mid ? txt.below(k, mid, sm, num(s), lo, hi) : txt.above(k, mid, sm, num(s), lo, hi);
     }
     if (done)
       stepText.textContent +=
@@ -122,7 +119,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
             : txt.newtonFrom(
                 num(uL, 3),
                 newton.steps.map((st, i) =>
-                  txt.newtonStep(i + 1, num(st.u, 6), st.kind !== 'newton', scientific(Math.abs(st.residual))),
+                  txt.newtonStep(
+                    i + 1,
+                    num(st.u, 6),
+                    st.kind !== 'newton',
+                    scientific(Math.abs(st.residual)),
+                  ),
                 ),
               ));
     formula.set(
@@ -137,7 +139,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const off = (x: number): string => num(Math.abs(arcLength(curve, 0, x) - s), 3);
     errNearest.textContent = txt.errNearest(num(uN, 3), num(Math.abs(uN - uTrue), 3), off(uN));
     errLinear.textContent = txt.errLinear(num(uL, 3), num(Math.abs(uL - uTrue), 3), off(uL));
-    errNewton.textContent = txt.errNewton(newton.iterations, scientific(Math.abs(arcLength(curve, 0, newton.u) - s)));
+    errNewton.textContent = txt.errNewton(
+      newton.iterations,
+      scientific(Math.abs(arcLength(curve, 0, newton.u) - s)),
+    );
     path.describe(
       done
         ? txt.describeDone(num(s), p.n + 1, lo, hi, txt.modeNames[p.mode], num(u, 3), num(uTrue, 3))

@@ -18,9 +18,7 @@ const HATCH = 70;
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
-  bullets(side, [
-    ...txt.bullets,
-  ]);
+  bullets(side, [...txt.bullets]);
   new Formula(side, "\\text{arclength}(u_1, u_2) = \\int_{u_1}^{u_2} \\lvert P'(u) \\rvert \\, du");
   choices(side, ctx, 'problem', txt.problem, txt.problems);
   slider(side, ctx, 'u1', { label: 'u₁' });
@@ -35,12 +33,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     caption: txt.pathCaption,
   });
   path.el.style.flex = '1.5';
-  const plot = speedPlot(
-    ctx.stage,
-    main,
-    txt.plotCaption,
-    false,
-  );
+  const plot = speedPlot(ctx.stage, main, txt.plotCaption, false);
   const faint = new CurveLine(300, { width: 4, color: surface().faint });
   const arc = new CurveLine(200, { width: 8, color: color('uniformS') });
   const chord = new Polyline({ capacity: 2, width: 4, color: color('uniformU') });

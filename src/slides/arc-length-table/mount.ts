@@ -45,9 +45,7 @@ function nearestStop(n: number): number {
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
-  bullets(side, [
-    ...txt.bullets,
-  ]);
+  bullets(side, [...txt.bullets]);
   // N on a log scale: an index into SAMPLE_STOPS, written back to the param n
   const wrap = el('div', 'control control-slider', side);
   const lab = el('label', '', wrap, txt.samples);
@@ -143,7 +141,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     }
     const floor = (e: readonly number[]): number[] => e.map((v) => Math.max(ERR_FLOOR, v));
     const lines = [errs, floor(errors.linear), floor(errors.newton)];
-    ERR_LINES.forEach((line, i) => plot.data(txt.lines[line.name], color(line.scheme), SAMPLE_STOPS, lines[i]!));
+    ERR_LINES.forEach((line, i) =>
+      plot.data(txt.lines[line.name], color(line.scheme), SAMPLE_STOPS, lines[i]!),
+    );
     mark.setPoints([...plot.world(n, Math.max(ERR_FLOOR, err)), 0], 1);
     const k = (SAMPLE_STOPS as readonly number[]).indexOf(n);
     const here =
@@ -158,9 +158,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     totals.set(txt.totals(n, num(table.length, 4)));
     precise.set(`arcLength = ${num(L, 4)}`);
     errOut.textContent = txt.errorValue(scientific(err), num(L > 0 ? (100 * err) / L : 0, 3));
-    path.describe(
-      txt.describe(n, num(table.length, 4), num(L, 4), scientific(err)),
-    );
+    path.describe(txt.describe(n, num(table.length, 4), num(L, 4), scientific(err)));
     path.invalidate();
   };
 

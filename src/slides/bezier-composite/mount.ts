@@ -51,16 +51,13 @@ export function angleBetween(a: readonly number[], b: readonly number[]): number
 
 const GUESSES = txt.guesses;
 
-
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   const panel = ctx.stage.panel(main, {
     bounds: BOUNDS,
     caption: txt.caption(kitText.tangentNote),
   });
-  bullets(side, [
-    ...txt.bullets,
-  ]);
+  bullets(side, [...txt.bullets]);
   choices(side, ctx, 'joint', txt.joint, {
     ...txt.joints,
   });
@@ -133,9 +130,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     angle.set(`${fmt(deg, 1)}°`);
     speed.set(fmt(ratio));
     drawArrows();
-    panel.describe(
-      txt.describe(`(${fmt(p[J]![0]!)}, ${fmt(p[J]![1]!)})`, v.long, fmt(deg, 1), fmt(ratio)),
-    );
+    panel.describe(txt.describe(`(${fmt(p[J]![0]!)}, ${fmt(p[J]![1]!)})`, v.long, fmt(deg, 1), fmt(ratio)));
   };
 
   pointHandles(panel, ctx, 'p', {

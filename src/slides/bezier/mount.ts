@@ -98,9 +98,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     showPointed();
   };
 
-  bullets(side, [
-    ...txt.bullets,
-  ]);
+  bullets(side, [...txt.bullets]);
   compact(
     new Formula(
       side,
@@ -172,24 +170,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       lightEntries();
     };
   const off = [
-    entryFocus(
-      product.el,
-      'h',
-      (r, c) => txt.hEntry(r + 1, c + 1, HERMITE_TERMS[c]!),
-      focusOn('h'),
-    ),
-    entryFocus(
-      product.el,
-      'c',
-      (r, c) => txt.cEntry(r + 1, c + 1, HERMITE_TERMS[r]!),
-      focusOn('c'),
-    ),
-    entryFocus(
-      product.el,
-      'mb',
-      (r, c) => txt.mbEntry(r + 1, c + 1),
-      focusOn('mb'),
-    ),
+    entryFocus(product.el, 'h', (r, c) => txt.hEntry(r + 1, c + 1, HERMITE_TERMS[c]!), focusOn('h')),
+    entryFocus(product.el, 'c', (r, c) => txt.cEntry(r + 1, c + 1, HERMITE_TERMS[r]!), focusOn('c')),
+    entryFocus(product.el, 'mb', (r, c) => txt.mbEntry(r + 1, c + 1), focusOn('mb')),
   ];
   ctx.onParams(showProduct);
   showProduct();

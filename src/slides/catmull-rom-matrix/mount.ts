@@ -139,18 +139,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     lightStep();
   };
   const off = [
-    entryFocus(
-      product.el,
-      'cr',
-      (r, c) => txt.crEntry(r + 1, c + 1),
-      pointAt,
-    ),
-    entryFocus(
-      lecture.el,
-      'l',
-      (r, c) => txt.lectureEntry(r + 1, c + 1, CR_S[r]![c]!),
-      pointAt,
-    ),
+    entryFocus(product.el, 'cr', (r, c) => txt.crEntry(r + 1, c + 1), pointAt),
+    entryFocus(lecture.el, 'l', (r, c) => txt.lectureEntry(r + 1, c + 1, CR_S[r]![c]!), pointAt),
   ];
 
   const update = (): void => {
@@ -173,7 +163,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     drawArrows();
     const [t0, t1] = seg.tangents;
     panel.describe(
-      txt.describe(fmt(s), `(${fmt(t0![0]!)}, ${fmt(t0![1]!)})`, `(${fmt(t1![0]!)}, ${fmt(t1![1]!)})`, m[0].map((v) => fmt(v))),
+      txt.describe(
+        fmt(s),
+        `(${fmt(t0![0]!)}, ${fmt(t0![1]!)})`,
+        `(${fmt(t1![0]!)}, ${fmt(t1![1]!)})`,
+        m[0].map((v) => fmt(v)),
+      ),
     );
   };
 

@@ -41,16 +41,13 @@ export function slideSpline(
 
 const GUESSES = txt.guesses;
 
-
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   const panel = ctx.stage.panel(main, {
     bounds: BOUNDS,
     caption: txt.caption(kitText.tangentNote),
   });
-  bullets(side, [
-    ...txt.bullets,
-  ]);
+  bullets(side, [...txt.bullets]);
   new Formula(side, `p'_i = s\\,(p_{i+1} - p_{i-1})`);
   slider(side, ctx, 'seg', {
     label: txt.segment,
@@ -81,12 +78,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     guess: { key: 'guess', legend: txt.prediction, labels: GUESSES },
     verdict: (p) => (p.guess === '' ? txt.verdicts.none : txt.verdicts[p.guess]),
   });
-  const show = el(
-    'p',
-    'cr-answer-line',
-    answer,
-    txt.ticksBunch,
-  );
+  const show = el('p', 'cr-answer-line', answer, txt.ticksBunch);
   button(show, txt.showS0, () => ctx.set({ s: 0 }, { commit: true }));
   ctx.onStep(() => ticks.refresh());
 
@@ -138,9 +130,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     others.set(txt.others(fmt(s), fmt(cardinalTension(s))));
     const joints = Array.from({ length: n - 1 }, (_, i) => continuityAt(spline, (i + 1) / n));
     const c1 = joints.every((c) => c.k >= 1);
-    panel.describe(
-      txt.describe(fmt(s), seg, names, c1, ends === 'extrapolate'),
-    );
+    panel.describe(txt.describe(fmt(s), seg, names, c1, ends === 'extrapolate'));
   };
 
   pointHandles(panel, ctx, 'p', { ...bounds, color: color('catmullRom') });

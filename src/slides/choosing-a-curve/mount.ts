@@ -61,8 +61,6 @@ const SHOWN: Record<(typeof ASPECTS)[number], Shown[]> = {
   ],
 };
 
-
-
 /** Efficiency vs. flexibility, as numbers of the curve: the degree is the work per point (Horner). */
 function cost(c: Curve): string {
   return txt.cost(c.segments, c.degree);
@@ -71,9 +69,7 @@ function cost(c: Curve): string {
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
   main.style.paddingBottom = '56px';
-  bullets(side, [
-    ...txt.bullets,
-  ]);
+  bullets(side, [...txt.bullets]);
   choices(side, ctx, 'aspect', txt.compare, LABELS);
   const { answer } = predict(side, ctx, {
     question: txt.question,

@@ -61,9 +61,7 @@ function label(
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
-  bullets(side, [
-    ...txt.bullets,
-  ]);
+  bullets(side, [...txt.bullets]);
   choices(side, ctx, 'scheme', txt.joinedBy, NAMES);
   const keeps = readout(side, txt.everyJointKeeps);
   const movedOut = readout(side, txt.lastDragMoved);
@@ -124,23 +122,25 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const before = BUILD[p.scheme](last.before);
     ghost.setCurve(last.before === p.pts ? null : before);
     const moved = segmentsMoved(before, curve).flatMap((m, i) => (m > 1e-9 ? [i + 1] : []));
-    movedOut.set(
-      moved.length
-        ? txt.moved(moved, SEGS)
-        : txt.nothingYet,
-    );
-    const localText =
-      p.scheme === 'natural'
-        ? txt.global
-        : txt.local(p.scheme === 'linear' ? 2 : 4);
+    movedOut.set(moved.length ? txt.moved(moved, SEGS) : txt.nothingYet);
+    const localText = p.scheme === 'natural' ? txt.global : txt.local(p.scheme === 'linear' ? 2 : 4);
     if (local.textContent !== localText) local.textContent = localText;
     const least = Math.min(...orders) as -1 | 0 | 1 | 2;
     keeps.set(KEEPS[least + 1]!);
     panel.setCaption(
-      txt.captionOf(NAMES[p.scheme], SEGS, orders.map((k) => orderName(k as -1 | 0 | 1 | 2))),
+      txt.captionOf(
+        NAMES[p.scheme],
+        SEGS,
+        orders.map((k) => orderName(k as -1 | 0 | 1 | 2)),
+      ),
     );
     panel.describe(
-      txt.describe(NAMES[p.scheme], SEGS, N, orders.map((k) => orderName(k as -1 | 0 | 1 | 2))),
+      txt.describe(
+        NAMES[p.scheme],
+        SEGS,
+        N,
+        orders.map((k) => orderName(k as -1 | 0 | 1 | 2)),
+      ),
     );
     panel.invalidate();
   };

@@ -50,8 +50,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       legend: txt.prediction,
       labels: txt.guesses,
     },
-    verdict: (p) =>
-      (p.guess === 'jolt' ? txt.right : p.guess === 'nothing' ? txt.no : '') + txt.answer,
+    verdict: (p) => (p.guess === 'jolt' ? txt.right : p.guess === 'nothing' ? txt.no : '') + txt.answer,
   });
   answer.append(jump.el);
 
@@ -70,9 +69,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     speed.set(txt.unitsValue(fmt(L, 2)));
     step.set(txt.stepValue(n, fmt(ds, 3), fmt(ds * L, 2)));
     jump.set(txt.jumpValue(fmt(constantSpeed.velocity(0), 0)));
-    runner.panel.describe(
-      txt.describe(fmt(runner.length, 1), n, fmt(ds * runner.length, 2)),
-    );
+    runner.panel.describe(txt.describe(fmt(runner.length, 1), n, fmt(ds * runner.length, 2)));
     draw(clock.t);
   };
   runner.scrub(clock);

@@ -64,10 +64,8 @@ export function orderText(k: -1 | 0 | 1 | 2, jumps: readonly number[]): string {
 export function continuityVerdict(guess: '' | 'C1' | 'C2', k: -1 | 0 | 1 | 2): string {
   const now = k === 2 ? 'C2' : k === 1 ? 'C1' : null;
   if (!now) return txt.verdictOnly(txt.orders[k + 1]!);
-  if (!guess)
-    return now === 'C1' ? txt.verdictC1 : txt.verdictC2;
-  if (guess === now)
-    return now === 'C1' ? txt.rightC1 : txt.rightC2;
+  if (!guess) return now === 'C1' ? txt.verdictC1 : txt.verdictC2;
+  if (guess === now) return now === 'C1' ? txt.rightC1 : txt.rightC2;
   return now === 'C1' ? txt.wrongC1 : txt.wrongC2;
 }
 /** Snap b0, b1, b2 to the positions that make the joint C0, C1, C2 when they are close. */
@@ -209,9 +207,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       v.plot.world(0.5, Math.min(KAPPA_RANGE - 0.8, Math.max(kl, kr) + 0.6)),
       c.k < 1 ? '' : stepped ? txt.stepC1 : txt.noStepC2,
     );
-    v.panel.describe(
-      stepped ? txt.describeStep(what, text, kl, kr) : txt.describeNoStep(what, text),
-    );
+    v.panel.describe(stepped ? txt.describeStep(what, text, kl, kr) : txt.describeNoStep(what, text));
     v.panel.invalidate();
   };
   const update = (): void => {

@@ -207,9 +207,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     else if (ys.length === 1) text = txt.exOne;
     else text = txt.exTwo(ys[0]!, ys[1]!);
     exOut.set(text);
-    ex.panel.describe(
-      txt.describeExplicit(p.x, text),
-    );
+    ex.panel.describe(txt.describeExplicit(p.x, text));
     ex.panel.invalidate();
     // Implicit
     const q = p.probe[0]!;
@@ -219,17 +217,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     level.setPoints2(circlePts.map(([x, y]) => [x! * r, y! * r]));
     const sq = (v: number): string => (v < 0 ? `(${v.toFixed(2)})²` : `${v.toFixed(2)}²`);
     imOut.set(`${sq(q[0]!)} + ${sq(q[1]!)} − 1 = ${f.toFixed(2)}`);
-    imWhere.textContent =
-      where === 'on'
-        ? txt.on
-        : where === 'inside'
-          ? txt.inside
-          : txt.outside;
+    imWhere.textContent = where === 'on' ? txt.on : where === 'inside' ? txt.inside : txt.outside;
     imWhere.style.color =
       where === 'on' ? color('catmullRom') : where === 'inside' ? color('hermite') : color('lagrange');
-    im.panel.describe(
-      txt.describeImplicit(q[0]!, q[1]!, f, txt.where[where]),
-    );
+    im.panel.describe(txt.describeImplicit(q[0]!, q[1]!, f, txt.where[where]));
     im.panel.invalidate();
     drawParametric(clock.t);
     describeParametric();

@@ -129,7 +129,15 @@ let yBuf: Float64Array = new Float64Array(0);
 const nameOf = (r: { key: Key }): string => txt.names[r.key];
 /** A table cell's words in the language shown (the rows are written in English). */
 const cellText = (v: string): string =>
-  v === 'yes' ? txt.yes : v === 'no' ? txt.no : v === 'all 7' ? txt.all7 : v === '2 + 2 tangents' ? txt.twoAndTangents : v;
+  v === 'yes'
+    ? txt.yes
+    : v === 'no'
+      ? txt.no
+      : v === 'all 7'
+        ? txt.all7
+        : v === '2 + 2 tangents'
+          ? txt.twoAndTangents
+          : v;
 const cellStyle = (c: HTMLElement): void => {
   c.style.padding = '4px 8px';
   c.style.borderBottom = '1px solid var(--rule)';
@@ -177,10 +185,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     cells[3]!.textContent = r.design;
     cells[4]!.textContent = cellText(r.perSegment);
   }
-  para(
-    side,
-    txt.footnote,
-  ).style.fontSize = '26px';
+  para(side, txt.footnote).style.fontSize = '26px';
 
   // What these seven points give, measured at the joints: data, not a property of the scheme, so
   // apart from the table (Bézier measures C0 here because p3, p4, p5 are not on one line).
@@ -234,9 +239,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     polygon.visible = v.bezier;
     polygon.setPoints2(v.p);
     const [lo, hi] = [Math.min(...v.p.map((q) => q[1]!)), Math.max(...v.p.map((q) => q[1]!))];
-    panel.describe(
-      txt.describe(fmt(lo), fmt(hi), words),
-    );
+    panel.describe(txt.describe(fmt(lo), fmt(hi), words));
     panel.invalidate();
   };
 

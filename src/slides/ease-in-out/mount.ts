@@ -40,9 +40,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const axisMarks = new Dots({ capacity: MAX_FRAMES + 1, size: 14, color: ease });
   sPlot.panel.add(guides, axisMarks);
 
-  bullets(side, [
-    ...txt.bullets,
-  ]);
+  bullets(side, [...txt.bullets]);
   slider(side, ctx, 'frames', { label: txt.frames });
   const first = readout(side, txt.first);
   const middle = readout(side, txt.middle);
@@ -68,9 +66,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const mid = steps[Math.floor((n - 1) / 2)]!;
     first.set(txt.firstValue(fmt(steps[0]!, 3)));
     middle.set(txt.middleValue(fmt(mid, 3), fmt(mid / Math.max(steps[0]!, 1e-12), 0)));
-    runner.panel.describe(
-      txt.describe(n, fmt(steps[0]!, 3), fmt(mid, 3)),
-    );
+    runner.panel.describe(txt.describe(n, fmt(steps[0]!, 3), fmt(mid, 3)));
     sPlot.panel.invalidate();
     draw(clock.t);
   };

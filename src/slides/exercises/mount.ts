@@ -8,31 +8,31 @@ import { el, para, split } from '../kit/layout';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import './style.css';
+import txt from './demo-text';
 
 /** What one exercise's line says of the session so far. */
 export function standing(p: Progress | undefined): string {
-  if (!p || (p.attempts === 0 && !p.shown)) return 'not tried yet';
-  const tries = `${p.attempts} ${p.attempts === 1 ? 'try' : 'tries'}`;
-  if (p.correct) return `solved (${tries})`;
-  return p.shown ? `solution shown (${tries})` : `not solved yet (${tries})`;
+  if (!p || (p.attempts === 0 && !p.shown)) return txt.notTried;
+  if (p.correct) return txt.solved(p.attempts);
+  return p.shown ? txt.shown(p.attempts) : txt.notSolved(p.attempts);
 }
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root, 'wide');
-  para(
-    side,
-    'Each exercise checks itself: set the slide, press Check, read why. A hint comes after a wrong try.',
-  );
-  choices(side, ctx, 'show', 'Show', { all: 'all', open: 'not solved yet', solved: 'solved' });
+  para(side, txt.intro);
+  choices(side, ctx, 'show', txt.show, txt.shows);
   const summary = para(side, '', 'exercises-summary');
-  slider(side, ctx, 'at', { label: 'Exercise', format: (i) => `${i}. ${EXERCISES[i - 1]?.title ?? ''}` });
+  slider(side, ctx, 'at', {
+    label: txt.exercise,
+    format: (i) => txt.exerciseValue(i, EXERCISES[i - 1]?.title ?? ''),
+  });
   const pointed = para(side, '', 'exercises-pointed');
   const list = el('ol', 'exercises-list', main);
 
   const panel = ctx.stage.panel(side, {
     bounds: { x: [-0.5, EXERCISES.length - 0.5], y: [-1, 1] },
     aspect: 'stretch',
-    caption: 'The exercises along the lecture',
+    caption: txt.caption,
   });
   panel.el.classList.add('exercises-track');
   const line = new Polyline({ capacity: 2, width: 4, color: surface().faint });
@@ -65,7 +65,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       el('p', 'exercises-task', li, e.task);
     });
     if (!list.children.length)
-      el('li', 'exercises-empty', list, ctx.params.show === 'solved' ? 'None solved yet.' : 'All solved.');
+      el('li', 'exercises-empty', list, ctx.params.show === 'solved' ? txt.noneSolved : txt.allSolved);
     // the item pointed at scrolls into the list's view when the slider moves (the list is its offset parent)
     const current = list.querySelector<HTMLElement>('[aria-current="true"]');
     if (current && ctx.params.at !== lastAt)
@@ -73,14 +73,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     lastAt = ctx.params.at;
     const at = EXERCISES[ctx.params.at - 1]!;
     ring.setPoints([ctx.params.at - 1, 0, 0], 1);
-    pointed.textContent = `Hint for “${at.title}”: ${at.hint}`;
+    pointed.textContent = txt.hintFor(at.title, at.hint);
     open.setPoints(xyOpen, xyOpen.length / 3);
     done.setPoints(xyDone, xyDone.length / 3);
-    const text = `${solved} of ${EXERCISES.length} exercises solved in this session.`;
+    const text = txt.summary(solved, EXERCISES.length);
     summary.textContent = text;
-    panel.describe(
-      `A line of ${EXERCISES.length} dots, one per exercise in lecture order; ${solved} filled (solved); exercise ${ctx.params.at} ringed.`,
-    );
+    panel.describe(txt.describe(EXERCISES.length, solved, ctx.params.at));
     panel.invalidate();
   };
   ctx.onParams(update);

@@ -105,7 +105,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       `\\begin{aligned}P(${num(u)}) &= ${term(0, 'p_1')} ${term(1, 'p_2')}\\\\ &\\quad ${term(2, "p'_1")} ${term(3, "p'_2")}\\\\ &= (${num(P[0]!)},\\ ${num(P[1]!)})\\end{aligned}`,
     );
     panel.describe(
-      txt.describe(u, w.map((v) => num(v)), num(P[0]!), num(P[1]!)),
+      txt.describe(
+        u,
+        w.map((v) => num(v)),
+        num(P[0]!),
+        num(P[1]!),
+      ),
     );
     panel.invalidate();
   };

@@ -71,9 +71,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       )}\\begin{matrix}${names.join('\\\\')}\\end{matrix}`,
     );
     result.set(`P(${num(u)}) = U^T M B = (${num(P[0]!)},\\ ${num(P[1]!)})`);
-    panel.describe(
-      txt.describe(k, u, num(P[0]!), num(P[1]!)),
-    );
+    panel.describe(txt.describe(k, u, num(P[0]!), num(P[1]!)));
     showLit();
     panel.invalidate();
   };

@@ -69,9 +69,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       `\\begin{aligned}a${s} &= 2(P${s}(0) - P${s}(1))\\\\ &\\quad + P'${s}(0) + P'${s}(1) = ${num(a!)}\\\\ b${s} &= 3(P${s}(1) - P${s}(0))\\\\ &\\quad - 2P'${s}(0) - P'${s}(1) = ${num(b!)}\\\\ c${s} &= P'${s}(0) = ${num(c!)}\\\\ d${s} &= P${s}(0) = ${num(dd!)}\\end{aligned}`,
     );
     const f = (v: readonly number[]): string => `(${v.map((x) => x.toFixed(2)).join(', ')})`;
-    panel.describe(
-      txt.describe(f(p[0]!), f(p[1]!), f(t[0]!), f(t[1]!)),
-    );
+    panel.describe(txt.describe(f(p[0]!), f(p[1]!), f(t[0]!), f(t[1]!)));
   };
   exercise(side, ctx, hermiteThrough, { panel });
   copyAs(side, () => curveItems(hermiteSpline(ctx.params.p, ctx.params.t)));

@@ -75,21 +75,11 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     goodLine.setCurve(curves[0]);
     badLine.setCurve(curves[1]);
     badLine.setColor(color(kind));
-    bad.setCaption(
-      kind === 'linear'
-        ? txt.badCaptionLinear
-        : txt.badCaptionLagrange,
-    );
+    bad.setCaption(kind === 'linear' ? txt.badCaptionLinear : txt.badCaptionLagrange);
     const [og, ob] = curves.map((c) => overshoot(c, keys));
     out.set(txt.readout(og!, kind === 'linear', ob!));
-    good.describe(
-      txt.describeGood(og!),
-    );
-    bad.describe(
-      kind === 'linear'
-        ? txt.describeLinear
-        : txt.describeLagrange(ob!),
-    );
+    good.describe(txt.describeGood(og!));
+    bad.describe(kind === 'linear' ? txt.describeLinear : txt.describeLagrange(ob!));
     drawNow();
   };
   clock.onTick(drawNow);

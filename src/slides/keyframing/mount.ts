@@ -22,9 +22,7 @@ function frameInfo(t: number, inbetweens: number): { frame: number; frames: numb
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
-  bullets(side, [
-    ...txt.bullets,
-  ]);
+  bullets(side, [...txt.bullets]);
   slider(side, ctx, 'inbetweens', { label: txt.inbetweens });
   toggle(side, ctx, 'onion', txt.onion);
   const frameOut = readout(side, txt.frame);
@@ -103,9 +101,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     onion.setPoses(poses);
     keys.setPoses(p.keys.map((_, i) => pose(i / (KEYS - 1))));
     buildTrack();
-    panel.describe(
-      txt.describe(KEYS, p.inbetweens, p.onion),
-    );
+    panel.describe(txt.describe(KEYS, p.inbetweens, p.onion));
     drawFrame();
   };
 

@@ -60,9 +60,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const clock = ctx.stage.clock({ duration: 5, loop: true, autoplay: true, start: 0.2 });
   clockBar(main, clock);
 
-  bullets(side, [
-    ...txt.bullets,
-  ]);
+  bullets(side, [...txt.bullets]);
   const picker = keyPicker(side, 4, (i) => {
     clock.pause();
     clock.seek(i / 3);
@@ -210,9 +208,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     picker.set(p.sel);
     sliders.set(p.keys[p.sel]!);
     sliders.setLegend(txt.avarsOfKey(p.sel + 1));
-    rig.describe(
-      txt.describeRig(p.sel + 1),
-    );
+    rig.describe(txt.describeRig(p.sel + 1));
     drawNow();
     describe();
   };

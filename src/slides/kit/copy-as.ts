@@ -106,8 +106,7 @@ export function copyAs(parent: HTMLElement, items: () => CopyItem[]): HTMLDetail
         const fallback = (): void => {
           shown.hidden = false;
           shown.select();
-          status.textContent =
-            kitText.copyAs.noClipboard;
+          status.textContent = kitText.copyAs.noClipboard;
         };
         try {
           void navigator.clipboard.writeText(item.text).then(() => {

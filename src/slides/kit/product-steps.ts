@@ -47,10 +47,19 @@ export function productSteps<S extends ParamSpec>(
   const get = (): number => ctx.params[key] as number;
   const put = (k: number): void =>
     ctx.set({ [key]: Math.max(0, Math.min(16, k)) } as Partial<ParamValues<S>>, { commit: true });
-  button(bar, kitText.product.back, () => put(get() - 1)).setAttribute('aria-label', kitText.product.backAria(what));
-  button(bar, kitText.product.next, () => put(get() + 1)).setAttribute('aria-label', kitText.product.nextAria(what));
+  button(bar, kitText.product.back, () => put(get() - 1)).setAttribute(
+    'aria-label',
+    kitText.product.backAria(what),
+  );
+  button(bar, kitText.product.next, () => put(get() + 1)).setAttribute(
+    'aria-label',
+    kitText.product.nextAria(what),
+  );
   button(bar, kitText.product.all, () => put(16)).setAttribute('aria-label', kitText.product.allAria(what));
-  button(bar, kitText.product.clear, () => put(0)).setAttribute('aria-label', kitText.product.clearAria(what));
+  button(bar, kitText.product.clear, () => put(0)).setAttribute(
+    'aria-label',
+    kitText.product.clearAria(what),
+  );
   const where = el('output', 'product-steps-where', bar);
   const show = (): void => {
     where.textContent = kitText.product.where(get());

@@ -155,15 +155,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     for (const m of marks) m.dots.setPoints(knots.flatMap((x, i) => [x, vals[i]!, 0]));
     place(0, left, lag, fit.lagrange, revealed);
     place(1, right, nat, fit.spline, true);
-    left.panel.setCaption(
-      revealed ? txt.lagrangeError(n, fit.lagrange.error) : txt.lagrangeHidden(n),
-    );
+    left.panel.setCaption(revealed ? txt.lagrangeError(n, fit.lagrange.error) : txt.lagrangeHidden(n));
     right.panel.setCaption(txt.splineError(fit.spline.error));
     lagOut.textContent = wiggleAnswer(fit);
-    closing.textContent =
-      fit.ratio < 1.3
-        ? txt.notWiggly
-        : txt.tooWiggly;
+    closing.textContent = fit.ratio < 1.3 ? txt.notWiggly : txt.tooWiggly;
     for (const m of multiples) {
       m.plot.data(`P${m.n}`, cLag, revealed ? xsDense : [], revealed ? m.ys : [], 3);
       m.plot.panel.setCaption(revealed ? txt.smallError(m.n, m.fit.lagrange.error) : txt.smallHidden(m.n));
@@ -174,13 +169,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       );
     }
     left.panel.describe(
-      revealed
-        ? txt.describeLeft(n + 1, wiggleAnswer(fit))
-        : txt.describeLeftHidden(n + 1, n),
+      revealed ? txt.describeLeft(n + 1, wiggleAnswer(fit)) : txt.describeLeftHidden(n + 1, n),
     );
-    right.panel.describe(
-      txt.describeRight(n + 1, fit.spline.error),
-    );
+    right.panel.describe(txt.describeRight(n + 1, fit.spline.error));
   };
   exercise(side, ctx, lagrangeDegree);
   ctx.onParams(update);

@@ -43,9 +43,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   let coef = [0, 0, 0];
   plot.fn('x(u)', color('lagrange'), (u) => coef[0]! * u * u + coef[1]! * u + coef[2]!, 200, 5);
 
-  bullets(side, [
-    ...txt.bullets,
-  ]);
+  bullets(side, [...txt.bullets]);
   new Formula(side, 'x_i = a u_i^2 + b u_i + c, \\quad i = 1, 2, 3');
   const system = new Formula(side, '');
   const solution = new Formula(side, '');
@@ -74,13 +72,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const [a, b, c] = coef.map((v) => num(v));
     solution.set(`a = ${a},\\quad b = ${b},\\quad c = ${c}`);
     const touching = us.findIndex((u, i) => i > 0 && u - us[i - 1]! <= MIN_GAP + 1e-9);
-    note.textContent =
-      touching > 0
-        ? txt.knotsApart(touching, MIN_GAP)
-        : txt.eachRow;
-    plot.panel.describe(
-      txt.describe(a!, b!, c!, pts),
-    );
+    note.textContent = touching > 0 ? txt.knotsApart(touching, MIN_GAP) : txt.eachRow;
+    plot.panel.describe(txt.describe(a!, b!, c!, pts));
   };
 
   pointHandles(plot.panel, ctx, 'pts', {

@@ -50,9 +50,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const describe = (): void => {
     const { u, pts } = ctx.params;
     const P = lerp(pts[0]!, pts[1]!, u);
-    panel.describe(
-      txt.describe(pts.length, u, P[0]!, P[1]!),
-    );
+    panel.describe(txt.describe(pts.length, u, P[0]!, P[1]!));
   };
   // Playing sweeps u through the state: the points' part is redone only when the points change
   // (a list the change did not touch keeps its identity), and the panel is described at rest.

@@ -50,7 +50,6 @@ function support(w: Curve, samples = 600): [number, number] {
 }
 const GUESSES = txt.guesses;
 
-
 interface Side {
   name: string;
   panel: Panel;
@@ -158,10 +157,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       }
       side.moved.setPoints(flat, k);
       const pct = Math.round(100 * m.fraction);
-      const text =
-        m.max <= p.threshold
-          ? txt.nothingYet
-          : txt.movedValue(pct, m.max);
+      const text = m.max <= p.threshold ? txt.nothingYet : txt.movedValue(pct, m.max);
       side.out.set(text);
       side.panel.describe(txt.describeSide(side.name, text));
       side.panel.invalidate();
@@ -179,16 +175,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       );
       plot.data('focus', color(sc), shown ? US : [], shown ? WEIGHT_VALUES[sc][k]! : [], 5);
       const [a, b] = support(ws[k]!);
-      plot.panel.setCaption(
-        shown
-          ? txt.weightCaption(i === 0, k + 1)
-          : txt.revealFirst,
-      );
-      plot.panel.describe(
-        shown
-          ? txt.describeWeights(i === 0, k + 1, a, b)
-          : txt.weightsHidden,
-      );
+      plot.panel.setCaption(shown ? txt.weightCaption(i === 0, k + 1) : txt.revealFirst);
+      plot.panel.describe(shown ? txt.describeWeights(i === 0, k + 1, a, b) : txt.weightsHidden);
     });
   };
   ctx.onParams(update);

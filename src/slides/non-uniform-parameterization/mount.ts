@@ -22,9 +22,7 @@ function stepAt(t: number, n: number): number {
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
-  bullets(side, [
-    ...txt.bullets,
-  ]);
+  bullets(side, [...txt.bullets]);
   const law = new Formula(side, '');
   para(side, txt.fraction, 'arc-note');
   slider(side, ctx, 'steps', { label: txt.steps });

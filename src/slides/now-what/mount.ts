@@ -24,9 +24,7 @@ const TIMINGS: readonly { scheme: Scheme; name: keyof typeof txt.names; rule: st
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const col = el('div', 'arc-col', ctx.root);
   const top = el('div', 'arc-top', col);
-  bullets(top, [
-    ...txt.bullets,
-  ]);
+  bullets(top, [...txt.bullets]);
   const panelRow = row(col);
   const clock = ctx.stage.clock({ duration: 5, loop: true, autoplay: true, start: 0.4 });
   clockBar(col, clock);
@@ -70,9 +68,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     }
   };
   const describe = describeWhenStill(clock, views[0]!.panel, (t) => {
-    const said = views.map(
-      (v, i) =>
-        txt.covered(txt.lower[v.name], Math.round(100 * placeAt(i, t, new Float64Array(3)))),
+    const said = views.map((v, i) =>
+      txt.covered(txt.lower[v.name], Math.round(100 * placeAt(i, t, new Float64Array(3)))),
     );
     return txt.describe(t.toFixed(2), said);
   });

@@ -72,10 +72,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       const n = accelerationJumps(parabolicEase(p.t1, p.t2)).length;
       const named: Record<number, string> = { 0: 'none', 2: 'two', 4: 'four' };
       const mark = p.guess === '' ? '' : p.guess === named[n] ? txt.right : txt.no;
-      const where =
-        n === 4
-          ? txt.whereFour
-          : txt.whereTwo;
+      const where = n === 4 ? txt.whereFour : txt.whereTwo;
       return txt.answer(mark, n, where);
     },
   });
@@ -101,16 +98,14 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     vPlot.setFn('v', quantity(ease, 'v'));
     const jumps = accel.set('a', c, ease);
     // The count is the prediction's answer: named only once it is revealed.
-    aPlot.panel.setCaption(
-      ctx.print || ctx.step >= 1 ? txt.aCaptionJumps(jumps.length) : txt.aHidden,
-    );
+    aPlot.panel.setCaption(ctx.print || ctx.step >= 1 ? txt.aCaptionJumps(jumps.length) : txt.aHidden);
     aPlot.panel.describe(
-        txt.describeAccel(
-          jumps.length,
-          jumps.map((j) =>
-            j.impulse ? txt.velocityJumpsAt(fmt(j.t)) : txt.jumpAt(fmt(j.t), fmt(j.before), fmt(j.after)),
-          ),
+      txt.describeAccel(
+        jumps.length,
+        jumps.map((j) =>
+          j.impulse ? txt.velocityJumpsAt(fmt(j.t)) : txt.jumpAt(fmt(j.t), fmt(j.before), fmt(j.after)),
         ),
+      ),
     );
     sPlot.setFn('s', quantity(ease, 's'));
     const pts: number[] = [];
@@ -130,7 +125,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     live.set(
       t1 > 0 && t2 < 1
         ? String.raw`${inf(ease.A)} \cdot ${texNum(t1)} = -(${inf(D)}) \cdot ${texNum(1 - t2)} = ${texNum(ease.A * t1, 3)}`
-        : String.raw`${t1 === 0 ? 'A = \\infty' : `A = ${inf(ease.A)}`},\; ${t2 === 1 ? 'D = -\\infty' : `D = ${inf(D)}`}\;\text{` + txt.texJump + `}`,
+        : String.raw`${t1 === 0 ? 'A = \\infty' : `A = ${inf(ease.A)}`},\; ${t2 === 1 ? 'D = -\\infty' : `D = ${inf(D)}`}\;\text{` +
+            txt.texJump +
+            `}`,
     );
     v0Live.set(String.raw`v_0 = \frac{2}{1 + ${texNum(t2)} - ${texNum(t1)}} = ${texNum(ease.v0, 3)}`);
     vPlot.panel.describe(

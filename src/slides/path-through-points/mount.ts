@@ -75,9 +75,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     gaps.set(txt.gapsValue(lo, hi));
     const say: Record<Stage, string> = txt.say;
     note.firstElementChild!.textContent = say[stage];
-    panel.describe(
-      txt.describe(frames + 1, say[stage], lo, hi, f.length),
-    );
+    panel.describe(txt.describe(frames + 1, say[stage], lo, hi, f.length));
     drawNow();
   };
   clock.onTick(drawNow);

@@ -51,13 +51,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const clock = ctx.stage.clock({ duration: 4, loop: true, autoplay: true, start: 0.5 });
   clockBar(main, clock);
 
-  const picker = keyPicker(
-    side,
-    4,
-    (i) => ctx.set({ sel: i }, { commit: true }),
-    undefined,
-    txt.pickKey,
-  );
+  const picker = keyPicker(side, 4, (i) => ctx.set({ sel: i }, { commit: true }), undefined, txt.pickKey);
   const sliders = avarSliders(side, (i, v, commit) => {
     const s = ctx.params.sel;
     const keys = ctx.params.keys.map((k, j) => (j === s ? k.map((c, d) => (d === i ? v : c)) : k));
@@ -141,9 +135,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     const names: Record<Interp, string> = txt.names;
     const notes: Record<Interp, string> = txt.notes;
     if (note.textContent !== notes[p.interp]) note.textContent = notes[p.interp];
-    panel.describe(
-      txt.describe(p.sel + 1, names[p.interp], p.speed === 'ease', frames + 1),
-    );
+    panel.describe(txt.describe(p.sel + 1, names[p.interp], p.speed === 'ease', frames + 1));
     drawNow();
   };
   clock.onTick(drawNow);

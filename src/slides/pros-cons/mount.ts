@@ -39,9 +39,7 @@ const hash = (i: number, k: number): number => {
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
-  bullets(side, [
-    ...txt.bullets,
-  ]);
+  bullets(side, [...txt.bullets]);
   const panel = ctx.stage.panel(main, {
     bounds: { x: [-2, 2], y: [-0.1, 2.8] },
     caption: txt.caption,

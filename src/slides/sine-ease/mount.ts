@@ -142,12 +142,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     );
     vPlot.panel.invalidate();
     runner.setProfile(0, sineEase, n);
-    runner.panel.describe(
-      txt.describe(n),
-    );
-    sinPlot.panel.describe(
-      txt.describeSin,
-    );
+    runner.panel.describe(txt.describe(n));
+    sinPlot.panel.describe(txt.describeSin);
     draw(clock.t);
   };
   runner.scrub(clock);

@@ -69,8 +69,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       legend: txt.prediction,
       labels: txt.guesses,
     },
-    verdict: (p) =>
-      (p.guess === 'smooth' ? txt.right : p.guess === 'jumps' ? txt.no : '') + txt.answer,
+    verdict: (p) => (p.guess === 'smooth' ? txt.right : p.guess === 'jumps' ? txt.no : '') + txt.answer,
   });
   // The caption and the step sizes are the answer: shown from the reveal on.
   const revealed = (st: number): void => {
@@ -119,9 +118,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       p.k1 > 0 ? txt.easesIn(fmt(p.k1)) : txt.startsAbruptly,
       p.k2 < 1 ? txt.easesOut(fmt(p.k2)) : txt.stopsAbruptly,
     ];
-    runner.panel.describe(
-      txt.describe(eases[0]!, fmt(1 / ease.f, 3), eases[1]!, fmt(ease.f, 3)),
-    );
+    runner.panel.describe(txt.describe(eases[0]!, fmt(1 / ease.f, 3), eases[1]!, fmt(ease.f, 3)));
     draw(clock.t);
   };
   runner.scrub(clock);

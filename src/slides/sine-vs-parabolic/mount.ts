@@ -38,8 +38,7 @@ function lower(sine: number, para: number, fewer = false): string {
  * but its acceleration jumps four times (twice as often as the sine's), and a jump is what is felt.
  */
 function verdict(s: EaseMeasures, p: EaseMeasures): string[] {
-  const largest = (m: EaseMeasures): string =>
-    m.largestJump === Infinity ? txt.vJumps : fmt(m.largestJump);
+  const largest = (m: EaseMeasures): string => (m.largestJump === Infinity ? txt.vJumps : fmt(m.largestJump));
   return [
     txt.topSpeed(lower(s.peakVelocity, p.peakVelocity)),
     txt.peakA(lower(s.peakAcceleration, p.peakAcceleration)),
@@ -156,16 +155,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     });
     const words = verdict(m[0], m[1]);
     words.forEach((w, i) => (lines[i]!.textContent = w));
-    lead.set(
-      txt.ahead(g.gap > 0, fmt(Math.abs(g.gap), 3), fmt(Math.abs(g.gap) * runner.length), fmt(g.t)),
-    );
-    runner.panel.describe(
-      txt.describe(fmt(t1), fmt(t2), words),
-    );
-    if (revealed())
-      gapPlot.panel.describe(
-        txt.describeGap(fmt(Math.abs(g.gap), 3), fmt(g.t)),
-      );
+    lead.set(txt.ahead(g.gap > 0, fmt(Math.abs(g.gap), 3), fmt(Math.abs(g.gap) * runner.length), fmt(g.t)));
+    runner.panel.describe(txt.describe(fmt(t1), fmt(t2), words));
+    if (revealed()) gapPlot.panel.describe(txt.describeGap(fmt(Math.abs(g.gap), 3), fmt(g.t)));
     draw(clock.t);
   };
   runner.scrub(clock, [txt.sine, txt.parabolic]);

@@ -165,9 +165,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     plot.cursor(p.u, `u = ${p.u.toFixed(2)}`);
     const [x, y, z] = at.map((v) => v.toFixed(2));
     live.set(String.raw`P(${p.u.toFixed(2)}) = ${bmatrix([at])}`);
-    view.describe(
-      txt.describe(p.u, x!, y!, z!),
-    );
+    view.describe(txt.describe(p.u, x!, y!, z!));
     view.invalidate();
   };
   // 3-D: three.js code only (an SVG path has no z); the spline extrapolates its ends as three.js does

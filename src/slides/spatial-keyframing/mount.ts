@@ -90,10 +90,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const spanLo = [0, 1, 2].map((d) => Math.min(...MARKERS.map((m) => m[d]!)));
   const spanHi = [0, 1, 2].map((d) => Math.max(...MARKERS.map((m) => m[d]!)));
   const over = gridRange((x) => blend(x).slice(2), spanLo, spanHi, 12);
-  para(
-    side,
-    txt.overshootNote(Math.round(over.max[0]!), keyHi[0]!),
-  );
+  para(side, txt.overshootNote(Math.round(over.max[0]!), keyHi[0]!));
   const s = surface();
   const markerDots = new Dots({ capacity: 4, size: 20, color: color('key') });
   markerDots.setPoints(MARKERS.flat(), 4);
@@ -154,9 +151,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     if (beyond.textContent !== text) beyond.textContent = text;
     // played back, the cursor moves every tick: describe where it rests, not each step
     if (!clock.playing) {
-      posePanel.describe(
-        txt.describePose(pos.map((v) => v.toFixed(2)).join(', '), angles),
-      );
+      posePanel.describe(txt.describePose(pos.map((v) => v.toFixed(2)).join(', '), angles));
     }
     space.invalidate();
     posePanel.invalidate();
@@ -237,9 +232,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       cursor.refresh();
       showPose(c[0]!);
     }
-    space.describe(
-      txt.describeSpace(txt.poses, c[0]!.map((v) => v.toFixed(2)).join(', '), path.length),
-    );
+    space.describe(txt.describeSpace(txt.poses, c[0]!.map((v) => v.toFixed(2)).join(', '), path.length));
   };
   clock.onTick(playback);
   ctx.onParams(rebuild);

@@ -20,9 +20,7 @@ const PROFILES = { constant: constantSpeed, ease: sineEase } as const;
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
-  bullets(side, [
-    ...txt.bullets,
-  ]);
+  bullets(side, [...txt.bullets]);
   const law = new Formula(side, '');
   choices(side, ctx, 'profile', txt.speedCurve, txt.profiles);
   slider(side, ctx, 'marks', { label: txt.marks });
@@ -34,8 +32,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       legend: txt.prediction,
       labels: txt.guesses,
     },
-    verdict: (p) =>
-      (p.guess === 'bunched' ? txt.right : p.guess === 'even' ? txt.no : '') + txt.answer,
+    verdict: (p) => (p.guess === 'bunched' ? txt.right : p.guess === 'even' ? txt.no : '') + txt.answer,
   });
 
   const panels = row(main);

@@ -21,6 +21,7 @@ import type { SlideContext, SlideInstance } from '../types';
 import { copyAs, easingItems } from '../kit/copy-as';
 import '../kit/world-label.css'; // builds .world-label tags itself
 import './style.css';
+import txt from './demo-text';
 
 /** Smallest gap in t between neighbours, so t increases strictly (the interpolant needs it). */
 const GAP = 0.02;
@@ -80,16 +81,16 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   // The race in three lanes (sine above, parabolic below): on one path the two eases, never more than
   // 1.3 % apart, hid each other, and yours hid both whenever it was close.
   const runner = new PathRunner(ctx.stage, main, {
-    caption: 'Your speed curve on the path (race: sine, parabolic)',
+    caption: txt.caption,
     runners: [{ color: cs, offset: [0, LANE] }, { color: cp, offset: [0, -LANE] }, { color: c }],
     bounds: { x: [-1.9, 1.9], y: [-0.78, 0.8] },
   });
   // Each name above its lane's left end (which sits 0.22 below the lane), placed again on every layout
   // (the panel's shown rectangle follows its size).
   const lanes = [
-    ['sine', LANE, cs],
-    ['parabolic', -LANE, cp],
-    ['yours', 0, c],
+    [txt.lanes.sine, LANE, cs],
+    [txt.lanes.parabolic, -LANE, cp],
+    [txt.lanes.yours, 0, c],
   ] as const;
   const tags = lanes.map(([text, , col]) => {
     const tag = el('span', 'world-label ease-path-tag', runner.panel.overlay, text);
@@ -109,15 +110,15 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.4 });
   clockBar(main, clock);
   const plots = row(main);
-  const sPlot = quantityPlot(ctx.stage, plots, 's', { caption: 's(t): drag the points', legend: false });
+  const sPlot = quantityPlot(ctx.stage, plots, 's', { caption: txt.sCaption, legend: false });
   // The v axis ranges itself to the curve's peak (a steep stretch can reach 10 and more).
-  const vPlot = quantityPlot(ctx.stage, plots, 'v', { y: [0, 2], caption: 'v(t) = ds/dt', legend: false });
+  const vPlot = quantityPlot(ctx.stage, plots, 'v', { y: [0, 2], caption: txt.vCaption, legend: false });
   // Every knot is a step; only the largest is labelled (the side column lists how many).
   let largest = -1;
   const accel = new AccelerationPlot(ctx.stage, plots, {
     y: [-10, 10],
     auto: true,
-    caption: 'a(t): a jump at every point',
+    caption: txt.aCaption,
     label: (j) =>
       j.t === largest ? `${j.after > j.before ? '+' : '−'}${fmt(Math.abs(j.after - j.before))}` : '',
   });
@@ -132,16 +133,18 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   sPlot.fn('s', c, quantity(profile, 's'));
   vPlot.fn('v', c, quantity(profile, 'v'), 400);
 
-  para(
-    side,
-    'A monotone cubic through your points: t and s only increase, so the object never goes back.',
-    'ease-note',
-  );
+  para(side, txt.note, 'ease-note');
   const presetRow = el('label', 'control designer-preset', side);
-  el('span', '', presetRow, 'Preset');
+  el('span', '', presetRow, txt.preset);
   const presetBox = el('select', '', presetRow);
   el('option', '', presetBox, 'choose…').value = '';
-  for (const p of PRESETS) el('option', '', presetBox, `${p.name}: ${p.note}`).value = p.name;
+  for (const p of PRESETS)
+    el(
+      'option',
+      '',
+      presetBox,
+      txt.presetOption(p.name, (txt.presets as Record<string, string>)[p.name] ?? p.note),
+    ).value = p.name;
   presetBox.addEventListener('change', () => {
     const p = PRESETS.find((q) => q.name === presetBox.value);
     if (!p) return;
@@ -153,16 +156,18 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     presetBox.value = '';
   });
   const pinRow = el('div', 'ease-buttons', side);
-  toggle(pinRow, ctx, 'pin0', 'starts at rest');
-  toggle(pinRow, ctx, 'pin1', 'stops at rest');
-  toggle(pinRow, ctx, 'race', 'race');
+  toggle(pinRow, ctx, 'pin0', txt.startsAtRest);
+  toggle(pinRow, ctx, 'pin1', txt.stopsAtRest);
+  toggle(pinRow, ctx, 'race', txt.race);
   const buttons = el('div', 'ease-buttons', side);
   // Handles and buttons work on the cleaned list, whatever order the URL gave.
   const cur = (): number[][] => sanitizeSpeedPoints(ctx.params.pts);
   const del = (i: number): void => ctx.set({ pts: cur().filter((_, j) => j !== i) }, { commit: true });
-  const addBtn = button(buttons, 'Add point', () => ctx.set({ pts: addSpeedPoint(cur()) }, { commit: true }));
-  const delBtn = button(buttons, 'Delete last point', () => del(cur().length - 1));
-  button(buttons, 'Download speed-curve.json', () => {
+  const addBtn = button(buttons, txt.addPoint, () =>
+    ctx.set({ pts: addSpeedPoint(cur()) }, { commit: true }),
+  );
+  const delBtn = button(buttons, txt.deleteLast, () => del(cur().length - 1));
+  button(buttons, txt.download, () => {
     const url = URL.createObjectURL(new Blob([json.value], { type: 'application/json' }));
     const a = el('a', '', document.body);
     a.href = url;
@@ -171,21 +176,21 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     a.remove();
     setTimeout(() => URL.revokeObjectURL(url), 1000);
   });
-  const jsonLabel = el('label', 'ease-json-label', side, 'JSON (select and copy if downloads are blocked)');
+  const jsonLabel = el('label', 'ease-json-label', side, txt.jsonLabel);
   const json = el('textarea', 'ease-json', side);
   json.readOnly = true;
   json.id = `speed-json-${Math.random().toString(36).slice(2, 8)}`;
   jsonLabel.htmlFor = json.id;
-  const peaks = readout(side, 'Peaks');
+  const peaks = readout(side, txt.peaks);
   const kinks = el('p', 'ease-note', side);
-  const race = readout(side, 'Race');
+  const race = readout(side, txt.raceOut);
 
   let handles: Handle[] = [];
   const makeHandles = (n: number): void => {
     handles.forEach((h) => h.dispose());
     handles = Array.from({ length: n }, (_, i) => {
       return new Handle(sPlot.panel, {
-        label: `point ${i + 1}`,
+        label: txt.point(i + 1),
         get: () => cur()[i] ?? [0.5, 0.5],
         min: [0, 0],
         max: [1, 1],
@@ -202,7 +207,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
             Math.min(b[1]!, Math.max(a[1]!, p[1]!)),
           ];
         },
-        describe: (p) => `point ${i + 1} at t = ${fmt(p[0]!)}, s = ${fmt(p[1]!)}`,
+        describe: (p) => txt.pointAt(i + 1, fmt(p[0]!), fmt(p[1]!)),
         onMove: (p, phase) =>
           ctx.set({ pts: cur().map((q, j) => (j === i ? p : q)) }, { commit: phase === 'end' }),
         onDelete: () => del(i),
@@ -217,9 +222,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     accel.plot.cursor(t);
     if (ctx.params.race) {
       const mine = profile.distance(t);
-      race.set(
-        `at t = ${fmt(t)}: yours s = ${fmt(mine)}, sine ${fmt(sineEase.distance(t))}, parabolic ${fmt(PARABOLIC.distance(t))}`,
-      );
+      race.set(txt.raceValue(fmt(t), fmt(mine), fmt(sineEase.distance(t)), fmt(PARABOLIC.distance(t))));
     }
   };
   const update = (): void => {
@@ -243,25 +246,27 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     race.el.hidden = !ctx.params.race;
     const n = profile.kinks.length;
     kinks.textContent = n
-      ? `The cubic pieces meet with equal slope but not equal curvature: v has a corner at each of your ${pts.length} points, so a jumps there ${n} time${n > 1 ? 's' : ''} (largest ${fmt(Math.max(...profile.kinks.map((k) => Math.abs(k.after - k.before))))}).`
-      : 'No inner points: one cubic piece, no corner in v.';
-    accel.plot.panel.describe(
-      `Acceleration of your curve: ${jumps.length} jumps, ${n} of them at your points where the cubic pieces meet. Peak |a| ${fmt(profile.peakAcceleration, 1)}.`,
-    );
+      ? txt.kinks(pts.length, n, fmt(Math.max(...profile.kinks.map((k) => Math.abs(k.after - k.before)))))
+      : txt.noKinks;
+    accel.plot.panel.describe(txt.describeAccel(jumps.length, n, fmt(profile.peakAcceleration, 1)));
     json.value = speedCurveJson(pts);
     addBtn.disabled = pts.length >= MAX_POINTS;
     delBtn.disabled = pts.length === 0;
     peaks.set(
-      `v = ${fmt(profile.peakVelocity)}, |a| = ${fmt(profile.peakAcceleration, 1)}; v(0) = ${fmt(profile.velocity(0))}, v(1) = ${fmt(profile.velocity(1))}`,
+      txt.peaksValue(
+        fmt(profile.peakVelocity),
+        fmt(profile.peakAcceleration, 1),
+        fmt(profile.velocity(0)),
+        fmt(profile.velocity(1)),
+      ),
     );
     const list = pts.map((p) => `(${fmt(p[0]!)}, ${fmt(p[1]!)})`).join(', ');
     sPlot.panel.describe(
-      `A monotone speed curve from (0, 0) to (1, 1)${pts.length ? ` through ${list}` : ', a straight line'}. ` +
-        `Peak velocity ${fmt(profile.peakVelocity)}${profile.velocity(0) < 0.05 ? '; it starts at rest' : ''}.`,
+      txt.describe(pts.length ? list : '', fmt(profile.peakVelocity), profile.velocity(0) < 0.05),
     );
     draw(clock.t);
   };
-  runner.scrub(clock, ['sine', 'parabolic', 'your']);
+  runner.scrub(clock, txt.scrubNames);
   for (const p of [sPlot, vPlot, accel.plot]) scrubPlot(p, clock);
   clock.onTick(draw);
   copyAs(side, () => easingItems(profile));

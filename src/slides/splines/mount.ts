@@ -43,9 +43,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const arrow = new Arrow({ width: 4, color: color('hermite') });
   panel.add(...lines, arrow);
 
-  bullets(side, [
-    ...txt.bullets,
-  ]);
+  bullets(side, [...txt.bullets]);
   new Formula(side, "E \\approx \\int_0^1 \\lVert P''(u) \\rVert^2 \\, du");
   para(side, txt.energy);
   const list = el('ul', 'legend energy-list', side);
@@ -96,13 +94,8 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     arrow.set(pts[EDIT]!, tip, 14 / Math.max(1, panel.pixelsPerUnit()));
     tipHandle.refresh();
     const extra = E[3]! - E[2]!;
-    verdict.textContent =
-      extra > 0.05
-        ? txt.costsMore(extra)
-        : txt.equals;
-    panel.describe(
-      txt.describe(E[0]!, tension, E[1]!, E[2]!, E[3]!),
-    );
+    verdict.textContent = extra > 0.05 ? txt.costsMore(extra) : txt.equals;
+    panel.describe(txt.describe(E[0]!, tension, E[1]!, E[2]!, E[3]!));
     panel.invalidate();
   };
 

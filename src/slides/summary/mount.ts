@@ -20,6 +20,8 @@ import { MAX_FRAMES, KEYS } from './slide';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import './style.css';
+import txt from './demo-text';
+import kitText from '../kit/text';
 
 const TABLE_ROWS = 100;
 type Ease = 'sine' | 'parabolic' | 'constant';
@@ -35,6 +37,14 @@ const SPEED_SLIDE: Record<Ease, string> = {
   constant: 'constant-speed',
 };
 
+/** A reference: its words around the title, the title kept in its own language (English: `lang`). */
+function reference(parent: HTMLElement, r: { before: string; title: string; after: string }): void {
+  const p = el('p', '', parent, r.before);
+  const cite = el('cite', '', p, r.title);
+  cite.lang = 'en';
+  p.append(r.after);
+}
+
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root, 'wide');
   const stages = el('ol', 'summary-pipeline', side);
@@ -45,28 +55,23 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     return el('span', 'summary-live', li);
   };
   const live = {
-    keys: stage('keyframing', 'Keys'),
-    curve: stage('catmull-rom', 'Space curve (Catmull-Rom)'),
-    table: stage('arc-length-table', 'Arc-length table'),
-    speed: stage(SPEED_SLIDE[ctx.params.ease as Ease], 'Speed curve'),
-    frames: stage('speed-pipeline', 'In-betweens'),
+    keys: stage('keyframing', txt.stages.keys),
+    curve: stage('catmull-rom', txt.stages.curve),
+    table: stage('arc-length-table', txt.stages.table),
+    speed: stage(SPEED_SLIDE[ctx.params.ease as Ease], txt.stages.speed),
+    frames: stage('speed-pipeline', txt.stages.frames),
   };
   const speedLink = stages.children[3]!.querySelector('a')!;
-  choices(side, ctx, 'ease', 'Speed curve', { sine: 'sine', parabolic: 'parabolic', constant: 'constant' });
-  slider(side, ctx, 'frames', { label: 'In-betweens (frames)' });
+  choices(side, ctx, 'ease', txt.speedCurve, txt.eases);
+  slider(side, ctx, 'frames', { label: txt.frames });
   const refs = el('div', 'summary-refs', side);
-  el('p', '', refs, 'References');
-  el('p', '', refs, 'R. Parent, Computer Animation: Algorithms and Techniques, ch. 3 and app. B.');
-  el(
-    'p',
-    '',
-    refs,
-    'T. Igarashi, T. Moscovich, J. F. Hughes, “Spatial Keyframing for Performance-driven Animation”, SCA 2005.',
-  );
+  el('p', '', refs, txt.references);
+  reference(refs, txt.parent);
+  reference(refs, txt.igarashi);
 
   const panel = ctx.stage.panel(main, {
     bounds: { x: [-2, 2], y: [-1, 1] },
-    caption: 'keys → curve → table → speed → in-betweens',
+    caption: txt.caption,
   });
   const clock = ctx.stage.clock({ duration: 3, loop: true, autoplay: true, start: 0.3 });
   clockBar(main, clock);
@@ -85,7 +90,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   };
   const object = scrubPath(panel, clock, { at: (t, out) => void motion.atInto(t, out) });
   pointHandles(panel, ctx, 'keys', {
-    label: (i) => `key ${i + 1}`,
+    label: (i) => kitText.key(i + 1),
     min: [-1.9, -0.95],
     max: [1.9, 0.95],
     color: color('key'),
@@ -102,16 +107,13 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     frames.setColor(color(ease));
     frames.setPoints(buf, n + 1);
     speedLink.href = ctx.href(SPEED_SLIDE[ease]);
-    live.keys.textContent = `${KEYS} keys set by the animator`;
-    live.curve.textContent = `through every key, length ${fmt(motion.length)}`;
-    live.table.textContent = `${TABLE_ROWS} rows: s ↔ u`;
-    live.speed.textContent = `${ease}: s(t), peak v ${fmt(PROFILES[ease].peakVelocity)}`;
+    live.keys.textContent = txt.keysValue(KEYS);
+    live.curve.textContent = txt.curveValue(fmt(motion.length));
+    live.table.textContent = txt.tableValue(TABLE_ROWS);
+    live.speed.textContent = txt.speedValue(txt.eases[ease], fmt(PROFILES[ease].peakVelocity));
     // n equal steps of t give n + 1 dots, the first and last keys' frames included.
-    live.frames.textContent = `${n} steps of t: ${n + 1} frames, both ends included`;
-    panel.describe(
-      `A character runs along a Catmull-Rom curve of length ${fmt(motion.length)} through ${KEYS} keys with the ${ease} speed curve; ` +
-        `${n} in-betweens at equal time steps ${ease === 'constant' ? 'are evenly spaced' : 'bunch near the ends'}.`,
-    );
+    live.frames.textContent = txt.framesValue(n);
+    panel.describe(txt.describe(fmt(motion.length), KEYS, txt.eases[ease], n, ease === 'constant'));
     draw(clock.t);
     object.place();
   };

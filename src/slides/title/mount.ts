@@ -28,12 +28,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   // reflowed deck, scrolling in the study view (title.css shows the one that applies); an embed
   // holds this slide alone.
   const hint = para(text, txt.hintDrag, 'title-hint');
-  el(
-    'span',
-    'title-hint-keys',
-    hint,
-    ctx.embed ? txt.hintKeysEmbed : txt.hintKeys,
-  );
+  el('span', 'title-hint-keys', hint, ctx.embed ? txt.hintKeysEmbed : txt.hintKeys);
   if (!ctx.embed) {
     el('span', 'title-hint-reflow', hint, txt.hintReflow);
     el('span', 'title-hint-study', hint, txt.hintStudy);
@@ -74,9 +69,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     onion.setPoses(INBETWEENS.map((f) => poseAt(f.u)));
     keys.setPoses(pts.map((_, i) => poseAt(i / (pts.length - 1))));
     keyDots.setPoints2(pts);
-    panel.describe(
-      txt.describe(INBETWEENS.length),
-    );
+    panel.describe(txt.describe(INBETWEENS.length));
     drawMover();
   };
   pointHandles(panel, ctx, 'keys', {
