@@ -15,6 +15,8 @@ export default messages('slides/arc-length-table/demo-text', {
   samples: 'Number of samples N',
   table: 'Table',
   precise: 'Precise',
+  /** The speed plot's series of the precise inversion. */
+  preciseSeries: 'precise',
   feltCaption: 'Speed of s = t: linear lookup in N rows vs precise',
   positionOff: 'Position off by',
   afterNewton: 'After one Newton step',

@@ -11,6 +11,7 @@ export default {
   samples: '取樣數 N',
   table: '表格',
   precise: '精確值',
+  preciseSeries: '精確值',
   feltCaption: 's = t 的速率：N 列的線性查表與精確值',
   positionOff: '位置偏差',
   afterNewton: '做一步牛頓法之後',

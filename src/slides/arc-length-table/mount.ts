@@ -173,7 +173,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     // Exact speeds (|P′| · du/ds · L), every row's start, middle and end: each jump a step, none missed.
     // The precise line goes first, underneath: N = 200 lies almost on it and must stay visible.
     const exact = speedSamples(precise, 1);
-    felt.data('precise', color('uniformS'), exact.t, exact.v, 3);
+    felt.data(txt.preciseSeries, color('uniformS'), exact.t, exact.v, 3);
     const worst = FELT_N.map((n, i) => {
       const m = moveAlong(curve, constantSpeed, { method: 'table', samples: n });
       const { t, v } = speedSamples(m, 1);

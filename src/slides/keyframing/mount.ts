@@ -37,7 +37,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const track = el('div', 'timeline-track', timeline);
   const playhead = el('div', 'timeline-playhead', track);
   playhead.setAttribute('aria-hidden', 'true');
-  clockBar(main, clock, 'playhead');
+  clockBar(main, clock, txt.clock);
 
   const path = new CurveLine(240, { width: 3, color: surface().faint, opacity: 0.6 });
   const onion = new Silhouettes(CHARACTER, (KEYS - 1) * 13 + 1, color('catmullRom'), 0.28);

@@ -25,6 +25,8 @@ export default messages('slides/speed-curve-designer/demo-text', {
     easeInOutCubic: '4t³, then mirrored',
     smoothstep: '3t² − 2t³ (cubic Hermite)',
   },
+  /** The lecture's own presets by name (the others keep their library names, easeInQuad …). */
+  presetNames: { constant: 'constant', sine: 'sine', 'sine+linear': 'sine+linear', parabolic: 'parabolic' },
   presetOption: (name: string, note: string) => `${name}: ${note}`,
   startsAtRest: 'starts at rest',
   stopsAtRest: 'stops at rest',

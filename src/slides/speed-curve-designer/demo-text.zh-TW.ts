@@ -24,6 +24,7 @@ export default {
     easeInOutCubic: '4t³，再對稱鏡射',
     smoothstep: '3t² − 2t³（三次 Hermite）',
   },
+  presetNames: { constant: '等速', sine: '正弦', 'sine+linear': '正弦＋線性', parabolic: '拋物線' },
   presetOption: (name, note) => `${name}：${note}`,
   startsAtRest: '從靜止開始',
   stopsAtRest: '停到靜止',

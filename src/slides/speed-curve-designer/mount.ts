@@ -143,7 +143,10 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       'option',
       '',
       presetBox,
-      txt.presetOption(p.name, (txt.presets as Record<string, string>)[p.name] ?? p.note),
+      txt.presetOption(
+        (txt.presetNames as Record<string, string>)[p.name] ?? p.name,
+        (txt.presets as Record<string, string>)[p.name] ?? p.note,
+      ),
     ).value = p.name;
   presetBox.addEventListener('change', () => {
     const p = PRESETS.find((q) => q.name === presetBox.value);

@@ -3,6 +3,7 @@ import { messages } from '../../i18n';
 /** The words of slide `speed-pipeline`'s demo (English, the source). */
 export default messages('slides/speed-pipeline/demo-text', {
   speedCurve: 'Speed curve',
+  intervals: 'Table intervals N',
   profiles: { constant: 'Constant', ease: 'Ease-in/out' },
   speedCaption: 'Speed curve: t* → s*',
   tableCaption: 'Arc length table: s* → u*',

@@ -3,6 +3,7 @@ import type en from './demo-text';
 
 export default {
   speedCurve: '速度曲線',
+  intervals: '表格間隔數 N',
   profiles: { constant: '等速', ease: '緩入緩出' },
   speedCaption: '速度曲線：t* → s*',
   tableCaption: '弧長表：s* → u*',

@@ -24,7 +24,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const chain = new Formula(top, '', true, 'arc-chain');
   chain.el.style.flex = '1';
   choices(top, ctx, 'profile', txt.speedCurve, txt.profiles);
-  slider(top, ctx, 'n', { label: 'Table intervals N' }).parentElement!.style.width = '360px';
+  slider(top, ctx, 'n', { label: txt.intervals }).parentElement!.style.width = '360px';
 
   const panels = row(col);
   const speedPlot = new Plot(ctx.stage, panels, {

@@ -40,7 +40,7 @@ const SPEED_SLIDE: Record<Ease, string> = {
 /** A reference: its words around the title, the title kept in its own language (English: `lang`). */
 function reference(parent: HTMLElement, r: { before: string; title: string; after: string }): void {
   const p = el('p', '', parent, r.before);
-  const cite = el('cite', '', p, r.title);
+  const cite = el('span', '', p, r.title);
   cite.lang = 'en';
   p.append(r.after);
 }

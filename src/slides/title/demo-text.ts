@@ -5,7 +5,8 @@ export default messages('slides/title/demo-text', {
   kicker: 'Computer Animation',
   heading: 'Keyframing by Interpolation',
   author: 'Wen-Chieh (Steve) Lin, National Chiao-Tung University',
-  source: 'after Parent, Computer Animation, chapter 3 and appendix B',
+  /** The source: its words around the book's title (kept in its own language). */
+  source: { before: 'after Parent, ', title: 'Computer Animation', after: ', chapter 3 and appendix B' },
   hintDrag: 'Drag a key. ',
   hintKeysEmbed: 'Press K to play or pause.',
   hintKeys: 'Press K to play or pause, → for the next slide.',

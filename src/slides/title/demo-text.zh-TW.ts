@@ -5,7 +5,7 @@ export default {
   kicker: '電腦動畫',
   heading: '關鍵影格內插',
   author: '林文杰（Wen-Chieh Lin），國立交通大學',
-  source: '取材自 Parent《Computer Animation》第 3 章與附錄 B',
+  source: { before: '取材自 Parent《', title: 'Computer Animation', after: '》第 3 章與附錄 B' },
   hintDrag: '拖曳一個關鍵影格。',
   hintKeysEmbed: '按 K 播放或暫停。',
   hintKeys: '按 K 播放或暫停，按 → 到下一張投影片。',

@@ -23,7 +23,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   el('p', 'title-kicker', text, txt.kicker);
   el('h1', 'title-main', text, txt.heading);
   para(text, txt.author, 'title-author');
-  para(text, txt.source, 'title-source');
+  const source = para(text, txt.source.before, 'title-source');
+  el('span', '', source, txt.source.title).lang = 'en';
+  source.append(txt.source.after);
   // How to go on depends on where the slide is read: the keys in the deck, the Next button of the
   // reflowed deck, scrolling in the study view (title.css shows the one that applies); an embed
   // holds this slide alone.
