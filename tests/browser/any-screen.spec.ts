@@ -47,37 +47,39 @@ function report(all: SlideMeasure[]): string {
   return `smallest body ${Math.min(...bodies).toFixed(1)}, smallest other text ${Math.min(...smalls).toFixed(1)}, ${all.reduce((n, m) => n + m.controls, 0)} controls`;
 }
 
-for (const s of SCREENS) {
-  test(`every slide at ${s.size}: readable, nothing covered, every control reachable, demos draw`, async ({
-    browser,
-    baseURL,
-  }) => {
-    test.setTimeout(240_000);
-    const { page, errors } = await screenPage(browser, s);
-    // The slides, also on the phone (whose default is the study view, tested on its own).
-    await page.goto(`${baseURL}?view=slides#/${ids[0]}`);
-    await page.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
-    const all: SlideMeasure[] = [];
-    for (const id of ids) {
-      await page.evaluate(
-        (id) => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo(id),
-        id,
-      );
-      const t0 = Date.now();
-      const m = await page.evaluate(measureSlide, { size: s.size, touch: s.touch });
-      if (process.env.SWEEP_TIMES)
-        console.log(`${s.size} ${id}: ${Date.now() - t0} ms ${m.times?.join(' ')}`);
-      expect(m.id, `${s.size}: slide shown`).toBe(id);
-      expect(m.layout, `${s.size} ${id}: layout`).toBe(s.layout);
-      all.push(m);
-    }
-    test.info().annotations.push({ type: s.size, description: report(all) });
-    console.log(`${s.size}: ${report(all)}`);
-    expect(all.flatMap((m) => m.problems)).toEqual([]);
-    expect(errors, `${s.size}: console errors`).toEqual([]);
-    await page.context().close();
-  });
-}
+// Both languages: the zh-TW deck (?lang=zh-TW) keeps every layout guarantee of the English one.
+for (const lang of ['en', 'zh-TW'] as const)
+  for (const s of SCREENS) {
+    test(`every slide at ${s.size}${lang === 'en' ? '' : ` in ${lang}`}: readable, nothing covered, every control reachable, demos draw`, async ({
+      browser,
+      baseURL,
+    }) => {
+      test.setTimeout(240_000);
+      const { page, errors } = await screenPage(browser, s);
+      // The slides, also on the phone (whose default is the study view, tested on its own).
+      await page.goto(`${baseURL}?view=slides${lang === 'en' ? '' : `&lang=${lang}`}#/${ids[0]}`);
+      await page.waitForSelector('html[data-ready="1"]', { timeout: 30_000 });
+      const all: SlideMeasure[] = [];
+      for (const id of ids) {
+        await page.evaluate(
+          (id) => (window as unknown as { __deck: { goTo(id: string): Promise<void> } }).__deck.goTo(id),
+          id,
+        );
+        const t0 = Date.now();
+        const m = await page.evaluate(measureSlide, { size: s.size, touch: s.touch });
+        if (process.env.SWEEP_TIMES)
+          console.log(`${s.size} ${id}: ${Date.now() - t0} ms ${m.times?.join(' ')}`);
+        expect(m.id, `${s.size}: slide shown`).toBe(id);
+        expect(m.layout, `${s.size} ${id}: layout`).toBe(s.layout);
+        all.push(m);
+      }
+      test.info().annotations.push({ type: s.size, description: report(all) });
+      console.log(`${s.size}: ${report(all)}`);
+      expect(all.flatMap((m) => m.problems)).toEqual([]);
+      expect(errors, `${s.size}: console errors`).toEqual([]);
+      await page.context().close();
+    });
+  }
 
 // ---- embeds in a course page of another origin (localhost here; the deck is on 127.0.0.1)
 
@@ -108,47 +110,48 @@ async function deckFrame(page: Page): Promise<Frame> {
  * measured; then the course page narrows the frame to 360x640, a phone, and it is measured again:
  * the layout is decided afresh on a resize.
  */
-test('every slide embedded in a course page of another origin, 760x428 then 360x640: reflows and reads', async ({
-  browser,
-  baseURL,
-}) => {
-  test.setTimeout(600_000);
-  const { page, errors } = await screenPage(browser, { width: 800, height: 680, dpr: 1, touch: false });
-  const all: SlideMeasure[] = [];
-  for (const id of ids) {
-    const t0 = Date.now();
-    await page.goto(hostUrl(`${baseURL}?embed#/${id}`, 760, 428));
-    const frame = await deckFrame(page);
-    const t1 = Date.now();
-    for (const e of [
-      { size: 'embed 760x428', width: 760, height: 428 },
-      { size: 'embed 360x640', width: 360, height: 640 },
-    ]) {
-      await page.evaluate(
-        ([w, h]) => {
-          const f = document.getElementById('f') as HTMLIFrameElement;
-          f.width = String(w);
-          f.height = String(h);
-        },
-        [e.width, e.height] as const,
-      );
-      await frame.waitForFunction(([w, h]) => innerWidth === w && innerHeight === h, [
-        e.width,
-        e.height,
-      ] as const);
-      const m = await frame.evaluate(measureSlide, { size: e.size, touch: false });
-      expect(m.id, `${e.size}: slide shown`).toBe(id);
-      expect(m.layout, `${e.size} ${id}: layout`).toBe('reflow');
-      all.push(m);
+for (const lang of ['en', 'zh-TW'] as const)
+  test(`every slide embedded in a course page of another origin, 760x428 then 360x640${lang === 'en' ? '' : ` in ${lang}`}: reflows and reads`, async ({
+    browser,
+    baseURL,
+  }) => {
+    test.setTimeout(600_000);
+    const { page, errors } = await screenPage(browser, { width: 800, height: 680, dpr: 1, touch: false });
+    const all: SlideMeasure[] = [];
+    for (const id of ids) {
+      const t0 = Date.now();
+      await page.goto(hostUrl(`${baseURL}?embed${lang === 'en' ? '' : `&lang=${lang}`}#/${id}`, 760, 428));
+      const frame = await deckFrame(page);
+      const t1 = Date.now();
+      for (const e of [
+        { size: 'embed 760x428', width: 760, height: 428 },
+        { size: 'embed 360x640', width: 360, height: 640 },
+      ]) {
+        await page.evaluate(
+          ([w, h]) => {
+            const f = document.getElementById('f') as HTMLIFrameElement;
+            f.width = String(w);
+            f.height = String(h);
+          },
+          [e.width, e.height] as const,
+        );
+        await frame.waitForFunction(([w, h]) => innerWidth === w && innerHeight === h, [
+          e.width,
+          e.height,
+        ] as const);
+        const m = await frame.evaluate(measureSlide, { size: e.size, touch: false });
+        expect(m.id, `${e.size}: slide shown`).toBe(id);
+        expect(m.layout, `${e.size} ${id}: layout`).toBe('reflow');
+        all.push(m);
+      }
+      if (process.env.SWEEP_TIMES)
+        console.log(`embed ${id}: load ${t1 - t0} ms, measure ${Date.now() - t1} ms`);
     }
-    if (process.env.SWEEP_TIMES)
-      console.log(`embed ${id}: load ${t1 - t0} ms, measure ${Date.now() - t1} ms`);
-  }
-  console.log(`embeds: ${report(all)}`);
-  expect(all.flatMap((m) => m.problems)).toEqual([]);
-  expect(errors, 'embeds: console errors').toEqual([]);
-  await page.context().close();
-});
+    console.log(`embeds: ${report(all)}`);
+    expect(all.flatMap((m) => m.problems)).toEqual([]);
+    expect(errors, 'embeds: console errors').toEqual([]);
+    await page.context().close();
+  });
 
 test('?embed&resize=<origin> posts the column height to exactly that origin, and to no other', async ({
   page,

@@ -8,20 +8,82 @@ import type { Page } from '@playwright/test';
  */
 
 /** Latin words that may stay on a zh-TW screen: names, symbols, units, code and key names. */
-const ALLOWED = new Set(
-  [
-    // names of people, curves, tools, venues
-    'Lagrange', 'Hermite', 'Bézier', 'Bezier', 'Catmull', 'Rom', 'Casteljau', 'de', 'Newton', 'Raphson',
-    'Parent', 'Igarashi', 'Moscovich', 'Hughes', 'Pixar', 'Wen', 'Chieh', 'Lin', 'SCA',
-    // code, formats and libraries
-    'three', 'js', 'CSS', 'SVG', 'JSON', 'WebGL', 'linear', 'cubic', 'bezier', 'CatmullRomCurve3',
-    'CubicBezierCurve3', 'CurvePath', 'easeInQuad', 'easeOutQuad', 'easeInOutQuad', 'easeInOutSine',
-    'easeInCubic', 'easeOutCubic', 'easeInOutCubic', 'smoothstep', 'speed', 'curve', 'json',
-    // symbols and units of the formulas and readouts
-    'sin', 'cos', 'arclength', 'arcLength', 'dx', 'dy', 'ds', 'dt', 'du', 'dv', 'dP', 'px', 'cm', 'mm',
-    'avar', 'avars', 'au', 'bu', 'ease', 'Ctrl', 'Esc', 'Alt', 'Shift', 'Space', 'PageDown', 'PageUp', 'Home', 'End', 'Delete',
-  ],
-);
+const ALLOWED = new Set([
+  // names of people, curves, tools, venues
+  'Lagrange',
+  'Hermite',
+  'Bézier',
+  'Bezier',
+  'Catmull',
+  'Rom',
+  'Casteljau',
+  'de',
+  'Newton',
+  'Raphson',
+  'Parent',
+  'Igarashi',
+  'Moscovich',
+  'Hughes',
+  'Pixar',
+  'Wen',
+  'Chieh',
+  'Lin',
+  'SCA',
+  // code, formats and libraries
+  'three',
+  'js',
+  'CSS',
+  'SVG',
+  'JSON',
+  'WebGL',
+  'linear',
+  'cubic',
+  'bezier',
+  'CatmullRomCurve3',
+  'CubicBezierCurve3',
+  'CurvePath',
+  'easeInQuad',
+  'easeOutQuad',
+  'easeInOutQuad',
+  'easeInOutSine',
+  'easeInCubic',
+  'easeOutCubic',
+  'easeInOutCubic',
+  'smoothstep',
+  'speed',
+  'curve',
+  'json',
+  // symbols and units of the formulas and readouts
+  'sin',
+  'cos',
+  'arclength',
+  'arcLength',
+  'dx',
+  'dy',
+  'ds',
+  'dt',
+  'du',
+  'dv',
+  'dP',
+  'px',
+  'cm',
+  'mm',
+  'avar',
+  'avars',
+  'au',
+  'bu',
+  'ease',
+  'Ctrl',
+  'Esc',
+  'Alt',
+  'Shift',
+  'Space',
+  'PageDown',
+  'PageUp',
+  'Home',
+  'End',
+  'Delete',
+]);
 
 /** The visible Latin words of the page outside formulas, code, key names and text marked English. */
 async function latinWords(page: Page): Promise<string[]> {
@@ -62,8 +124,14 @@ test('zh-TW: every slide reads in Chinese but for names, code and formulas', asy
   const english: string[] = [];
   for (const id of slideIds()) {
     await page.evaluate((h) => (location.hash = h), `#/${id}`);
-    await page.waitForFunction((i) => (window as unknown as { __deck: { slide(): string } }).__deck.slide() === i, id);
-    await page.waitForSelector(`section[data-slide="${id}"] .slide-body > *`, { state: "attached", timeout: 20_000 });
+    await page.waitForFunction(
+      (i) => (window as unknown as { __deck: { slide(): string } }).__deck.slide() === i,
+      id,
+    );
+    await page.waitForSelector(`section[data-slide="${id}"] .slide-body > *`, {
+      state: 'attached',
+      timeout: 20_000,
+    });
     await page.waitForTimeout(200);
     const left = (await latinWords(page)).filter((w) => !ALLOWED.has(w));
     if (left.length) english.push(`${id}: ${[...new Set(left)].join(' ')}`);
