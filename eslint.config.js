@@ -79,10 +79,22 @@ export default tseslint.config(
       ],
     },
   },
+  // src/i18n is below every layer: it imports nothing of src/ (and no DOM: the deck applies <html lang>).
+  {
+    files: ['src/i18n/**/*.ts'],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        { patterns: [{ group: ['../*', 'three', 'three/*'], message: 'src/i18n imports only src/i18n.' }] },
+      ],
+    },
+  },
   // The deck's controllers: the base folders point one way (state <- url <- layout <- present), and
   // the controllers above them (embed, channel, study, speaker, print, probe) are wired by deck.ts
   // alone: none imports another.
   ...Object.entries({
+    // the page's language: below everything of the deck (present, study and main.ts import it)
+    lang: ['state', 'url', 'layout', 'present', ...DECK_CONTROLLERS],
     state: ['url', 'layout', 'present', ...DECK_CONTROLLERS],
     url: ['layout', 'present', ...DECK_CONTROLLERS],
     layout: ['present', ...DECK_CONTROLLERS],

@@ -140,15 +140,20 @@ test('zh-TW: every slide reads in Chinese but for names, code and formulas', asy
   expect(problems.page).toEqual([]);
 });
 
-test('zh-TW: the permalink, the embed code, the study view and the speaker view keep the language', async ({
+test('zh-TW: the permalink, the embed code, the study view and the embed keep the language', async ({
   page,
+  context,
 }) => {
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']);
   await open(page, '#/hermite', ZH);
-  const links = await page.evaluate(() => {
-    const d = (window as unknown as { __deck: { link?(): string; embedCode?(): string } }).__deck;
-    return { href: location.href };
-  });
-  expect(links.href).toContain('lang=zh-TW');
+  const copied = async (name: string): Promise<string> => {
+    await page.locator('section.present .slide-toolbar button', { hasText: name }).click();
+    return page.evaluate(() => navigator.clipboard.readText());
+  };
+  expect(await copied('複製連結')).toMatch(/\?lang=zh-TW#\/hermite/);
+  const embed = await copied('複製嵌入碼');
+  expect(embed).toMatch(/src="[^"]*\?lang=zh-TW&amp;embed#\/hermite"/);
+  expect(embed).toContain('title="Hermite 曲線的建構"');
   // the study view's own link back and its switch
   await open(page, '#/hermite', `${ZH}&view=study`);
   await expect(page.locator('.study-switch')).toHaveAttribute('href', /lang=zh-TW/);
