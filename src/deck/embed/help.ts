@@ -1,4 +1,5 @@
 import { el } from '../present/dom';
+import text from '../text';
 
 /**
  * The embed's help (?): reveal's overlay DOM (`.r-overlay-help > … > .r-overlay-help-content`,
@@ -10,15 +11,15 @@ export function helpOverlay(root: HTMLElement, onClose: () => void): { close(): 
   const overlay = el('div', 'r-overlay r-overlay-help');
   overlay.setAttribute('role', 'dialog');
   overlay.setAttribute('aria-modal', 'true');
-  overlay.setAttribute('aria-label', 'Keyboard shortcuts');
+  overlay.setAttribute('aria-label', text.help.shortcuts);
   const viewport = el('div', 'r-overlay-viewport');
   const header = el('header', 'r-overlay-header');
-  const closeButton = el('button', 'r-overlay-header-button r-overlay-close', 'Close (Esc)');
+  const closeButton = el('button', 'r-overlay-header-button r-overlay-close', text.help.closeEsc);
   closeButton.type = 'button';
   header.append(closeButton);
   const content = el('div', 'r-overlay-content');
   const help = el('div', 'r-overlay-help-content');
-  help.append(el('p', 'title', 'Keyboard shortcuts'), el('table'));
+  help.append(el('p', 'title', text.help.shortcuts), el('table'));
   content.append(help);
   viewport.append(header, content);
   overlay.append(viewport);

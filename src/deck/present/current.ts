@@ -6,6 +6,7 @@ import { embedSnippet, formatHash, serializeParams } from '../url/codec';
 import { viewLink } from '../url/study-route';
 import type { Location } from '../url/location';
 import { Mounted, type SlideChange } from '../state/mount';
+import text from '../text';
 
 /**
  * The one slide on screen: mounts it into its section with its toolbar, disposes the one before,
@@ -108,6 +109,6 @@ function unavailable(body: HTMLElement, err: unknown): void {
   console.error("a slide's demo could not be loaded", err);
   const p = document.createElement('p');
   p.className = 'mount-error';
-  p.textContent = 'This demo could not be loaded. Check the connection and reload the page.';
+  p.textContent = text.demoLoadFailed;
   body.replaceChildren(p);
 }

@@ -1,6 +1,7 @@
 import type { Slide } from '../../slides/types';
 import type { ParamSpec } from '../../slides/kit/schema';
 import { el } from '../present/dom';
+import text from '../text';
 
 /**
  * The speaker view's side panel: notes, the next slide, and a timer. The current slide beside it
@@ -26,7 +27,7 @@ export function buildSpeakerPanel(): SpeakerPanel {
   const timer = el('div', 'speaker-timer');
   const clock = el('output');
   clock.setAttribute('aria-label', 'elapsed time');
-  const reset = el('button', undefined, 'Restart timer');
+  const reset = el('button', undefined, text.speaker.restartTimer);
   reset.type = 'button';
   let t0 = Date.now();
   reset.addEventListener('click', () => (t0 = Date.now()));
@@ -37,9 +38,9 @@ export function buildSpeakerPanel(): SpeakerPanel {
   };
   tick();
   window.setInterval(tick, 1000);
-  const notesHead = el('h3', undefined, 'Notes');
+  const notesHead = el('h3', undefined, text.speaker.notes);
   const notes = el('div', 'notes-body');
-  const nextHead = el('h3', undefined, 'Next');
+  const nextHead = el('h3', undefined, text.speaker.next);
   const next = el('div', 'speaker-next');
   // The next slide at slide size (its own stylesheets lay it out as in the deck), scaled to the panel.
   const view = el('div', 'speaker-next-view');
@@ -64,7 +65,7 @@ export function buildSpeakerPanel(): SpeakerPanel {
   // Notes scroll in the room left between the timer and the next slide; the next slide stays in view.
   const notesBox = el('div', 'speaker-notes-box');
   notesBox.tabIndex = 0;
-  notesBox.setAttribute('aria-label', 'Notes');
+  notesBox.setAttribute('aria-label', text.speaker.notes);
   notesBox.append(notes);
   const nextBox = el('div', 'speaker-next-box');
   nextBox.append(nextHead, next, view);
@@ -91,7 +92,7 @@ export function buildSpeakerPanel(): SpeakerPanel {
           .filter((p) => p.trim())
           .map((p) => el('p', undefined, p.trim())),
       );
-      next.textContent = upcoming ? upcoming.title : 'End of the lecture';
+      next.textContent = upcoming ? upcoming.title : text.speaker.end;
       nextId = upcoming?.id ?? '';
       if (frame.dataset.slide !== nextId) {
         frame.replaceChildren();

@@ -10,6 +10,7 @@ import { KEYS } from './slide';
 import type slide from './slide';
 import type { SlideContext, SlideInstance } from '../types';
 import './style.css';
+import txt from './demo-text';
 
 /** Frame f of F, and whether it is a key: keys sit every (n + 1) frames. */
 function frameInfo(t: number, inbetweens: number): { frame: number; frames: number; key: number | null } {
@@ -21,17 +22,14 @@ function frameInfo(t: number, inbetweens: number): { frame: number; frames: numb
 
 export default function mount(ctx: SlideContext<typeof slide.params>): SlideInstance | void {
   const { main, side } = split(ctx.root);
-  bullets(side, [
-    'The animator specifies the important key frames',
-    'The computer generates the in-betweens automatically, using interpolation',
-  ]);
-  slider(side, ctx, 'inbetweens', { label: 'In-betweens per interval' });
-  toggle(side, ctx, 'onion', 'Show in-betweens (onion skin)');
-  const frameOut = readout(side, 'Frame');
+  bullets(side, [...txt.bullets]);
+  slider(side, ctx, 'inbetweens', { label: txt.inbetweens });
+  toggle(side, ctx, 'onion', txt.onion);
+  const frameOut = readout(side, txt.frame);
 
   const panel = ctx.stage.panel(main, {
     bounds: { x: [-2, 2], y: [-1.1, 1.1] },
-    caption: 'Five keys and the in-betweens between them',
+    caption: txt.caption,
   });
   const clock = ctx.stage.clock({ duration: 4, loop: true, autoplay: true, start: 0.3 });
   const timeline = el('div', 'timeline', main);
@@ -39,7 +37,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
   const track = el('div', 'timeline-track', timeline);
   const playhead = el('div', 'timeline-playhead', track);
   playhead.setAttribute('aria-hidden', 'true');
-  clockBar(main, clock, 'playhead');
+  clockBar(main, clock, txt.clock);
 
   const path = new CurveLine(240, { width: 3, color: surface().faint, opacity: 0.6 });
   const onion = new Silhouettes(CHARACTER, (KEYS - 1) * 13 + 1, color('catmullRom'), 0.28);
@@ -63,7 +61,7 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
       mark.style.left = `${(100 * f) / frames}%`;
       if (mark instanceof HTMLButtonElement) {
         mark.type = 'button';
-        mark.setAttribute('aria-label', `go to key ${info.key}`);
+        mark.setAttribute('aria-label', txt.goToKey(info.key!));
         mark.addEventListener('click', () => {
           clock.pause();
           clock.seek(f / frames);
@@ -86,7 +84,9 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     shownFrames = info.frames;
     playhead.style.left = `${(100 * info.frame) / info.frames}%`;
     frameOut.set(
-      `${info.frame} of ${info.frames}: ${info.key !== null ? `key ${info.key}, set by the animator` : 'an in-between, made by the computer'}`,
+      info.key !== null
+        ? txt.frameKey(info.frame, info.frames, info.key)
+        : txt.frameInbetween(info.frame, info.frames),
     );
   };
 
@@ -101,14 +101,12 @@ export default function mount(ctx: SlideContext<typeof slide.params>): SlideInst
     onion.setPoses(poses);
     keys.setPoses(p.keys.map((_, i) => pose(i / (KEYS - 1))));
     buildTrack();
-    panel.describe(
-      `${KEYS} keys joined by a smooth path; ${p.inbetweens} in-betweens between each pair of keys${p.onion ? ', all shown as faint copies' : ''}.`,
-    );
+    panel.describe(txt.describe(KEYS, p.inbetweens, p.onion));
     drawFrame();
   };
 
   pointHandles(panel, ctx, 'keys', {
-    label: (i) => `key ${i + 1}`,
+    label: (i) => txt.key(i + 1),
     min: [-1.9, -1],
     max: [1.9, 1],
     color: color('key'),

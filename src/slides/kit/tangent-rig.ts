@@ -12,8 +12,6 @@ import type { SlideContext } from '../types';
  * slide that draws a tangent arrow uses this constant and shows TANGENT_NOTE.
  */
 export const TANGENT_SCALE = 1 / 3;
-/** What the arrows show, on screen wherever one is drawn (a caption's tail, usually). */
-export const TANGENT_NOTE = 'arrows drawn at ⅓ of P′';
 /** Barb length of a tangent arrow, CSS px. */
 const HEAD_PX = 14;
 
